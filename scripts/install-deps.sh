@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package armctl needs to build, test and plot. Idempotent:
+# packages already present are skipped, so a second call does no network work.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git ccache
+  libeigen3-dev libboost-dev libsundials-dev libnlopt-cxx-dev
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev libtbb-dev
+  libgtest-dev libbenchmark-dev
+  libmujoco-dev liborocos-kdl-dev
+  gnuplot-nox
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

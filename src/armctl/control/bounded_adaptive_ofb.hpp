@@ -1,0 +1,57 @@
+#pragma once
+// The paper's controller: bounded-torque adaptive output-feedback tracking (Aboud, Sections 3-4).
+//
+//   e        = qd - q
+//   tau      = Yd theta_hat + Kv tanh(vartheta) + Kp tanh(sigma e)                       (10)
+//   x'       = -A tanh(vartheta),  x(0) = -B e(0)        (11, sign corrected: NOTES.md)
+//   vartheta = x + B e                                                                   (12)
+//   theta_hat = theta_hat(0) + Gamma [ Yd^T e + z ],  z(0) = -Yd(0)^T e(0)               (13)
+//   z'       = -Yd'^T e + xi Yd^T ( tanh(sigma e) - tanh(vartheta) )     closed_loop (15, 28)
+//   z'       = -Yd'^T e + xi Yd^T   tanh(sigma e)                        printed (13)
+// with Yd = Y(qd, qd', qd''). Integrating (13) by parts keeps it free of velocity:
+// d/dt theta_hat = Gamma [ Yd^T e' + xi Yd^T (...) ].  Internal state s = [x; z].
+#include <memory>
+
+#include "armctl/control/controller.hpp"
+#include "armctl/model/manipulator.hpp"
+#include "armctl/trajectory/trajectory.hpp"
+
+namespace armctl::control {
+
+enum class UpdateLaw { closed_loop, printed };
+
+struct BoundedAdaptiveOFBGains {
+  Vec Kp, Kv, A, B;      // diagonals, one entry per joint
+  ParamVec Gamma;        // diagonal of the adaptation gain, one entry per parameter
+  double sigma = 6620;   // slope of the position term tanh(sigma e)
+  double xi = 0.04;      // update-law coupling, xi_min < xi < xi_max (19)
+  UpdateLaw update_law = UpdateLaw::closed_loop;
+  ParamVec theta_hat0;   // theta_hat(0)
+};
+
+class BoundedAdaptiveOFB final : public Controller {
+ public:
+  BoundedAdaptiveOFB(std::shared_ptr<const model::Manipulator> model,
+                     std::shared_ptr<const trajectory::Trajectory> desired,
+                     BoundedAdaptiveOFBGains gains, Vec tau_max);
+
+  std::string type() const override { return "bounded_adaptive_ofb"; }
+  int dof() const override { return n_; }
+  int state_size() const override { return n_ + r_; }
+  std::vector<Channel> channels() const override;
+
+  void initial_state(double t0, const Vec& q0, StateVec& s) const override;
+  void law(double t, const Vec& q, const Vec& qdot, const StateVec& s, Vec& tau_cmd,
+           StateVec& s_dot) const override;
+  void signals(double t, const Vec& q, const StateVec& s, SignalVec& out) const override;
+
+  const BoundedAdaptiveOFBGains& gains() const { return k_; }
+
+ private:
+  std::shared_ptr<const model::Manipulator> model_;
+  std::shared_ptr<const trajectory::Trajectory> desired_;
+  BoundedAdaptiveOFBGains k_;
+  int n_, r_;
+};
+
+}  // namespace armctl::control

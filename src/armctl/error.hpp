@@ -1,0 +1,30 @@
+#pragma once
+#include <stdexcept>
+#include <string>
+
+namespace armctl {
+
+// Bad user input (a scenario file, a --set override, a log): exit code 2.
+// `where` names the file and the key path, e.g. "scenarios/paper.yaml: controller.Kp".
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string where, const std::string& what)
+      : std::runtime_error(where.empty() ? what : where + ": " + what), where_(std::move(where)) {}
+  const std::string& where() const { return where_; }
+
+ private:
+  std::string where_;
+};
+
+// A numerical failure during a run (NaN, divergence, integrator giving up): exit code 3.
+class NumericalFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitCheckFailed = 1;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitDiverged = 3;
+
+}  // namespace armctl

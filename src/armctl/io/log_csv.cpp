@@ -1,0 +1,109 @@
+#include "armctl/io/log_csv.hpp"
+
+#include <cctype>
+#include <charconv>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "armctl/error.hpp"
+#include "armctl/io/files.hpp"
+
+namespace armctl::io {
+
+void write_log_csv(const simulation::Log& log, const std::string& path) {
+  write_file_atomically(path, [&](std::ostream& out) {
+    const auto& cols = log.columns();
+    for (std::size_t i = 0; i < cols.size(); ++i) out << (i ? "," : "") << cols[i];
+    out << '\n';
+    std::string line;
+    for (std::size_t r = 0; r < log.rows(); ++r) {
+      line.clear();
+      for (int c = 0; c < log.width(); ++c) {
+        if (c) line += ',';
+        line += fmt::format("{:.17g}", log.at(r, c));
+      }
+      line += '\n';
+      out << line;
+    }
+  });
+}
+
+namespace {
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) out.push_back(cell);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+std::string stem(const std::string& col) {
+  std::size_t end = col.size();
+  while (end > 0 && std::isdigit(static_cast<unsigned char>(col[end - 1]))) --end;
+  return col.substr(0, end);
+}
+
+}  // namespace
+
+simulation::Log read_log_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "cannot open the log file");
+  std::string header;
+  if (!std::getline(in, header)) throw InputError(path, "empty file: expected a header row");
+  if (!header.empty() && header.back() == '\r') header.pop_back();
+  const auto cols = split(header);
+  // Count joints from the q block, then check the fixed blocks are complete and in order.
+  int n = 0;
+  while (1 + n < static_cast<int>(cols.size()) && cols[1 + n] == "q" + std::to_string(n + 1)) ++n;
+  if (cols.empty() || cols[0] != "t") throw InputError(path + ": header", "missing column 't'");
+  if (n == 0) throw InputError(path + ": header", "missing columns q1..qn");
+  int c = 1;
+  for (const char* block : {"q", "qd", "e", "tau", "tau_cmd"})
+    for (int i = 0; i < n; ++i, ++c) {
+      const std::string want = block + std::to_string(i + 1);
+      if (c >= static_cast<int>(cols.size()) || cols[c] != want)
+        throw InputError(path + ": header", fmt::format("missing column '{}' (column {})", want, c + 1));
+    }
+  std::vector<control::Channel> channels;
+  for (; c < static_cast<int>(cols.size()); ++c) {
+    const std::string s = stem(cols[c]);
+    if (s.empty() || s == cols[c])
+      throw InputError(path + ": header", "column '" + cols[c] + "' is not of the form name<k>");
+    if (!channels.empty() && channels.back().name == s)
+      ++channels.back().size;
+    else
+      channels.push_back({s, 1});
+  }
+  simulation::Log log(n, channels);
+  std::string line;
+  std::vector<double> row(cols.size());
+  long line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const auto cells = split(line);
+    if (cells.size() != cols.size())
+      throw InputError(fmt::format("{}: line {}", path, line_no),
+                       fmt::format("expected {} values, got {}", cols.size(), cells.size()));
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      try {
+        std::size_t used = 0;
+        row[k] = std::stod(cells[k], &used);
+        if (used != cells[k].size()) throw std::invalid_argument("trailing");
+      } catch (const std::exception&) {
+        throw InputError(fmt::format("{}: line {}, column '{}'", path, line_no, cols[k]),
+                         "expected a number, got '" + cells[k] + "'");
+      }
+    }
+    log.append_raw(row);
+  }
+  if (log.rows() == 0) throw InputError(path, "no data rows");
+  return log;
+}
+
+}  // namespace armctl::io

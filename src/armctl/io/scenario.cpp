@@ -1,0 +1,124 @@
+#include "armctl/io/scenario.hpp"
+
+#include <fmt/format.h>
+
+#include "armctl/error.hpp"
+#include "armctl/io/builders.hpp"
+#include "armctl/io/yaml_reader.hpp"
+
+namespace armctl::io {
+
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  YAML::Node doc;
+  try {
+    doc = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError(path, "cannot open the scenario file");
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, fmt::format("not valid YAML (line {}, column {}): {}", e.mark.line + 1,
+                                       e.mark.column + 1, e.msg));
+  }
+  if (!doc.IsMap()) throw InputError(path, "expected a mapping at the top level (robot:, controller:, ...)");
+  for (const auto& o : overrides) apply_override(doc, o);
+  return build_scenario(doc, path);
+}
+
+Scenario build_scenario(const YAML::Node& doc_in, const std::string& label) {
+  Scenario sc;
+  sc.file = label;
+  sc.source = YAML::Clone(doc_in);
+  sc.resolved = Json::object();
+  YamlReader root(sc.source, label, "", sc.resolved);
+
+  // name
+  if (root.has("name")) {
+    root.skip("name");
+    sc.name = sc.source["name"].as<std::string>();
+  } else {
+    root.skip("name");
+    const auto slash = label.find_last_of('/');
+    std::string base = label.substr(slash == std::string::npos ? 0 : slash + 1);
+    if (base.size() > 5 && base.substr(base.size() - 5) == ".yaml") base.resize(base.size() - 5);
+    sc.name = base;
+  }
+  sc.resolved["name"] = sc.name;
+
+  auto robot = root.child("robot");
+  sc.robot = build_robot(robot);
+  const int n = sc.robot->dof(), r = sc.robot->num_params();
+
+  auto traj = root.child("trajectory");
+  sc.trajectory = build_trajectory(traj, n);
+
+  auto limits = root.child("limits");
+  sc.tau_max = limits.list("tau_max", n, Sign::positive);
+  if (limits.has("theta_max")) sc.theta_max = limits.list("theta_max", r, Sign::positive);
+  else limits.skip("theta_max");
+  const Vec g_sup = sc.robot->gravity_bound();
+  for (int i = 0; i < n; ++i)
+    if (!(sc.tau_max(i) > g_sup(i)))
+      limits.fail("tau_max",
+                  fmt::format("joint {}: tau_max = {:.6g} N m is not above sup |G_{}(q)| = {:.6g} "
+                              "N m; the arm could not even hold itself (precondition of (16))",
+                              i + 1, sc.tau_max(i), i + 1, g_sup(i)));
+  limits.finish();
+
+  auto ctrl = root.child("controller");
+  sc.controller = build_controller(ctrl, ControllerContext{sc.robot, sc.trajectory, sc.tau_max});
+
+  auto init = root.child("initial");
+  sc.initial.q = init.list("q", n, Sign::any, true);
+  sc.initial.qdot = init.list("qdot", n, Eigen::VectorXd::Zero(n), Sign::any, true);
+  init.finish();
+
+  simulation::SimulationOptions& o = sc.simulation;
+  auto sim_opt = root.optional_child("simulation");
+  YAML::Node empty_node(YAML::NodeType::Map);
+  YamlReader sim = sim_opt ? std::move(*sim_opt) : YamlReader(empty_node, label, "simulation", sc.resolved["simulation"]);
+  o.mode = sim.choice("mode", {"continuous", "sampled"}, "continuous") == "sampled"
+               ? simulation::Mode::sampled
+               : simulation::Mode::continuous;
+  o.duration = sim.number("duration", 20.0, Sign::positive);
+  o.integrator = sim.choice("integrator", {"dopri5", "cvode_bdf"}, "dopri5") == "cvode_bdf"
+                     ? simulation::Integrator::cvode_bdf
+                     : simulation::Integrator::dopri5;
+  o.rtol = sim.number("rtol", 1e-8, Sign::positive);
+  o.atol = sim.number("atol", 1e-10, Sign::positive);
+  o.log_dt = sim.number("log_dt", 1e-3, Sign::positive);
+  o.rate_hz = sim.number("rate_hz", 1000.0, Sign::positive);
+  o.substeps = static_cast<int>(sim.integer("substeps", 1, 1));
+  o.max_qdot = sim.number("max_qdot", 100.0, Sign::positive);
+  o.max_steps = sim.integer("max_steps", 5'000'000, 1);
+  sc.metrics.settle_after = sim.number("settle_after", 6.0, Sign::non_negative);
+  sc.metrics.settle_band = sim.number("settle_band", 1e-3, Sign::positive);
+  if (o.log_dt > o.duration) sim.fail("log_dt", "must not exceed simulation.duration");
+  if (o.mode == simulation::Mode::sampled) {
+    const double per = o.log_dt * o.rate_hz;
+    o.log_every = std::max(1, static_cast<int>(std::lround(per)));
+  }
+  sim.finish();
+
+  auto sensor_opt = root.optional_child("sensor");
+  YAML::Node empty_sensor(YAML::NodeType::Map);
+  YamlReader sen = sensor_opt ? std::move(*sensor_opt) : YamlReader(empty_sensor, label, "sensor", sc.resolved["sensor"]);
+  sc.sensor.counts_per_rev = sen.number("counts_per_rev", 0.0, Sign::non_negative);
+  sc.sensor.noise_std = sen.number("noise_std", 0.0, Sign::non_negative);
+  sc.sensor.delay_samples = static_cast<int>(sen.integer("delay_samples", 0, 0));
+  sc.sensor.seed = static_cast<std::uint64_t>(sen.integer("seed", 1, 0));
+  sen.finish();
+  const bool sensor_effects = sc.sensor.counts_per_rev > 0 || sc.sensor.noise_std > 0 ||
+                              sc.sensor.delay_samples > 0;
+  if (sensor_effects && o.mode != simulation::Mode::sampled)
+    throw InputError(label + ": sensor", "sensor effects need simulation.mode: sampled");
+
+  // Sections other commands read; `run` leaves them alone.
+  root.skip("tuning");
+  root.skip("description");
+  root.finish();
+
+  sc.metrics.tau_max = sc.tau_max;
+  sc.metrics.theta = sc.robot->theta();
+  return sc;
+}
+
+}  // namespace armctl::io

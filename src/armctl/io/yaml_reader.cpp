@@ -1,0 +1,273 @@
+#include "armctl/io/yaml_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "armctl/error.hpp"
+
+namespace armctl::io {
+
+YamlReader::YamlReader(YAML::Node node, std::string file, std::string path,
+                       nlohmann::ordered_json& resolved)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)), resolved_(resolved) {
+  if (!resolved_.is_object()) resolved_ = nlohmann::ordered_json::object();
+  if (node_ && !node_.IsNull() && !node_.IsMap())
+    throw InputError(where(), "expected a mapping of keys to values");
+}
+
+std::string YamlReader::where(const std::string& key) const {
+  std::string p = path_;
+  if (!key.empty()) p = p.empty() ? key : p + "." + key;
+  return p.empty() ? file_ : file_ + ": " + p;
+}
+
+void YamlReader::fail(const std::string& key, const std::string& what) const {
+  throw InputError(where(key), what);
+}
+
+bool YamlReader::has(const std::string& key) const {
+  return node_ && node_.IsMap() && node_[key] && !node_[key].IsNull();
+}
+
+bool YamlReader::has_angle(const std::string& key) const { return has(key) || has(key + "_deg"); }
+
+YamlReader YamlReader::child(const std::string& key) {
+  if (!has(key)) fail(key, "missing required section");
+  auto r = optional_child(key);
+  return std::move(*r);
+}
+
+std::optional<YamlReader> YamlReader::optional_child(const std::string& key) {
+  mark(key);
+  if (!has(key)) return std::nullopt;
+  const YAML::Node n = node_[key];
+  if (!n.IsMap()) fail(key, "expected a mapping (a section of key: value lines)");
+  return YamlReader(n, file_, path_.empty() ? key : path_ + "." + key, resolved_[key]);
+}
+
+double YamlReader::scalar(const YAML::Node& n, const std::string& key, Sign sign) const {
+  if (!n.IsScalar()) fail(key, "expected a number");
+  double v = 0;
+  try {
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    fail(key, "expected a number, got '" + n.Scalar() + "'");
+  }
+  if (!std::isfinite(v)) fail(key, "expected a finite number, got '" + n.Scalar() + "'");
+  if (sign == Sign::positive && !(v > 0)) fail(key, "expected a positive number, got " + n.Scalar());
+  if (sign == Sign::non_negative && v < 0)
+    fail(key, "expected a non-negative number, got " + n.Scalar());
+  return v;
+}
+
+double YamlReader::number(const std::string& key, Sign sign) {
+  mark(key);
+  if (!has(key)) fail(key, "missing required number");
+  const double v = scalar(node_[key], key, sign);
+  resolved_[key] = v;
+  return v;
+}
+
+double YamlReader::number(const std::string& key, double fallback, Sign sign) {
+  if (has(key)) return number(key, sign);
+  mark(key);
+  resolved_[key] = fallback;
+  return fallback;
+}
+
+long YamlReader::integer(const std::string& key, long fallback, long min_value) {
+  mark(key);
+  long v = fallback;
+  if (has(key)) {
+    const YAML::Node n = node_[key];
+    try {
+      if (!n.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
+      v = n.as<long>();
+    } catch (const YAML::Exception&) {
+      fail(key, "expected an integer");
+    }
+    if (v < min_value) fail(key, "expected an integer >= " + std::to_string(min_value));
+  }
+  resolved_[key] = v;
+  return v;
+}
+
+bool YamlReader::boolean(const std::string& key, bool fallback) {
+  mark(key);
+  bool v = fallback;
+  if (has(key)) {
+    try {
+      v = node_[key].as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(key, "expected true or false");
+    }
+  }
+  resolved_[key] = v;
+  return v;
+}
+
+std::string YamlReader::choice(const std::string& key, const std::vector<std::string>& allowed,
+                               std::optional<std::string> fallback) {
+  mark(key);
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  std::string v;
+  if (!has(key)) {
+    if (!fallback) fail(key, "missing; expected one of: " + list);
+    v = *fallback;
+  } else {
+    if (!node_[key].IsScalar()) fail(key, "expected one of: " + list);
+    v = node_[key].Scalar();
+    if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
+      std::string hint;
+      if (auto near = nearest(v, allowed)) hint = " (did you mean '" + *near + "'?)";
+      fail(key, "unknown value '" + v + "'" + hint + "; expected one of: " + list);
+    }
+  }
+  resolved_[key] = v;
+  return v;
+}
+
+Eigen::VectorXd YamlReader::list(const std::string& key, int size, Sign sign, bool allow_deg) {
+  mark(key);
+  const std::string deg = key + "_deg";
+  if (allow_deg) mark(deg);
+  const bool plain = has(key), in_deg = allow_deg && has(deg);
+  if (plain && in_deg) fail(key, "given both as '" + key + "' and '" + deg + "'; keep one");
+  if (!plain && !in_deg)
+    fail(key, allow_deg ? "missing (give '" + key + "' in rad or '" + deg + "' in degrees)"
+                        : "missing required list");
+  const std::string k = plain ? key : deg;
+  const YAML::Node n = node_[k];
+  if (!n.IsSequence())
+    fail(k, "expected a list of " + std::to_string(size) + " numbers, e.g. [" +
+                std::string(size > 1 ? "1, 2" : "1") + (size > 2 ? ", ..." : "") + "]");
+  if (static_cast<int>(n.size()) != size)
+    fail(k, "expected " + std::to_string(size) + " entries, got " + std::to_string(n.size()));
+  Eigen::VectorXd v(size);
+  for (int i = 0; i < size; ++i)
+    v(i) = scalar(n[i], k + "[" + std::to_string(i) + "]", sign);
+  if (in_deg) v *= M_PI / 180.0;
+  resolved_[key] = std::vector<double>(v.data(), v.data() + size);
+  return v;
+}
+
+Eigen::VectorXd YamlReader::list(const std::string& key, int size, const Eigen::VectorXd& fallback,
+                                 Sign sign, bool allow_deg) {
+  if (has(key) || (allow_deg && has(key + "_deg"))) return list(key, size, sign, allow_deg);
+  mark(key);
+  if (allow_deg) mark(key + "_deg");
+  resolved_[key] = std::vector<double>(fallback.data(), fallback.data() + fallback.size());
+  return fallback;
+}
+
+void YamlReader::skip(const std::string& key) { mark(key); }
+
+void YamlReader::finish(const std::vector<std::string>& also_known) const {
+  if (!node_ || !node_.IsMap()) return;
+  std::vector<std::string> known(read_.begin(), read_.end());
+  known.insert(known.end(), also_known.begin(), also_known.end());
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    if (read_.count(key) || std::find(also_known.begin(), also_known.end(), key) != also_known.end())
+      continue;
+    std::string hint;
+    if (auto near = nearest(key, known)) hint = " (did you mean '" + *near + "'?)";
+    std::string list;
+    for (const auto& k : read_) list += (list.empty() ? "" : ", ") + k;
+    fail(key, "unknown key" + hint + "; known keys here: " + list);
+  }
+}
+
+int edit_distance(const std::string& a, const std::string& b) {
+  std::vector<int> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = static_cast<int>(j);
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = static_cast<int>(i);
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const int sub = prev[j - 1] + (std::tolower(a[i - 1]) == std::tolower(b[j - 1]) ? 0 : 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::optional<std::string> nearest(const std::string& word, const std::vector<std::string>& known) {
+  std::optional<std::string> best;
+  int best_d = 1 << 30;
+  for (const auto& k : known) {
+    const int d = edit_distance(word, k);
+    if (d < best_d) best_d = d, best = k;
+  }
+  if (best && best_d <= std::max<int>(2, static_cast<int>(word.size()) / 3)) return best;
+  return std::nullopt;
+}
+
+void apply_override(YAML::Node& root, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set " + assignment, "expected key.path=value, e.g. controller.sigma=100");
+  const std::string path = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  std::vector<std::string> keys;
+  std::size_t start = 0;
+  while (true) {
+    const auto dot = path.find('.', start);
+    keys.push_back(path.substr(start, dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  for (const auto& k : keys)
+    if (k.empty()) throw InputError("--set " + assignment, "empty key in path '" + path + "'");
+  YAML::Node value;
+  try {
+    value = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError("--set " + path, "value '" + text + "' is not valid YAML: " + e.msg);
+  }
+  YAML::Node cur = root;
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+    if (cur[keys[i]] && !cur[keys[i]].IsMap() && !cur[keys[i]].IsNull())
+      throw InputError("--set " + path, "'" + keys[i] + "' is not a section");
+    if (!cur[keys[i]] || cur[keys[i]].IsNull()) cur[keys[i]] = YAML::Node(YAML::NodeType::Map);
+    YAML::Node next = cur[keys[i]];
+    cur.reset(next);
+  }
+  const std::string& last = keys.back();
+  const std::string suffix = "_deg";
+  if (last.size() > suffix.size() && last.compare(last.size() - suffix.size(), suffix.size(), suffix) == 0)
+    cur.remove(last.substr(0, last.size() - suffix.size()));
+  else
+    cur.remove(last + suffix);
+  cur[last] = value;
+}
+
+YAML::Node to_yaml(const nlohmann::ordered_json& j) {
+  YAML::Node n;
+  if (j.is_object()) {
+    n = YAML::Node(YAML::NodeType::Map);
+    for (auto it = j.begin(); it != j.end(); ++it) n[it.key()] = to_yaml(it.value());
+  } else if (j.is_array()) {
+    n = YAML::Node(YAML::NodeType::Sequence);
+    for (const auto& v : j) n.push_back(to_yaml(v));
+    n.SetStyle(YAML::EmitterStyle::Flow);
+  } else if (j.is_boolean()) {
+    n = j.get<bool>();
+  } else if (j.is_number_integer()) {
+    n = j.get<long>();
+  } else if (j.is_number()) {
+    n = j.get<double>();
+  } else if (j.is_string()) {
+    n = j.get<std::string>();
+  }
+  return n;
+}
+
+std::string emit_yaml(const nlohmann::ordered_json& j) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << to_yaml(j);
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace armctl::io

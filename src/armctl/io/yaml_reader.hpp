@@ -1,0 +1,74 @@
+#pragma once
+// A key-tracking view of a YAML mapping. Every read names its file and key path in errors,
+// records the value it used (defaults included) in a JSON "resolved" tree, and finish() rejects
+// keys nobody read, with a did-you-mean.
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "armctl/types.hpp"
+
+namespace armctl::io {
+
+enum class Sign { any, positive, non_negative };
+
+class YamlReader {
+ public:
+  // `resolved` receives the values read; it must outlive the reader.
+  YamlReader(YAML::Node node, std::string file, std::string path, nlohmann::ordered_json& resolved);
+
+  const std::string& file() const { return file_; }
+  std::string where(const std::string& key = "") const;  // "file: a.b.key"
+  bool has(const std::string& key) const;
+  // Both `key` and `key_deg` count as present.
+  bool has_angle(const std::string& key) const;
+
+  YamlReader child(const std::string& key);                    // a required mapping
+  std::optional<YamlReader> optional_child(const std::string& key);
+
+  double number(const std::string& key, Sign sign = Sign::any);
+  double number(const std::string& key, double fallback, Sign sign = Sign::any);
+  long integer(const std::string& key, long fallback, long min_value);
+  bool boolean(const std::string& key, bool fallback);
+  std::string choice(const std::string& key, const std::vector<std::string>& allowed,
+                     std::optional<std::string> fallback = std::nullopt);
+  // A list of exactly `size` numbers. With allow_deg, `key_deg` (degrees) may stand for `key`.
+  Eigen::VectorXd list(const std::string& key, int size, Sign sign = Sign::any,
+                       bool allow_deg = false);
+  Eigen::VectorXd list(const std::string& key, int size, const Eigen::VectorXd& fallback,
+                       Sign sign = Sign::any, bool allow_deg = false);
+  // Marks a key as read without interpreting it (a section another command parses).
+  void skip(const std::string& key);
+
+  // Throws InputError for any key not read, suggesting the nearest known one.
+  void finish(const std::vector<std::string>& also_known = {}) const;
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+
+ private:
+  double scalar(const YAML::Node& n, const std::string& key, Sign sign) const;
+  void mark(const std::string& key) { read_.insert(key); }
+
+  YAML::Node node_;
+  std::string file_, path_;
+  nlohmann::ordered_json& resolved_;
+  std::set<std::string> read_;
+};
+
+// Levenshtein distance, for did-you-mean suggestions.
+int edit_distance(const std::string& a, const std::string& b);
+std::optional<std::string> nearest(const std::string& word, const std::vector<std::string>& known);
+
+// Parses "a.b.c=value" (value as YAML) and writes it into root. Setting `key` removes a sibling
+// `key_deg` and vice versa, so an override always wins.
+void apply_override(YAML::Node& root, const std::string& assignment);
+
+// JSON (the resolved scenario) back to YAML, for tuned scenarios.
+YAML::Node to_yaml(const nlohmann::ordered_json& j);
+std::string emit_yaml(const nlohmann::ordered_json& j);
+
+}  // namespace armctl::io

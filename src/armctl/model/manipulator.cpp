@@ -1,0 +1,40 @@
+#include "armctl/model/manipulator.hpp"
+
+#include <cmath>
+
+#include <Eigen/Cholesky>
+
+namespace armctl::model {
+
+Vec Manipulator::forward_dynamics(const Vec& q, const Vec& qdot, const Vec& tau) const {
+  const Mat Mq = M(q);
+  const Vec rhs = tau - Vm(q, qdot) * qdot - G(q) - Fd().cwiseProduct(qdot);
+  return Eigen::LLT<Mat>(Mq).solve(rhs);
+}
+
+Vec Manipulator::inverse_dynamics(const Vec& q, const Vec& qdot, const Vec& qddot) const {
+  return M(q) * qddot + Vm(q, qdot) * qdot + G(q) + Fd().cwiseProduct(qdot);
+}
+
+double Manipulator::kinetic_energy(const Vec& q, const Vec& qdot) const {
+  return 0.5 * qdot.dot(M(q) * qdot);
+}
+
+Vec Manipulator::gravity_bound() const {
+  const int n = dof();
+  const int per_axis = n <= 2 ? 256 : n <= 3 ? 48 : 8;
+  long total = 1;
+  for (int i = 0; i < n; ++i) total *= per_axis;
+  Vec bound = Vec::Zero(n), q(n);
+  for (long k = 0; k < total; ++k) {
+    long rest = k;
+    for (int i = 0; i < n; ++i) {
+      q(i) = -M_PI + 2.0 * M_PI * static_cast<double>(rest % per_axis) / per_axis;
+      rest /= per_axis;
+    }
+    bound = bound.cwiseMax(G(q).cwiseAbs());
+  }
+  return bound;
+}
+
+}  // namespace armctl::model

@@ -1,0 +1,47 @@
+#pragma once
+// The paper's case-study arm (Section 6, eq. 26, Table I): two revolute links in a vertical plane,
+// angles from the horizontal, q2 relative to link 1. Derivation and misprints: docs/model.md.
+#include "armctl/model/manipulator.hpp"
+
+namespace armctl::model {
+
+struct TwoLinkParams {
+  double m1 = 10.0, m2 = 5.0;           // kg
+  double l1 = 1.0, l2 = 1.0;            // m (l2 does not enter the dynamics)
+  double lc1 = 0.5, lc2 = 0.5;          // m, joint to centre of mass
+  double I1 = 10.0 / 12.0, I2 = 5.0 / 12.0;  // kg m^2 about the centre of mass
+  double g = 9.81;                      // m/s^2
+  double fd1 = 0.0, fd2 = 0.0;          // N m s/rad, viscous friction
+  bool friction_in_regressor = false;   // append Fd as parameters theta6, theta7
+};
+
+class TwoLinkPlanar final : public Manipulator {
+ public:
+  explicit TwoLinkPlanar(const TwoLinkParams& p = {});
+
+  std::string type() const override { return "two_link_planar"; }
+  int dof() const override { return 2; }
+  int num_params() const override { return p_.friction_in_regressor ? 7 : 5; }
+  std::vector<std::string> param_names() const override;
+
+  Mat M(const Vec& q) const override;
+  Mat Vm(const Vec& q, const Vec& qdot) const override;
+  Vec G(const Vec& q) const override;
+  const Vec& Fd() const override { return Fd_; }
+  const ParamVec& theta() const override { return theta_; }
+  Regressor Y(const Vec& q, const Vec& qdot, const Vec& qddot) const override;
+  Regressor Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot,
+                  const Vec& qdddot) const override;
+  double potential_energy(const Vec& q) const override;
+  // Exact: |G_1| <= g (theta4 + theta5) and |G_2| <= g theta5, both reached at q = 0.
+  Vec gravity_bound() const override;
+
+  const TwoLinkParams& params() const { return p_; }
+
+ private:
+  TwoLinkParams p_;
+  ParamVec theta_;
+  Vec Fd_;
+};
+
+}  // namespace armctl::model

@@ -1,6 +1,9 @@
 #include "armctl/io/builders.hpp"
 
 #include "armctl/control/bounded_adaptive_ofb.hpp"
+#include "armctl/control/dcal_ofb.hpp"
+#include "armctl/control/pd_gravity.hpp"
+#include "armctl/control/slotine_li.hpp"
 #include "armctl/model/two_link_planar.hpp"
 #include "armctl/trajectory/cosine.hpp"
 #include "armctl/trajectory/quintic.hpp"
@@ -32,6 +35,44 @@ std::shared_ptr<const control::Controller> build_bounded_adaptive_ofb(YamlReader
   k.theta_hat0 = c.list("theta_hat0", r, Eigen::VectorXd::Zero(r));
   return std::make_shared<control::BoundedAdaptiveOFB>(ctx.model, ctx.desired, std::move(k),
                                                        ctx.tau_max);
+}
+
+// --- comparison controllers (issue 3); equations in docs/controllers.md ---
+
+// controller: {type: dcal_ofb, k, Gamma, theta_hat0}
+std::shared_ptr<const control::Controller> build_dcal_ofb(YamlReader& c,
+                                                          const ControllerContext& ctx) {
+  const int n = ctx.model->dof(), r = ctx.model->num_params();
+  control::DcalOFBGains k;
+  k.k = c.list("k", n, Sign::positive);
+  k.Gamma = c.list("Gamma", r, Sign::non_negative);
+  k.theta_hat0 = c.list("theta_hat0", r, Eigen::VectorXd::Zero(r));
+  return std::make_shared<control::DcalOFB>(ctx.model, ctx.desired, std::move(k), ctx.tau_max);
+}
+
+// controller: {type: slotine_li, velocity: measured, Lambda, Kd, Gamma, theta_hat0}
+std::shared_ptr<const control::Controller> build_slotine_li(YamlReader& c,
+                                                            const ControllerContext& ctx) {
+  const int n = ctx.model->dof(), r = ctx.model->num_params();
+  // Required, so that a scenario says in words that this controller is not output feedback.
+  c.choice("velocity", {"measured"});
+  control::SlotineLiGains k;
+  k.Lambda = c.list("Lambda", n, Sign::positive);
+  k.Kd = c.list("Kd", n, Sign::positive);
+  k.Gamma = c.list("Gamma", r, Sign::non_negative);
+  k.theta_hat0 = c.list("theta_hat0", r, Eigen::VectorXd::Zero(r));
+  return std::make_shared<control::SlotineLi>(ctx.model, ctx.desired, std::move(k), ctx.tau_max);
+}
+
+// controller: {type: pd_gravity, Kp, Kd, filter}
+std::shared_ptr<const control::Controller> build_pd_gravity(YamlReader& c,
+                                                            const ControllerContext& ctx) {
+  const int n = ctx.model->dof();
+  control::PdGravityGains k;
+  k.Kp = c.list("Kp", n, Sign::positive);
+  k.Kd = c.list("Kd", n, Sign::positive);
+  k.b = c.list("filter", n, Sign::positive);
+  return std::make_shared<control::PdGravity>(ctx.model, ctx.desired, std::move(k), ctx.tau_max);
 }
 
 }  // namespace
@@ -80,6 +121,9 @@ std::shared_ptr<const trajectory::Trajectory> build_trajectory(YamlReader& r, in
 const std::map<std::string, ControllerBuilder>& controller_builders() {
   static const std::map<std::string, ControllerBuilder> builders = {
       {"bounded_adaptive_ofb", build_bounded_adaptive_ofb},
+      {"dcal_ofb", build_dcal_ofb},
+      {"slotine_li", build_slotine_li},
+      {"pd_gravity", build_pd_gravity},
   };
   return builders;
 }

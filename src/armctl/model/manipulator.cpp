@@ -20,6 +20,18 @@ double Manipulator::kinetic_energy(const Vec& q, const Vec& qdot) const {
   return 0.5 * qdot.dot(M(q) * qdot);
 }
 
+Regressor Manipulator::Y_sl(const Vec& q, const Vec& qdot, const Vec& qr_dot,
+                             const Vec& qr_ddot) const {
+  const Vec zero = Vec::Zero(dof());
+  const Regressor Y0 = Y(q, zero, zero);
+  // c(v) = Y(q, v, 0) - Y(q, 0, 0) = Q(v) + L(v), Q quadratic (Vm(q,v) v), L linear (Fd v).
+  auto c = [&](const Vec& v) -> Regressor { return Y(q, v, zero) - Y0; };
+  auto Q = [&](const Vec& v) -> Regressor { return 0.5 * (c(v) + c(-v)); };
+  const Vec sum = qdot + qr_dot;
+  return Y(q, zero, qr_ddot) + 0.5 * (Q(sum) - Q(qdot) - Q(qr_dot)) +
+         0.5 * (c(qr_dot) - c(-qr_dot));
+}
+
 Vec Manipulator::gravity_bound() const {
   const int n = dof();
   const int per_axis = n <= 2 ? 256 : n <= 3 ? 48 : 8;

@@ -27,6 +27,12 @@ class Manipulator {
   // d/dt Y(q(t),q'(t),q''(t)) given q'''; the update law (13) needs Yd'.
   virtual Regressor Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot,
                           const Vec& qdddot) const = 0;
+  // Slotine-Li regressor: Y_sl(q,q',qr',qr'') theta = M(q) qr'' + Vm(q,q') qr' + G(q) + Fd qr'.
+  // (Y above is the special case qr = q.) The default builds it from Y alone, which is exact when
+  // Vm is Christoffel-consistent (Vm(q,x) y = Vm(q,y) x): the Coriolis part is the polarisation
+  // of c(v) = Y(q,v,0) - Y(q,0,0), whose even part is quadratic (Vm) and odd part linear (Fd).
+  virtual Regressor Y_sl(const Vec& q, const Vec& qdot, const Vec& qr_dot,
+                         const Vec& qr_ddot) const;
 
   // q'' = M^-1 (tau - Vm q' - G - Fd q')
   Vec forward_dynamics(const Vec& q, const Vec& qdot, const Vec& tau) const;

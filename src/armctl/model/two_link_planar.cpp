@@ -89,6 +89,27 @@ Regressor TwoLinkPlanar::Y(const Vec& q, const Vec& qd, const Vec& qdd) const {
   return y;
 }
 
+Regressor TwoLinkPlanar::Y_sl(const Vec& q, const Vec& qd, const Vec& qr_d,
+                              const Vec& qr_dd) const {
+  const double s2 = std::sin(q(1)), c2 = std::cos(q(1));
+  const double c1 = std::cos(q(0)), c12 = std::cos(q(0) + q(1));
+  Regressor y = Regressor::Zero(2, num_params());
+  // Vm(q,q') qr' = theta2 sin(q2) [ -(q2' qr1' + (q1' + q2') qr2'),  q1' qr1' ]
+  y(0, 0) = qr_dd(0) + qr_dd(1);
+  y(0, 1) = (2.0 * qr_dd(0) + qr_dd(1)) * c2 - (qd(1) * qr_d(0) + (qd(0) + qd(1)) * qr_d(1)) * s2;
+  y(0, 2) = qr_dd(0);
+  y(0, 3) = p_.g * c1;
+  y(0, 4) = p_.g * c12;
+  y(1, 0) = qr_dd(0) + qr_dd(1);
+  y(1, 1) = qr_dd(0) * c2 + qd(0) * qr_d(0) * s2;
+  y(1, 4) = p_.g * c12;
+  if (p_.friction_in_regressor) {
+    y(0, 5) = qr_d(0);
+    y(1, 6) = qr_d(1);
+  }
+  return y;
+}
+
 Regressor TwoLinkPlanar::Y_dot(const Vec& q, const Vec& qd, const Vec& qdd,
                                const Vec& qddd) const {
   const double s2 = std::sin(q(1)), c2 = std::cos(q(1));

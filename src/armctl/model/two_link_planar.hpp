@@ -32,6 +32,9 @@ class TwoLinkPlanar final : public Manipulator {
   Regressor Y(const Vec& q, const Vec& qdot, const Vec& qddot) const override;
   Regressor Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot,
                   const Vec& qdddot) const override;
+  // Closed form of M qr'' + Vm(q,q') qr' + G (+ Fd qr'), with the Christoffel Vm below.
+  Regressor Y_sl(const Vec& q, const Vec& qdot, const Vec& qr_dot,
+                 const Vec& qr_ddot) const override;
   double potential_energy(const Vec& q) const override;
   // Exact: |G_1| <= g (theta4 + theta5) and |G_2| <= g theta5, both reached at q = 0.
   Vec gravity_bound() const override;

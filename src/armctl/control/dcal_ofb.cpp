@@ -1,0 +1,79 @@
+#include "armctl/control/dcal_ofb.hpp"
+
+#include <stdexcept>
+
+namespace armctl::control {
+
+DcalOFB::DcalOFB(std::shared_ptr<const model::Manipulator> model,
+                 std::shared_ptr<const trajectory::Trajectory> desired, DcalOFBGains gains,
+                 Vec tau_max)
+    : Controller(std::move(tau_max)),
+      model_(std::move(model)),
+      desired_(std::move(desired)),
+      k_(std::move(gains)),
+      n_(model_->dof()),
+      r_(model_->num_params()) {
+  if (desired_->dof() != n_ || k_.k.size() != n_ || this->tau_max().size() != n_)
+    throw std::invalid_argument("DcalOFB: per-joint sizes differ from the arm's dof");
+  if (k_.Gamma.size() != r_ || k_.theta_hat0.size() != r_)
+    throw std::invalid_argument("DcalOFB: Gamma/theta_hat0 size differs from r");
+}
+
+std::vector<Channel> DcalOFB::channels() const { return {{"theta_hat", r_}, {"e_f", n_}}; }
+
+void DcalOFB::initial_state(double t0, const Vec& q0, StateVec& s) const {
+  trajectory::Desired d;
+  desired_->evaluate(t0, d);
+  const Vec e = d.q - q0;
+  const Regressor Yd = model_->Y(d.q, d.qdot, d.qddot);
+  s.resize(n_ + r_);
+  s.head(n_) = k_.k.cwiseProduct(e);        // p(0) = K e(0): e_f(0) = 0
+  s.segment(n_, r_) = -Yd.transpose() * e;  // z(0): theta_hat(0) = theta_hat0
+}
+
+void DcalOFB::law(double t, const Vec& q, const Vec& /*qdot: never used*/, const StateVec& s,
+                  Vec& tau_cmd, StateVec& s_dot) const {
+  trajectory::Desired d;
+  desired_->evaluate(t, d);
+  const Vec e = d.q - q;
+  const Vec p = s.head(n_);
+  const Vec ef = p - k_.k.cwiseProduct(e);
+  const Regressor Yd = model_->Y(d.q, d.qdot, d.qddot);
+  const Regressor Yd_dot = model_->Y_dot(d.q, d.qdot, d.qddot, d.qdddot);
+  const ParamVec theta_hat =
+      k_.theta_hat0 + k_.Gamma.cwiseProduct(Yd.transpose() * e + s.segment(n_, r_));
+  tau_cmd = Yd * theta_hat - k_.k.cwiseProduct(ef) + e;
+  s_dot.resize(n_ + r_);
+  const Vec ones = Vec::Ones(n_);
+  s_dot.head(n_) = -(k_.k + ones).cwiseProduct(p) +
+                   (k_.k.cwiseProduct(k_.k) + ones).cwiseProduct(e);          // p'
+  s_dot.segment(n_, r_) = Yd.transpose() * (e + ef) - Yd_dot.transpose() * e;  // z'
+}
+
+Vec DcalOFB::e_f(double t, const Vec& q, const StateVec& s) const {
+  const Vec e = desired_->at(t).q - q;
+  return s.head(n_) - k_.k.cwiseProduct(e);
+}
+
+ParamVec DcalOFB::theta_hat(double t, const Vec& q, const StateVec& s) const {
+  trajectory::Desired d;
+  desired_->evaluate(t, d);
+  const Regressor Yd = model_->Y(d.q, d.qdot, d.qddot);
+  return k_.theta_hat0 + k_.Gamma.cwiseProduct(Yd.transpose() * (d.q - q) + s.segment(n_, r_));
+}
+
+ParamVec DcalOFB::theta_hat_dot(double t, const Vec& q, const Vec& qdot, const StateVec& s) const {
+  trajectory::Desired d;
+  desired_->evaluate(t, d);
+  const Vec e = d.q - q, e_dot = d.qdot - qdot;
+  const Vec eta = e_dot + e + e_f(t, q, s);
+  return k_.Gamma.cwiseProduct(model_->Y(d.q, d.qdot, d.qddot).transpose() * eta);
+}
+
+void DcalOFB::signals(double t, const Vec& q, const StateVec& s, SignalVec& out) const {
+  out.resize(r_ + n_);
+  out.head(r_) = theta_hat(t, q, s);
+  out.segment(r_, n_) = e_f(t, q, s);
+}
+
+}  // namespace armctl::control

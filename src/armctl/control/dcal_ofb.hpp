@@ -1,0 +1,61 @@
+#pragma once
+// Filter-based desired-compensation adaptive output feedback (DCAL OFB) of the Dawson group:
+// Burg, Dawson & Vedagarbha 1997 (the paper's reference [1]), the family of Zhang et al. 2000
+// (the paper's comparison controller, Section 8). Zhang et al.'s exact global variant is not
+// reproduced; this is the law of ../shared/paper/NOTES.md. Per joint, K = diag(k):
+//
+//   e    = qd - q
+//   e_f  = -K e + p,       p' = -(K + I) p + (K^2 + I) e,       p(0) = K e(0)    (filter, e_f(0) = 0)
+//   tau  = Yd theta_hat - K e_f + e                                              (control)
+//   theta_hat = theta_hat0 + Gamma [ Yd^T e + z ],
+//        z' = Yd^T (e + e_f) - Yd'^T e,   z(0) = -Yd(0)^T e(0)                   (update)
+// with Yd = Y(qd, qd', qd''). The update is the velocity-free (integrated by parts) form of
+//   theta_hat' = Gamma Yd^T eta,   eta = e' + e + e_f.
+// The filter obeys e_f' = -e_f + e - K eta, i.e. e_f = (1 - k - k s)/(s + k + 1) e per joint, and
+// the feedback -k e_f + e = (k^2 + 1)(s + 1)/(s + k + 1) e is a lead (PD-like, Kp ~ Kd ~ k).
+// Closed loop, Lyapunov argument and its limits: docs/controllers.md.  State s = [p; z].
+#include <memory>
+
+#include "armctl/control/controller.hpp"
+#include "armctl/model/manipulator.hpp"
+#include "armctl/trajectory/trajectory.hpp"
+
+namespace armctl::control {
+
+struct DcalOFBGains {
+  Vec k;                // per-joint filter/feedback gain, k_i > 0
+  ParamVec Gamma;       // diagonal adaptation gain (0 = adaptation off)
+  ParamVec theta_hat0;  // theta_hat(0)
+};
+
+class DcalOFB final : public Controller {
+ public:
+  DcalOFB(std::shared_ptr<const model::Manipulator> model,
+          std::shared_ptr<const trajectory::Trajectory> desired, DcalOFBGains gains, Vec tau_max);
+
+  std::string type() const override { return "dcal_ofb"; }
+  int dof() const override { return n_; }
+  int state_size() const override { return n_ + r_; }
+  std::vector<Channel> channels() const override;  // theta_hat, e_f
+
+  void initial_state(double t0, const Vec& q0, StateVec& s) const override;
+  void law(double t, const Vec& q, const Vec& qdot, const StateVec& s, Vec& tau_cmd,
+           StateVec& s_dot) const override;
+  void signals(double t, const Vec& q, const StateVec& s, SignalVec& out) const override;
+
+  // For tests: the filter output, the estimate, and the estimate's derivative form
+  // Gamma Yd^T (e' + e + e_f), which needs the true velocity.
+  Vec e_f(double t, const Vec& q, const StateVec& s) const;
+  ParamVec theta_hat(double t, const Vec& q, const StateVec& s) const;
+  ParamVec theta_hat_dot(double t, const Vec& q, const Vec& qdot, const StateVec& s) const;
+
+  const DcalOFBGains& gains() const { return k_; }
+
+ private:
+  std::shared_ptr<const model::Manipulator> model_;
+  std::shared_ptr<const trajectory::Trajectory> desired_;
+  DcalOFBGains k_;
+  int n_, r_;
+};
+
+}  // namespace armctl::control

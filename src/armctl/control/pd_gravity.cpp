@@ -1,0 +1,40 @@
+#include "armctl/control/pd_gravity.hpp"
+
+#include <stdexcept>
+
+namespace armctl::control {
+
+PdGravity::PdGravity(std::shared_ptr<const model::Manipulator> model,
+                     std::shared_ptr<const trajectory::Trajectory> desired, PdGravityGains gains,
+                     Vec tau_max)
+    : Controller(std::move(tau_max)),
+      model_(std::move(model)),
+      desired_(std::move(desired)),
+      k_(std::move(gains)),
+      n_(model_->dof()) {
+  if (desired_->dof() != n_ || k_.Kp.size() != n_ || k_.Kd.size() != n_ || k_.b.size() != n_ ||
+      this->tau_max().size() != n_)
+    throw std::invalid_argument("PdGravity: per-joint sizes differ from the arm's dof");
+}
+
+std::vector<Channel> PdGravity::channels() const { return {{"edot_f", n_}}; }
+
+void PdGravity::initial_state(double t0, const Vec& q0, StateVec& s) const {
+  s = desired_->at(t0).q - q0;  // w(0) = e(0)
+}
+
+void PdGravity::law(double t, const Vec& q, const Vec& /*qdot: never used*/, const StateVec& s,
+                    Vec& tau_cmd, StateVec& s_dot) const {
+  trajectory::Desired d;
+  desired_->evaluate(t, d);
+  const Vec e = d.q - q;
+  const Vec v = k_.b.cwiseProduct(e - s.head(n_));
+  tau_cmd = model_->G(q) + k_.Kp.cwiseProduct(e) + k_.Kd.cwiseProduct(v);
+  s_dot = v;
+}
+
+void PdGravity::signals(double t, const Vec& q, const StateVec& s, SignalVec& out) const {
+  out = k_.b.cwiseProduct(desired_->at(t).q - q - s.head(n_));
+}
+
+}  // namespace armctl::control

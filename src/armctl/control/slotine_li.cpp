@@ -1,0 +1,44 @@
+#include "armctl/control/slotine_li.hpp"
+
+#include <stdexcept>
+
+namespace armctl::control {
+
+SlotineLi::SlotineLi(std::shared_ptr<const model::Manipulator> model,
+                     std::shared_ptr<const trajectory::Trajectory> desired, SlotineLiGains gains,
+                     Vec tau_max)
+    : Controller(std::move(tau_max)),
+      model_(std::move(model)),
+      desired_(std::move(desired)),
+      k_(std::move(gains)),
+      n_(model_->dof()),
+      r_(model_->num_params()) {
+  if (desired_->dof() != n_ || k_.Lambda.size() != n_ || k_.Kd.size() != n_ ||
+      this->tau_max().size() != n_)
+    throw std::invalid_argument("SlotineLi: per-joint sizes differ from the arm's dof");
+  if (k_.Gamma.size() != r_ || k_.theta_hat0.size() != r_)
+    throw std::invalid_argument("SlotineLi: Gamma/theta_hat0 size differs from r");
+}
+
+std::vector<Channel> SlotineLi::channels() const { return {{"theta_hat", r_}}; }
+
+void SlotineLi::initial_state(double, const Vec&, StateVec& s) const { s = k_.theta_hat0; }
+
+void SlotineLi::law(double t, const Vec& q, const Vec& qdot, const StateVec& s, Vec& tau_cmd,
+                    StateVec& s_dot) const {
+  trajectory::Desired d;
+  desired_->evaluate(t, d);
+  const Vec e = d.q - q, e_dot = d.qdot - qdot;
+  const Vec qr_dot = d.qdot + k_.Lambda.cwiseProduct(e);
+  const Vec qr_ddot = d.qddot + k_.Lambda.cwiseProduct(e_dot);
+  const Vec sv = e_dot + k_.Lambda.cwiseProduct(e);  // s = qr' - q'
+  const Regressor Y = model_->Y_sl(q, qdot, qr_dot, qr_ddot);
+  tau_cmd = Y * s.head(r_) + k_.Kd.cwiseProduct(sv);
+  s_dot = k_.Gamma.cwiseProduct(Y.transpose() * sv);
+}
+
+void SlotineLi::signals(double, const Vec&, const StateVec& s, SignalVec& out) const {
+  out = s.head(r_);
+}
+
+}  // namespace armctl::control

@@ -1,0 +1,53 @@
+#pragma once
+// Slotine & Li 1987 adaptive tracking control (the paper's reference [6]) with MEASURED joint
+// velocity: the "what if we had a tachometer" reference, not an output-feedback law.
+// Per joint, Lambda = diag(lambda), Kd = diag(kd):
+//
+//   e = qd - q,   qr' = qd' + Lambda e,   qr'' = qd'' + Lambda e',   s = qr' - q' = e' + Lambda e
+//   tau        = Y_sl(q, q', qr', qr'') theta_hat + Kd s
+//   theta_hat' = Gamma Y_sl^T s,   theta_hat(0) = theta_hat0
+// with Y_sl theta = M(q) qr'' + Vm(q,q') qr' + G(q) (+ Fd qr'); Vm must be the Christoffel
+// matrix, so M' - 2 Vm is skew. Closed loop: M s' = -Vm s - Kd s - Y_sl (theta_hat - theta)
+// (+ -Fd s); V = 1/2 s^T M s + 1/2 theta_tilde^T Gamma^-1 theta_tilde has V' = -s^T Kd s <= 0
+// while the torque is not saturated. Details: docs/controllers.md.  State = theta_hat.
+#include <memory>
+
+#include "armctl/control/controller.hpp"
+#include "armctl/model/manipulator.hpp"
+#include "armctl/trajectory/trajectory.hpp"
+
+namespace armctl::control {
+
+struct SlotineLiGains {
+  Vec Lambda, Kd;       // per joint, > 0
+  ParamVec Gamma;       // diagonal adaptation gain (0 = adaptation off)
+  ParamVec theta_hat0;  // theta_hat(0)
+};
+
+class SlotineLi final : public Controller {
+ public:
+  SlotineLi(std::shared_ptr<const model::Manipulator> model,
+            std::shared_ptr<const trajectory::Trajectory> desired, SlotineLiGains gains,
+            Vec tau_max);
+
+  std::string type() const override { return "slotine_li"; }
+  int dof() const override { return n_; }
+  int state_size() const override { return r_; }
+  bool needs_velocity() const override { return true; }
+  std::vector<Channel> channels() const override;  // theta_hat
+
+  void initial_state(double t0, const Vec& q0, StateVec& s) const override;
+  void law(double t, const Vec& q, const Vec& qdot, const StateVec& s, Vec& tau_cmd,
+           StateVec& s_dot) const override;
+  void signals(double t, const Vec& q, const StateVec& s, SignalVec& out) const override;
+
+  const SlotineLiGains& gains() const { return k_; }
+
+ private:
+  std::shared_ptr<const model::Manipulator> model_;
+  std::shared_ptr<const trajectory::Trajectory> desired_;
+  SlotineLiGains k_;
+  int n_, r_;
+};
+
+}  // namespace armctl::control

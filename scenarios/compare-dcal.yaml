@@ -1,6 +1,7 @@
 # Comparison controller of the paper's Section 8: filter-based DCAL adaptive output feedback
 # (Burg, Dawson & Vedagarbha 1997 / Zhang et al. 2000 family; not Zhang et al.'s exact global law).
-# Same arm, trajectory, limits and initial state as scenarios/paper.yaml. Gains: docs/reproduction-compare.md.
+# Same arm, trajectory, limits and initial state as scenarios/paper.yaml.
+# Gains: bandwidth-matched at wc = 30 rad/s (docs/reproduction-compare.md, scripts/compare_sweep.sh).
 name: compare-dcal
 description: DCAL output feedback on the paper's case study (paper.yaml's arm, trajectory, limits, q(0))
 robot:
@@ -17,7 +18,7 @@ trajectory:
   omega: [1.26, 1.26]        # rad/s
 controller:
   type: dcal_ofb
-  k: [40, 40]
+  k: [94.8683, 38.7298]    # wc sqrt(m_i), m = (M11, M22) at qd(0) = (10, 1.6667) kg m^2
   Gamma: [1.2, 3.36, 7.44, 19.33, 2.42]   # the paper's Gamma
   theta_hat0: [0, 0, 0, 0, 0]
 limits:

@@ -1,6 +1,7 @@
 # PD with exact gravity compensation from position and a dirty-derivative velocity: the simplest
 # non-adaptive baseline (knows G exactly, no feedforward of M qd'' + Vm qd').
-# Same arm, trajectory, limits and initial state as scenarios/paper.yaml. Gains: docs/reproduction-compare.md.
+# Same arm, trajectory, limits and initial state as scenarios/paper.yaml.
+# Gains: bandwidth-matched at wc = 30 rad/s (docs/reproduction-compare.md, scripts/compare_sweep.sh).
 name: compare-pd-gravity
 description: PD + exact gravity compensation, filtered velocity, on the paper's case study
 robot:
@@ -17,9 +18,9 @@ trajectory:
   omega: [1.26, 1.26]        # rad/s
 controller:
   type: pd_gravity
-  Kp: [200, 200]
-  Kd: [40, 40]
-  filter: [100, 100]         # dirty-derivative bandwidth b, rad/s
+  Kp: [9000, 1500]           # wc^2 m_i
+  Kd: [600, 100]             # 2 wc m_i: both poles at -wc
+  filter: [300, 300]         # dirty-derivative bandwidth b = 10 wc, rad/s
 limits:
   tau_max: [150, 35]         # N m
 initial:

@@ -1,6 +1,7 @@
 # Slotine & Li 1987 adaptive control with MEASURED joint velocity (a tachometer): the reference
 # an output-feedback law is measured against, not an output-feedback law itself.
-# Same arm, trajectory, limits and initial state as scenarios/paper.yaml. Gains: docs/reproduction-compare.md.
+# Same arm, trajectory, limits and initial state as scenarios/paper.yaml.
+# Gains: bandwidth-matched at wc = 30 rad/s (docs/reproduction-compare.md, scripts/compare_sweep.sh).
 name: compare-slotine-li
 description: Slotine-Li with measured velocity (not output feedback) on the paper's case study
 robot:
@@ -18,8 +19,8 @@ trajectory:
 controller:
   type: slotine_li
   velocity: measured         # this controller reads q' from the simulator
-  Lambda: [5, 5]
-  Kd: [40, 40]
+  Lambda: [30, 30]           # wc
+  Kd: [300, 50]              # wc m_i: s-dynamics pole at -wc
   Gamma: [1.2, 3.36, 7.44, 19.33, 2.42]   # the paper's Gamma
   theta_hat0: [0, 0, 0, 0, 0]
 limits:

@@ -1,0 +1,86 @@
+// law(), signals() and the Y_sl regressor of the comparison controllers must not touch the heap
+// (fixed-capacity Eigen types). We count malloc calls (glibc: the executable's malloc interposes;
+// operator new and Eigen's dynamic storage both end in malloc).
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include <gtest/gtest.h>
+
+#include "armctl/control/dcal_ofb.hpp"
+#include "armctl/control/pd_gravity.hpp"
+#include "armctl/control/slotine_li.hpp"
+#include "closed_loop_helper.hpp"
+
+namespace {
+std::atomic<long> allocations{0};
+}
+
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* malloc(std::size_t n) {
+  allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(n);
+}
+void* calloc(std::size_t n, std::size_t m) {
+  allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(n, m);
+}
+void* realloc(void* p, std::size_t n) {
+  allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(p, n);
+}
+}
+
+using namespace armctl;
+
+namespace {
+
+long allocations_during(const control::Controller& c) {
+  const Vec q0 = Vec::Constant(2, -1.0), qdot = Vec::Constant(2, 0.3);
+  StateVec s, s_dot;
+  c.initial_state(0.0, q0, s);
+  Vec tau_cmd = Vec::Zero(2);
+  SignalVec sig;
+  const long before = allocations.load();
+  for (int k = 0; k < 100; ++k) {
+    const double t = 0.01 * k;
+    c.law(t, q0, qdot, s, tau_cmd, s_dot);
+    c.signals(t, q0, s, sig);
+  }
+  return allocations.load() - before;
+}
+
+}  // namespace
+
+TEST(ComparisonControllers, LawDoesNotAllocate) {
+  const auto arm = armctl::testing::paper_arm();
+  const auto qd = armctl::testing::paper_trajectory();
+  const Vec tau_max = armctl::testing::paper_tau_max();
+  const ParamVec gamma = ParamVec::Constant(5, 1.0), th0 = ParamVec::Zero(5);
+  const control::DcalOFB dcal(arm, qd, {Vec::Constant(2, 20), gamma, th0}, tau_max);
+  const control::SlotineLi sl(arm, qd, {Vec::Constant(2, 5), Vec::Constant(2, 40), gamma, th0},
+                              tau_max);
+  const control::PdGravity pd(arm, qd, {Vec::Constant(2, 100), Vec::Constant(2, 20),
+                                        Vec::Constant(2, 100)}, tau_max);
+  // Sanity: the counter sees operator new and a dynamic Eigen vector.
+  const long before = allocations.load();
+  auto* probe = new int(3);
+  asm volatile("" : : "g"(probe) : "memory");  // keep the compiler from eliding the pair
+  delete probe;
+  Eigen::VectorXd dynamic = Eigen::VectorXd::Ones(40);
+  asm volatile("" : : "g"(dynamic.data()) : "memory");
+  ASSERT_GE(allocations.load() - before, 2);
+  EXPECT_EQ(allocations_during(dcal), 0);
+  EXPECT_EQ(allocations_during(sl), 0);
+  EXPECT_EQ(allocations_during(pd), 0);
+  // The generic Y_sl (polarisation through Y) as well as the closed form.
+  const Vec q = Vec::Constant(2, 0.4), v = Vec::Constant(2, 0.2);
+  const long b2 = allocations.load();
+  Regressor y = arm->model::Manipulator::Y_sl(q, v, v, v);
+  y += arm->Y_sl(q, v, v, v);
+  EXPECT_EQ(allocations.load() - b2, 0);
+  EXPECT_TRUE(y.allFinite());
+}

@@ -33,6 +33,13 @@ inline Vec paper_tau_max() {
   return t;
 }
 
+// A joint vector from degrees.
+inline Vec deg(double a, double b) {
+  Vec v(2);
+  v << a * M_PI / 180, b * M_PI / 180;
+  return v;
+}
+
 struct ExtraState {
   int size = 0;
   // d/dt extra, given t, q, q', controller state s and the applied torque.

@@ -9,6 +9,7 @@ using namespace armctl;
 using armctl::testing::paper_arm;
 using armctl::testing::paper_tau_max;
 using armctl::testing::paper_trajectory;
+using armctl::testing::deg;
 using armctl::testing::run_loop;
 
 namespace {
@@ -19,12 +20,6 @@ control::DcalOFBGains known_parameters(const model::Manipulator& arm, double k) 
   g.Gamma = ParamVec::Zero(arm.num_params());  // adaptation off
   g.theta_hat0 = arm.theta();
   return g;
-}
-
-Vec deg(double a, double b) {
-  Vec v(2);
-  v << a * M_PI / 180, b * M_PI / 180;
-  return v;
 }
 
 }  // namespace

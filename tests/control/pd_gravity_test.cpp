@@ -8,18 +8,13 @@ using namespace armctl;
 using armctl::testing::paper_arm;
 using armctl::testing::paper_tau_max;
 using armctl::testing::paper_trajectory;
+using armctl::testing::deg;
 using armctl::testing::run_loop;
 
 namespace {
 control::PdGravityGains gains(double kp, double kd, double b) {
   return {Vec::Constant(2, kp), Vec::Constant(2, kd), Vec::Constant(2, b)};
-}
-Vec deg(double a, double b) {
-  Vec v(2);
-  v << a * M_PI / 180, b * M_PI / 180;
-  return v;
-}
-}  // namespace
+}}  // namespace
 
 // Regulation (qd constant): PD + exact G has no steady-state error; from 20 deg off it settles.
 // A missing or wrong-signed gravity term leaves an offset of ~|G|/Kp ~ 0.1 rad.

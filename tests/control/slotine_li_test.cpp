@@ -8,6 +8,7 @@ using namespace armctl;
 using armctl::testing::paper_arm;
 using armctl::testing::paper_tau_max;
 using armctl::testing::paper_trajectory;
+using armctl::testing::deg;
 using armctl::testing::run_loop;
 
 namespace {
@@ -23,12 +24,6 @@ control::SlotineLiGains gains(const model::Manipulator& arm, bool adapt) {
     g.Gamma.setZero();
   g.theta_hat0 = adapt ? ParamVec(ParamVec::Zero(5)) : arm.theta();
   return g;
-}
-
-Vec deg(double a, double b) {
-  Vec v(2);
-  v << a * M_PI / 180, b * M_PI / 180;
-  return v;
 }
 
 }  // namespace

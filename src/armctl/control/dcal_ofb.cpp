@@ -27,8 +27,8 @@ void DcalOFB::initial_state(double t0, const Vec& q0, StateVec& s) const {
   const Vec e = d.q - q0;
   const Regressor Yd = model_->Y(d.q, d.qdot, d.qddot);
   s.resize(n_ + r_);
-  s.head(n_) = k_.k.cwiseProduct(e);        // p(0) = K e(0): e_f(0) = 0
-  s.segment(n_, r_) = -Yd.transpose() * e;  // z(0): theta_hat(0) = theta_hat0
+  s.head(n_) = k_.k.cwiseProduct(e);        // (D1) p(0) = K e(0): e_f(0) = 0
+  s.segment(n_, r_) = -Yd.transpose() * e;  // (D3) z(0): theta_hat(0) = theta_hat0
 }
 
 void DcalOFB::law(double t, const Vec& q, const Vec& /*qdot: never used*/, const StateVec& s,
@@ -37,17 +37,17 @@ void DcalOFB::law(double t, const Vec& q, const Vec& /*qdot: never used*/, const
   desired_->evaluate(t, d);
   const Vec e = d.q - q;
   const Vec p = s.head(n_);
-  const Vec ef = p - k_.k.cwiseProduct(e);
+  const Vec ef = p - k_.k.cwiseProduct(e);  // (D1)
   const Regressor Yd = model_->Y(d.q, d.qdot, d.qddot);
   const Regressor Yd_dot = model_->Y_dot(d.q, d.qdot, d.qddot, d.qdddot);
   const ParamVec theta_hat =
       k_.theta_hat0 + k_.Gamma.cwiseProduct(Yd.transpose() * e + s.segment(n_, r_));
-  tau_cmd = Yd * theta_hat - k_.k.cwiseProduct(ef) + e;
+  tau_cmd = Yd * theta_hat - k_.k.cwiseProduct(ef) + e;  // (D2)
   s_dot.resize(n_ + r_);
   const Vec ones = Vec::Ones(n_);
   s_dot.head(n_) = -(k_.k + ones).cwiseProduct(p) +
-                   (k_.k.cwiseProduct(k_.k) + ones).cwiseProduct(e);          // p'
-  s_dot.segment(n_, r_) = Yd.transpose() * (e + ef) - Yd_dot.transpose() * e;  // z'
+                   (k_.k.cwiseProduct(k_.k) + ones).cwiseProduct(e);          // (D1) p'
+  s_dot.segment(n_, r_) = Yd.transpose() * (e + ef) - Yd_dot.transpose() * e;  // (D3) z'
 }
 
 Vec DcalOFB::e_f(double t, const Vec& q, const StateVec& s) const {

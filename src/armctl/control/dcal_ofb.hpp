@@ -5,14 +5,14 @@
 // reproduced; this is the law of ../shared/paper/NOTES.md. Per joint, K = diag(k):
 //
 //   e    = qd - q
-//   e_f  = -K e + p,       p' = -(K + I) p + (K^2 + I) e,       p(0) = K e(0)    (filter, e_f(0) = 0)
-//   tau  = Yd theta_hat - K e_f + e                                              (control)
+//   e_f  = -K e + p,   p' = -(K + I) p + (K^2 + I) e,   p(0) = K e(0)   (D1: filter, e_f(0) = 0)
+//   tau  = Yd theta_hat - K e_f + e                                          (D2: control)
 //   theta_hat = theta_hat0 + Gamma [ Yd^T e + z ],
-//        z' = Yd^T (e + e_f) - Yd'^T e,   z(0) = -Yd(0)^T e(0)                   (update)
+//        z' = Yd^T (e + e_f) - Yd'^T e,   z(0) = -Yd(0)^T e(0)               (D3: update)
 // with Yd = Y(qd, qd', qd''). The update is the velocity-free (integrated by parts) form of
 //   theta_hat' = Gamma Yd^T eta,   eta = e' + e + e_f.
 // The filter obeys e_f' = -e_f + e - K eta, i.e. e_f = (1 - k - k s)/(s + k + 1) e per joint, and
-// the feedback -k e_f + e = (k^2 + 1)(s + 1)/(s + k + 1) e is a lead (PD-like, Kp ~ Kd ~ k).
+// the feedback -k e_f + e = (k^2 + 1)(s + 1)/(s + k + 1) e is a lead (PD-like, Kp ~ Kd ~ k)  (D4).
 // Closed loop, Lyapunov argument and its limits: docs/controllers.md.  State s = [p; z].
 #include <memory>
 

@@ -58,13 +58,13 @@ simulation::Log read_log_csv(const std::string& path) {
   const auto cols = split(header);
   // Count joints from the q block, then check the fixed blocks are complete and in order.
   int n = 0;
-  while (1 + n < static_cast<int>(cols.size()) && cols[1 + n] == "q" + std::to_string(n + 1)) ++n;
+  while (1 + n < static_cast<int>(cols.size()) && cols[1 + n] == fmt::format("q{}", n + 1)) ++n;
   if (cols.empty() || cols[0] != "t") throw InputError(path + ": header", "missing column 't'");
   if (n == 0) throw InputError(path + ": header", "missing columns q1..qn");
   int c = 1;
   for (const char* block : {"q", "qd", "e", "tau", "tau_cmd"})
     for (int i = 0; i < n; ++i, ++c) {
-      const std::string want = block + std::to_string(i + 1);
+      const std::string want = fmt::format("{}{}", block, i + 1);
       if (c >= static_cast<int>(cols.size()) || cols[c] != want)
         throw InputError(path + ": header", fmt::format("missing column '{}' (column {})", want, c + 1));
     }

@@ -1,0 +1,88 @@
+// `armctl run` end to end: files written, exit codes, no half-written output.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "scenario_fixture.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string out;
+};
+
+Result run_armctl(const std::string& args) {
+  const std::string cmd = std::string(ARMCTL_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p)) out += buf;
+  const int status = pclose(p);
+  return {WEXITSTATUS(status), out};
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("armctl-cli-test-" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+}  // namespace
+
+TEST(CliRun, WritesLogAndSummary) {
+  const auto dir = fresh_dir("ok");
+  const auto r = run_armctl("run " + armctl::fixture::scenario_path("paper-zero-error.yaml") +
+                        " --set simulation.duration=2 --out " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("max|e|"), std::string::npos);
+  std::ifstream csv(dir / "log.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header,
+            "t,q1,q2,qd1,qd2,e1,e2,tau1,tau2,tau_cmd1,tau_cmd2,theta_hat1,theta_hat2,theta_hat3,"
+            "theta_hat4,theta_hat5,vartheta1,vartheta2");
+  int lines = 0;
+  for (std::string l; std::getline(csv, l);) ++lines;
+  EXPECT_EQ(lines, 2001);
+  std::ifstream js(dir / "summary.json");
+  const auto j = nlohmann::json::parse(js);
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["scenario"]["controller"]["sigma"], 6620.0);
+  EXPECT_EQ(j["scenario"]["simulation"]["duration"], 2.0);  // the override is in the resolved scenario
+  EXPECT_TRUE(j.contains("git_revision"));
+  EXPECT_EQ(j["metrics"]["joints"].size(), 2u);
+  for (const auto& entry : fs::directory_iterator(dir))
+    EXPECT_EQ(entry.path().filename().string().rfind(".tmp", 0), std::string::npos) << entry.path();
+}
+
+TEST(CliRun, BadInputExitsTwoWithOneClearMessage) {
+  const auto dir = fresh_dir("bad");
+  const auto r = run_armctl("run " + armctl::fixture::scenario_path("paper.yaml") +
+                        " --set controller.Kpp=[1,1] --out " + dir.string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("paper.yaml: controller.Kpp: unknown key (did you mean 'Kp'?)"), std::string::npos)
+      << r.out;
+  EXPECT_FALSE(fs::exists(dir / "log.csv"));
+  EXPECT_EQ(run_armctl("run /nonexistent.yaml").code, 2);
+  EXPECT_EQ(run_armctl("run").code, 2);
+  EXPECT_EQ(run_armctl("frobnicate").code, 2);
+}
+
+TEST(CliRun, DivergedRunExitsThreeAndKeepsTheLog) {
+  const auto dir = fresh_dir("diverged");
+  const auto r = run_armctl("run " + armctl::fixture::scenario_path("paper.yaml") +
+                        " --set simulation.max_qdot=0.5 --out " + dir.string());
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(r.out.find("diverged"), std::string::npos);
+  std::ifstream js(dir / "summary.json");
+  const auto j = nlohmann::json::parse(js);
+  EXPECT_EQ(j["status"], "diverged");
+  EXPECT_TRUE(fs::file_size(dir / "log.csv") > 100);
+}

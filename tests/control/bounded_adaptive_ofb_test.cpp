@@ -1,0 +1,190 @@
+// The paper's controller: initial conditions, velocity-free form, allocation-free update,
+// the integrated update law (13) against its derivative form, saturation.
+#define EIGEN_RUNTIME_NO_MALLOC
+#include "armctl/control/bounded_adaptive_ofb.hpp"
+
+#include <dlfcn.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <limits>
+#include <random>
+
+#include <boost/numeric/odeint.hpp>
+#include <gtest/gtest.h>
+
+#include "scenario_fixture.hpp"
+
+// Every heap allocation of the process goes through malloc; count them while a flag is set.
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+}  // namespace
+extern "C" void* __libc_malloc(size_t);
+extern "C" void* malloc(size_t size) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
+  return __libc_malloc(size);
+}
+
+using namespace armctl;
+
+namespace {
+
+const control::BoundedAdaptiveOFB& ofb(const io::Scenario& sc) {
+  return dynamic_cast<const control::BoundedAdaptiveOFB&>(*sc.controller);
+}
+
+}  // namespace
+
+// x(0) = -B e(0) gives vartheta(0) = 0; z(0) gives theta_hat(0) = theta_hat0.
+TEST(BoundedAdaptiveOFB, InitialStateStartsFilterAndEstimateWhereThePaperDoes) {
+  const auto sc = fixture::build_with(fixture::paper_doc(),
+                                      {"controller.theta_hat0=[1,2,3,4,5]"});
+  const auto& c = ofb(sc);
+  StateVec s;
+  c.initial_state(0.0, sc.initial.q, s);
+  SignalVec sig;
+  c.signals(0.0, sc.initial.q, s, sig);
+  for (int k = 0; k < 5; ++k) EXPECT_NEAR(sig(k), k + 1.0, 1e-12);
+  EXPECT_NEAR(sig(5), 0.0, 1e-15);
+  EXPECT_NEAR(sig(6), 0.0, 1e-15);
+}
+
+// The law never reads velocity: NaN velocity gives the same, finite output.
+TEST(BoundedAdaptiveOFB, NeverUsesVelocity) {
+  const auto sc = fixture::build_with(fixture::paper_doc(), {});
+  const auto& c = ofb(sc);
+  EXPECT_FALSE(c.needs_velocity());
+  StateVec s, sd1, sd2;
+  c.initial_state(0.0, sc.initial.q, s);
+  Vec tau1, tau2;
+  const Vec nan = Vec::Constant(2, std::numeric_limits<double>::quiet_NaN());
+  Vec v(2);
+  v << 3.0, -7.0;
+  c.law(0.5, sc.initial.q, nan, s, tau1, sd1);
+  c.law(0.5, sc.initial.q, v, s, tau2, sd2);
+  EXPECT_TRUE(tau1.allFinite());
+  EXPECT_TRUE(sd1.allFinite());
+  EXPECT_EQ(tau1, tau2);
+  EXPECT_EQ(sd1, sd2);
+}
+
+// Requirement: no heap allocation in update() (checked via malloc and Eigen's own guard).
+TEST(BoundedAdaptiveOFB, UpdateDoesNotAllocate) {
+  const auto sc = fixture::build_with(fixture::paper_doc(), {});
+  const auto& c = ofb(sc);
+  control::ControllerData d = c.make_data();
+  c.reset(0.0, sc.initial.q, d);
+  Vec q = sc.initial.q;
+  c.update(0.0, q, d);  // warm-up outside the counted region
+  g_allocations = 0;
+  g_counting = true;
+  Eigen::internal::set_is_malloc_allowed(false);
+  for (int k = 1; k <= 1000; ++k) {
+    q(0) += 1e-4;
+    c.update(k * 1e-3, q, d);
+  }
+  Eigen::internal::set_is_malloc_allowed(true);
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+}
+
+// The integrated, velocity-free update law equals the derivative form
+//   theta_hat' = Gamma Yd^T ( e' + xi (tanh(sigma e) - [closed_loop] tanh(vartheta)) )
+// integrated alongside with the true velocity. Catches a sign or term error in z'.
+TEST(BoundedAdaptiveOFB, IntegratedUpdateLawMatchesDerivativeForm) {
+  namespace odeint = boost::numeric::odeint;
+  for (const char* law : {"closed_loop", "printed"}) {
+    const auto sc = fixture::build_with(
+        fixture::paper_doc(),
+        {"controller.sigma=40", "controller.Kp=[60,20]", std::string("controller.update_law=") + law,
+         "initial.q_deg=[-80,-95]"});
+    const auto& c = ofb(sc);
+    const auto& arm = *sc.robot;
+    const auto& k = c.gains();
+    const int r = 5;
+    using State = std::vector<double>;  // [q(2), q'(2), s(2 + r), theta_hat_derivative_form(r)]
+    auto rhs = [&](const State& x, State& dx, double t) {
+      Vec q(2), qd(2), tau_cmd, tau;
+      q << x[0], x[1];
+      qd << x[2], x[3];
+      StateVec s = Eigen::Map<const Eigen::VectorXd>(x.data() + 4, 2 + r);
+      StateVec sdot;
+      c.law(t, q, qd, s, tau_cmd, sdot);
+      c.saturate(tau_cmd, tau);
+      const Vec qdd = arm.forward_dynamics(q, qd, tau);
+      const auto d = sc.trajectory->at(t);
+      const Vec e = d.q - q, e_dot = d.qdot - qd;
+      const Vec vartheta = s.head(2) + k.B.cwiseProduct(e);
+      Vec drive = (k.sigma * e).array().tanh().matrix();
+      if (k.update_law == control::UpdateLaw::closed_loop) drive -= vartheta.array().tanh().matrix();
+      const Regressor Yd = arm.Y(d.q, d.qdot, d.qddot);
+      const ParamVec th_dot = k.Gamma.cwiseProduct(Yd.transpose() * (e_dot + k.xi * drive));
+      dx.assign(x.size(), 0.0);
+      dx[0] = qd(0), dx[1] = qd(1), dx[2] = qdd(0), dx[3] = qdd(1);
+      for (int i = 0; i < 2 + r; ++i) dx[4 + i] = sdot(i);
+      for (int i = 0; i < r; ++i) dx[4 + 2 + r + i] = th_dot(i);
+    };
+    State x(4 + 2 + r + r, 0.0);
+    StateVec s0;
+    c.initial_state(0.0, sc.initial.q, s0);
+    x[0] = sc.initial.q(0), x[1] = sc.initial.q(1);
+    for (int i = 0; i < 2 + r; ++i) x[4 + i] = s0(i);
+    for (int i = 0; i < r; ++i) x[4 + 2 + r + i] = k.theta_hat0(i);
+    odeint::integrate_adaptive(odeint::make_controlled(1e-11, 1e-11, odeint::runge_kutta_dopri5<State>()),
+                               rhs, x, 0.0, 4.0, 1e-4);
+    Vec q(2);
+    q << x[0], x[1];
+    StateVec s = Eigen::Map<const Eigen::VectorXd>(x.data() + 4, 2 + r);
+    SignalVec sig;
+    c.signals(4.0, q, s, sig);
+    double scale = 0;
+    for (int i = 0; i < r; ++i) scale = std::max(scale, std::abs(x[4 + 2 + r + i]));
+    ASSERT_GT(scale, 0.1) << "adaptation must actually move theta_hat for this test to mean anything";
+    for (int i = 0; i < r; ++i)
+      // Both are integrals of the same quantity at tolerance 1e-11 over 4 s.
+      EXPECT_NEAR(sig(i), x[4 + 2 + r + i], 1e-6 * std::max(1.0, scale)) << law << " theta_hat" << i + 1;
+  }
+}
+
+// The two update laws differ exactly by -xi Gamma Yd^T tanh(vartheta) in theta_hat'.
+TEST(BoundedAdaptiveOFB, PrintedAndClosedLoopLawsDifferByTheVarthetaTerm) {
+  auto doc = fixture::paper_doc();
+  const auto a = fixture::build_with(doc, {"controller.update_law=closed_loop"});
+  const auto b = fixture::build_with(doc, {"controller.update_law=printed"});
+  StateVec s;
+  ofb(a).initial_state(0.0, a.initial.q, s);
+  s(0) += 0.3;  // make vartheta non-zero
+  s(1) -= 0.2;
+  Vec tau_a, tau_b;
+  StateVec sd_a, sd_b;
+  const Vec v = Vec::Zero(2);
+  const double t = 1.0;
+  ofb(a).law(t, a.initial.q, v, s, tau_a, sd_a);
+  ofb(b).law(t, b.initial.q, v, s, tau_b, sd_b);
+  EXPECT_EQ(tau_a, tau_b);
+  const auto d = a.trajectory->at(t);
+  const Vec e = d.q - a.initial.q;
+  const Vec vartheta = s.head(2) + ofb(a).gains().B.cwiseProduct(e);
+  const ParamVec expected = -0.04 * (a.robot->Y(d.q, d.qdot, d.qddot).transpose() *
+                                     vartheta.array().tanh().matrix());
+  EXPECT_LT(((sd_a - sd_b).segment(2, 5) - expected).norm(), 1e-12);
+}
+
+// Saturation (16): the applied torque is the commanded one clamped per joint.
+TEST(BoundedAdaptiveOFB, DigitalUpdateSaturatesPerJoint) {
+  const auto sc = fixture::build_with(fixture::paper_doc(), {});
+  const auto& c = ofb(sc);
+  auto d = c.make_data();
+  c.reset(0.0, sc.initial.q, d);
+  const Vec& tau = c.update(0.0, sc.initial.q, d);
+  // From q(0) = (-90, 30) deg the commanded torque on joint 2 is far beyond 35 N m.
+  EXPECT_GT(std::abs(d.tau_cmd(1)), 35.0);
+  EXPECT_NEAR(std::abs(tau(1)), 35.0, 0.0);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_LE(std::abs(tau(i)), sc.tau_max(i));
+    if (std::abs(d.tau_cmd(i)) <= sc.tau_max(i)) {
+      EXPECT_EQ(tau(i), d.tau_cmd(i));
+    }
+  }
+}

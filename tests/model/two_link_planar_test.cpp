@@ -1,0 +1,164 @@
+// The 2-link model: regressor identity (Property 2), Property 3, Y_dot, gravity bound, energy.
+#include "armctl/model/two_link_planar.hpp"
+
+#include <random>
+
+#include <boost/numeric/odeint.hpp>
+#include <gtest/gtest.h>
+
+using armctl::Mat;
+using armctl::Vec;
+using armctl::model::TwoLinkParams;
+using armctl::model::TwoLinkPlanar;
+
+namespace {
+
+Vec random_vec(std::mt19937_64& rng, double scale) {
+  std::uniform_real_distribution<double> u(-scale, scale);
+  Vec v(2);
+  v << u(rng), u(rng);
+  return v;
+}
+
+TwoLinkParams with_friction() {
+  TwoLinkParams p;
+  p.fd1 = 0.7;
+  p.fd2 = 0.3;
+  return p;
+}
+
+}  // namespace
+
+// Catches any term of the regressor that disagrees with M, Vm, G (the paper's misprints).
+TEST(TwoLinkPlanar, RegressorTimesThetaIsInverseDynamics) {
+  std::mt19937_64 rng(42);
+  for (bool fr : {false, true}) {
+    TwoLinkParams p = with_friction();
+    p.friction_in_regressor = fr;
+    const TwoLinkPlanar arm(p);
+    for (int k = 0; k < 500; ++k) {
+      const Vec q = random_vec(rng, M_PI), qd = random_vec(rng, 3), qdd = random_vec(rng, 10);
+      const Vec lhs = arm.Y(q, qd, qdd) * arm.theta();
+      Vec rhs = arm.M(q) * qdd + arm.Vm(q, qd) * qd + arm.G(q);
+      if (fr) rhs += arm.Fd().cwiseProduct(qd);
+      // Both sides are sums of ~10 terms of magnitude <= 1e3: 1e-10 is a few ulps of that.
+      EXPECT_LT((lhs - rhs).norm(), 1e-10) << "q = " << q.transpose();
+    }
+  }
+}
+
+// Independent of our own formulas: M from the Lagrangian of two rods, written from Table I.
+TEST(TwoLinkPlanar, InertiaMatchesLagrangianFromPhysicalParameters) {
+  const TwoLinkParams p;
+  const TwoLinkPlanar arm(p);
+  for (double q2 : {0.0, 0.4, M_PI / 2, M_PI, -2.0}) {
+    Vec q(2);
+    q << 0.3, q2;
+    const double c2 = std::cos(q2);
+    const double m11 = p.m1 * p.lc1 * p.lc1 + p.I1 +
+                       p.m2 * (p.l1 * p.l1 + p.lc2 * p.lc2 + 2 * p.l1 * p.lc2 * c2) + p.I2;
+    const double m12 = p.m2 * (p.lc2 * p.lc2 + p.l1 * p.lc2 * c2) + p.I2;
+    const double m22 = p.m2 * p.lc2 * p.lc2 + p.I2;
+    const Mat M = arm.M(q);
+    EXPECT_NEAR(M(0, 0), m11, 1e-12);
+    EXPECT_NEAR(M(0, 1), m12, 1e-12);
+    EXPECT_NEAR(M(1, 0), m12, 1e-12);
+    EXPECT_NEAR(M(1, 1), m22, 1e-12);
+  }
+}
+
+// Property 3: M'(q) = Vm + Vm^T and x^T (M' - 2 Vm) x = 0. Catches a wrong Coriolis split.
+TEST(TwoLinkPlanar, Property3ByFiniteDifferences) {
+  std::mt19937_64 rng(7);
+  const TwoLinkPlanar arm;
+  for (int k = 0; k < 200; ++k) {
+    const Vec q = random_vec(rng, M_PI), qd = random_vec(rng, 3), x = random_vec(rng, 1);
+    const double h = 1e-6;
+    const Mat Mdot = (arm.M(q + h * qd) - arm.M(q - h * qd)) / (2 * h);
+    const Mat V = arm.Vm(q, qd);
+    // Central differences: error O(h^2 |q'|^3) ~ 1e-11; round-off ~ 1e-16/h ~ 1e-10.
+    EXPECT_LT((Mdot - (V + V.transpose())).norm(), 1e-8);
+    EXPECT_NEAR(x.dot((Mdot - 2 * V) * x), 0.0, 1e-8);
+  }
+}
+
+// Y_dot feeds the update law (13); a wrong entry biases theta_hat without any visible error.
+TEST(TwoLinkPlanar, RegressorDerivativeMatchesFiniteDifferences) {
+  std::mt19937_64 rng(3);
+  for (bool fr : {false, true}) {
+    TwoLinkParams p;
+    p.friction_in_regressor = fr;
+    const TwoLinkPlanar arm(p);
+    for (int k = 0; k < 200; ++k) {
+      const Vec q = random_vec(rng, M_PI), qd = random_vec(rng, 2), qdd = random_vec(rng, 5),
+                qddd = random_vec(rng, 20);
+      const double h = 1e-6;
+      auto at = [&](double s) {
+        return arm.Y(q + s * qd + 0.5 * s * s * qdd + s * s * s / 6 * qddd,
+                     qd + s * qdd + 0.5 * s * s * qddd, qdd + s * qddd);
+      };
+      const armctl::Regressor fd = (at(h) - at(-h)) / (2 * h);
+      EXPECT_LT((arm.Y_dot(q, qd, qdd, qddd) - fd).norm(), 1e-6);
+    }
+  }
+}
+
+// The closed-form gravity bound must be the supremum: not below any sample, and reached.
+TEST(TwoLinkPlanar, GravityBoundIsTheSupremum) {
+  const TwoLinkPlanar arm;
+  const Vec b = arm.gravity_bound();
+  EXPECT_NEAR(b(0), 9.81 * (5.0 + 5.0 + 2.5), 1e-12);
+  EXPECT_NEAR(b(1), 9.81 * 2.5, 1e-12);
+  std::mt19937_64 rng(1);
+  for (int k = 0; k < 2000; ++k) {
+    const Vec g = arm.G(random_vec(rng, M_PI)).cwiseAbs();
+    EXPECT_LE(g(0), b(0) + 1e-12);
+    EXPECT_LE(g(1), b(1) + 1e-12);
+  }
+  // The generic grid estimate of the base class agrees to grid resolution.
+  const Vec grid = arm.armctl::model::Manipulator::gravity_bound();
+  EXPECT_NEAR(grid(0), b(0), 1e-9);  // the grid contains q = 0 exactly
+  EXPECT_NEAR(grid(1), b(1), 1e-9);
+}
+
+// With tau = 0 and no friction the total energy is conserved; with friction it decreases.
+// Catches a wrong sign or factor anywhere between M, Vm, G and the potential energy.
+TEST(TwoLinkPlanar, EnergyConservedWithoutTorque) {
+  namespace odeint = boost::numeric::odeint;
+  for (bool friction : {false, true}) {
+    const TwoLinkPlanar arm(friction ? with_friction() : TwoLinkParams{});
+    using State = std::vector<double>;
+    auto rhs = [&](const State& x, State& dx, double) {
+      Vec q(2), qd(2);
+      q << x[0], x[1];
+      qd << x[2], x[3];
+      const Vec qdd = arm.forward_dynamics(q, qd, Vec::Zero(2));
+      dx = {x[2], x[3], qdd(0), qdd(1)};
+    };
+    auto energy = [&](const State& x) {
+      Vec q(2), qd(2);
+      q << x[0], x[1];
+      qd << x[2], x[3];
+      return arm.kinetic_energy(q, qd) + arm.potential_energy(q);
+    };
+    State x = {0.3, -1.0, 1.5, -2.0};
+    const double E0 = energy(x);
+    double previous = E0, max_drift = 0;
+    bool monotone = true;
+    auto obs = [&](const State& s, double) {
+      const double E = energy(s);
+      max_drift = std::max(max_drift, std::abs(E - E0));
+      if (E > previous + 1e-9) monotone = false;
+      previous = E;
+    };
+    odeint::integrate_const(odeint::make_controlled(1e-12, 1e-12, odeint::runge_kutta_dopri5<State>()),
+                            rhs, x, 0.0, 10.0, 0.01, obs);
+    if (!friction) {
+      // Energy ~ 100 J; integrator tolerance 1e-12 per step over ~1e4 steps.
+      EXPECT_LT(max_drift, 1e-6);
+    } else {
+      EXPECT_TRUE(monotone);
+      EXPECT_LT(energy(x), E0 - 1.0);
+    }
+  }
+}

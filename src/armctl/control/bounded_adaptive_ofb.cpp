@@ -40,8 +40,8 @@ void BoundedAdaptiveOFB::law(double t, const Vec& q, const Vec& /*qdot: never us
   desired_->evaluate(t, d);
   const Vec e = d.q - q;
   const Vec vartheta = s.head(n_) + k_.B.cwiseProduct(e);                  // (12)
-  const Regressor Yd = model_->Y(d.q, d.qdot, d.qddot);
-  const Regressor Yd_dot = model_->Y_dot(d.q, d.qdot, d.qddot, d.qdddot);
+  Regressor Yd, Yd_dot;
+  model_->Y_and_Y_dot(d.q, d.qdot, d.qddot, d.qdddot, Yd, Yd_dot);
   const ParamVec theta_hat =
       k_.theta_hat0 + k_.Gamma.cwiseProduct(Yd.transpose() * e + s.segment(n_, r_));  // (13)
   const Vec tanh_vartheta = tanh_of(vartheta);

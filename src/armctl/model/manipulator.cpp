@@ -12,6 +12,12 @@ Vec Manipulator::forward_dynamics(const Vec& q, const Vec& qdot, const Vec& tau)
   return Eigen::LLT<Mat>(Mq).solve(rhs);
 }
 
+void Manipulator::Y_and_Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot, const Vec& qdddot,
+                              Regressor& Y_out, Regressor& Y_dot_out) const {
+  Y_out = Y(q, qdot, qddot);
+  Y_dot_out = Y_dot(q, qdot, qddot, qdddot);
+}
+
 Vec Manipulator::inverse_dynamics(const Vec& q, const Vec& qdot, const Vec& qddot) const {
   return M(q) * qddot + Vm(q, qdot) * qdot + G(q) + Fd().cwiseProduct(qdot);
 }

@@ -28,8 +28,12 @@ class Manipulator {
   virtual Regressor Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot,
                           const Vec& qdddot) const = 0;
 
-  // q'' = M^-1 (tau - Vm q' - G - Fd q')
-  Vec forward_dynamics(const Vec& q, const Vec& qdot, const Vec& tau) const;
+  // Both at once (the controller needs both each step); arms may share the trigonometry.
+  virtual void Y_and_Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot, const Vec& qdddot,
+                           Regressor& Y_out, Regressor& Y_dot_out) const;
+
+  // q'' = M^-1 (tau - Vm q' - G - Fd q'); arms may override with a closed form.
+  virtual Vec forward_dynamics(const Vec& q, const Vec& qdot, const Vec& tau) const;
   // tau = M q'' + Vm q' + G + Fd q'
   Vec inverse_dynamics(const Vec& q, const Vec& qdot, const Vec& qddot) const;
   // Kinetic energy 1/2 q'^T M q' and potential energy (up to a constant) for energy checks.

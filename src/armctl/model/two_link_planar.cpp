@@ -70,10 +70,52 @@ double TwoLinkPlanar::potential_energy(const Vec& q) const {
   return p_.g * (theta_(3) * std::sin(q(0)) + theta_(4) * std::sin(q(0) + q(1)));
 }
 
+struct TwoLinkPlanar::Trig {
+  double s1, c1, s2, c2, s12, c12;
+  explicit Trig(const Vec& q)
+      : s1(std::sin(q(0))), c1(std::cos(q(0))), s2(std::sin(q(1))), c2(std::cos(q(1))),
+        s12(s1 * c2 + c1 * s2), c12(c1 * c2 - s1 * s2) {}
+};
+
 Regressor TwoLinkPlanar::Y(const Vec& q, const Vec& qd, const Vec& qdd) const {
-  const double s2 = std::sin(q(1)), c2 = std::cos(q(1));
-  const double c1 = std::cos(q(0)), c12 = std::cos(q(0) + q(1));
-  Regressor y = Regressor::Zero(2, num_params());
+  Regressor y;
+  fill_Y(Trig(q), qd, qdd, y);
+  return y;
+}
+
+Regressor TwoLinkPlanar::Y_dot(const Vec& q, const Vec& qd, const Vec& qdd,
+                               const Vec& qddd) const {
+  Regressor y;
+  fill_Y_dot(Trig(q), qd, qdd, qddd, y);
+  return y;
+}
+
+void TwoLinkPlanar::Y_and_Y_dot(const Vec& q, const Vec& qd, const Vec& qdd, const Vec& qddd,
+                                Regressor& Y_out, Regressor& Y_dot_out) const {
+  const Trig tr(q);
+  fill_Y(tr, qd, qdd, Y_out);
+  fill_Y_dot(tr, qd, qdd, qddd, Y_dot_out);
+}
+
+Vec TwoLinkPlanar::forward_dynamics(const Vec& q, const Vec& qd, const Vec& tau) const {
+  const Trig tr(q);
+  const double m11 = theta_(0) + theta_(2) + 2.0 * theta_(1) * tr.c2;
+  const double m12 = theta_(0) + theta_(1) * tr.c2;
+  const double m22 = theta_(0);
+  const double h = -theta_(1) * tr.s2;
+  // tau - Vm q' - G - Fd q'
+  const double r1 = tau(0) - h * (qd(1) * qd(0) + (qd(0) + qd(1)) * qd(1)) -
+                    p_.g * (theta_(3) * tr.c1 + theta_(4) * tr.c12) - Fd_(0) * qd(0);
+  const double r2 = tau(1) + h * qd(0) * qd(0) - p_.g * theta_(4) * tr.c12 - Fd_(1) * qd(1);
+  const double det = m11 * m22 - m12 * m12;
+  Vec qdd(2);
+  qdd << (m22 * r1 - m12 * r2) / det, (m11 * r2 - m12 * r1) / det;
+  return qdd;
+}
+
+void TwoLinkPlanar::fill_Y(const Trig& tr, const Vec& qd, const Vec& qdd, Regressor& y) const {
+  const double s2 = tr.s2, c2 = tr.c2, c1 = tr.c1, c12 = tr.c12;
+  y.setZero(2, num_params());
   y(0, 0) = qdd(0) + qdd(1);                                                     // a11
   y(0, 1) = (2.0 * qdd(0) + qdd(1)) * c2 - (2.0 * qd(0) * qd(1) + qd(1) * qd(1)) * s2;  // a12
   y(0, 2) = qdd(0);                                                              // a13
@@ -86,15 +128,13 @@ Regressor TwoLinkPlanar::Y(const Vec& q, const Vec& qd, const Vec& qdd) const {
     y(0, 5) = qd(0);
     y(1, 6) = qd(1);
   }
-  return y;
 }
 
-Regressor TwoLinkPlanar::Y_dot(const Vec& q, const Vec& qd, const Vec& qdd,
-                               const Vec& qddd) const {
-  const double s2 = std::sin(q(1)), c2 = std::cos(q(1));
-  const double s1 = std::sin(q(0)), s12 = std::sin(q(0) + q(1));
+void TwoLinkPlanar::fill_Y_dot(const Trig& tr, const Vec& qd, const Vec& qdd, const Vec& qddd,
+                               Regressor& y) const {
+  const double s2 = tr.s2, c2 = tr.c2, s1 = tr.s1, s12 = tr.s12;
   const double w12 = qd(0) + qd(1);
-  Regressor y = Regressor::Zero(2, num_params());
+  y.setZero(2, num_params());
   y(0, 0) = qddd(0) + qddd(1);
   y(0, 1) = (2.0 * qddd(0) + qddd(1)) * c2 - (2.0 * qdd(0) + qdd(1)) * s2 * qd(1) -
             (2.0 * qdd(0) * qd(1) + 2.0 * qd(0) * qdd(1) + 2.0 * qd(1) * qdd(1)) * s2 -
@@ -110,7 +150,6 @@ Regressor TwoLinkPlanar::Y_dot(const Vec& q, const Vec& qd, const Vec& qdd,
     y(0, 5) = qdd(0);
     y(1, 6) = qdd(1);
   }
-  return y;
 }
 
 }  // namespace armctl::model

@@ -32,6 +32,10 @@ class TwoLinkPlanar final : public Manipulator {
   Regressor Y(const Vec& q, const Vec& qdot, const Vec& qddot) const override;
   Regressor Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot,
                   const Vec& qdddot) const override;
+  void Y_and_Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot, const Vec& qdddot,
+                   Regressor& Y_out, Regressor& Y_dot_out) const override;
+  // Closed-form 2x2 solve sharing one evaluation of the trigonometry.
+  Vec forward_dynamics(const Vec& q, const Vec& qdot, const Vec& tau) const override;
   double potential_energy(const Vec& q) const override;
   // Exact: |G_1| <= g (theta4 + theta5) and |G_2| <= g theta5, both reached at q = 0.
   Vec gravity_bound() const override;
@@ -39,6 +43,11 @@ class TwoLinkPlanar final : public Manipulator {
   const TwoLinkParams& params() const { return p_; }
 
  private:
+  struct Trig;  // sin/cos of q1, q2, q1 + q2
+  void fill_Y(const Trig& tr, const Vec& qd, const Vec& qdd, Regressor& y) const;
+  void fill_Y_dot(const Trig& tr, const Vec& qd, const Vec& qdd, const Vec& qddd,
+                  Regressor& y) const;
+
   TwoLinkParams p_;
   ParamVec theta_;
   Vec Fd_;

@@ -42,19 +42,21 @@ void BoundedAdaptiveOFB::law(double t, const Vec& q, const Vec& /*qdot: never us
   const Vec vartheta = s.head(n_) + k_.B.cwiseProduct(e);                  // (12)
   Regressor Yd, Yd_dot;
   model_->Y_and_Y_dot(d.q, d.qdot, d.qddot, d.qdddot, Yd, Yd_dot);
+  // lazyProduct: coefficient-wise products, no GEMV dispatch for these tiny sizes.
   const ParamVec theta_hat =
-      k_.theta_hat0 + k_.Gamma.cwiseProduct(Yd.transpose() * e + s.segment(n_, r_));  // (13)
+      k_.theta_hat0 + k_.Gamma.cwiseProduct(Yd.transpose().lazyProduct(e) + s.segment(n_, r_));  // (13)
   const Vec tanh_vartheta = tanh_of(vartheta);
   const Vec tanh_sigma_e = tanh_of(k_.sigma * e);
 
-  tau_cmd = Yd * theta_hat + k_.Kv.cwiseProduct(tanh_vartheta) +
+  tau_cmd = Yd.lazyProduct(theta_hat) + k_.Kv.cwiseProduct(tanh_vartheta) +
             k_.Kp.cwiseProduct(tanh_sigma_e);                                 // (10)
 
   s_dot.resize(n_ + r_);
   s_dot.head(n_) = -k_.A.cwiseProduct(tanh_vartheta);                         // (11)
   Vec drive = tanh_sigma_e;
   if (k_.update_law == UpdateLaw::closed_loop) drive -= tanh_vartheta;       // (15), (28)
-  s_dot.segment(n_, r_) = -Yd_dot.transpose() * e + k_.xi * (Yd.transpose() * drive);
+  s_dot.segment(n_, r_) =
+      k_.xi * Yd.transpose().lazyProduct(drive) - Yd_dot.transpose().lazyProduct(e);
 }
 
 void BoundedAdaptiveOFB::signals(double t, const Vec& q, const StateVec& s,

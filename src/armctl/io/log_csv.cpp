@@ -17,15 +17,16 @@ void write_log_csv(const simulation::Log& log, const std::string& path) {
     const auto& cols = log.columns();
     for (std::size_t i = 0; i < cols.size(); ++i) out << (i ? "," : "") << cols[i];
     out << '\n';
-    std::string line;
+    // Shortest representation that reads back to the same double (std::to_chars).
+    std::vector<char> buf(static_cast<std::size_t>(log.width()) * 32 + 1);
     for (std::size_t r = 0; r < log.rows(); ++r) {
-      line.clear();
+      char* p = buf.data();
       for (int c = 0; c < log.width(); ++c) {
-        if (c) line += ',';
-        line += fmt::format("{:.17g}", log.at(r, c));
+        if (c) *p++ = ',';
+        p = std::to_chars(p, buf.data() + buf.size(), log.at(r, c)).ptr;
       }
-      line += '\n';
-      out << line;
+      *p++ = '\n';
+      out.write(buf.data(), p - buf.data());
     }
   });
 }

@@ -3,6 +3,7 @@
 
 #include "armctl/cli/command.hpp"
 #include "armctl/error.hpp"
+#include "armctl/io/check.hpp"
 #include "armctl/io/run.hpp"
 #include "armctl/io/scenario.hpp"
 
@@ -24,6 +25,10 @@ Registration reg{"run", "Simulate one scenario; writes log.csv and summary.json"
   sub.add_flag("--quiet", a->quiet, "print nothing on success");
   return Action([a] {
     const io::Scenario sc = io::load_scenario(a->scenario, a->set);
+    // Admissibility (issue 4): warn, never refuse. ~0.1 s on the paper's arm (docs/admissibility.md).
+    if (const auto failed = analysis::failure_summary(io::check_scenario(sc)); !failed.empty())
+      std::cerr << "armctl: warning: outside the paper's guarantees, fails " << failed
+                << " (see armctl check)\n";
     const std::string out = a->out.empty() ? "runs/" + sc.name : a->out;
     const io::RunResult run = io::run_scenario(sc);
     io::write_run_dir(out, sc, run);

@@ -1,0 +1,74 @@
+#pragma once
+// The paper's admissibility conditions (Sections 4-5) for a scenario, before it runs:
+//   (16)  tau_max_i > sup_q |G_i(q)|
+//   (17)  ||theta_hat(t)|| <= ||theta_hat||_M from Gamma, theta_max, theta_hat(0), given e(0) = e'(0) = 0
+//   (18)  sup_t ||Yd_i|| ||theta_hat||_M + kv_i + kp_i < tau_max_i            (no saturation)
+//   (19)  lambda_min(Kp) > gamma1,  xi_min < xi < xi_max
+// with delta, alpha, c1, gamma1..6, xi1..6 of Sections 2 and 5. Readings of the garbled formulas and
+// every output field: docs/admissibility.md. (17)-(19) concern the bounded_adaptive_ofb controller;
+// for other controllers only (16) and the constants are reported.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "armctl/analysis/model_constants.hpp"
+#include "armctl/analysis/trajectory_bounds.hpp"
+#include "armctl/control/controller.hpp"
+#include "armctl/model/manipulator.hpp"
+#include "armctl/trajectory/trajectory.hpp"
+
+namespace armctl::analysis {
+
+struct Condition {
+  std::string name, equation;
+  std::optional<int> joint;  // 1-based; none for whole-arm conditions
+  double value = 0, required = 0;
+  double margin = 0;          // > 0 exactly when the condition holds; NaN when it cannot be evaluated
+  std::string relation;       // how value must compare with required: ">", "<", ">=", "<=", "="
+  bool pass = false;
+  std::string meaning;        // one line, for the table
+  std::string note;           // a reading of a garbled formula, a default used, why undefined
+};
+
+struct AdmissibilityInput {
+  const model::Manipulator* arm = nullptr;
+  const trajectory::Trajectory* desired = nullptr;
+  const control::Controller* controller = nullptr;
+  Vec tau_max;
+  std::optional<ParamVec> theta_max;  // the user's bound on |theta_i|
+  Vec q0, qdot0;                       // initial state, for the premise of (17)
+  double t0 = 0, duration = 0;         // the trajectory bounds are taken over [t0, t0 + duration]
+};
+
+struct AdmissibilityOptions {
+  double d = 1.0;  // bound on |vartheta_i| of the region considered (Section 5), enters sech^2(d)
+  ConstantsOptions constants;
+  TrajectoryBoundsOptions trajectory;
+};
+
+struct AdmissibilityReport {
+  std::string controller_type;
+  bool controller_conditions = false;  // (17)-(19) evaluated (bounded_adaptive_ofb)
+  ModelConstants constants;
+  Vec gravity_sup;                     // sup_q |G_i(q)| per joint
+  TrajectoryBounds trajectory;
+  nlohmann::ordered_json derived;      // name -> number (null if undefined), plus "notes"
+  std::vector<Condition> conditions;
+  std::vector<std::string> notes;      // report-wide remarks
+  bool all_pass() const;
+  std::vector<const Condition*> failures() const;
+};
+
+AdmissibilityReport check_admissibility(const AdmissibilityInput& in,
+                                        const AdmissibilityOptions& options = {});
+
+// The --json document: {"constants", "trajectory", "derived", "conditions"} (docs/admissibility.md).
+nlohmann::ordered_json to_json(const AdmissibilityReport& r);
+// The terminal table, one row per condition.
+std::string format_report(const AdmissibilityReport& r);
+// One line naming the failed conditions, e.g. "(18) torque_bound joint 1, ..."; empty if all pass.
+std::string failure_summary(const AdmissibilityReport& r);
+
+}  // namespace armctl::analysis

@@ -1,0 +1,275 @@
+#include "armctl/analysis/model_constants.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
+#include <fmt/format.h>
+#include <nlopt.hpp>
+
+namespace armctl::analysis {
+namespace {
+
+double norm2(const Mat& A) {  // induced 2-norm = largest singular value
+  return Eigen::JacobiSVD<Mat>(A).singularValues()(0);
+}
+
+// Unit vector of R^n from n-1 hyperspherical angles.
+Vec unit_from_angles(const double* phi, int n) {
+  Vec u(n);
+  double s = 1.0;
+  for (int i = 0; i < n - 1; ++i) {
+    u(i) = s * std::cos(phi[i]);
+    s *= std::sin(phi[i]);
+  }
+  u(n - 1) = s;
+  return u;
+}
+
+// sup (or inf) over q in the torus [-pi,pi)^n and `spheres` unit vectors of R^n of
+// f(q, u_1..u_s). `at(q)` does the per-q work once and returns the function of the directions.
+using DirFn = std::function<double(const std::vector<Vec>&)>;
+struct Problem {
+  int n = 0, spheres = 0;
+  bool maximize = true;
+  std::function<DirFn(const Vec&)> at;
+};
+
+struct Candidate {
+  double value;
+  std::vector<double> x;  // q then the angles of each sphere
+};
+
+Estimate solve(const Problem& p, const ConstantsOptions& o, const std::string& what) {
+  const int n = p.n, na = n - 1, dims = n + p.spheres * na;
+  int per_axis = 4;
+  while (std::pow(per_axis + 4, n) <= o.q_budget) per_axis += 4;
+  long q_total = 1;
+  for (int i = 0; i < n; ++i) q_total *= per_axis;
+  const double dq = 2.0 * M_PI / per_axis;
+
+  // Direction set of one sphere: first n-2 angles m points on [0, pi], the last 2m on [0, 2pi).
+  const int m = std::max(2, o.angle_points);
+  std::vector<std::vector<double>> angle_sets;
+  long dir_count = na > 0 ? 1 : 0;
+  for (int i = 0; i < na; ++i) dir_count *= (i == na - 1 ? 2 * m : m);
+  std::vector<Vec> dirs;
+  for (long k = 0; k < dir_count; ++k) {
+    std::vector<double> phi(na);
+    long rest = k;
+    for (int i = 0; i < na; ++i) {
+      const int cnt = i == na - 1 ? 2 * m : m;
+      const long j = rest % cnt;
+      rest /= cnt;
+      phi[i] = i == na - 1 ? 2.0 * M_PI * j / cnt : M_PI * j / (m - 1);
+    }
+    dirs.push_back(unit_from_angles(phi.data(), n));
+    angle_sets.push_back(phi);
+  }
+  if (na == 0 && p.spheres > 0) {  // n = 1: the sphere is {+1, -1}
+    Vec one(1);
+    one(0) = 1.0;
+    dirs = {one};
+    angle_sets = {{}};
+    dir_count = 1;
+  }
+  long combos = 1;
+  for (int s = 0; s < p.spheres; ++s) combos *= dir_count;
+
+  const double sign = p.maximize ? 1.0 : -1.0;
+  const int K = std::max(1, o.refine_starts);
+  std::vector<Candidate> best;  // sorted, best first, at most K
+  auto offer = [&](double v, const Vec& q, const std::vector<long>& di) {
+    if (static_cast<int>(best.size()) == K && sign * v <= sign * best.back().value) return;
+    Candidate c{v, std::vector<double>(q.data(), q.data() + n)};
+    for (long d : di) c.x.insert(c.x.end(), angle_sets[d].begin(), angle_sets[d].end());
+    best.push_back(std::move(c));
+    std::sort(best.begin(), best.end(),
+              [&](const Candidate& a, const Candidate& b) { return sign * a.value > sign * b.value; });
+    if (static_cast<int>(best.size()) > K) best.pop_back();
+  };
+
+  Vec q(n);
+  std::vector<Vec> u(p.spheres);
+  std::vector<long> di(p.spheres);
+  for (long k = 0; k < q_total; ++k) {
+    long rest = k;
+    for (int i = 0; i < n; ++i) {
+      q(i) = -M_PI + dq * static_cast<double>(rest % per_axis);
+      rest /= per_axis;
+    }
+    const DirFn f = p.at(q);
+    for (long c = 0; c < combos; ++c) {
+      long r2 = c;
+      for (int s = 0; s < p.spheres; ++s) {
+        di[s] = r2 % dir_count;
+        r2 /= dir_count;
+        u[s] = dirs[di[s]];
+      }
+      offer(f(u), q, di);
+    }
+  }
+
+  // Local refinement of the best grid points (a box of +-1.5 grid cells around each).
+  double result = best.front().value;
+  const double da = na > 0 ? M_PI / (m - 1) : 0.0;
+  for (const Candidate& c : best) {
+    nlopt::opt opt(dims >= 2 ? nlopt::LN_BOBYQA : nlopt::LN_COBYLA, dims);
+    std::vector<double> lo(dims), hi(dims);
+    for (int i = 0; i < dims; ++i) {
+      const double h = 1.5 * (i < n ? dq : da);
+      lo[i] = c.x[i] - h;
+      hi[i] = c.x[i] + h;
+    }
+    opt.set_lower_bounds(lo);
+    opt.set_upper_bounds(hi);
+    struct Ctx { const Problem* p; int n, na; } ctx{&p, n, na};
+    auto obj = [](unsigned, const double* x, double*, void* data) -> double {
+      const auto& c = *static_cast<Ctx*>(data);
+      Vec qq = Eigen::Map<const Eigen::VectorXd>(x, c.n);
+      std::vector<Vec> uu(c.p->spheres);
+      for (int s = 0; s < c.p->spheres; ++s) {
+        if (c.na == 0) {
+          uu[s] = Vec::Ones(1);
+        } else {
+          uu[s] = unit_from_angles(x + c.n + s * c.na, c.n);
+        }
+      }
+      return c.p->at(qq)(uu);
+    };
+    if (p.maximize) opt.set_max_objective(obj, &ctx);
+    else opt.set_min_objective(obj, &ctx);
+    opt.set_xtol_abs(1e-10);
+    opt.set_maxeval(400);
+    std::vector<double> x = c.x;
+    double v = c.value;
+    try {
+      opt.optimize(x, v);
+    } catch (const std::exception&) {
+      // roundoff_limited and friends: keep the best value NLopt reached (v holds it).
+    }
+    if (sign * v > sign * result) result = v;
+  }
+
+  Estimate e;
+  e.value = result;
+  e.kind = p.maximize ? "lower estimate of a supremum" : "upper estimate of an infimum";
+  e.grid_per_axis = per_axis;
+  e.directions = p.spheres > 0 ? static_cast<int>(dir_count) : 0;
+  e.refined_starts = static_cast<int>(best.size());
+  e.method = fmt::format(
+      "{}: grid {}^{} on the torus{}, then NLopt {} from the best {} points", what, per_axis, n,
+      p.spheres > 0 ? fmt::format(" x {} directions on each of {} unit sphere(s)", dir_count, p.spheres)
+                    : std::string(),
+      dims >= 2 ? "LN_BOBYQA" : "LN_COBYLA", best.size());
+  return e;
+}
+
+}  // namespace
+
+ModelConstants model_constants(const model::Manipulator& arm, const ConstantsOptions& o) {
+  const int n = arm.dof();
+  const double h = o.fd_step;
+  auto shifted = [n, h](const Vec& q, int k, double s) {
+    Vec x = q;
+    x(k) += s * h;
+    (void)n;
+    return x;
+  };
+  ModelConstants c;
+
+  Problem p{n, 0, false, nullptr};
+  p.at = [&arm](const Vec& q) {
+    Eigen::SelfAdjointEigenSolver<Mat> es(arm.M(q), Eigen::EigenvaluesOnly);
+    const double v = es.eigenvalues()(0);
+    return DirFn([v](const std::vector<Vec>&) { return v; });
+  };
+  c.lambda_min_M = solve(p, o, "lambda_min(M(q))");
+
+  p.maximize = true;
+  p.at = [&arm](const Vec& q) {
+    Eigen::SelfAdjointEigenSolver<Mat> es(arm.M(q), Eigen::EigenvaluesOnly);
+    const double v = es.eigenvalues()(es.eigenvalues().size() - 1);
+    return DirFn([v](const std::vector<Vec>&) { return v; });
+  };
+  c.lambda_max_M = solve(p, o, "lambda_max(M(q))");
+  c.k2 = c.lambda_max_M;
+  c.k2.method = "k2 = sup ||M(q)|| = lambda_max_M (M symmetric positive definite); " +
+                c.lambda_max_M.method;
+
+  p.at = [&arm](const Vec& q) {
+    const double v = arm.G(q).norm();
+    return DirFn([v](const std::vector<Vec>&) { return v; });
+  };
+  c.k1 = solve(p, o, "||G(q)||");
+
+  p.at = [&arm, n, shifted, h](const Vec& q) {
+    Mat J(n, n);
+    for (int k = 0; k < n; ++k) J.col(k) = (arm.G(shifted(q, k, 1)) - arm.G(shifted(q, k, -1))) / (2 * h);
+    const double v = norm2(J);
+    return DirFn([v](const std::vector<Vec>&) { return v; });
+  };
+  c.kG = solve(p, o, "||dG/dq|| (central differences)");
+
+  // kM: column k of d/dq (M z) is (dM/dq_k) z.
+  p.spheres = 1;
+  p.at = [&arm, n, shifted, h](const Vec& q) {
+    std::vector<Mat> dM(n);
+    for (int k = 0; k < n; ++k) dM[k] = (arm.M(shifted(q, k, 1)) - arm.M(shifted(q, k, -1))) / (2 * h);
+    return DirFn([dM, n](const std::vector<Vec>& u) {
+      Mat J(n, n);
+      for (int k = 0; k < n; ++k) J.col(k) = dM[k] * u[0];
+      return norm2(J);
+    });
+  };
+  c.kM = solve(p, o, "||d/dq (M(q) z)||, |z| = 1 (central differences)");
+
+  // kC1: Vm is linear in its second argument, Vm(q,x) = sum_j x_j Vm(q, e_j).
+  p.at = [&arm, n](const Vec& q) {
+    std::vector<Mat> V(n);
+    for (int j = 0; j < n; ++j) V[j] = arm.Vm(q, Vec::Unit(n, j));
+    return DirFn([V, n](const std::vector<Vec>& u) {
+      Mat S = Mat::Zero(n, n);
+      for (int j = 0; j < n; ++j) S += u[0](j) * V[j];
+      return norm2(S);
+    });
+  };
+  c.kC1 = solve(p, o, "||Vm(q,x)||, |x| = 1");
+
+  // kC2: sup_{z,w} ||d/dq (Vm(q,z) w)|| = sup_{u,z} ||sum_k u_k sum_j z_j dVm(q,e_j)/dq_k||.
+  p.spheres = 2;
+  p.at = [&arm, n, shifted, h](const Vec& q) {
+    std::vector<Mat> T(n * n);  // T[k*n+j] = d Vm(q, e_j) / dq_k
+    for (int k = 0; k < n; ++k)
+      for (int j = 0; j < n; ++j)
+        T[k * n + j] = (arm.Vm(shifted(q, k, 1), Vec::Unit(n, j)) -
+                        arm.Vm(shifted(q, k, -1), Vec::Unit(n, j))) / (2 * h);
+    return DirFn([T, n](const std::vector<Vec>& u) {
+      Mat S = Mat::Zero(n, n);
+      for (int k = 0; k < n; ++k)
+        for (int j = 0; j < n; ++j) S += (u[0](k) * u[1](j)) * T[k * n + j];
+      return norm2(S);
+    });
+  };
+  c.kC2 = solve(p, o, "||d/dq (Vm(q,z) w)||, |z| = |w| = 1 (central differences)");
+  return c;
+}
+
+Vec gravity_component_sup(const model::Manipulator& arm, const ConstantsOptions& o) {
+  const int n = arm.dof();
+  Vec sup = arm.gravity_bound();
+  for (int i = 0; i < n; ++i) {
+    Problem p{n, 0, true, nullptr};
+    p.at = [&arm, i](const Vec& q) {
+      const double v = std::abs(arm.G(q)(i));
+      return DirFn([v](const std::vector<Vec>&) { return v; });
+    };
+    sup(i) = std::max(sup(i), solve(p, o, "|G_i(q)|").value);
+  }
+  return sup;
+}
+
+}  // namespace armctl::analysis

@@ -1,0 +1,47 @@
+#pragma once
+// Model constants of Section 5 (Kelly & Salgado 1994, Santibanez & Kelly 2001 notation), computed
+// numerically for any Manipulator whose joints are all revolute (so the suprema over q are over the
+// torus [-pi, pi)^n). Definitions (norms: Euclidean vectors, induced 2-norm matrices):
+//   lambda_min_M = inf_q lambda_min(M(q)),  lambda_max_M = sup_q lambda_max(M(q))        (5)
+//   kM : ||M(x)z - M(y)z|| <= kM ||x-y|| ||z||        kM  = sup_{q,|z|=1} ||d/dq (M(q) z)||
+//   kC1: ||Vm(q,x) y|| <= kC1 ||x|| ||y||              kC1 = sup_{q,|x|=1} ||Vm(q,x)||
+//   kC2: ||Vm(x,z)w - Vm(y,z)w|| <= kC2 ||x-y|| ||z|| ||w||
+//                                                      kC2 = sup_{q,|z|=|w|=1} ||d/dq (Vm(q,z) w)||
+//   kG : ||G(x) - G(y)|| <= kG ||x-y||                 kG  = sup_q ||dG/dq||
+//   k1 >= sup_q ||G(q)||,  k2 >= sup_q ||M(q)|| (= lambda_max_M, M symmetric positive definite)
+// A Lipschitz constant is the supremum of the induced norm of the Jacobian (mean-value inequality).
+// Jacobians in q are central differences. Derivation and method: docs/admissibility.md.
+#include <string>
+
+#include "armctl/model/manipulator.hpp"
+
+namespace armctl::analysis {
+
+struct Estimate {
+  double value = 0.0;
+  // "lower estimate of a supremum" or "upper estimate of an infimum": a sampled extremum can only
+  // miss the true one on that side. "exact" where a closed form was used.
+  std::string kind;
+  std::string method;     // how it was obtained, one line
+  int grid_per_axis = 0;  // q grid points per joint
+  int directions = 0;     // unit-vector samples per sphere factor (0: none)
+  int refined_starts = 0; // NLopt local refinements
+};
+
+struct ModelConstants {
+  Estimate lambda_min_M, lambda_max_M, kM, kC1, kC2, kG, k1, k2;
+};
+
+struct ConstantsOptions {
+  int q_budget = 2500;     // q grid points at most (per axis: largest multiple of 4 fitting it, >= 4)
+  int angle_points = 6;    // per hyperspherical angle in [0, pi]; the last angle gets 2x on [0, 2pi)
+  int refine_starts = 4;   // best grid points refined with NLopt LN_BOBYQA
+  double fd_step = 1e-5;   // rad, central differences (truncation ~h^2, round-off ~1e-16/h)
+};
+
+ModelConstants model_constants(const model::Manipulator& arm, const ConstantsOptions& options = {});
+// sup_q |G_i(q)| per joint (precondition of (16)): the larger of Manipulator::gravity_bound() and
+// the grid + NLopt estimate above.
+Vec gravity_component_sup(const model::Manipulator& arm, const ConstantsOptions& options = {});
+
+}  // namespace armctl::analysis

@@ -247,6 +247,15 @@ AdmissibilityReport check_admissibility(const AdmissibilityInput& in, const Admi
                        hi_ok ? xi_max : kNaN, "some xi satisfies (19) with these gains");
     r.conditions.push_back(c);
   }
+  // (18) needs kp_i < tau_max_i and (19) needs kp_i >= lambda_min(Kp) > gamma1 >= delta alpha
+  // (tanh <= 1): no gains satisfy both when some tau_max_i <= delta alpha.
+  if (in.tau_max.minCoeff() <= delta_alpha)
+    r.notes.push_back(fmt::format(
+        "(18) and (19) are jointly infeasible here: they need tau_max_i > kp_i > gamma1 >= delta alpha = "
+        "2 (k1 + k2 ||qd''||_M + kC1 ||qd'||_M^2) = {:.5g} for every joint, and min tau_max = {:.5g}; "
+        "no choice of Kp, Kv, sigma helps",
+        delta_alpha, in.tau_max.minCoeff()));
+  D["delta_alpha"] = num(delta_alpha);
   r.notes.push_back(fmt::format(
       "(19) is regional: it assumes |vartheta_i| <= d = {:g} along the motion (--d), which is not "
       "checked before the run",

@@ -84,6 +84,7 @@ AdmissibilityReport check_admissibility(const AdmissibilityInput& in, const Admi
   const double c1 = k.kC1.value * qv;
   D["delta"] = num(delta);
   D["alpha"] = num(alpha);
+  D["delta_alpha"] = num(delta_alpha);
   D["c1"] = num(c1);
   notes["delta"] = "printed delta is garbled; used kG + kM ||qd''||_M + kC2 ||qd'||_M^2 (NOTES.md, docs)";
 
@@ -195,21 +196,13 @@ AdmissibilityReport check_admissibility(const AdmissibilityInput& in, const Admi
   const double xi_max = std::min({xi3, xi4, xi5, xi6});
   const bool lo_ok = std::isfinite(xi1) && std::isfinite(xi2);
   const bool hi_ok = std::isfinite(xi3);
-  D["gamma1"] = num(gamma1);
-  D["gamma2"] = num(gamma2);
-  D["gamma3"] = num(gamma3);
-  D["gamma4"] = num(gamma4);
-  D["gamma5"] = num(gamma5);
-  D["gamma6"] = num(gamma6);
+  const double gammas[6] = {gamma1, gamma2, gamma3, gamma4, gamma5, gamma6};
+  for (int i = 0; i < 6; ++i) D[fmt::format("gamma{}", i + 1)] = num(gammas[i]);
   D["d"] = o.d;
   D["sech2_d"] = sech2d;
   D["X"] = num(X);
-  D["xi1"] = num(xi1);
-  D["xi2"] = num(xi2);
-  D["xi3"] = num(xi3);
-  D["xi4"] = num(xi4);
-  D["xi5"] = num(xi5);
-  D["xi6"] = num(xi6);
+  const double xis[6] = {xi1, xi2, xi3, xi4, xi5, xi6};
+  for (int i = 0; i < 6; ++i) D[fmt::format("xi{}", i + 1)] = num(xis[i]);
   D["xi_min"] = lo_ok ? num(xi_min) : Json(nullptr);
   D["xi_max"] = hi_ok ? num(xi_max) : Json(nullptr);
   D["lambda_min_Kp"] = Kp_min;
@@ -255,7 +248,6 @@ AdmissibilityReport check_admissibility(const AdmissibilityInput& in, const Admi
         "2 (k1 + k2 ||qd''||_M + kC1 ||qd'||_M^2) = {:.5g} for every joint, and min tau_max = {:.5g}; "
         "no choice of Kp, Kv, sigma helps",
         delta_alpha, in.tau_max.minCoeff()));
-  D["delta_alpha"] = num(delta_alpha);
   r.notes.push_back(fmt::format(
       "(19) is regional: it assumes |vartheta_i| <= d = {:g} along the motion (--d), which is not "
       "checked before the run",

@@ -1,8 +1,11 @@
 // armctl check: conditions (16)-(19) on built scenarios and the printed one, JSON format, exit codes.
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <random>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -23,6 +26,13 @@ const std::string kAdmissible = kSrc + "/scenarios/admissible-example.yaml";
 int run_cli(const std::string& args) {
   const int status = std::system((std::string(ARMCTL_BINARY) + " " + args + " >/dev/null 2>&1").c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
 }
 
 Json read_json(const std::string& path) {
@@ -160,4 +170,57 @@ TEST(CheckCli, BadInputExits2) {
   EXPECT_EQ(run_cli("check " + kPaper + " --set controller.Kpp=[1,1]"), 2);
   EXPECT_EQ(run_cli("check " + kPaper + " --set limits.theta_max=[1,2]"), 2);  // needs r = 5 entries
   EXPECT_EQ(run_cli("check"), 2);
+}
+
+// Property 4 / (9): ||res(e, e')|| <= c1 ||e'|| + gamma1 ||tanh(sigma e)|| for all e, e' along qd, with
+// the constants check derives. Catches a wrong delta, alpha or c1 (e.g. ||qd'|| where ||qd''|| belongs).
+TEST(Admissibility, ResidualBound9HoldsOnSamples) {
+  for (const char* sigma : {"0.3", "3", "6620"}) {
+    const io::Scenario sc = io::load_scenario(kPaper, {std::string("controller.sigma=") + sigma});
+    const auto r = io::check_scenario(sc);
+    const double c1 = r.derived["c1"].get<double>(), gamma1 = r.derived["gamma1"].get<double>();
+    const double s = std::stod(sigma);
+    const model::Manipulator& arm = *sc.robot;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> ut(0, 20), ue(-M_PI, M_PI), uv(-5, 5), us(-3, 3);
+    double worst = 0;  // max of ||res|| / bound
+    for (int k = 0; k < 20000; ++k) {
+      const auto d = sc.trajectory->at(ut(rng));
+      Vec e(2), ed(2);
+      const double scale = std::pow(10.0, us(rng));  // errors from 1e-3 to 1e3 of the range
+      e << ue(rng) * std::min(1.0, scale), ue(rng) * std::min(1.0, scale);
+      ed << uv(rng) * scale, uv(rng) * scale;
+      const Vec q = d.q - e, qdot = d.qdot - ed;
+      const Vec res = (arm.M(d.q) - arm.M(q)) * d.qddot + (arm.Vm(d.q, d.qdot) - arm.Vm(q, qdot)) * d.qdot +
+                      arm.G(d.q) - arm.G(q);
+      const double bound = c1 * ed.norm() + gamma1 * tanh_of(s * e).norm();
+      worst = std::max(worst, res.norm() / bound);
+    }
+    // The constants are exact to ~1e-9 here (model_constants_test): 1e-6 covers them and round-off.
+    RecordProperty(std::string("worst_ratio_sigma_") + sigma, std::to_string(worst));
+    EXPECT_LE(worst, 1.0 + 1e-6) << "sigma " << sigma;
+    EXPECT_GT(worst, 0.05) << "sigma " << sigma;  // the samples reach a sizeable part of the bound
+  }
+}
+
+TEST(RunCli, WarnsWhenAConditionFailsButRuns) {
+  const std::string dir = ::testing::TempDir();
+  const std::string err = dir + "/run-warn.txt";
+  const int status = std::system((std::string(ARMCTL_BINARY) + " run " + kPaper +
+                                  " --set simulation.duration=0.2 --quiet --out " + dir + "/run-paper 2> " + err)
+                                     .c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  const std::string text = read_text(err);
+  EXPECT_NE(text.find("warning: outside the paper's guarantees"), std::string::npos) << text;
+  EXPECT_NE(text.find("(18) torque_bound joint 1"), std::string::npos) << text;
+  std::ifstream summary(dir + "/run-paper/summary.json");
+  EXPECT_TRUE(summary.good());
+
+  const int ok = std::system((std::string(ARMCTL_BINARY) + " run " + kAdmissible +
+                              " --set simulation.duration=0.01 --quiet --out " + dir + "/run-adm 2> " + err)
+                                 .c_str());
+  ASSERT_TRUE(WIFEXITED(ok));
+  EXPECT_EQ(WEXITSTATUS(ok), 0);
+  EXPECT_EQ(read_text(err).find("warning"), std::string::npos) << read_text(err);
 }

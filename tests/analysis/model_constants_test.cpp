@@ -108,3 +108,62 @@ TEST(ModelConstants, RefinementRecoversOffGridMaximum) {
   const analysis::ModelConstants c = analysis::model_constants(arm, o);
   expect_rel(c.kM.value, arm.theta()(1) * (1.0 + std::sqrt(2.0)), kRel, "kM, coarse grid + refinement");
 }
+
+namespace {
+// A 3-joint arm for the n >= 3 code paths: the Table I arm plus a decoupled pendulum joint q3 with
+// inertia J3 and gravity torque P cos(q3). Its constants follow from the 2-link ones.
+class ArmPlusPendulum final : public model::Manipulator {
+ public:
+  static constexpr double J3 = 0.3, P = 50.0;
+  std::string type() const override { return "arm_plus_pendulum"; }
+  int dof() const override { return 3; }
+  int num_params() const override { return 5; }
+  std::vector<std::string> param_names() const override { return arm_.param_names(); }
+  Mat M(const Vec& q) const override {
+    Mat m = Mat::Zero(3, 3);
+    m.topLeftCorner(2, 2) = arm_.M(q.head(2));
+    m(2, 2) = J3;
+    return m;
+  }
+  Mat Vm(const Vec& q, const Vec& qd) const override {
+    Mat v = Mat::Zero(3, 3);
+    v.topLeftCorner(2, 2) = arm_.Vm(q.head(2), qd.head(2));
+    return v;
+  }
+  Vec G(const Vec& q) const override {
+    Vec g(3);
+    g.head(2) = arm_.G(q.head(2));
+    g(2) = P * std::cos(q(2));
+    return g;
+  }
+  const Vec& Fd() const override { return fd_; }
+  const ParamVec& theta() const override { return arm_.theta(); }
+  Regressor Y(const Vec&, const Vec&, const Vec&) const override { return Regressor::Zero(3, 5); }
+  Regressor Y_dot(const Vec&, const Vec&, const Vec&, const Vec&) const override {
+    return Regressor::Zero(3, 5);
+  }
+  double potential_energy(const Vec& q) const override { return arm_.potential_energy(q.head(2)) + P * std::sin(q(2)); }
+  const model::TwoLinkPlanar& planar() const { return arm_; }
+
+ private:
+  model::TwoLinkPlanar arm_;
+  Vec fd_ = Vec::Zero(3);
+};
+}  // namespace
+
+TEST(ModelConstants, ThreeJointArm) {
+  const ArmPlusPendulum arm;
+  const analysis::ModelConstants two = analysis::model_constants(arm.planar());
+  const analysis::ModelConstants c = analysis::model_constants(arm);
+  const ParamVec& th = arm.theta();
+  expect_rel(c.lambda_min_M.value, ArmPlusPendulum::J3, kRel, "lambda_min_M = J3");
+  expect_rel(c.lambda_max_M.value, two.lambda_max_M.value, kRel, "lambda_max_M");
+  expect_rel(c.kM.value, th(1) * (1.0 + std::sqrt(2.0)), kRel, "kM");
+  expect_rel(c.kC1.value, th(1) * nu(), kRel, "kC1");
+  expect_rel(c.kC2.value, th(1) * nu(), kRel, "kC2");
+  expect_rel(c.kG.value, two.kG.value, kRel, "kG = max(kG of the planar arm, P)");
+  expect_rel(c.k1.value, std::hypot(two.k1.value, ArmPlusPendulum::P), kRel, "k1");
+  const Vec s = analysis::gravity_component_sup(arm);
+  EXPECT_NEAR(s(2), ArmPlusPendulum::P, 1e-9);
+  EXPECT_NE(c.kC2.method.find("seeded random directions"), std::string::npos) << c.kC2.method;
+}

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <random>
 #include <vector>
 
 #include <Eigen/Eigenvalues>
@@ -45,26 +46,31 @@ struct Candidate {
 
 Estimate solve(const Problem& p, const ConstantsOptions& o, const std::string& what) {
   const int n = p.n, na = n - 1, dims = n + p.spheres * na;
-  int per_axis = 4;
-  while (std::pow(per_axis + 4, n) <= o.q_budget) per_axis += 4;
-  long q_total = 1;
-  for (int i = 0; i < n; ++i) q_total *= per_axis;
-  const double dq = 2.0 * M_PI / per_axis;
+  std::mt19937 rng(12345);  // seeded: the same arm always gives the same numbers
+  std::uniform_real_distribution<double> unif(0.0, 1.0);
 
-  // Direction set of one sphere: first n-2 angles m points on [0, pi], the last 2m on [0, 2pi).
+  // Direction set of one sphere: first n-2 angles m points on [0, pi], the last 2m on [0, 2pi);
+  // above max_directions (n >= 3), that many seeded random angle tuples instead.
   const int m = std::max(2, o.angle_points);
-  std::vector<std::vector<double>> angle_sets;
   long dir_count = na > 0 ? 1 : 0;
   for (int i = 0; i < na; ++i) dir_count *= (i == na - 1 ? 2 * m : m);
+  const bool random_dirs = dir_count > o.max_directions;
+  if (random_dirs) dir_count = o.max_directions;
+  std::vector<std::vector<double>> angle_sets;
   std::vector<Vec> dirs;
   for (long k = 0; k < dir_count; ++k) {
     std::vector<double> phi(na);
     long rest = k;
     for (int i = 0; i < na; ++i) {
-      const int cnt = i == na - 1 ? 2 * m : m;
-      const long j = rest % cnt;
-      rest /= cnt;
-      phi[i] = i == na - 1 ? 2.0 * M_PI * j / cnt : M_PI * j / (m - 1);
+      const double span = i == na - 1 ? 2.0 * M_PI : M_PI;
+      if (random_dirs) {
+        phi[i] = span * unif(rng);
+      } else {
+        const int cnt = i == na - 1 ? 2 * m : m;
+        const long j = rest % cnt;
+        rest /= cnt;
+        phi[i] = i == na - 1 ? span * j / cnt : span * j / (m - 1);
+      }
     }
     dirs.push_back(unit_from_angles(phi.data(), n));
     angle_sets.push_back(phi);
@@ -78,6 +84,21 @@ Estimate solve(const Problem& p, const ConstantsOptions& o, const std::string& w
   }
   long combos = 1;
   for (int s = 0; s < p.spheres; ++s) combos *= dir_count;
+
+  // q samples: a regular grid (per axis a multiple of 4, so 0 and +-pi/2 are on it) within q_budget
+  // and eval_budget; if even 4 per axis is too many, seeded random points on the torus.
+  auto ipow = [](long b, int e) {
+    long r = 1;
+    for (int i = 0; i < e; ++i) r *= b;
+    return r;
+  };
+  int per_axis = 4;
+  while (ipow(per_axis + 4, n) <= o.q_budget) per_axis += 4;
+  while (per_axis > 4 && ipow(per_axis, n) * combos > o.eval_budget) per_axis -= 4;
+  const bool random_q = ipow(per_axis, n) * combos > o.eval_budget;
+  const long q_total = random_q ? std::max(64L, o.eval_budget / combos) : ipow(per_axis, n);
+  const double dq = random_q ? 2.0 * M_PI / std::pow(static_cast<double>(q_total), 1.0 / n)
+                             : 2.0 * M_PI / per_axis;
 
   const double sign = p.maximize ? 1.0 : -1.0;
   const int K = std::max(1, o.refine_starts);
@@ -98,7 +119,7 @@ Estimate solve(const Problem& p, const ConstantsOptions& o, const std::string& w
   for (long k = 0; k < q_total; ++k) {
     long rest = k;
     for (int i = 0; i < n; ++i) {
-      q(i) = -M_PI + dq * static_cast<double>(rest % per_axis);
+      q(i) = random_q ? -M_PI + 2.0 * M_PI * unif(rng) : -M_PI + dq * static_cast<double>(rest % per_axis);
       rest /= per_axis;
     }
     const DirFn f = p.at(q);
@@ -157,12 +178,14 @@ Estimate solve(const Problem& p, const ConstantsOptions& o, const std::string& w
   Estimate e;
   e.value = result;
   e.kind = p.maximize ? "lower estimate of a supremum" : "upper estimate of an infimum";
-  e.grid_per_axis = per_axis;
+  e.grid_per_axis = random_q ? 0 : per_axis;
   e.directions = p.spheres > 0 ? static_cast<int>(dir_count) : 0;
   e.refined_starts = static_cast<int>(best.size());
   e.method = fmt::format(
-      "{}: grid {}^{} on the torus{}, then NLopt {} from the best {} points", what, per_axis, n,
-      p.spheres > 0 ? fmt::format(" x {} directions on each of {} unit sphere(s)", dir_count, p.spheres)
+      "{}: {} on the torus{}, then NLopt {} from the best {} points", what,
+      random_q ? fmt::format("{} seeded random points", q_total) : fmt::format("grid {}^{}", per_axis, n),
+      p.spheres > 0 ? fmt::format(" x {} {}directions on each of {} unit sphere(s)", dir_count,
+                                  random_dirs ? "seeded random " : "", p.spheres)
                     : std::string(),
       dims >= 2 ? "LN_BOBYQA" : "LN_COBYLA", best.size());
   return e;

@@ -35,6 +35,9 @@ struct ModelConstants {
 struct ConstantsOptions {
   int q_budget = 2500;     // q grid points at most (per axis: largest multiple of 4 fitting it, >= 4)
   int angle_points = 6;    // per hyperspherical angle in [0, pi]; the last angle gets 2x on [0, 2pi)
+  int max_directions = 24; // per sphere; above it (n >= 3) seeded random directions instead of the grid
+  long eval_budget = 400000;  // q samples x direction tuples per constant; the q grid shrinks to fit,
+                              // and below 4 per axis becomes seeded random points
   int refine_starts = 4;   // best grid points refined with NLopt LN_BOBYQA
   double fd_step = 1e-5;   // rad, central differences (truncation ~h^2, round-off ~1e-16/h)
 };

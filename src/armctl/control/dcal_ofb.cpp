@@ -38,16 +38,18 @@ void DcalOFB::law(double t, const Vec& q, const Vec& /*qdot: never used*/, const
   const Vec e = d.q - q;
   const Vec p = s.head(n_);
   const Vec ef = p - k_.k.cwiseProduct(e);  // (D1)
-  const Regressor Yd = model_->Y(d.q, d.qdot, d.qddot);
-  const Regressor Yd_dot = model_->Y_dot(d.q, d.qdot, d.qddot, d.qdddot);
+  Regressor Yd, Yd_dot;
+  model_->Y_and_Y_dot(d.q, d.qdot, d.qddot, d.qdddot, Yd, Yd_dot);
+  // lazyProduct: coefficient-wise products, no GEMV dispatch for these tiny sizes.
   const ParamVec theta_hat =
-      k_.theta_hat0 + k_.Gamma.cwiseProduct(Yd.transpose() * e + s.segment(n_, r_));
-  tau_cmd = Yd * theta_hat - k_.k.cwiseProduct(ef) + e;  // (D2)
+      k_.theta_hat0 + k_.Gamma.cwiseProduct(Yd.transpose().lazyProduct(e) + s.segment(n_, r_));
+  tau_cmd = Yd.lazyProduct(theta_hat) - k_.k.cwiseProduct(ef) + e;  // (D2)
   s_dot.resize(n_ + r_);
   const Vec ones = Vec::Ones(n_);
   s_dot.head(n_) = -(k_.k + ones).cwiseProduct(p) +
                    (k_.k.cwiseProduct(k_.k) + ones).cwiseProduct(e);          // (D1) p'
-  s_dot.segment(n_, r_) = Yd.transpose() * (e + ef) - Yd_dot.transpose() * e;  // (D3) z'
+  s_dot.segment(n_, r_) =
+      Yd.transpose().lazyProduct(e + ef) - Yd_dot.transpose().lazyProduct(e);  // (D3) z'
 }
 
 Vec DcalOFB::e_f(double t, const Vec& q, const StateVec& s) const {

@@ -33,8 +33,8 @@ void SlotineLi::law(double t, const Vec& q, const Vec& qdot, const StateVec& s, 
   const Vec qr_ddot = d.qddot + k_.Lambda.cwiseProduct(e_dot);
   const Vec sv = e_dot + k_.Lambda.cwiseProduct(e);  // s = qr' - q'
   const Regressor Y = model_->Y_sl(q, qdot, qr_dot, qr_ddot);
-  tau_cmd = Y * s.head(r_) + k_.Kd.cwiseProduct(sv);
-  s_dot = k_.Gamma.cwiseProduct(Y.transpose() * sv);
+  tau_cmd = Y.lazyProduct(s.head(r_)) + k_.Kd.cwiseProduct(sv);
+  s_dot = k_.Gamma.cwiseProduct(Y.transpose().lazyProduct(sv));
 }
 
 void SlotineLi::signals(double, const Vec&, const StateVec& s, SignalVec& out) const {

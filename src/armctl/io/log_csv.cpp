@@ -17,15 +17,16 @@ void write_log_csv(const simulation::Log& log, const std::string& path) {
     const auto& cols = log.columns();
     for (std::size_t i = 0; i < cols.size(); ++i) out << (i ? "," : "") << cols[i];
     out << '\n';
-    std::string line;
+    // Shortest representation that reads back to the same double (std::to_chars).
+    std::vector<char> buf(static_cast<std::size_t>(log.width()) * 32 + 1);
     for (std::size_t r = 0; r < log.rows(); ++r) {
-      line.clear();
+      char* p = buf.data();
       for (int c = 0; c < log.width(); ++c) {
-        if (c) line += ',';
-        line += fmt::format("{:.17g}", log.at(r, c));
+        if (c) *p++ = ',';
+        p = std::to_chars(p, buf.data() + buf.size(), log.at(r, c)).ptr;
       }
-      line += '\n';
-      out << line;
+      *p++ = '\n';
+      out.write(buf.data(), p - buf.data());
     }
   });
 }
@@ -58,13 +59,13 @@ simulation::Log read_log_csv(const std::string& path) {
   const auto cols = split(header);
   // Count joints from the q block, then check the fixed blocks are complete and in order.
   int n = 0;
-  while (1 + n < static_cast<int>(cols.size()) && cols[1 + n] == "q" + std::to_string(n + 1)) ++n;
+  while (1 + n < static_cast<int>(cols.size()) && cols[1 + n] == fmt::format("q{}", n + 1)) ++n;
   if (cols.empty() || cols[0] != "t") throw InputError(path + ": header", "missing column 't'");
   if (n == 0) throw InputError(path + ": header", "missing columns q1..qn");
   int c = 1;
   for (const char* block : {"q", "qd", "e", "tau", "tau_cmd"})
     for (int i = 0; i < n; ++i, ++c) {
-      const std::string want = block + std::to_string(i + 1);
+      const std::string want = fmt::format("{}{}", block, i + 1);
       if (c >= static_cast<int>(cols.size()) || cols[c] != want)
         throw InputError(path + ": header", fmt::format("missing column '{}' (column {})", want, c + 1));
     }

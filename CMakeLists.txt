@@ -57,6 +57,8 @@ file(GLOB ARMCTL_CLI_SOURCES CONFIGURE_DEPENDS src/armctl/cli/*.cpp)
 add_executable(armctl ${ARMCTL_CLI_SOURCES})
 target_compile_options(armctl PRIVATE ${ARMCTL_WARNINGS})
 target_link_libraries(armctl PRIVATE armctl_core CLI11::CLI11)
+# armctl reproduce: default scenarios directory (the source tree's).
+target_compile_definitions(armctl PRIVATE ARMCTL_SCENARIOS_DIR="${CMAKE_SOURCE_DIR}/scenarios")
 
 if(ARMCTL_BUILD_TESTS)
   enable_testing()

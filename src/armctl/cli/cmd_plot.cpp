@@ -1,0 +1,52 @@
+// armctl plot RUNDIR [--format png|svg|pdf] [--out DIR]
+// armctl plot --compare DIR1 DIR2 ... [--out DIR]
+#include <iostream>
+
+#include "armctl/cli/command.hpp"
+#include "armctl/error.hpp"
+#include "armctl/io/figures.hpp"
+
+namespace armctl::cli {
+namespace {
+
+struct PlotArgs {
+  std::string run_dir, out, format = "png";
+  std::vector<std::string> compare;
+  bool scripts_only = false;
+};
+
+Registration reg{"plot", "Figures of a run (or several, --compare) with gnuplot; keeps each .gp script",
+                 [](CLI::App& sub) {
+  auto a = std::make_shared<PlotArgs>();
+  sub.add_option("rundir", a->run_dir, "run directory (with log.csv, summary.json) from `armctl run`");
+  sub.add_option("--compare", a->compare, "overlay the errors and torques of these run directories")
+      ->expected(2, -1);
+  sub.add_option("--format", a->format, "png (default), svg or pdf");
+  sub.add_option("--out", a->out, "output directory (default: RUNDIR/figures, or runs/compare-figures)");
+  sub.add_flag("--scripts-only", a->scripts_only, "write the .gp scripts, do not run gnuplot");
+  return Action([a] {
+    if (a->run_dir.empty() == a->compare.empty())
+      throw InputError("armctl plot", "give either one RUNDIR or --compare DIR1 DIR2 ...");
+    io::FigureOptions o;
+    o.format = io::parse_figure_format(a->format);
+    o.render = !a->scripts_only;
+    std::vector<io::Figure> figs;
+    std::string out = a->out;
+    if (!a->run_dir.empty()) {
+      if (out.empty()) out = a->run_dir + "/figures";
+      figs = io::plot_run(io::load_run_dir(a->run_dir), out, o);
+    } else {
+      if (out.empty()) out = "runs/compare-figures";
+      std::vector<io::RunData> runs;
+      for (const auto& d : a->compare) runs.push_back(io::load_run_dir(d));
+      figs = io::plot_compare(runs, out, o);
+    }
+    for (const auto& f : figs)
+      std::cout << (o.render ? f.image : f.script) << "  " << f.caption
+                << (f.paper_ref.empty() ? "" : " (paper " + f.paper_ref + ")") << "\n";
+    return kExitOk;
+  });
+}};
+
+}  // namespace
+}  // namespace armctl::cli

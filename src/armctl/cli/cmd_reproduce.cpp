@@ -1,0 +1,50 @@
+// armctl reproduce [--out DIR] [--quick] [--scenarios DIR] [--format png|svg|pdf]
+#include <filesystem>
+#include <iostream>
+
+#include "armctl/cli/command.hpp"
+#include "armctl/error.hpp"
+#include "armctl/io/reproduce.hpp"
+
+#ifndef ARMCTL_SCENARIOS_DIR
+#define ARMCTL_SCENARIOS_DIR "scenarios"
+#endif
+
+namespace armctl::cli {
+namespace {
+
+struct ReproduceArgs {
+  std::string out = "reproduction", scenarios, format = "png";
+  bool quick = false, no_figures = false, quiet = false;
+};
+
+Registration reg{"reproduce",
+                 "Run the paper's scenarios, draw every figure, judge the paper's claims: DIR/report.md",
+                 [](CLI::App& sub) {
+  auto a = std::make_shared<ReproduceArgs>();
+  sub.add_option("--out", a->out, "output directory (default: reproduction)");
+  sub.add_flag("--quick", a->quick, "short runs (10 s, log every 10 ms) for CI; verdicts say so");
+  sub.add_option("--scenarios", a->scenarios,
+                 "directory with paper.yaml etc. (default: the source tree's scenarios/, else ./scenarios)");
+  sub.add_option("--format", a->format, "figure format: png (default), svg or pdf");
+  sub.add_flag("--no-figures", a->no_figures, "skip the figures (no gnuplot needed)");
+  sub.add_flag("--quiet", a->quiet, "print only the claims table");
+  return Action([a] {
+    io::ReproduceOptions o;
+    o.out_dir = a->out;
+    o.quick = a->quick;
+    o.figures = !a->no_figures;
+    o.format = io::parse_figure_format(a->format);
+    o.scenarios_dir = a->scenarios;
+    if (o.scenarios_dir.empty())
+      o.scenarios_dir = std::filesystem::is_directory(ARMCTL_SCENARIOS_DIR) ? ARMCTL_SCENARIOS_DIR : "scenarios";
+    if (!a->quiet) o.progress = &std::cout;
+    const io::Reproduction rep = io::reproduce(o);
+    std::cout << "claims (" << (o.quick ? "quick runs, marked *" : "full runs") << "):\n"
+              << io::claims_text(rep.claims) << "wrote " << rep.report_path << "\n";
+    return kExitOk;
+  });
+}};
+
+}  // namespace
+}  // namespace armctl::cli

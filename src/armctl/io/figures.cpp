@@ -1,0 +1,388 @@
+#include "armctl/io/figures.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "armctl/error.hpp"
+#include "armctl/io/files.hpp"
+#include "armctl/io/gnuplot.hpp"
+#include "armctl/io/log_csv.hpp"
+#include "armctl/version.hpp"
+
+namespace armctl::io {
+
+namespace fs = std::filesystem;
+
+FigureFormat parse_figure_format(const std::string& name) {
+  if (name == "png") return FigureFormat::png;
+  if (name == "svg") return FigureFormat::svg;
+  if (name == "pdf") return FigureFormat::pdf;
+  throw InputError("--format", "expected png, svg or pdf, got '" + name + "'");
+}
+
+const char* extension(FigureFormat f) {
+  switch (f) {
+    case FigureFormat::png: return "png";
+    case FigureFormat::svg: return "svg";
+    case FigureFormat::pdf: return "pdf";
+  }
+  return "png";
+}
+
+namespace {
+
+using nlohmann::json;
+
+std::vector<double> numbers(const json& j, const std::string& where) {
+  if (!j.is_array()) throw InputError(where, "expected a list of numbers");
+  std::vector<double> v;
+  for (const auto& x : j) {
+    if (!x.is_number()) throw InputError(where, "expected a list of numbers");
+    v.push_back(x.get<double>());
+  }
+  return v;
+}
+
+}  // namespace
+
+RunData load_run_dir(const std::string& dir) {
+  RunData r;
+  r.dir = dir;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw InputError(dir, "no such run directory");
+  r.log_path = (fs::path(dir) / "log.csv").string();
+  if (!fs::exists(r.log_path, ec))
+    throw InputError(r.log_path, "missing: a run directory holds log.csv (written by `armctl run`)");
+  r.log = read_log_csv(r.log_path);
+  r.label = fs::path(dir).lexically_normal().filename().string();
+  if (r.label.empty() || r.label == ".")
+    r.label = fs::absolute(dir).lexically_normal().parent_path().filename().string();
+
+  const std::string sp = (fs::path(dir) / "summary.json").string();
+  std::ifstream in(sp);
+  if (!in) return r;
+  json s;
+  try {
+    s = json::parse(in);
+  } catch (const std::exception& e) {
+    throw InputError(sp, std::string("not valid JSON: ") + e.what());
+  }
+  r.has_summary = true;
+  const int n = r.log.dof();
+  if (s.contains("scenario") && s["scenario"].is_object()) {
+    const auto& sc = s["scenario"];
+    if (sc.contains("name") && sc["name"].is_string()) r.label = sc["name"].get<std::string>();
+    if (sc.contains("limits") && sc["limits"].contains("tau_max")) {
+      r.tau_max = numbers(sc["limits"]["tau_max"], sp + ": scenario.limits.tau_max");
+      if (static_cast<int>(r.tau_max.size()) != n)
+        throw InputError(sp + ": scenario.limits.tau_max",
+                         fmt::format("has {} entries but log.csv has {} joints", r.tau_max.size(), n));
+    }
+  }
+  if (s.contains("theta_true")) r.theta_true = numbers(s["theta_true"], sp + ": theta_true");
+  if (s.contains("metrics") && s["metrics"].is_object() && s["metrics"].contains("theta_names"))
+    for (const auto& x : s["metrics"]["theta_names"])
+      if (x.is_string()) r.theta_names.push_back(x.get<std::string>());
+  if (s.contains("settle_band") && s["settle_band"].is_number())
+    r.settle_band = s["settle_band"].get<double>();
+  if (s.contains("settle_after") && s["settle_after"].is_number())
+    r.settle_after = s["settle_after"].get<double>();
+  return r;
+}
+
+namespace {
+
+// Colour-blind-safe palette (Okabe-Ito) for joints / runs; 20 = desired, 21 = bounds, 22 = marker.
+constexpr const char* kStyles = R"(set style line 1 lc rgb '#0072b2' lw 1.5
+set style line 2 lc rgb '#d55e00' lw 1.5
+set style line 3 lc rgb '#009e73' lw 1.5
+set style line 4 lc rgb '#cc79a7' lw 1.5
+set style line 5 lc rgb '#e69f00' lw 1.5
+set style line 6 lc rgb '#56b4e9' lw 1.5
+set style line 7 lc rgb '#000000' lw 1.5
+set style line 8 lc rgb '#f0e442' lw 1.5
+set style line 20 lc rgb '#000000' lw 2 dt 2
+set style line 21 lc rgb '#c00000' lw 1.5 dt 2
+set style line 22 lc rgb '#606060' lw 1 dt 3
+)";
+
+std::string ls(int k) { return std::to_string(k % 8 + 1); }  // k from 0
+
+struct Script {
+  std::string id, caption, paper_ref, body;
+  int rows = 1, cols = 1, panels = 0;
+};
+
+std::string terminal(const FigureOptions& o, int rows) {
+  const int h = std::max(800, rows * o.row_height + 100);
+  switch (o.format) {
+    case FigureFormat::png:
+      return fmt::format("set terminal pngcairo size {},{} noenhanced font 'Sans,{}'", o.width, h,
+                         o.font_size);
+    case FigureFormat::svg:
+      return fmt::format("set terminal svg size {},{} dynamic noenhanced font 'Sans,{}' "
+                         "background rgb 'white'",
+                         o.width, h, o.font_size);
+    case FigureFormat::pdf:
+      return fmt::format("set terminal pdfcairo size {:.2f}in,{:.2f}in noenhanced font 'Sans,{}'",
+                         o.width / 100.0, h / 100.0, o.font_size);
+  }
+  return {};
+}
+
+std::string rel(const std::string& path, const std::string& from_dir) {
+  return fs::relative(fs::absolute(path), fs::absolute(from_dir)).generic_string();
+}
+
+// Header, variables a user may override with -e, terminal, styles, multiplot layout.
+std::string preamble(const Script& s, const FigureOptions& o, const std::string& source,
+                     const std::string& data_vars) {
+  const std::string img = s.id + "." + extension(o.format);
+  std::string out = fmt::format(
+      "# {}: {}{}\n"
+      "# Made by armctl {} ({}) from {}.\n"
+      "# Restyle freely, then re-run from this directory:  gnuplot {}.gp   (writes {})\n"
+      "# Another run, another name:  gnuplot -e \"logfile='../other/log.csv'; outfile='x.{}'\" {}.gp\n",
+      s.id, s.caption, s.paper_ref.empty() ? "" : " (paper " + s.paper_ref + ")", kVersion,
+      kGitRevision, source, s.id, img, extension(o.format), s.id);
+  out += data_vars;
+  out += fmt::format("if (!exists(\"outfile\")) outfile = {}\n", gnuplot_quote(img));
+  out += "set datafile separator ','\nset datafile columnheaders\n";
+  out += terminal(o, s.rows) + "\nset output outfile\n";
+  out += kStyles;
+  out += "set grid\nset key below horizontal height 1.5\nset offsets 0, 0, graph 0.06, graph 0.06\nset xlabel 't [s]'\ndeg = 180/pi\n";
+  return out;
+}
+
+std::string multiplot(const Script& s, const std::string& title) {
+  return fmt::format("set multiplot layout {},{} title {}\n", s.rows, s.cols, gnuplot_quote(title));
+}
+
+std::string fmt_num(double x) { return fmt::format("{:.10g}", x); }
+
+// The settle band line(s) and the settle_after marker, for the panel being set up.
+std::string settle_marks(const std::optional<double>& after) {
+  if (!after) return {};
+  return fmt::format(
+      "set arrow 1 from {0}, graph 0 to {0}, graph 1 nohead ls 22\n"
+      "set label 1 'settle_after = {0} s' at {0}, graph 0.06 offset 0.5,0 tc rgb '#606060'\n",
+      fmt_num(*after));
+}
+constexpr const char* kUnsetMarks = "unset arrow 1\nunset label 1\n";
+
+std::string channel_caption(const std::string& name) {
+  if (name == "vartheta") return "filter state vartheta of (11), the controller's velocity surrogate";
+  if (name == "theta_hat") return "parameter estimates theta_hat against the true values";
+  return "controller signal '" + name + "'";
+}
+
+std::vector<Script> run_scripts(const RunData& r) {
+  const auto& log = r.log;
+  const int n = log.dof();
+  std::vector<Script> out;
+  const std::string L = "logfile";
+
+  {  // Fig. 4: positions against desired, one panel per joint, degrees.
+    Script s{"positions", "joint positions q against desired qd [deg]", "Fig. 4", "", n, 1, 0};
+    s.body = multiplot(s, "Joint positions, run " + r.label);
+    for (int i = 1; i <= n; ++i) {
+      s.body += fmt::format(
+          "set title 'Joint {0}'\nset ylabel 'q{0} [deg]'\n"
+          "plot {1} using 't':(column('q{0}')*deg) with lines ls {2} title 'q{0} (actual)', \\\n"
+          "     {1} using 't':(column('qd{0}')*deg) with lines ls 20 title 'qd{0} (desired)'\n",
+          i, L, ls(i - 1));
+      ++s.panels;
+    }
+    out.push_back(s);
+  }
+  {  // Fig. 5: errors, linear and |e| on a log scale with the band.
+    Script s{"errors", "tracking errors e = qd - q [rad]: linear, and |e| on a log scale with the settle band",
+             "Fig. 5", "", 2, 1, 0};
+    s.body = multiplot(s, "Tracking errors, run " + r.label);
+    std::string lin = "set title 'Tracking errors'\nset ylabel 'e [rad]'\nplot ";
+    std::string lg = "set title '|e| on a log scale (the small-error regime)'\nset ylabel '|e| [rad]'\n"
+                     "set logscale y\nset format y '%.0e'\nset yrange [1e-9<*:*]\n";
+    lg += settle_marks(r.settle_after);
+    lg += "plot ";
+    for (int i = 1; i <= n; ++i) {
+      lin += fmt::format("{}{} using 't':'e{}' with lines ls {} title 'e{}'", i > 1 ? ", \\\n     " : "",
+                         L, i, ls(i - 1), i);
+      lg += fmt::format("{}{} using 't':(abs(column('e{}'))) with lines ls {} title '|e{}|'",
+                        i > 1 ? ", \\\n     " : "", L, i, ls(i - 1), i);
+    }
+    if (r.settle_band) {
+      const std::string b = fmt_num(*r.settle_band);
+      lin += fmt::format(", \\\n     {0} with lines ls 21 title 'settle band +-{0} rad', -{0} with lines ls 21 notitle", b);
+      lg += fmt::format(", \\\n     {0} with lines ls 21 title 'settle band {0} rad'", b);
+    }
+    s.body += lin + "\n" + lg + "\n" + kUnsetMarks + "unset logscale y\nset format y '% h'\nset autoscale y\n";
+    s.panels = 2;
+    out.push_back(s);
+  }
+  for (int i = 1; i <= n; ++i) {  // Figs. 6-7: applied and commanded torque with the bounds.
+    Script s{fmt::format("torque{}", i),
+             fmt::format("joint {} torque: applied tau{} (after saturation (16)) and commanded tau_cmd{} [N m], bounds dashed", i, i, i),
+             i <= 2 ? fmt::format("Fig. {}", 5 + i) : "", "", 2, 1, 0};
+    s.body = multiplot(s, fmt::format("Joint {} torque, run {}", i, r.label));
+    std::string bounds;
+    if (!r.tau_max.empty()) {
+      const std::string tm = fmt_num(r.tau_max[i - 1]);
+      bounds = fmt::format(", \\\n     {0} with lines ls 21 title 'bounds +-{0} N m', -{0} with lines ls 21 notitle", tm);
+      s.body += fmt::format("set yrange [-1.25*{0}:1.25*{0}]\n", tm);
+    }
+    s.body += fmt::format(
+        "set title 'Applied torque tau{0}'\nset ylabel 'tau{0} [N m]'\n"
+        "plot {1} using 't':'tau{0}' with lines ls {2} title 'tau{0} (applied)'{3}\n"
+        "set autoscale y\n"
+        "set title 'Commanded torque tau_cmd{0} (before saturation)'\nset ylabel 'tau_cmd{0} [N m]'\n"
+        "plot {1} using 't':'tau_cmd{0}' with lines ls {4} title 'tau_cmd{0} (commanded)'{3}\n",
+        i, L, ls(i - 1), bounds, ls(i + 1));
+    s.panels = 2;
+    out.push_back(s);
+  }
+  for (const auto& ch : log.channels()) {  // Fig. 8 and the other controller channels
+    const bool estimates = ch.name == "theta_hat";
+    const bool truth = estimates && static_cast<int>(r.theta_true.size()) == ch.size;
+    Script s{ch.name, channel_caption(ch.name), estimates ? "Fig. 8" : "", "", 1, 1, 0};
+    if (estimates || ch.size > 4) {  // one panel per component
+      s.cols = ch.size > 1 ? 2 : 1;
+      s.rows = (ch.size + s.cols - 1) / s.cols;
+      s.body = multiplot(s, (estimates ? "Parameter estimates" : ch.name) + std::string(", run ") + r.label);
+      for (int k = 1; k <= ch.size; ++k) {
+        const std::string col = ch.name + std::to_string(k);
+        const std::string what =
+            estimates && k <= static_cast<int>(r.theta_names.size()) ? " = " + r.theta_names[k - 1] : "";
+        s.body += fmt::format("set title {}\nset ylabel {}\n", gnuplot_quote(col + what),
+                              gnuplot_quote(estimates ? "estimate [SI]" : col));
+        s.body += fmt::format("plot {} using 't':'{}' with lines ls {} title '{}'", L, col, ls(k - 1), col);
+        if (truth)
+          s.body += fmt::format(", \\\n     {} with lines ls 20 title 'true value {:.4g}'", fmt_num(r.theta_true[k - 1]), r.theta_true[k - 1]);
+        s.body += "\n";
+        ++s.panels;
+      }
+    } else {  // components overlaid
+      s.body = multiplot(s, ch.name + ", run " + r.label);
+      s.body += fmt::format("set title {}\nset ylabel '{}'\nplot ", gnuplot_quote(channel_caption(ch.name)), ch.name);
+      for (int k = 1; k <= ch.size; ++k)
+        s.body += fmt::format("{}{} using 't':'{}{}' with lines ls {} title '{}{}'", k > 1 ? ", \\\n     " : "",
+                              L, ch.name, k, ls(k - 1), ch.name, k);
+      s.body += "\n";
+      s.panels = 1;
+    }
+    out.push_back(s);
+  }
+  for (auto& s : out) s.body += "unset multiplot\n";
+  return out;
+}
+
+std::vector<Figure> render(const std::vector<Script>& scripts, const std::string& out_dir,
+                           const FigureOptions& o, const std::string& source,
+                           const std::string& data_vars) {
+  ensure_directory(out_dir);
+  std::vector<Figure> figs;
+  for (const auto& s : scripts) {
+    Figure f{s.id, s.caption, s.paper_ref, (fs::path(out_dir) / (s.id + "." + extension(o.format))).string(),
+             (fs::path(out_dir) / (s.id + ".gp")).string(), s.panels};
+    const std::string text = preamble(s, o, source, data_vars) + s.body;
+    write_file_atomically(f.script, [&](std::ostream& os) { os << text; });
+    if (o.render) {
+      // Draw to a temporary name, then move into place: no half-written image under the final name.
+      const std::string tmp = ".tmp-" + s.id + "." + extension(o.format);
+      run_gnuplot(s.id + ".gp", out_dir, {"outfile=" + gnuplot_quote(tmp)});
+      const fs::path tmp_path = fs::path(out_dir) / tmp;
+      std::error_code ec;
+      if (!fs::exists(tmp_path, ec) || fs::file_size(tmp_path, ec) == 0)
+        throw std::runtime_error("gnuplot wrote no image for " + f.script);
+      fs::rename(tmp_path, f.image, ec);
+      if (ec) throw InputError(f.image, "cannot move the image into place: " + ec.message());
+    }
+    figs.push_back(f);
+  }
+  return figs;
+}
+
+}  // namespace
+
+std::vector<Figure> plot_run(const RunData& run, const std::string& out_dir, const FigureOptions& o) {
+  if (o.render) find_gnuplot();  // fail before writing anything
+  ensure_directory(out_dir);
+  const std::string vars =
+      fmt::format("if (!exists(\"logfile\")) logfile = {}\n", gnuplot_quote(rel(run.log_path, out_dir)));
+  return render(run_scripts(run), out_dir, o, run.log_path, vars);
+}
+
+std::vector<Figure> plot_compare(const std::vector<RunData>& runs, const std::string& out_dir,
+                                 const FigureOptions& o) {
+  if (runs.size() < 2) throw InputError("--compare", "needs at least two run directories");
+  const int n = runs[0].log.dof();
+  for (const auto& r : runs)
+    if (r.log.dof() != n)
+      throw InputError(r.log_path, fmt::format("has {} joints but {} has {}: runs to compare must share the arm",
+                                               r.log.dof(), runs[0].log_path, n));
+  if (o.render) find_gnuplot();
+  ensure_directory(out_dir);
+  // Labels: scenario names, made unique.
+  std::vector<std::string> labels;
+  for (const auto& r : runs) {
+    std::string l = r.label;
+    if (std::count(labels.begin(), labels.end(), l)) l += " (" + r.dir + ")";
+    labels.push_back(l);
+  }
+  const int K = static_cast<int>(runs.size());
+  std::string vars = fmt::format("array logs[{}]\narray names[{}]\n", K, K);
+  std::string source;
+  for (int k = 0; k < K; ++k) {
+    vars += fmt::format("logs[{}] = {}; names[{}] = {}\n", k + 1, gnuplot_quote(rel(runs[k].log_path, out_dir)),
+                        k + 1, gnuplot_quote(labels[k]));
+    source += (k ? ", " : "") + runs[k].log_path;
+  }
+  // Band, settle_after and bounds from the first run that has them.
+  std::optional<double> band, after;
+  std::vector<double> tau_max;
+  for (const auto& r : runs) {
+    if (!band) band = r.settle_band;
+    if (!after) after = r.settle_after;
+    if (tau_max.empty()) tau_max = r.tau_max;
+  }
+  std::vector<Script> scripts;
+  {
+    Script s{"compare_errors", "|e| of each joint on a log scale, runs overlaid, with the settle band",
+             "Fig. 9", "", n, 1, n};
+    s.body = multiplot(s, "Tracking errors, runs compared");
+    s.body += "set logscale y\nset format y '%.0e'\nset yrange [1e-9<*:*]\n" + settle_marks(after);
+    for (int i = 1; i <= n; ++i) {
+      s.body += fmt::format(
+          "set title 'Joint {0}'\nset ylabel '|e{0}| [rad]'\n"
+          "plot for [k=1:|logs|] logs[k] using 't':(abs(column('e{0}'))) with lines ls ((k-1)%8+1) title names[k]",
+          i);
+      if (band) s.body += fmt::format(", \\\n     {0} with lines ls 21 title 'settle band {0} rad'", fmt_num(*band));
+      s.body += "\n";
+    }
+    s.body += std::string(kUnsetMarks) + "unset multiplot\n";
+    scripts.push_back(s);
+  }
+  {
+    Script s{"compare_torques", "applied torque of each joint, runs overlaid, bounds dashed", "Fig. 9", "", n, 1, n};
+    s.body = multiplot(s, "Applied torques, runs compared");
+    for (int i = 1; i <= n; ++i) {
+      s.body += fmt::format(
+          "set title 'Joint {0}'\nset ylabel 'tau{0} [N m]'\n"
+          "plot for [k=1:|logs|] logs[k] using 't':'tau{0}' with lines ls ((k-1)%8+1) title names[k]",
+          i);
+      if (!tau_max.empty()) {
+        const std::string tm = fmt_num(tau_max[i - 1]);
+        s.body += fmt::format(", \\\n     {0} with lines ls 21 title 'bounds +-{0} N m', -{0} with lines ls 21 notitle", tm);
+      }
+      s.body += "\n";
+    }
+    s.body += "unset multiplot\n";
+    scripts.push_back(s);
+  }
+  return render(scripts, out_dir, o, source, vars);
+}
+
+}  // namespace armctl::io

@@ -1,0 +1,57 @@
+#pragma once
+// Figures of runs, drawn by gnuplot from log.csv: for each figure a .gp script that reads the CSV
+// directly (kept next to the image, so a user can restyle and re-run it) and the image it makes.
+//   one run : positions (paper Fig. 4), errors (Fig. 5), torque<i> (Figs. 6-7),
+//             theta_hat (Fig. 8), one figure per other controller channel (vartheta, ...)
+//   compare : compare_errors, compare_torques (Figs. 9-10 style, several runs overlaid)
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "armctl/simulation/log.hpp"
+
+namespace armctl::io {
+
+enum class FigureFormat { png, svg, pdf };
+FigureFormat parse_figure_format(const std::string& name);  // InputError if not png|svg|pdf
+const char* extension(FigureFormat f);
+
+// A run directory as the figures see it: its log, and what summary.json says (when present).
+struct RunData {
+  std::string dir;       // the run directory
+  std::string label;     // scenario name from summary.json, else the directory's name
+  std::string log_path;  // dir/log.csv
+  simulation::Log log;
+  std::vector<double> tau_max;      // scenario.limits.tau_max; empty: bounds not drawn
+  std::vector<double> theta_true;   // empty: true values not drawn
+  std::vector<std::string> theta_names;
+  std::optional<double> settle_band, settle_after;
+  bool has_summary = false;
+};
+// InputError (exit 2) if log.csv is missing or lacks a column; summary.json is optional.
+RunData load_run_dir(const std::string& dir);
+
+struct FigureOptions {
+  FigureFormat format = FigureFormat::png;
+  int width = 1200;        // px (svg, png); pdf uses the same aspect at 100 px per inch
+  int row_height = 400;    // px per panel row; a figure is at least 800 px tall
+  int font_size = 12;
+  bool render = true;      // false: write the .gp scripts only
+};
+
+struct Figure {
+  std::string id;         // file stem, e.g. "errors"
+  std::string caption;    // what it shows
+  std::string paper_ref;  // "Fig. 5", or empty
+  std::string image;      // path of the image (may not exist when render == false)
+  std::string script;     // path of the .gp
+  int panels = 0;
+};
+
+std::vector<Figure> plot_run(const RunData& run, const std::string& out_dir,
+                             const FigureOptions& options = {});
+// Several runs of the same arm overlaid; InputError if their joint counts differ.
+std::vector<Figure> plot_compare(const std::vector<RunData>& runs, const std::string& out_dir,
+                                 const FigureOptions& options = {});
+
+}  // namespace armctl::io

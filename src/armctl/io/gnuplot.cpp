@@ -1,0 +1,99 @@
+#include "armctl/io/gnuplot.hpp"
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "armctl/error.hpp"
+
+extern char** environ;
+
+namespace armctl::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+bool executable(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0;
+}
+}  // namespace
+
+std::string find_gnuplot() {
+  const std::string hint = "figures need gnuplot: install it with `apt-get install gnuplot-nox`";
+  if (const char* env = std::getenv("ARMCTL_GNUPLOT"); env && *env) {
+    if (!executable(env))
+      throw InputError("ARMCTL_GNUPLOT", std::string("'") + env + "' is not an executable; " + hint);
+    return env;
+  }
+  if (const char* path = std::getenv("PATH")) {
+    std::istringstream dirs(path);
+    std::string dir;
+    while (std::getline(dirs, dir, ':'))
+      if (!dir.empty() && executable(fs::path(dir) / "gnuplot")) return (fs::path(dir) / "gnuplot").string();
+  }
+  throw InputError("gnuplot", "not found on PATH; " + hint +
+                                  " (or set ARMCTL_GNUPLOT to its path)");
+}
+
+std::string gnuplot_quote(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) {
+    if (c == '\'') out += '\'';
+    out += c;
+  }
+  return out + "'";
+}
+
+void run_gnuplot(const std::string& script, const std::string& workdir,
+                 const std::vector<std::string>& defines) {
+  const std::string exe = find_gnuplot();
+  std::vector<std::string> args{exe};
+  for (const auto& d : defines) {
+    args.push_back("-e");
+    args.push_back(d);
+  }
+  args.push_back(script);
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+
+  // gnuplot's stderr goes to a file in workdir, read back for the error message.
+  const fs::path err_path = fs::path(workdir) / (".gnuplot-" + std::to_string(::getpid()) + ".err");
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addchdir_np(&fa, workdir.c_str());
+  posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, STDERR_FILENO, err_path.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) throw InputError(exe, std::string("cannot start gnuplot: ") + std::strerror(rc));
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  std::string err;
+  {
+    std::ifstream in(err_path);
+    std::ostringstream s;
+    s << in.rdbuf();
+    err = s.str();
+  }
+  std::error_code ec;
+  fs::remove(err_path, ec);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error("gnuplot failed on " + (fs::path(workdir) / script).string() + ":\n" + err);
+}
+
+}  // namespace armctl::io

@@ -1,0 +1,20 @@
+#pragma once
+// Running gnuplot (Debian package gnuplot-nox) as a subprocess.
+#include <string>
+#include <vector>
+
+namespace armctl::io {
+
+// The gnuplot executable: $ARMCTL_GNUPLOT if set, else `gnuplot` on PATH. InputError (exit 2)
+// saying how to install it when there is none.
+std::string find_gnuplot();
+
+// Runs `gnuplot -e DEFINE... SCRIPT` with working directory `workdir` (script is relative to it).
+// std::runtime_error with gnuplot's stderr when gnuplot fails.
+void run_gnuplot(const std::string& script, const std::string& workdir,
+                 const std::vector<std::string>& defines = {});
+
+// `text` as a single-quoted gnuplot string literal ('' escapes a quote).
+std::string gnuplot_quote(const std::string& text);
+
+}  // namespace armctl::io

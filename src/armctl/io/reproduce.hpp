@@ -1,0 +1,88 @@
+#pragma once
+// `armctl reproduce`: run the paper's scenarios, draw every figure, and judge each claim of the
+// paper against the runs in a claims table, written to OUT/report.md:
+//   OUT/runs/<scenario>/{log.csv,summary.json}, OUT/figures/<scenario>/*.{png,gp},
+//   OUT/figures/compare/*, OUT/report.md
+// The claims are data (a vector of Claim built by the builders in claim_builders()); add a row by
+// adding a builder.
+#include <functional>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "armctl/io/figures.hpp"
+#include "armctl/io/run.hpp"
+#include "armctl/io/scenario.hpp"
+
+namespace armctl::io {
+
+// One scenario file of the reproduction, looked up in the scenarios directory.
+struct ReproScenario {
+  std::string file;         // e.g. "paper.yaml"
+  std::string role;         // "proposed" or "comparison"
+  std::string what;         // one line for the report
+  bool required = false;    // absent required file: InputError; absent optional: skipped, reported
+  std::string if_absent;    // why an optional file may be missing
+};
+const std::vector<ReproScenario>& reproduction_scenarios();
+
+struct ReproRun {
+  ReproScenario spec;
+  std::string path;                    // the file, when present
+  bool present = false;
+  std::string skipped;                 // why it was not run (absent, unloadable, ...); empty if run
+  std::vector<std::string> overrides;  // --set overrides applied (quick mode)
+  std::optional<Scenario> scenario;
+  RunResult result;
+  std::string run_dir, figure_dir;     // relative to the output directory
+  std::vector<Figure> figures;
+  bool ran() const { return skipped.empty() && scenario.has_value(); }
+};
+
+enum class Verdict { holds, does_not_hold, not_evaluated };
+const char* to_string(Verdict v);
+
+struct Claim {
+  std::string id;           // "C1", "C1z", ...
+  std::string claim;        // the paper's claim, short
+  std::string scenario;     // which run(s) it is judged on
+  std::string paper_value;  // what the paper states
+  std::string measured;     // what we measured
+  Verdict verdict = Verdict::not_evaluated;
+  std::string why;          // reason / caveat (always set for not_evaluated)
+  std::string command;      // the command that reproduces the row
+  bool quick = false;       // judged on quick-mode (shortened) runs
+};
+
+struct ReproduceOptions {
+  std::string out_dir = "reproduction";
+  std::string scenarios_dir;   // where paper.yaml etc. are
+  bool quick = false;          // short runs (CI): quick_duration s, coarse log_dt
+  double quick_duration = 10;  // s; must exceed the 6 s settling claim
+  double quick_log_dt = 0.01;  // s
+  bool figures = true;         // false: no gnuplot (report without images)
+  FigureFormat format = FigureFormat::png;
+  std::ostream* progress = nullptr;  // one line per step, or nothing
+};
+
+struct Reproduction {
+  ReproduceOptions options;
+  std::vector<ReproRun> runs;
+  std::vector<Figure> compare_figures;
+  std::vector<Claim> claims;
+  std::string report_path;
+  const ReproRun* find(const std::string& file) const;  // a run that ran, or nullptr
+};
+
+// Each builder adds rows to the claims table from the runs.
+using ClaimBuilder = std::function<void(const Reproduction&, std::vector<Claim>&)>;
+const std::vector<ClaimBuilder>& claim_builders();
+std::vector<Claim> evaluate_claims(const Reproduction& r);
+
+// Runs everything and writes the report.
+Reproduction reproduce(const ReproduceOptions& options);
+std::string report_markdown(const Reproduction& r);
+std::string claims_text(const std::vector<Claim>& claims);  // for the terminal
+
+}  // namespace armctl::io

@@ -1,0 +1,188 @@
+// armctl plot: the gnuplot scripts have the expected panels, the images are real PNG/SVG/PDF files,
+// a log with missing columns or a missing gnuplot is exit code 2.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "armctl/error.hpp"
+#include "armctl/io/figures.hpp"
+#include "armctl/io/gnuplot.hpp"
+#include "armctl/io/run.hpp"
+#include "armctl/io/scenario.hpp"
+
+namespace fs = std::filesystem;
+using namespace armctl;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int count_plot_commands(const std::string& gp) {
+  std::istringstream in(gp);
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line))
+    if (line.rfind("plot ", 0) == 0) ++n;
+  return n;
+}
+
+std::string layout(const std::string& gp) {
+  std::smatch m;
+  const std::regex re("set multiplot layout ([0-9]+),([0-9]+)");
+  return std::regex_search(gp, m, re) ? m[1].str() + "," + m[2].str() : "";
+}
+
+int shell(const std::string& cmd) {
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+// Per process: test runs of several build trees may share /tmp.
+// Removed when the test program exits.
+struct Cleanup {
+  std::vector<fs::path> dirs;
+  ~Cleanup() {
+    std::error_code ec;
+    for (const auto& d : dirs) fs::remove_all(d, ec);
+  }
+} cleanup;
+fs::path tmp(const std::string& name) {
+  cleanup.dirs.push_back(fs::temp_directory_path() / ("armctl-figures-test-" + name + "-" + std::to_string(::getpid())));
+  return cleanup.dirs.back();
+}
+
+// A short run of the paper's arm (0.3 s, 31 rows) in a fresh directory.
+fs::path short_run(const std::string& name) {
+  const fs::path dir = tmp(name);
+  fs::remove_all(dir);
+  const io::Scenario sc = io::load_scenario(std::string(ARMCTL_SOURCE_DIR) + "/scenarios/paper.yaml",
+                                            {"simulation.duration=0.3", "simulation.log_dt=0.01"});
+  io::write_run_dir(dir.string(), sc, io::run_scenario(sc));
+  return dir;
+}
+
+}  // namespace
+
+TEST(Figures, RunFiguresHaveTheExpectedPanelsAndArePngFiles) {
+  const fs::path run = short_run("png");
+  const auto figs = io::plot_run(io::load_run_dir(run.string()), (run / "figures").string());
+  // id -> (panels, layout) for the 2-link arm with the bounded adaptive OFB controller.
+  const std::map<std::string, std::pair<int, std::string>> want{
+      {"positions", {2, "2,1"}}, {"errors", {2, "2,1"}},    {"torque1", {2, "2,1"}},
+      {"torque2", {2, "2,1"}},   {"theta_hat", {5, "3,2"}}, {"vartheta", {1, "1,1"}}};
+  ASSERT_EQ(figs.size(), want.size());
+  for (const auto& f : figs) {
+    SCOPED_TRACE(f.id);
+    ASSERT_TRUE(want.count(f.id));
+    const std::string gp = slurp(f.script);
+    EXPECT_EQ(count_plot_commands(gp), want.at(f.id).first);
+    EXPECT_EQ(layout(gp), want.at(f.id).second);
+    EXPECT_NE(gp.find("logfile = '../log.csv'"), std::string::npos) << "the script reads the CSV itself";
+    const std::string png = slurp(f.image);
+    EXPECT_GT(png.size(), 1000u);
+    EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  }
+  // The true parameters and the bounds come from summary.json.
+  const std::string th = slurp(run / "figures/theta_hat.gp");
+  EXPECT_NE(th.find("true value 8.333"), std::string::npos);
+  EXPECT_NE(slurp(run / "figures/torque2.gp").find("bounds +-35 N m"), std::string::npos);
+  EXPECT_NE(slurp(run / "figures/errors.gp").find("settle band 0.001 rad"), std::string::npos);
+}
+
+TEST(Figures, KeptScriptRerunsStandalone) {
+  const fs::path run = short_run("rerun");
+  io::plot_run(io::load_run_dir(run.string()), (run / "figures").string(), {.render = false});
+  EXPECT_FALSE(fs::exists(run / "figures/errors.png"));
+  io::run_gnuplot("errors.gp", (run / "figures").string());  // what a user does after restyling
+  EXPECT_GT(fs::file_size(run / "figures/errors.png"), 1000u);
+}
+
+TEST(Figures, SvgAndPdf) {
+  const fs::path run = short_run("svg");
+  ASSERT_EQ(shell(std::string(ARMCTL_BINARY) + " plot " + run.string() + " --format svg > /dev/null"), 0);
+  const std::string svg = slurp(run / "figures/errors.svg");
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(slurp(run / "figures/errors.gp").find("set terminal svg"), std::string::npos);
+  ASSERT_EQ(shell(std::string(ARMCTL_BINARY) + " plot " + run.string() + " --format pdf > /dev/null"), 0);
+  EXPECT_EQ(slurp(run / "figures/positions.pdf").substr(0, 5), "%PDF-");
+}
+
+TEST(Figures, CompareOverlaysRunsOnePanelPerJoint) {
+  const fs::path a = short_run("cmp-a"), b = short_run("cmp-b");
+  const fs::path out = tmp("cmp-out");
+  fs::remove_all(out);
+  ASSERT_EQ(shell(std::string(ARMCTL_BINARY) + " plot --compare " + a.string() + " " + b.string() +
+                  " --out " + out.string() + " > /dev/null"),
+            0);
+  for (const char* id : {"compare_errors", "compare_torques"}) {
+    const std::string gp = slurp(out / (std::string(id) + ".gp"));
+    EXPECT_EQ(count_plot_commands(gp), 2) << id;
+    EXPECT_NE(gp.find("array logs[2]"), std::string::npos) << id;
+    EXPECT_EQ(slurp(out / (std::string(id) + ".png")).substr(1, 3), "PNG") << id;
+  }
+}
+
+TEST(Figures, LogWithMissingColumnIsExitCode2) {
+  const fs::path run = short_run("missing");
+  // Drop the last fixed column, tau_cmd2, from the header and every row.
+  std::ifstream in(run / "log.csv");
+  std::ostringstream kept;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) cells.push_back(c);
+    cells.erase(cells.begin() + 10);  // t, q1, q2, qd1, qd2, e1, e2, tau1, tau2, tau_cmd1, [tau_cmd2]
+    for (std::size_t i = 0; i < cells.size(); ++i) kept << (i ? "," : "") << cells[i];
+    kept << "\n";
+  }
+  in.close();
+  std::ofstream(run / "log.csv") << kept.str();
+  EXPECT_THROW(io::load_run_dir(run.string()), InputError);
+  const fs::path err = run / "stderr.txt";
+  EXPECT_EQ(shell(std::string(ARMCTL_BINARY) + " plot " + run.string() + " 2> " + err.string()), 2);
+  EXPECT_NE(slurp(err).find("missing column 'tau_cmd2'"), std::string::npos) << slurp(err);
+}
+
+TEST(Figures, MissingGnuplotSaysHowToInstallIt) {
+  const fs::path run = short_run("nognuplot");
+  const fs::path err = run / "stderr.txt";
+  EXPECT_EQ(shell("ARMCTL_GNUPLOT=/nonexistent/gnuplot " + std::string(ARMCTL_BINARY) + " plot " +
+                  run.string() + " 2> " + err.string()),
+            2);
+  EXPECT_NE(slurp(err).find("apt-get install gnuplot-nox"), std::string::npos) << slurp(err);
+  EXPECT_EQ(shell("PATH=/nonexistent " + std::string(ARMCTL_BINARY) + " plot " + run.string() +
+                  " 2> /dev/null"),
+            2);
+}
+
+TEST(Figures, CompareRejectsDifferentArms) {
+  const fs::path a = short_run("arm2");
+  const fs::path b = tmp("arm1");
+  fs::remove_all(b);
+  fs::create_directories(b);
+  std::ofstream(b / "log.csv") << "t,q1,qd1,e1,tau1,tau_cmd1\n0,0,0,0,0,0\n0.1,0,0,0,0,0\n";
+  EXPECT_THROW(io::plot_compare({io::load_run_dir(a.string()), io::load_run_dir(b.string())},
+                                (b / "out").string(), {.render = false}),
+               InputError);
+}
+
+TEST(Figures, GnuplotQuoting) {
+  EXPECT_EQ(io::gnuplot_quote("it's"), "'it''s'");
+  EXPECT_THROW(io::parse_figure_format("jpg"), InputError);
+}

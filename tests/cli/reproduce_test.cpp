@@ -1,35 +1,22 @@
 // armctl reproduce --quick: a report whose claims table has one row per claim, each with a verdict.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
-#include <vector>
 
-#include <sys/wait.h>
-#include <unistd.h>
 
+#include "../test_support.hpp"
 #include "armctl/error.hpp"
 #include "armctl/io/reproduce.hpp"
 
 namespace fs = std::filesystem;
 using namespace armctl;
+using armctl::test::shell;
+using armctl::test::slurp;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-int shell(const std::string& cmd) {
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
 
 // Cells of a markdown table row, honouring \| escapes.
 std::vector<std::string> cells(const std::string& row) {
@@ -61,26 +48,13 @@ std::vector<std::vector<std::string>> claim_rows(const std::string& report) {
   return rows;
 }
 
-// Per process: test runs of several build trees may share /tmp.
-// Removed when the test program exits.
-struct Cleanup {
-  std::vector<fs::path> dirs;
-  ~Cleanup() {
-    std::error_code ec;
-    for (const auto& d : dirs) fs::remove_all(d, ec);
-  }
-} cleanup;
-fs::path tmp(const std::string& name) {
-  cleanup.dirs.push_back(fs::temp_directory_path() / (name + "-" + std::to_string(::getpid())));
-  return cleanup.dirs.back();
-}
 
 const std::string kScenarios = std::string(ARMCTL_SOURCE_DIR) + "/scenarios";
 
 }  // namespace
 
 TEST(Reproduce, QuickReportHasOneRowPerClaimEachWithAVerdict) {
-  const fs::path out = tmp("armctl-reproduce-test");
+  const fs::path out = armctl::test::scratch_dir("reproduce-test");
   fs::remove_all(out);
   fs::create_directories(out);
   ASSERT_EQ(shell(std::string(ARMCTL_BINARY) + " reproduce --quick --quiet --scenarios " + kScenarios +
@@ -134,7 +108,7 @@ TEST(Reproduce, ClaimsWithoutRunsAreNotEvaluatedWithAReason) {
 }
 
 TEST(Reproduce, MissingRequiredScenarioIsExitCode2) {
-  const fs::path dir = tmp("armctl-reproduce-test-missing");
+  const fs::path dir = armctl::test::scratch_dir("reproduce-test-missing");
   fs::remove_all(dir);
   fs::create_directories(dir / "scenarios");
   fs::copy_file(kScenarios + "/paper.yaml", dir / "scenarios/paper.yaml");

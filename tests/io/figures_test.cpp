@@ -2,17 +2,14 @@
 // a log with missing columns or a missing gnuplot is exit code 2.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <regex>
 #include <sstream>
-#include <vector>
 
-#include <sys/wait.h>
-#include <unistd.h>
 
+#include "../test_support.hpp"
 #include "armctl/error.hpp"
 #include "armctl/io/figures.hpp"
 #include "armctl/io/gnuplot.hpp"
@@ -21,15 +18,10 @@
 
 namespace fs = std::filesystem;
 using namespace armctl;
+using armctl::test::shell;
+using armctl::test::slurp;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 int count_plot_commands(const std::string& gp) {
   std::istringstream in(gp);
@@ -46,28 +38,10 @@ std::string layout(const std::string& gp) {
   return std::regex_search(gp, m, re) ? m[1].str() + "," + m[2].str() : "";
 }
 
-int shell(const std::string& cmd) {
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
-
-// Per process: test runs of several build trees may share /tmp.
-// Removed when the test program exits.
-struct Cleanup {
-  std::vector<fs::path> dirs;
-  ~Cleanup() {
-    std::error_code ec;
-    for (const auto& d : dirs) fs::remove_all(d, ec);
-  }
-} cleanup;
-fs::path tmp(const std::string& name) {
-  cleanup.dirs.push_back(fs::temp_directory_path() / ("armctl-figures-test-" + name + "-" + std::to_string(::getpid())));
-  return cleanup.dirs.back();
-}
 
 // A short run of the paper's arm (0.3 s, 31 rows) in a fresh directory.
 fs::path short_run(const std::string& name) {
-  const fs::path dir = tmp(name);
+  const fs::path dir = armctl::test::scratch_dir("figures-test-" + name);
   fs::remove_all(dir);
   const io::Scenario sc = io::load_scenario(std::string(ARMCTL_SOURCE_DIR) + "/scenarios/paper.yaml",
                                             {"simulation.duration=0.3", "simulation.log_dt=0.01"});
@@ -123,7 +97,7 @@ TEST(Figures, SvgAndPdf) {
 
 TEST(Figures, CompareOverlaysRunsOnePanelPerJoint) {
   const fs::path a = short_run("cmp-a"), b = short_run("cmp-b");
-  const fs::path out = tmp("cmp-out");
+  const fs::path out = armctl::test::scratch_dir("figures-test-cmp-out");
   fs::remove_all(out);
   ASSERT_EQ(shell(std::string(ARMCTL_BINARY) + " plot --compare " + a.string() + " " + b.string() +
                   " --out " + out.string() + " > /dev/null"),
@@ -173,7 +147,7 @@ TEST(Figures, MissingGnuplotSaysHowToInstallIt) {
 
 TEST(Figures, CompareRejectsDifferentArms) {
   const fs::path a = short_run("arm2");
-  const fs::path b = tmp("arm1");
+  const fs::path b = armctl::test::scratch_dir("figures-test-arm1");
   fs::remove_all(b);
   fs::create_directories(b);
   std::ofstream(b / "log.csv") << "t,q1,qd1,e1,tau1,tau_cmd1\n0,0,0,0,0,0\n0.1,0,0,0,0,0\n";

@@ -195,7 +195,11 @@ void claim_torque(const Reproduction& rep, std::vector<Claim>& out) {
                      " N m; saturated " +
                      per_joint(n, [&](int i) { return fmt::format("{:.1f}%", 100 * js[i].saturated_fraction); }) +
                      " of the logged instants";
-        c.why = "our stricter reading of Figs. 6-7 (the paper shows the input torque inside the bounds)";
+        c.why = "our stricter reading of Figs. 6-7 (the paper shows the input torque inside the bounds); peaks "
+                "over the logged instants" +
+                (sc.simulation.mode == simulation::Mode::continuous
+                     ? fmt::format(" (every {:g} s)", sc.simulation.log_dt)
+                     : std::string());
       }
       if (diverged(*r)) c.why += "; " + diverged_text(*r);
       out.push_back(c);

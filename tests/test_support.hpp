@@ -1,0 +1,43 @@
+#pragma once
+// Small helpers shared by test files: read a file, run a shell command, scratch directories.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace armctl::test {
+
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Exit code of `cmd` run by /bin/sh, -1 if it did not exit normally.
+inline int shell(const std::string& cmd) {
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+// A scratch directory name under /tmp, unique per process (several build trees may run their
+// tests at once), removed when the test program exits.
+inline std::filesystem::path scratch_dir(const std::string& name) {
+  static struct Cleanup {
+    std::vector<std::filesystem::path> dirs;
+    ~Cleanup() {
+      std::error_code ec;
+      for (const auto& d : dirs) std::filesystem::remove_all(d, ec);
+    }
+  } cleanup;
+  cleanup.dirs.push_back(std::filesystem::temp_directory_path() /
+                         ("armctl-" + name + "-" + std::to_string(::getpid())));
+  return cleanup.dirs.back();
+}
+
+}  // namespace armctl::test

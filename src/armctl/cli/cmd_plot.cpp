@@ -13,6 +13,7 @@ struct PlotArgs {
   std::string run_dir, out, format = "png";
   std::vector<std::string> compare;
   bool scripts_only = false;
+  int every = 1;
 };
 
 Registration reg{"plot", "Figures of a run (or several, --compare) with gnuplot; keeps each .gp script",
@@ -23,6 +24,8 @@ Registration reg{"plot", "Figures of a run (or several, --compare) with gnuplot;
       ->expected(2, -1);
   sub.add_option("--format", a->format, "png (default), svg or pdf");
   sub.add_option("--out", a->out, "output directory (default: RUNDIR/figures, or runs/compare-figures)");
+  sub.add_option("--every", a->every, "plot every N-th logged row (faster drafts; drops peaks)")
+      ->check(CLI::PositiveNumber);
   sub.add_flag("--scripts-only", a->scripts_only, "write the .gp scripts, do not run gnuplot");
   return Action([a] {
     if (a->run_dir.empty() == a->compare.empty())
@@ -30,6 +33,7 @@ Registration reg{"plot", "Figures of a run (or several, --compare) with gnuplot;
     io::FigureOptions o;
     o.format = io::parse_figure_format(a->format);
     o.render = !a->scripts_only;
+    o.every = a->every;
     std::vector<io::Figure> figs;
     std::string out = a->out;
     if (!a->run_dir.empty()) {

@@ -151,6 +151,7 @@ std::string preamble(const Script& s, const FigureOptions& o, const std::string&
       kGitRevision, source, s.id, img, extension(o.format), s.id);
   out += data_vars;
   out += fmt::format("if (!exists(\"outfile\")) outfile = {}\n", gnuplot_quote(img));
+  out += fmt::format("if (!exists(\"every_n\")) every_n = {}  # plot every n-th row\n", o.every);
   out += "set datafile separator ','\nset datafile columnheaders\n";
   out += terminal(o, s.rows) + "\nset output outfile\n";
   out += kStyles;
@@ -287,7 +288,13 @@ std::vector<Figure> render(const std::vector<Script>& scripts, const std::string
   for (const auto& s : scripts) {
     Figure f{s.id, s.caption, s.paper_ref, (fs::path(out_dir) / (s.id + "." + extension(o.format))).string(),
              (fs::path(out_dir) / (s.id + ".gp")).string(), s.panels};
-    const std::string text = preamble(s, o, source, data_vars) + s.body;
+    std::string body = s.body;  // every data clause honours every_n
+    for (const std::string from : {"logfile using ", "logs[k] using "}) {
+      const std::string to = from.substr(0, from.size() - 6) + "every every_n using ";
+      for (auto pos = body.find(from); pos != std::string::npos; pos = body.find(from, pos + to.size()))
+        body.replace(pos, from.size(), to);
+    }
+    const std::string text = preamble(s, o, source, data_vars) + body;
     write_file_atomically(f.script, [&](std::ostream& os) { os << text; });
     if (o.render) {
       // Draw to a temporary name, then move into place: no half-written image under the final name.

@@ -37,6 +37,7 @@ struct FigureOptions {
   int row_height = 400;    // px per panel row; a figure is at least 800 px tall
   int font_size = 12;
   bool render = true;      // false: write the .gp scripts only
+  int every = 1;           // plot every k-th row (faster; drops peaks of chattering signals)
 };
 
 struct Figure {

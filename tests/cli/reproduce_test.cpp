@@ -119,3 +119,43 @@ TEST(Reproduce, MissingRequiredScenarioIsExitCode2) {
             2);
   EXPECT_NE(slurp(err).find("paper-zero-error.yaml"), std::string::npos) << slurp(err);
 }
+
+// Optional scenarios: present ones are run and judged, unloadable ones are skipped with the reason.
+TEST(Reproduce, OptionalScenariosAreJudgedWhenPresent) {
+  const fs::path dir = armctl::test::scratch_dir("reproduce-test-optional");
+  fs::remove_all(dir);
+  fs::create_directories(dir / "scenarios");
+  for (const char* f : {"paper.yaml", "paper-zero-error.yaml"})
+    fs::copy_file(kScenarios + "/" + f, dir / "scenarios" / f);
+  auto derived = [&](const char* from, const char* to, const std::string& a, const std::string& b) {
+    std::string text = slurp(kScenarios + "/" + from);
+    const auto name = text.find("\nname: ");
+    text.replace(name + 7, text.find('\n', name + 1) - name - 7, fs::path(to).stem().string());
+    text.replace(text.find(a), a.size(), b);
+    std::ofstream(dir / "scenarios" / to) << text;
+  };
+  // A stand-in comparison run (the paper's controller with a small sigma) and a controller type
+  // this build does not know.
+  derived("paper-zero-error.yaml", "compare-dcal.yaml", "sigma: 6620", "sigma: 100");
+  derived("paper.yaml", "compare-slotine-li.yaml", "type: bounded_adaptive_ofb", "type: no_such_controller");
+  ASSERT_EQ(shell(std::string(ARMCTL_BINARY) + " reproduce --quick --no-figures --quiet --scenarios " +
+                  (dir / "scenarios").string() + " --out " + (dir / "out").string() + " > /dev/null"),
+            0);
+  const std::string report = slurp(dir / "out/report.md");
+  bool c4 = false, c4s = false;
+  for (const auto& r : claim_rows(report)) {
+    if (r[0] == " C4 ") {
+      c4 = true;
+      EXPECT_EQ(r[5].find("not evaluated"), std::string::npos) << r[5];
+      EXPECT_NE(r[2].find("paper-zero-error.yaml vs compare-dcal.yaml"), std::string::npos)
+          << "compared from the same initial state: " << r[2];
+    }
+    if (r[0] == " C4s ") {
+      c4s = true;
+      EXPECT_NE(r[5].find("not evaluated"), std::string::npos);
+      EXPECT_NE(r[6].find("could not be loaded"), std::string::npos) << r[6];
+    }
+  }
+  EXPECT_TRUE(c4 && c4s);
+  EXPECT_TRUE(fs::exists(dir / "out/runs/compare-dcal/log.csv"));
+}

@@ -85,6 +85,14 @@ TEST(Figures, KeptScriptRerunsStandalone) {
   EXPECT_GT(fs::file_size(run / "figures/errors.png"), 1000u);
 }
 
+TEST(Figures, RelativeRunAndOutputDirectories) {
+  const fs::path run = short_run("relative");
+  ASSERT_EQ(shell("cd " + run.parent_path().string() + " && " + ARMCTL_BINARY + " plot " +
+                  run.filename().string() + " --out " + run.filename().string() + "/rel-figs > /dev/null"),
+            0);
+  EXPECT_GT(fs::file_size(run / "rel-figs/positions.png"), 1000u);
+}
+
 TEST(Figures, SvgAndPdf) {
   const fs::path run = short_run("svg");
   ASSERT_EQ(shell(std::string(ARMCTL_BINARY) + " plot " + run.string() + " --format svg > /dev/null"), 0);

@@ -68,10 +68,12 @@ void run_gnuplot(const std::string& script, const std::string& workdir,
   argv.push_back(nullptr);
 
   // gnuplot's stderr goes to a file in workdir, read back for the error message.
-  const fs::path err_path = fs::path(workdir) / (".gnuplot-" + std::to_string(::getpid()) + ".err");
+  // File actions run in order, after the chdir: every path must be absolute.
+  const fs::path dir = fs::absolute(workdir);
+  const fs::path err_path = dir / (".gnuplot-" + std::to_string(::getpid()) + ".err");
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addchdir_np(&fa, workdir.c_str());
+  posix_spawn_file_actions_addchdir_np(&fa, dir.c_str());
   posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&fa, STDERR_FILENO, err_path.c_str(),
@@ -79,7 +81,8 @@ void run_gnuplot(const std::string& script, const std::string& workdir,
   pid_t pid = 0;
   const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) throw InputError(exe, std::string("cannot start gnuplot: ") + std::strerror(rc));
+  if (rc != 0)
+    throw InputError(exe, std::string("cannot start gnuplot in ") + dir.string() + ": " + std::strerror(rc));
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }

@@ -56,8 +56,8 @@ TEST(Figures, RunFiguresHaveTheExpectedPanelsAndArePngFiles) {
   const auto figs = io::plot_run(io::load_run_dir(run.string()), (run / "figures").string());
   // id -> (panels, layout) for the 2-link arm with the bounded adaptive OFB controller.
   const std::map<std::string, std::pair<int, std::string>> want{
-      {"positions", {2, "2,1"}}, {"errors", {2, "2,1"}},    {"torque1", {2, "2,1"}},
-      {"torque2", {2, "2,1"}},   {"theta_hat", {5, "3,2"}}, {"vartheta", {1, "1,1"}}};
+      {"positions", {2, "2,1"}}, {"errors", {4, "2,2"}},    {"torque1", {2, "2,1"}},
+      {"torque2", {2, "2,1"}},   {"theta_hat", {5, "3,2"}}, {"vartheta", {2, "2,1"}}};
   ASSERT_EQ(figs.size(), want.size());
   for (const auto& f : figs) {
     SCOPED_TRACE(f.id);
@@ -73,7 +73,7 @@ TEST(Figures, RunFiguresHaveTheExpectedPanelsAndArePngFiles) {
   // The true parameters and the bounds come from summary.json.
   const std::string th = slurp(run / "figures/theta_hat.gp");
   EXPECT_NE(th.find("true value 8.333"), std::string::npos);
-  EXPECT_NE(slurp(run / "figures/torque2.gp").find("bounds +-35 N m"), std::string::npos);
+  EXPECT_NE(slurp(run / "figures/torque2.gp").find("bounds ±35 N m"), std::string::npos);
   EXPECT_NE(slurp(run / "figures/errors.gp").find("settle band 0.001 rad"), std::string::npos);
 }
 

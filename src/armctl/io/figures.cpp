@@ -155,7 +155,7 @@ std::string preamble(const Script& s, const FigureOptions& o, const std::string&
   out += "set datafile separator ','\nset datafile columnheaders\n";
   out += terminal(o, s.rows) + "\nset output outfile\n";
   out += kStyles;
-  out += "set grid\nset key below horizontal height 1.5\nset offsets 0, 0, graph 0.06, graph 0.06\nset xlabel 't [s]'\ndeg = 180/pi\n";
+  out += "set grid\nset key below horizontal height 1.5 samplen 2 width -1\nset offsets 0, 0, graph 0.06, graph 0.06\nset xlabel 't [s]'\ndeg = 180/pi\n";
   return out;
 }
 
@@ -200,28 +200,27 @@ std::vector<Script> run_scripts(const RunData& r) {
     }
     out.push_back(s);
   }
-  {  // Fig. 5: errors, linear and |e| on a log scale with the band.
-    Script s{"errors", "tracking errors e = qd - q [rad]: linear, and |e| on a log scale with the settle band",
-             "Fig. 5", "", 2, 1, 0};
+  {  // Fig. 5: errors; per joint a linear panel and |e| on a log scale with the band.
+    Script s{"errors",
+             "tracking errors e = qd - q [rad] per joint: linear (left) and |e| on a log scale with the settle "
+             "band (right)",
+             "Fig. 5", "", n, 2, 0};
     s.body = multiplot(s, "Tracking errors, run " + r.label);
-    std::string lin = "set title 'Tracking errors'\nset ylabel 'e [rad]'\nplot ";
-    std::string lg = "set title '|e| on a log scale (the small-error regime)'\nset ylabel '|e| [rad]'\n"
-                     "set logscale y\nset format y '%.0e'\nset yrange [1e-9<*:*]\n";
-    lg += settle_marks(r.settle_after);
-    lg += "plot ";
+    const std::string b = r.settle_band ? fmt_num(*r.settle_band) : "";
     for (int i = 1; i <= n; ++i) {
-      lin += fmt::format("{}{} using 't':'e{}' with lines ls {} title 'e{}'", i > 1 ? ", \\\n     " : "",
-                         L, i, ls(i - 1), i);
-      lg += fmt::format("{}{} using 't':(abs(column('e{}'))) with lines ls {} title '|e{}|'",
-                        i > 1 ? ", \\\n     " : "", L, i, ls(i - 1), i);
+      s.body += fmt::format("set title 'Joint {0}: e{0}'\nset ylabel 'e{0} [rad]'\n"
+                            "plot {1} using 't':'e{0}' with lines ls {2} title 'e{0}'",
+                            i, L, ls(i - 1));
+      if (r.settle_band)
+        s.body += fmt::format(", \\\n     {0} with lines ls 21 title 'settle band ±{0} rad', -{0} with lines ls 21 notitle", b);
+      s.body += fmt::format("\nset title 'Joint {0}: |e{0}|, log scale'\nset ylabel '|e{0}| [rad]'\n"
+                            "set logscale y\nset format y '%.0e'\nset yrange [1e-9<*:*]\n{3}"
+                            "plot {1} using 't':(abs(column('e{0}'))) with lines ls {2} title '|e{0}|'",
+                            i, L, ls(i - 1), settle_marks(r.settle_after));
+      if (r.settle_band) s.body += fmt::format(", \\\n     {0} with lines ls 21 title 'settle band {0} rad'", b);
+      s.body += std::string("\n") + kUnsetMarks + "unset logscale y\nset format y '% h'\nset autoscale y\n";
+      s.panels += 2;
     }
-    if (r.settle_band) {
-      const std::string b = fmt_num(*r.settle_band);
-      lin += fmt::format(", \\\n     {0} with lines ls 21 title 'settle band +-{0} rad', -{0} with lines ls 21 notitle", b);
-      lg += fmt::format(", \\\n     {0} with lines ls 21 title 'settle band {0} rad'", b);
-    }
-    s.body += lin + "\n" + lg + "\n" + kUnsetMarks + "unset logscale y\nset format y '% h'\nset autoscale y\n";
-    s.panels = 2;
     out.push_back(s);
   }
   for (int i = 1; i <= n; ++i) {  // Figs. 6-7: applied and commanded torque with the bounds.
@@ -232,7 +231,7 @@ std::vector<Script> run_scripts(const RunData& r) {
     std::string bounds;
     if (!r.tau_max.empty()) {
       const std::string tm = fmt_num(r.tau_max[i - 1]);
-      bounds = fmt::format(", \\\n     {0} with lines ls 21 title 'bounds +-{0} N m', -{0} with lines ls 21 notitle", tm);
+      bounds = fmt::format(", \\\n     {0} with lines ls 21 title 'bounds ±{0} N m', -{0} with lines ls 21 notitle", tm);
       s.body += fmt::format("set yrange [-1.25*{0}:1.25*{0}]\n", tm);
     }
     s.body += fmt::format(
@@ -249,30 +248,22 @@ std::vector<Script> run_scripts(const RunData& r) {
     const bool estimates = ch.name == "theta_hat";
     const bool truth = estimates && static_cast<int>(r.theta_true.size()) == ch.size;
     Script s{ch.name, channel_caption(ch.name), estimates ? "Fig. 8" : "", "", 1, 1, 0};
-    if (estimates || ch.size > 4) {  // one panel per component
-      s.cols = ch.size > 1 ? 2 : 1;
-      s.rows = (ch.size + s.cols - 1) / s.cols;
-      s.body = multiplot(s, (estimates ? "Parameter estimates" : ch.name) + std::string(", run ") + r.label);
-      for (int k = 1; k <= ch.size; ++k) {
-        const std::string col = ch.name + std::to_string(k);
-        const std::string what =
-            estimates && k <= static_cast<int>(r.theta_names.size()) ? " = " + r.theta_names[k - 1] : "";
-        s.body += fmt::format("set title {}\nset ylabel {}\n", gnuplot_quote(col + what),
-                              gnuplot_quote(estimates ? "estimate [SI]" : col));
-        s.body += fmt::format("plot {} using 't':'{}' with lines ls {} title '{}'", L, col, ls(k - 1), col);
-        if (truth)
-          s.body += fmt::format(", \\\n     {} with lines ls 20 title 'true value {:.4g}'", fmt_num(r.theta_true[k - 1]), r.theta_true[k - 1]);
-        s.body += "\n";
-        ++s.panels;
-      }
-    } else {  // components overlaid
-      s.body = multiplot(s, ch.name + ", run " + r.label);
-      s.body += fmt::format("set title {}\nset ylabel '{}'\nplot ", gnuplot_quote(channel_caption(ch.name)), ch.name);
-      for (int k = 1; k <= ch.size; ++k)
-        s.body += fmt::format("{}{} using 't':'{}{}' with lines ls {} title '{}{}'", k > 1 ? ", \\\n     " : "",
-                              L, ch.name, k, ls(k - 1), ch.name, k);
+    // One panel per component: stacked up to 4, else two columns.
+    s.cols = estimates || ch.size > 4 ? 2 : 1;
+    if (ch.size == 1) s.cols = 1;
+    s.rows = (ch.size + s.cols - 1) / s.cols;
+    s.body = multiplot(s, (estimates ? std::string("Parameter estimates") : channel_caption(ch.name)) + ", run " + r.label);
+    for (int k = 1; k <= ch.size; ++k) {
+      const std::string col = ch.name + std::to_string(k);
+      const std::string what =
+          estimates && k <= static_cast<int>(r.theta_names.size()) ? " = " + r.theta_names[k - 1] : "";
+      s.body += fmt::format("set title {}\nset ylabel {}\n", gnuplot_quote(col + what),
+                            gnuplot_quote(estimates ? "estimate [SI]" : col));
+      s.body += fmt::format("plot {} using 't':'{}' with lines ls {} title '{}'", L, col, ls(k - 1), col);
+      if (truth)
+        s.body += fmt::format(", \\\n     {} with lines ls 20 title 'true value {:.4g}'", fmt_num(r.theta_true[k - 1]), r.theta_true[k - 1]);
       s.body += "\n";
-      s.panels = 1;
+      ++s.panels;
     }
     out.push_back(s);
   }
@@ -382,7 +373,7 @@ std::vector<Figure> plot_compare(const std::vector<RunData>& runs, const std::st
           i);
       if (!tau_max.empty()) {
         const std::string tm = fmt_num(tau_max[i - 1]);
-        s.body += fmt::format(", \\\n     {0} with lines ls 21 title 'bounds +-{0} N m', -{0} with lines ls 21 notitle", tm);
+        s.body += fmt::format(", \\\n     {0} with lines ls 21 title 'bounds ±{0} N m', -{0} with lines ls 21 notitle", tm);
       }
       s.body += "\n";
     }

@@ -9,6 +9,7 @@
 
 #include "armctl/error.hpp"
 #include "armctl/io/files.hpp"
+#include "armctl/io/gnuplot.hpp"
 #include "armctl/version.hpp"
 
 namespace armctl::io {
@@ -332,6 +333,14 @@ Reproduction reproduce(const ReproduceOptions& o) {
   std::ostream* log = o.progress;
   if (!fs::is_directory(o.scenarios_dir))
     throw InputError(o.scenarios_dir, "scenarios directory not found (give --scenarios DIR)");
+  if (o.figures) {  // before any run: say at once that figures cannot be made
+    try {
+      find_gnuplot();
+    } catch (const InputError& e) {
+      throw InputError(e.where(), std::string(e.what()).substr(e.where().size() + 2) +
+                                      "; or skip the figures with --no-figures");
+    }
+  }
   ensure_directory(o.out_dir);
   FigureOptions fo;
   fo.format = o.format;

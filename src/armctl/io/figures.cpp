@@ -96,16 +96,16 @@ RunData load_run_dir(const std::string& dir) {
 
 namespace {
 
-// Colour-blind-safe palette (Okabe-Ito) for joints / runs; 20 = desired, 21 = bounds, 22 = marker.
-constexpr const char* kStyles = R"(set style line 1 lc rgb '#0072b2' lw 1.5
-set style line 2 lc rgb '#d55e00' lw 1.5
-set style line 3 lc rgb '#009e73' lw 1.5
-set style line 4 lc rgb '#cc79a7' lw 1.5
-set style line 5 lc rgb '#e69f00' lw 1.5
-set style line 6 lc rgb '#56b4e9' lw 1.5
-set style line 7 lc rgb '#000000' lw 1.5
-set style line 8 lc rgb '#f0e442' lw 1.5
-set style line 20 lc rgb '#000000' lw 2 dt 2
+// Colour-blind-safe palette (Okabe-Ito) for joints / runs, styles 1-8; 20 = desired, 21 = bounds,
+// 22 = marker. `alpha` (hex "00".."ff", transparency) makes the run colours see-through.
+constexpr const char* kPalette[] = {"0072b2", "d55e00", "009e73", "cc79a7", "e69f00", "56b4e9", "000000", "f0e442"};
+std::string palette_styles(const std::string& alpha = "") {
+  std::string out;
+  for (int k = 0; k < 8; ++k)
+    out += fmt::format("set style line {} lc rgb '#{}{}' lw 1.5\n", k + 1, alpha, kPalette[k]);
+  return out;
+}
+constexpr const char* kMarkStyles = R"(set style line 20 lc rgb '#000000' lw 2 dt 2
 set style line 21 lc rgb '#c00000' lw 1.5 dt 2
 set style line 22 lc rgb '#606060' lw 1 dt 3
 )";
@@ -154,7 +154,7 @@ std::string preamble(const Script& s, const FigureOptions& o, const std::string&
   out += fmt::format("if (!exists(\"every_n\")) every_n = {}  # plot every n-th row\n", o.every);
   out += "set datafile separator ','\nset datafile columnheaders\n";
   out += terminal(o, s.rows) + "\nset output outfile\n";
-  out += kStyles;
+  out += palette_styles() + kMarkStyles;
   out += "set grid\nset key below horizontal height 1.5 samplen 2 width -1\nset offsets 0, 0, graph 0.06, graph 0.06\nset xlabel 't [s]'\ndeg = 180/pi\n";
   return out;
 }
@@ -346,11 +346,14 @@ std::vector<Figure> plot_compare(const std::vector<RunData>& runs, const std::st
     if (!after) after = r.settle_after;
     if (tau_max.empty()) tau_max = r.tau_max;
   }
+  // Overlaid runs: the run colours partly transparent ('#AARRGGBB'), so a run drawn first shows
+  // through the chattering band of a later one (pngcairo, pdfcairo).
+  const std::string alpha = palette_styles("50");
   std::vector<Script> scripts;
   {
     Script s{"compare_errors", "|e| of each joint on a log scale, runs overlaid, with the settle band",
              "Fig. 9", "", n, 1, n};
-    s.body = multiplot(s, "Tracking errors, runs compared");
+    s.body = alpha + multiplot(s, "Tracking errors, runs compared");
     s.body += "set logscale y\nset format y '%.0e'\nset yrange [1e-9<*:*]\n" + settle_marks(after);
     for (int i = 1; i <= n; ++i) {
       s.body += fmt::format(
@@ -365,7 +368,7 @@ std::vector<Figure> plot_compare(const std::vector<RunData>& runs, const std::st
   }
   {
     Script s{"compare_torques", "applied torque of each joint, runs overlaid, bounds dashed", "Fig. 9", "", n, 1, n};
-    s.body = multiplot(s, "Applied torques, runs compared");
+    s.body = alpha + multiplot(s, "Applied torques, runs compared");
     for (int i = 1; i <= n; ++i) {
       s.body += fmt::format(
           "set title 'Joint {0}'\nset ylabel 'tau{0} [N m]'\n"

@@ -155,7 +155,7 @@ std::string preamble(const Script& s, const FigureOptions& o, const std::string&
   out += "set datafile separator ','\nset datafile columnheaders\n";
   out += terminal(o, s.rows) + "\nset output outfile\n";
   out += palette_styles() + kMarkStyles;
-  out += "set grid\nset key below horizontal height 1.5 samplen 2 width -1\nset offsets 0, 0, graph 0.06, graph 0.06\nset xlabel 't [s]'\ndeg = 180/pi\n";
+  out += "set grid\nset key below horizontal height 1.5 samplen 3 width -1\nset offsets 0, 0, graph 0.06, graph 0.06\nset xlabel 't [s]'\ndeg = 180/pi\n";
   return out;
 }
 

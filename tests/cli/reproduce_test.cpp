@@ -7,7 +7,7 @@
 #include <sstream>
 
 
-#include "../test_support.hpp"
+#include "../support/test_support.hpp"
 #include "armctl/error.hpp"
 #include "armctl/io/reproduce.hpp"
 

@@ -9,7 +9,7 @@
 #include <sstream>
 
 
-#include "../test_support.hpp"
+#include "../support/test_support.hpp"
 #include "armctl/error.hpp"
 #include "armctl/io/figures.hpp"
 #include "armctl/io/gnuplot.hpp"

@@ -79,12 +79,13 @@ TEST(Reproduce, QuickReportHasOneRowPerClaimEachWithAVerdict) {
     EXPECT_TRUE(verdict) << id << ": '" << v << "'";
     if (v.find("not evaluated") != std::string::npos) {
       EXPECT_GT(r[6].size(), 3u) << id << ": a claim not evaluated says why";
-    } else if (id != "C5") {  // C5 is computed from the gains, not from a run
+    } else if (id.rfind("C5", 0) != 0 && id.rfind("C6", 0) != 0) {  // C5, C6: armctl check, no run
       EXPECT_NE(v.find("(quick)"), std::string::npos) << id << ": quick verdicts say so";
     }
   }
-  for (const char* id : {"C1", "C1z", "C2", "C2z", "C3", "C3b", "C4", "C5"}) EXPECT_TRUE(ids.count(id)) << id;
-  // The printed gains: kv + kp = 250 exceeds both bounds (150, 35), so (18) fails outright.
+  for (const char* id : {"C1", "C1z", "C2", "C2z", "C3", "C3b", "C4", "C5", "C6", "C6z"}) EXPECT_TRUE(ids.count(id)) << id;
+  // The printed gains: kv + kp = 250 exceeds both bounds (150, 35), so (18) fails outright
+  // (whatever armctl check computes for the sup ||Yd|| ||theta_hat||_M term, which only adds).
   for (const auto& r : rows) {
     if (r[0] == " C5 ") {
       EXPECT_NE(r[5].find("does not hold"), std::string::npos);

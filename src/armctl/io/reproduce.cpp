@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "armctl/error.hpp"
+#include "armctl/io/check.hpp"
 #include "armctl/io/files.hpp"
 #include "armctl/io/gnuplot.hpp"
 #include "armctl/version.hpp"
@@ -109,8 +110,8 @@ struct Proposed {
 };
 constexpr Proposed kProposed[] = {{"paper.yaml", ""}, {"paper-zero-error.yaml", "z"}, {"paper-tuned.yaml", "t"}};
 
-std::string tau_max_text(const Scenario& sc) {
-  return per_joint(static_cast<int>(sc.tau_max.size()), [&](int i) { return fmt::format("{:g}", sc.tau_max[i]); });
+std::string tau_max_text(const Vec& tau_max) {
+  return per_joint(static_cast<int>(tau_max.size()), [&](int i) { return fmt::format("{:g}", tau_max[i]); });
 }
 
 // C1: tracking error within 0.001 rad.
@@ -179,7 +180,7 @@ void claim_torque(const Reproduction& rep, std::vector<Claim>& out) {
       const auto& sc = *r->scenario;
       const auto& js = r->result.metrics.joints;
       const int n = static_cast<int>(js.size());
-      c.paper_value = "|tau_i| <= " + tau_max_text(sc) + " N m";
+      c.paper_value = "|tau_i| <= " + tau_max_text(sc.tau_max) + " N m";
       c.command = run_command(*r);
       c.quick = rep.options.quick;
       bool ok = true;
@@ -254,40 +255,65 @@ void claim_faster(const Reproduction& rep, std::vector<Claim>& out) {
   }
 }
 
-// C5: admissibility of the gains, the part of condition (18) computable from the gains alone:
-// sup|Yd_i| ||theta_hat||_M + kv_i + kp_i < tau_max_i needs at least kv_i + kp_i < tau_max_i.
+// C5: condition (18), the torque bound, and C6: all of (16)-(19), from `armctl check`
+// (io::check_scenario; docs/admissibility.md). Judged on the scenario as written (not shortened).
+std::string check_command(const ReproRun& r) { return "armctl check " + shown_path(r.path); }
+
 void claim_admissible(const Reproduction& rep, std::vector<Claim>& out) {
   for (const auto& [file, suffix] : {std::pair{"paper.yaml", ""}, std::pair{"paper-tuned.yaml", "t"}}) {
-    Claim c{std::string("C5") + suffix, "the gains are admissible: condition (18), sup|Yd_i| ||theta_hat||_M + kv_i + kp_i < tau_max_i",
-            file, "admissible (stated in Sections 4-5)", "", Verdict::not_evaluated, "", ""};
+    Claim c{std::string("C5") + suffix,
+            "the gains meet the torque condition (18): sup_t ||Yd_i|| ||theta_hat||_M + kv_i + kp_i < tau_max_i",
+            file, "met (Sections 4-5: the design keeps tau inside the bounds)", "", Verdict::not_evaluated, "", ""};
     const ReproRun* r = rep.find(file);
     if (!r) { out.push_back(skipped_claim(c, file, rep)); continue; }
-    const auto& sc = *r->scenario;
-    c.command = "armctl reproduce";  // computed from the gains; `armctl check` will replace it
-    const auto& ctl = sc.resolved["controller"];
-    if (!ctl.contains("Kp") || !ctl.contains("Kv")) {
-      c.why = "controller " + ctl.value("type", std::string("?")) + " has no Kp, Kv";
+    c.command = check_command(*r);
+    const auto report = check_scenario(load_scenario(r->path));  // as written, not shortened
+    std::vector<const analysis::Condition*> bound, gains;
+    for (const auto& k : report.conditions) {
+      if (k.equation != "(18)") continue;
+      (k.name == "torque_gains" ? gains : bound).push_back(&k);
+    }
+    if (bound.empty()) {
+      c.why = "armctl check evaluates (18) only for bounded_adaptive_ofb, not " + report.controller_type;
       out.push_back(c);
       continue;
     }
-    const auto kp = ctl["Kp"].get<std::vector<double>>(), kv = ctl["Kv"].get<std::vector<double>>();
-    const int n = static_cast<int>(sc.tau_max.size());
-    bool violated = false;
-    double worst_margin = 1e300;
-    for (int i = 0; i < n; ++i) {
-      violated = violated || kv[i] + kp[i] >= sc.tau_max[i];
-      worst_margin = std::min(worst_margin, sc.tau_max[i] - kv[i] - kp[i]);
-    }
-    c.measured = "kv_i + kp_i = " + per_joint(n, [&](int i) { return fmt::format("{:g}", kv[i] + kp[i]); }) +
-                 " N m vs tau_max_i = " + tau_max_text(sc) + " N m";
-    if (violated) {
-      c.verdict = Verdict::does_not_hold;
-      c.why = "from controller.Kp + controller.Kv: (18) fails even without the sup|Yd_i| ||theta_hat||_M term";
-    } else {
-      c.why = fmt::format("the gain part holds (margin {:g} N m); the full (18) needs sup|Yd_i| ||theta_hat||_M "
-                          "(`armctl check`, not on this branch)", worst_margin);
-    }
-    if (std::string(file) == "paper.yaml") c.why += "; paper-zero-error.yaml has the same gains";
+    auto values = [](const std::vector<const analysis::Condition*>& v) {
+      return per_joint(static_cast<int>(v.size()), [&](int i) { return fmt::format("{:.4g}", v[i]->value); });
+    };
+    c.measured = "sup_t ||Yd_i|| ||theta_hat||_M + kv_i + kp_i = " + values(bound) + " N m (kv_i + kp_i = " +
+                 values(gains) + ") vs tau_max_i = " + tau_max_text(r->scenario->tau_max) + " N m";
+    bool pass = true;
+    for (const auto* k : bound) pass = pass && k->pass;
+    for (const auto* k : gains) pass = pass && k->pass;
+    c.verdict = pass ? Verdict::holds : Verdict::does_not_hold;
+    c.why = "by armctl check";
+    for (const auto* k : gains)
+      if (!k->pass) {
+        c.why += "; fails even without the sup||Yd|| ||theta_hat||_M term (kv + kp >= tau_max)";
+        break;
+      }
+    for (const auto* k : bound)
+      if (!k->note.empty()) {
+        c.why += "; " + k->note + " (limits.theta_max not in the scenario)";
+        break;
+      }
+    if (std::string(file) == "paper.yaml") c.why += "; paper-zero-error.yaml has the same gains and trajectory";
+    out.push_back(c);
+  }
+  for (const auto& p : kProposed) {
+    Claim c{std::string("C6") + p.suffix, "the design is admissible: all conditions (16)-(19) of Sections 4-5 hold",
+            p.file, "admissible", "", Verdict::not_evaluated, "", ""};
+    const ReproRun* r = rep.find(p.file);
+    if (!r) { out.push_back(skipped_claim(c, p.file, rep)); continue; }
+    c.command = check_command(*r);
+    const auto report = check_scenario(load_scenario(r->path));  // as written, not shortened
+    const auto failed = report.failures();
+    c.measured = fmt::format("{} of {} conditions fail", failed.size(), report.conditions.size());
+    if (!failed.empty()) c.measured += ": " + analysis::failure_summary(report);
+    c.verdict = failed.empty() ? Verdict::holds : Verdict::does_not_hold;
+    c.why = "by armctl check (see docs/admissibility.md for the readings of the garbled formulas)";
+    if (!report.controller_conditions) c.why += "; only (16) applies to " + report.controller_type;
     out.push_back(c);
   }
 }

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# The main job: set up, build, and reproduce the paper's case study on its defaults.
-# Outputs go to out/ (run directories, figures, report.md).
+# The main job: set up, build, and reproduce the paper's case study on its defaults:
+# every paper scenario run, its figures, and out/report.md with the claims table.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh
-./build/armctl run scenarios/paper.yaml --out out/paper || test $? -eq 3
-./build/armctl run scenarios/paper-zero-error.yaml --out out/paper-zero-error
+./build/armctl reproduce --out out
+echo "open out/report.md (figures in out/figures/)"

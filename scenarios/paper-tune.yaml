@@ -1,0 +1,58 @@
+# The paper's case study (Section 7) as a tuning problem: Table I arm, qd = -90 + 52.5 (1 - cos 1.26 t)
+# deg on both joints, torque limits +-150 / +-35 N m, the stated initial state q(0) = (-90, 30) deg,
+# and the paper's controller started from its printed gains. `armctl tune` searches the gains for
+# |e_i(t)| <= 0.001 rad from 6 s to the end (the paper's claim); docs/tuning.md.
+name: paper-tune
+description: Aboud, Section 7, gains re-tuned by armctl tune from the stated initial state
+robot:
+  type: two_link_planar
+  m: [10, 5]                 # kg
+  l: [1, 1]                  # m
+  lc: [0.5, 0.5]             # m (NOTES.md)
+  I: [0.8333333333333334, 0.4166666666666667]   # kg m^2: 10/12, 5/12
+  g: 9.81
+trajectory:
+  type: cosine
+  offset_deg: [-90, -90]
+  amplitude_deg: [52.5, 52.5]
+  omega: [1.26, 1.26]        # rad/s
+controller:
+  type: bounded_adaptive_ofb
+  Kp: [240, 240]             # printed gains: the starting point of the search
+  Kv: [10, 10]
+  A: [10, 10]
+  B: [10, 10]
+  Gamma: [1.2, 3.36, 7.44, 19.33, 2.42]
+  sigma: 6620
+  xi: 0.04
+  update_law: closed_loop
+  theta_hat0: [0, 0, 0, 0, 0]
+limits:
+  tau_max: [150, 35]         # N m
+initial:
+  q_deg: [-90, 30]
+  qdot: [0, 0]
+simulation:
+  mode: continuous
+  duration: 20
+  integrator: dopri5
+  rtol: 1.0e-8
+  atol: 1.0e-10
+  settle_after: 6
+  settle_band: 0.001
+tuning:
+  free:
+    Kp: {min: [10, 2], max: [2000, 400]}       # per joint, log scale (ranges span decades)
+    Kv: {min: [1, 0.5], max: [500, 100]}
+    A: {min: 0.5, max: 200}
+    B: {min: 0.5, max: 200}
+    Gamma: {scale: true, min: 0.01, max: 100}  # one multiplier on the printed Gamma
+    sigma: {min: 10, max: 20000}
+    xi: {min: 0.001, max: 1}
+  envelope:
+    points: [[6, 0.001], [20, 0.001]]          # the paper's claim: |e_i| <= 0.001 rad after 6 s
+  allow_saturation: true                       # (16) may act, as in the paper
+  objective: settling_time
+  optimizer:
+    evals: 400
+    local: sbplx

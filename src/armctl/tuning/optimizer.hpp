@@ -1,0 +1,64 @@
+#pragma once
+// The optimiser core of `armctl tune`, independent of robots and scenarios: minimise f(u) over the
+// unit box u in [0,1]^d, in rounds of
+//   1. a global stage: a seeded Latin-hypercube batch of candidates, evaluated in parallel;
+//   2. a local stage: NLopt derivative-free runs (SBPLX, BOBYQA, COBYLA or Nelder-Mead) started
+//      from the best distinct points found so far, the runs in parallel, each run sequential.
+// Every candidate and every local run's budget follow from the seed and the evaluation budget
+// only, and results are reduced in trial-id order, so the trials (and the best one) do not depend
+// on the thread count. A wall-clock budget or a stop flag ends the search early (then the count
+// of trials does depend on speed).
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace armctl::tuning {
+
+enum class LocalAlgorithm { sbplx, bobyqa, cobyla, neldermead };
+LocalAlgorithm local_algorithm_from_string(const std::string& name);  // std::invalid_argument
+const char* to_string(LocalAlgorithm a);
+
+struct OptimizerOptions {
+  long max_evals = 200;        // total trials; <= 0: unlimited (then budget_s must be set)
+  double budget_s = 0.0;       // wall-clock budget; 0: none
+  std::uint64_t seed = 1;
+  int threads = 0;             // 0: all cores
+  int samples = 0;             // global candidates per round; 0: max(16, 8 d)
+  int starts = 4;              // local runs per round
+  int local_evals = 0;         // trials per local run; 0: max(30, 25 d)
+  LocalAlgorithm local = LocalAlgorithm::sbplx;
+  double initial_step = 0.1;   // local runs' first step, in unit-box coordinates
+  double xtol = 1e-4;          // local runs stop when steps fall below this (unit box)
+  const std::atomic<bool>* stop = nullptr;  // set from outside (Ctrl-C): finish and return
+};
+
+struct Trial {
+  long id = 0;                 // deterministic: order of generation within the plan
+  std::vector<double> u;       // unit-box coordinates
+  double f = 0.0;
+  std::string stage;           // "baseline", "global" or "local"
+  int round = 0, start = -1;   // start: index of the local run within its round
+};
+
+enum class StopReason { evals, budget, interrupted };
+const char* to_string(StopReason r);
+
+struct OptimizerResult {
+  std::vector<Trial> trials;   // sorted by id
+  std::size_t best = 0;        // index into trials: lowest f, ties to the lowest id
+  StopReason stop = StopReason::evals;
+  double wall_s = 0.0;
+};
+
+// f(u, id) must be finite and thread-safe; it may itself run parallel work (oneTBB nests).
+using Objective = std::function<double(const std::vector<double>& u, long id)>;
+// Called after each trial (from worker threads, serialised by the optimiser).
+using TrialCallback = std::function<void(const Trial& t, long done)>;
+
+// u0 (optional, may be empty): a starting point evaluated first (the scenario's own design).
+OptimizerResult minimise(int dim, const std::vector<double>& u0, const Objective& f,
+                         const OptimizerOptions& options, const TrialCallback& on_trial = {});
+
+}  // namespace armctl::tuning

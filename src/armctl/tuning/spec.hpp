@@ -1,0 +1,88 @@
+#pragma once
+// The `tuning` section of a scenario (docs/tuning.md): which controller parameters are free and
+// over which ranges, the error envelope, the objective, constraints, robustness and optimiser
+// settings. Read with YamlReader, so every error names the file and key (exit code 2).
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "armctl/io/scenario.hpp"
+#include "armctl/tuning/optimizer.hpp"
+
+namespace armctl::tuning {
+
+// One free controller key, e.g. Kp. It owns coords() consecutive unit-box coordinates.
+struct FreeParam {
+  enum class Mode { per_entry, shared, scale };
+  std::string name;
+  bool is_list = false;        // the scenario gives it as a list (else a single number)
+  int size = 1;                // entries
+  Mode mode = Mode::per_entry;
+  std::vector<double> base;    // the scenario's value (scale multiplies it; also the baseline)
+  std::vector<double> lo, hi;  // per coordinate (a multiplier in scale mode)
+  std::vector<bool> log;       // per coordinate
+  int offset = 0;              // first coordinate
+  int coords() const { return static_cast<int>(lo.size()); }
+};
+
+// Piecewise-linear bound on |e_i(t)|: no bound before the first point, linear between points,
+// the last bound held to the end.
+struct Envelope {
+  std::vector<std::pair<double, double>> points;  // (t, bound), t increasing, bound > 0
+  std::vector<int> joints;                        // 0-based joints it applies to
+  double bound(double t) const;                   // +inf before the first point
+  double final_bound() const { return points.back().second; }
+  double start() const { return points.front().first; }
+};
+
+// The objective after the violation: minimised among designs inside the envelope.
+enum class Secondary { settling_time, max_error, rms_error, peak_torque };
+const char* to_string(Secondary s);
+
+struct RobustSpec {
+  int variations = 0;            // 0: off; --robust N sets it
+  double percent = 10.0;         // each parameter scaled by 1 + U(-p, p)/100
+  std::vector<std::string> params = {"m1", "m2", "lc1", "lc2", "I1", "I2"};
+  std::uint64_t seed = 1;        // default: the optimiser's seed
+  bool include_nominal = true;   // the scenario's own arm is one of the plants scored
+};
+
+struct TuningSpec {
+  std::vector<FreeParam> free;
+  int dim = 0;
+  Envelope envelope;
+  bool allow_saturation = true;  // false: |tau_cmd_i| <= tau_max_i at every instant, (16) never acts
+  Secondary secondary = Secondary::settling_time;
+  std::vector<std::string> constraints;  // names in constraint_registry()
+  RobustSpec robust;
+  OptimizerOptions optimizer;
+  io::Json resolved;              // the section with defaults filled in
+};
+
+// Reads sc.source["tuning"]; checks each free range by building the scenario at its corners.
+TuningSpec read_tuning_spec(const io::Scenario& sc);
+
+// The keys of the scenario's controller section that can be tuned (numbers and lists of numbers).
+std::vector<std::string> tunable_keys(const io::Scenario& sc);
+
+}  // namespace armctl::tuning
+
+namespace armctl::tuning {
+
+// Controller values at a point of the unit box, each rounded to 6 significant digits (what
+// tuned.yaml will say, so a rerun from the file reproduces the trial exactly).
+struct Design {
+  std::vector<std::pair<std::string, std::vector<double>>> values;  // key -> entries
+};
+Design design_at(const TuningSpec& spec, const std::vector<double>& u);
+// The scenario's own controller values as a unit-box point (clamped into the ranges).
+std::vector<double> baseline_point(const TuningSpec& spec);
+// A copy of `source` with the design written into its controller section; without the tuning
+// section unless keep_tuning.
+YAML::Node apply_design(const YAML::Node& source, const TuningSpec& spec, const Design& d,
+                        bool keep_tuning = false);
+std::string format_value(double v);  // 6 significant digits, as written to YAML
+
+}  // namespace armctl::tuning

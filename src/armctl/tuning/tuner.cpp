@@ -1,0 +1,235 @@
+#include "armctl/tuning/tuner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <mutex>
+
+#include <fmt/format.h>
+
+#include "armctl/io/files.hpp"
+#include "armctl/io/run.hpp"
+#include "armctl/version.hpp"
+
+namespace armctl::tuning {
+namespace {
+
+struct Record {
+  Design design;
+  TrialResult result;
+};
+
+std::string clock_text(double s) {
+  if (!std::isfinite(s) || s < 0) return "--:--";
+  const long t = std::lround(s);
+  return t >= 3600 ? fmt::format("{}:{:02}:{:02}", t / 3600, t / 60 % 60, t % 60)
+                   : fmt::format("{:02}:{:02}", t / 60, t % 60);
+}
+
+std::string settle_text(double t) { return std::isfinite(t) ? fmt::format("{:.3f} s", t) : "never"; }
+
+io::Json design_json(const Design& d) {
+  io::Json j = io::Json::object();
+  for (const auto& [name, vals] : d.values) j[name] = vals.size() == 1 ? io::Json(vals[0]) : io::Json(vals);
+  return j;
+}
+
+std::string design_text(const Design& d) {
+  std::string s;
+  for (const auto& [name, vals] : d.values) {
+    std::string v;
+    for (double x : vals) v += (v.empty() ? "" : ", ") + format_value(x);
+    s += fmt::format("{}{} = {}", s.empty() ? "" : ", ", name, vals.size() == 1 ? v : "[" + v + "]");
+  }
+  return s;
+}
+
+}  // namespace
+
+TuneOutcome tune(const io::Scenario& sc, const TuningSpec& spec, const TuneOptions& opt) {
+  const Evaluator ev(sc, spec);
+  OptimizerOptions oo = spec.optimizer;
+  oo.stop = opt.interrupt;
+  io::ensure_directory(opt.out_dir);
+
+  std::mutex mu;
+  std::map<long, Record> records;
+  // Progress state (the optimiser serialises the callback).
+  double best_f = std::numeric_limits<double>::infinity(), best_violation = best_f, best_settle = best_f;
+  const auto t_start = std::chrono::steady_clock::now();
+  double last_print = -1e9;
+  const auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  };
+  const auto progress_line = [&](long done) {
+    const std::string evals = oo.max_evals > 0 ? fmt::format("{}/{}", done, oo.max_evals) : fmt::format("{}", done);
+    const std::string viol = std::isfinite(best_violation) ? fmt::format("{:.3e}", best_violation) : "-";
+    const double left = oo.budget_s > 0 ? oo.budget_s - elapsed() : std::nan("");
+    return fmt::format("tune: {} evals | best violation {} | best settling {} | {} elapsed{}", evals,
+                       viol, settle_text(best_settle), clock_text(elapsed()),
+                       oo.budget_s > 0 ? ", " + clock_text(std::max(0.0, left)) + " left" : "");
+  };
+
+  const Objective objective = [&](const std::vector<double>& u, long id) {
+    Record r{design_at(spec, u), {}};
+    r.result = ev.evaluate(r.design);
+    const double f = r.result.worst.f;
+    std::lock_guard<std::mutex> lock(mu);
+    records.emplace(id, std::move(r));
+    return f;
+  };
+  const TrialCallback on_trial = [&](const Trial& t, long done) {
+    const Score* s = nullptr;
+    {
+      std::lock_guard<std::mutex> lock(mu);
+      s = &records.at(t.id).result.worst;
+    }
+    if (t.f < best_f) {
+      best_f = t.f;
+      best_violation = s->status == "ok" ? s->violation : std::numeric_limits<double>::infinity();
+      best_settle = s->feasible ? s->settling_time : std::numeric_limits<double>::infinity();
+    }
+    if (!opt.progress) return;
+    const double now = elapsed();
+    if (opt.tty) {
+      if (now - last_print >= 0.2) {
+        *opt.progress << "\r\033[K" << progress_line(done) << std::flush;
+        last_print = now;
+      }
+    } else if (now - last_print >= 30.0) {
+      *opt.progress << progress_line(done) << "\n" << std::flush;
+      last_print = now;
+    }
+  };
+
+  const OptimizerResult res = minimise(spec.dim, baseline_point(spec), objective, oo, on_trial);
+  if (opt.progress) {
+    if (opt.tty) *opt.progress << "\r\033[K";
+    *opt.progress << progress_line(static_cast<long>(res.trials.size())) << " (" << to_string(res.stop)
+                  << ")\n";
+  }
+
+  // The best design, written out as a plain scenario.
+  const Trial& best = res.trials[res.best];
+  const Record& best_rec = records.at(best.id);
+  const std::string tuned_path = opt.out_dir + "/tuned.yaml";
+  {
+    YAML::Emitter em;
+    em << apply_design(sc.source, spec, best_rec.design);
+    const Score& bs = best_rec.result.worst;
+    std::string head = fmt::format(
+        "# Tuned by armctl tune from {} (seed {}, {} trials, best trial {}).\n"
+        "# Tuning verdict for this design: {}; violation {:.6g}.\n",
+        sc.file, oo.seed, res.trials.size(), best.id, bs.feasible ? "inside the envelope" : "outside the envelope",
+        bs.violation);
+    io::write_file_atomically(tuned_path, [&](std::ostream& out) { out << head << em.c_str() << "\n"; });
+  }
+
+  // Verification: reload tuned.yaml and rerun it from scratch on every plant.
+  const io::Scenario again = io::load_scenario(tuned_path);
+  io::RunResult run;
+  const TrialResult check = ev.evaluate_scenario(again, &run);
+  io::write_run_dir(opt.out_dir + "/verify", again, run);
+  const bool reproduced = check.worst.f == best_rec.result.worst.f;
+
+  TuneOutcome out;
+  out.evaluations = static_cast<long>(res.trials.size());
+  out.wall_s = res.wall_s;
+  out.stop = res.stop;
+  out.feasible = check.worst.feasible;
+  const Score& w = check.worst;
+  const std::string plant_note =
+      ev.plants().size() > 1 ? fmt::format(" (worst of {} plants: {})", ev.plants().size(),
+                                           ev.plants()[check.worst_plant].label)
+                             : "";
+  if (w.feasible)
+    out.verdict = fmt::format("feasible: rerun of {} stays inside the envelope{}; settling {}, max |e|/bound {:.3g}",
+                              tuned_path, plant_note, settle_text(w.settling_time), w.max_error_ratio);
+  else if (w.status != "ok")
+    out.verdict = fmt::format("best infeasible: rerun of {} {}{}: {}", tuned_path, w.status, plant_note, w.message);
+  else
+    out.verdict = fmt::format(
+        "best infeasible: rerun of {} leaves the envelope{}; remaining violation {:.4g} "
+        "(envelope {:.4g} rad s, saturation {:.4g} s, constraints {:.4g})",
+        tuned_path, plant_note, w.violation, w.violation_envelope, w.violation_saturation,
+        w.violation_constraints);
+
+  out.summary = fmt::format("best trial {} of {} ({}, {:.1f} s wall): {}\n", best.id, res.trials.size(),
+                            to_string(res.stop), res.wall_s, design_text(best_rec.design));
+  out.summary += io::human_summary(again, run);
+  for (std::size_t i = 0; i < w.joints.size(); ++i)
+    out.summary += fmt::format("  joint {}: max |e| in envelope window {:.4e} rad, settling {}, peak |tau| {:.2f} / {:g} N m\n",
+                               i + 1, w.joints[i].max_abs_e, settle_text(w.joints[i].settling_time),
+                               w.joints[i].peak_tau, again.tau_max(i));
+  if (!reproduced)
+    out.summary += fmt::format("  note: the rerun scored f = {:.6g}, the trial f = {:.6g}\n", w.f,
+                               best_rec.result.worst.f);
+
+  // tune.json
+  io::Json j = io::Json::object();
+  j["tool"] = "armctl tune";
+  j["version"] = kVersion;
+  j["git_revision"] = kGitRevision;
+  j["scenario_file"] = sc.file;
+  j["command"] = opt.command;
+  j["seed"] = oo.seed;
+  j["threads"] = oo.threads;
+  j["budget"] = {{"evals", oo.max_evals}, {"budget_s", oo.budget_s}};
+  j["stop_reason"] = to_string(res.stop);
+  j["wall_s"] = res.wall_s;
+  j["evaluations"] = res.trials.size();
+  j["tuning"] = spec.resolved;
+  io::Json freej = io::Json::array();
+  for (const auto& p : spec.free)
+    freej.push_back({{"name", p.name},
+                     {"mode", p.mode == FreeParam::Mode::per_entry ? "per_entry"
+                              : p.mode == FreeParam::Mode::shared  ? "shared"
+                                                                   : "scale"},
+                     {"min", p.lo},
+                     {"max", p.hi},
+                     {"log", std::vector<bool>(p.log.begin(), p.log.end())},
+                     {"offset", p.offset}});
+  j["free"] = freej;
+  io::Json plants = io::Json::array();
+  for (const auto& p : ev.plants()) {
+    io::Json pj = {{"label", p.label}};
+    if (!p.params.empty()) {
+      pj["seed"] = p.seed;
+      for (const auto& [name, v] : p.params) pj["params"][name] = v;
+    }
+    plants.push_back(pj);
+  }
+  j["plants"] = plants;
+  io::Json trials = io::Json::array();
+  for (const auto& t : res.trials) {
+    const Record& r = records.at(t.id);
+    io::Json tj = {{"id", t.id}, {"stage", t.stage}, {"round", t.round}};
+    if (t.start >= 0) tj["start"] = t.start;
+    tj["seed"] = oo.seed;
+    tj["u"] = t.u;
+    tj["params"] = design_json(r.design);
+    tj["f"] = t.f;
+    tj["violation"] = r.result.worst.violation;
+    tj["feasible"] = r.result.worst.feasible;
+    tj["worst_plant"] = r.result.worst_plant;
+    if (r.result.f_per_plant.size() > 1) tj["f_per_plant"] = r.result.f_per_plant;
+    tj["metrics"] = score_json(r.result.worst);
+    tj["wall_s"] = r.result.wall_s;
+    trials.push_back(tj);
+  }
+  j["trials"] = trials;
+  j["best"] = {{"id", best.id}, {"params", design_json(best_rec.design)}, {"f", best.f}};
+  j["verification"] = {{"scenario", tuned_path},
+                       {"reproduced_trial", reproduced},
+                       {"worst_plant", check.worst_plant},
+                       {"f_per_plant", check.f_per_plant},
+                       {"score", score_json(check.worst)},
+                       {"run", io::summary_json(again, run)["metrics"]}};
+  j["feasible"] = out.feasible;
+  j["verdict"] = out.verdict;
+  out.json = j;
+  io::write_file_atomically(opt.out_dir + "/tune.json", [&](std::ostream& o) { o << j.dump(1) << '\n'; });
+  return out;
+}
+
+}  // namespace armctl::tuning

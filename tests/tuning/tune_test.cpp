@@ -1,0 +1,235 @@
+// armctl tune: the tuning section, envelope scoring, the search on a small problem, and the CLI
+// (determinism across thread counts, verdicts, exit codes).
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "armctl/error.hpp"
+#include "armctl/io/run.hpp"
+#include "armctl/io/scenario.hpp"
+#include "armctl/tuning/evaluate.hpp"
+#include "armctl/tuning/spec.hpp"
+#include "armctl/tuning/tuner.hpp"
+
+using namespace armctl;
+
+namespace {
+
+const std::string kSmall = std::string(ARMCTL_SOURCE_DIR) + "/tests/tuning/small-tune.yaml";
+const std::string kPaper = std::string(ARMCTL_SOURCE_DIR) + "/scenarios/paper-tune.yaml";
+
+struct Cli {
+  int code;
+  std::string output;
+};
+
+Cli run_cli(const std::string& args) {
+  const std::string cmd = std::string(ARMCTL_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p)) out += buf;
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string tmp_dir(const std::string& name) {
+  const std::string d = testing::TempDir() + "armctl_tune_" + name;
+  std::system(("rm -rf '" + d + "'").c_str());
+  return d;
+}
+
+}  // namespace
+
+TEST(TuningSpec, ReadsRangesModesAndDefaults) {
+  const auto sc = io::load_scenario(kPaper);
+  const auto spec = tuning::read_tuning_spec(sc);
+  // Kp, Kv, A, B per joint (2 each), Gamma one scale, sigma, xi.
+  EXPECT_EQ(spec.dim, 2 + 2 + 2 + 2 + 1 + 1 + 1);
+  EXPECT_EQ(spec.free[4].name, "Gamma");
+  EXPECT_EQ(spec.free[4].mode, tuning::FreeParam::Mode::scale);
+  EXPECT_TRUE(spec.free[0].log[0]);  // [10, 2000] spans decades: log by default
+  EXPECT_DOUBLE_EQ(spec.envelope.bound(5.9), INFINITY);
+  EXPECT_DOUBLE_EQ(spec.envelope.bound(10), 0.001);
+  EXPECT_TRUE(spec.allow_saturation);
+}
+
+TEST(TuningSpec, DesignRoundTripsThroughTheScenario) {
+  const auto sc = io::load_scenario(kPaper);
+  const auto spec = tuning::read_tuning_spec(sc);
+  // The baseline point reproduces the printed gains (rounded to 6 digits).
+  const auto d = tuning::design_at(spec, tuning::baseline_point(spec));
+  EXPECT_EQ(d.values[0].second, (std::vector<double>{240, 240}));
+  EXPECT_EQ(d.values[4].second, (std::vector<double>{1.2, 3.36, 7.44, 19.33, 2.42}));
+  EXPECT_DOUBLE_EQ(d.values[5].second[0], 6620);
+  const auto built = io::build_scenario(tuning::apply_design(sc.source, spec, d), "x");
+  EXPECT_FALSE(built.source["tuning"]);
+  EXPECT_EQ(built.resolved["controller"]["Kp"], sc.resolved["controller"]["Kp"]);
+}
+
+TEST(TuningSpec, PiecewiseLinearEnvelope) {
+  auto sc = io::load_scenario(kSmall, {"tuning.envelope.points=[[1, 0.1], [2, 0.01], [2.5, 0.02]]"});
+  const auto spec = tuning::read_tuning_spec(sc);
+  EXPECT_DOUBLE_EQ(spec.envelope.bound(0.5), INFINITY);
+  EXPECT_DOUBLE_EQ(spec.envelope.bound(1.5), 0.055);
+  EXPECT_DOUBLE_EQ(spec.envelope.bound(2.25), 0.015);
+  EXPECT_DOUBLE_EQ(spec.envelope.bound(2.9), 0.02);
+}
+
+TEST(Scoring, DivergedRunGetsAFinitePenalty) {
+  // max_qdot so low that the first motion counts as divergence.
+  const auto sc = io::load_scenario(kSmall, {"simulation.max_qdot=1e-3"});
+  const auto spec = tuning::read_tuning_spec(sc);
+  const tuning::Evaluator ev(sc, spec);
+  const auto r = ev.evaluate_scenario(sc);
+  EXPECT_EQ(r.worst.status, "diverged");
+  EXPECT_TRUE(std::isfinite(r.worst.f));
+  EXPECT_GE(r.worst.f, tuning::kDivergedPenalty);
+  EXPECT_FALSE(r.worst.feasible);
+}
+
+TEST(Scoring, ViolationIsZeroExactlyWhenTheRunMeetsTheBand) {
+  // The envelope default is the scenario's band after settle_after, so it must agree with metrics.
+  for (const char* kp : {"[30, 30]", "[300, 300]"}) {
+    const auto sc = io::load_scenario(kSmall, {std::string("controller.Kp=") + kp});
+    const auto spec = tuning::read_tuning_spec(sc);
+    const auto run = io::run_scenario(sc);
+    const auto s = tuning::score_run(sc, run, spec, 0.0);
+    EXPECT_EQ(s.feasible, run.metrics.within_band_after) << kp;
+    EXPECT_EQ(s.violation > 0, !run.metrics.within_band_after) << kp;
+    EXPECT_EQ(s.f < 1, s.feasible) << kp;
+    for (int i = 0; i < 2; ++i) EXPECT_DOUBLE_EQ(s.joints[i].max_abs_e, run.metrics.joints[i].max_abs_e_after);
+  }
+}
+
+TEST(Robust, VariationsArePerturbedSeededAndScoredOnTheWorst) {
+  auto sc = io::load_scenario(kSmall, {"tuning.robust.variations=3", "tuning.robust.percent=20"});
+  const auto spec = tuning::read_tuning_spec(sc);
+  const tuning::Evaluator ev(sc, spec), ev2(sc, spec);
+  ASSERT_EQ(ev.plants().size(), 4u);  // nominal + 3
+  for (std::size_t k = 1; k < 4; ++k) {
+    EXPECT_EQ(ev.plants()[k].params, ev2.plants()[k].params);  // same seed, same arms
+    for (const auto& [name, v] : ev.plants()[k].params) {
+      const double nominal = name == "m1" ? 10 : name == "m2" ? 5 : name[0] == 'l' ? 0.5 : name == "I1" ? 10.0 / 12 : 5.0 / 12;
+      EXPECT_LE(std::abs(v / nominal - 1), 0.2 + 1e-12) << name;
+      EXPECT_NE(v, nominal) << name;
+    }
+  }
+  const auto r = ev.evaluate_scenario(sc);
+  for (double f : r.f_per_plant) EXPECT_LE(f, r.worst.f);
+  EXPECT_EQ(r.worst.f, r.f_per_plant[r.worst_plant]);
+}
+
+TEST(Tune, FindsTheBestOfADenseScanOfOneGain) {
+  // One free gain: the shared Kp on [1, 1000] (log). Objective max_error: among designs inside
+  // the envelope, the smallest max |e|/bound. The brute-force optimum: a 25-point log scan.
+  auto sc = io::load_scenario(kSmall, {"tuning.objective=max_error"});
+  const auto spec = tuning::read_tuning_spec(sc);
+  const tuning::Evaluator ev(sc, spec);
+  double grid_best = INFINITY;
+  for (int k = 0; k < 25; ++k)
+    grid_best = std::min(grid_best, ev.evaluate(tuning::design_at(spec, {k / 24.0})).worst.f);
+  ASSERT_LT(grid_best, 1.0);  // the scan finds a feasible design: the problem is feasible
+  tuning::TuneOptions opt;
+  opt.out_dir = tmp_dir("scan");
+  const auto out = tuning::tune(sc, spec, opt);
+  EXPECT_TRUE(out.feasible);
+  EXPECT_LE(out.json["best"]["f"].get<double>(), grid_best * (1 + 1e-9));
+  EXPECT_LE(out.evaluations, 24);
+}
+
+TEST(Tune, InfeasibleBoxIsReportedInfeasible) {
+  // Kp <= 20 cannot hold the arm inside 1 mrad (measured: max|e1| after 1 s is 0.12 at Kp = 10).
+  const std::string dir = tmp_dir("infeasible");
+  const auto r = run_cli("tune " + kSmall + " --out " + dir + " --quiet --threads 2" +
+                         " --set 'tuning.free.Kp={shared: true, min: 1, max: 20}'");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("verdict: best infeasible"), std::string::npos) << r.output;
+  const auto j = nlohmann::json::parse(slurp(dir + "/tune.json"));
+  EXPECT_FALSE(j["feasible"].get<bool>());
+  EXPECT_GT(j["verification"]["score"]["violation"].get<double>(), 0);
+}
+
+TEST(Tune, UnreachableEnvelopeIsReportedInfeasible) {
+  const std::string dir = tmp_dir("tight");
+  const auto r = run_cli("tune " + kSmall + " --out " + dir + " --quiet --evals 10" +
+                         " --set 'tuning.envelope.points=[[0.5, 1.0e-9]]'");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("best infeasible"), std::string::npos) << r.output;
+}
+
+TEST(Tune, FeasibleVerdictHoldsWhenTheTunedScenarioIsRunAgain) {
+  const std::string dir = tmp_dir("feasible");
+  const auto r = run_cli("tune " + kSmall + " --out " + dir + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("verdict: feasible"), std::string::npos);
+  // An independent `armctl run` of tuned.yaml meets the band (= the default envelope).
+  const auto run = run_cli("run " + dir + "/tuned.yaml --out " + dir + "/rerun --quiet");
+  ASSERT_EQ(run.code, 0) << run.output;
+  const auto s = nlohmann::json::parse(slurp(dir + "/rerun/summary.json"));
+  for (const auto& j : s["metrics"]["joints"]) EXPECT_LE(j["max_abs_e_after"].get<double>(), 1e-3);
+  // tune.json lists every trial with parameters, violation, metrics and seed.
+  const auto t = nlohmann::json::parse(slurp(dir + "/tune.json"));
+  ASSERT_EQ(t["trials"].size(), t["evaluations"].get<std::size_t>());
+  for (const char* key : {"params", "violation", "metrics", "seed", "f"}) EXPECT_TRUE(t["trials"][0].contains(key));
+  EXPECT_TRUE(t["verification"]["reproduced_trial"].get<bool>());
+}
+
+TEST(Tune, SameSeedSameTunedScenarioWithOneAndTwoThreads) {
+  std::string yaml[2];
+  for (int threads : {1, 2}) {
+    const std::string dir = tmp_dir("threads" + std::to_string(threads));
+    // Four free coordinates and a short paper run, so local runs really interleave on 2 threads.
+    const auto r = run_cli("tune " + kPaper + " --out " + dir + " --quiet --evals 40 --seed 5 --threads " +
+                           std::to_string(threads) +
+                           " --set simulation.duration=4 --set simulation.rtol=1e-6 --set 'tuning.envelope.points=[[3, 0.001]]'"
+                           " --set 'tuning.free={Kp: {min: [10, 2], max: [2000, 400]}, Kv: {min: [1, 0.5], max: [500, 100]}}'"
+                           " --set 'tuning.optimizer={samples: 12, starts: 2, local_evals: 10}'");
+    ASSERT_TRUE(r.code == 0 || r.code == 1) << r.output;
+    yaml[threads - 1] = slurp(dir + "/tuned.yaml");
+  }
+  EXPECT_FALSE(yaml[0].empty());
+  EXPECT_EQ(yaml[0], yaml[1]);
+}
+
+TEST(TuneInput, BadTuningSectionsExitWithCode2) {
+  struct Case {
+    std::string set, expect;
+  };
+  const std::vector<Case> cases = {
+      {"tuning.free.Kp={shared: true, min: 5, max: 5}", "tuning.free.Kp.max: empty range"},
+      {"tuning.free.Kp={shared: true, min: 50, max: 5}", "tuning.free.Kp.min: lower end 50 is above"},
+      {"tuning.free.Kq={min: 1, max: 2}", "tuning.free.Kq: not a tunable parameter"},
+      {"tuning.free.sigma={min: 0, max: 10, log: true}", "tuning.free.sigma.log: a log-scale range needs min > 0"},
+      {"tuning.free.Kp={min: [1, 2, 3], max: 10}", "tuning.free.Kp.min: expected 2 entries"},
+      {"tuning.free.Kp={shared: true, min: -5, max: 10}", "tuning.free: at the lower ends"},
+      {"tuning.free={}", "tuning.free: no free parameters"},
+      {"tuning.envelope.points=[[2, 0.001], [1, 0.001]]", "tuning.envelope.points[1]: times must increase"},
+      {"tuning.envelope.points=[[1, -1]]", "the bound must be positive"},
+      {"tuning.objective=fastest", "tuning.objective: unknown value 'fastest'"},
+      {"tuning.constraints=[gains_below_tau]", "did you mean 'gains_below_tau_max'"},
+      {"tuning.optimzer={}", "tuning.optimzer: unknown key (did you mean 'optimizer'?)"},
+      {"tuning.robust.params=[m3]", "tuning.robust.params[0]: unknown arm parameter 'm3'"},
+  };
+  for (const auto& c : cases) {
+    const auto r = run_cli("tune " + kSmall + " --out " + tmp_dir("bad") + " --quiet --set '" + c.set + "'");
+    EXPECT_EQ(r.code, 2) << c.set << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.set << "\n" << r.output;
+    EXPECT_NE(r.output.find("small-tune.yaml"), std::string::npos) << r.output;  // names the file
+  }
+  const auto none = run_cli("tune " + std::string(ARMCTL_SOURCE_DIR) + "/scenarios/paper.yaml --out " +
+                            tmp_dir("none") + " --quiet");
+  EXPECT_EQ(none.code, 2);
+  EXPECT_NE(none.output.find("paper.yaml: tuning: missing section"), std::string::npos) << none.output;
+}

@@ -144,13 +144,6 @@ io::Json score_json(const Score& s) {
 
 namespace {
 
-std::uint64_t splitmix(std::uint64_t& x) {
-  std::uint64_t z = (x += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
 double* field(model::TwoLinkParams& p, const std::string& name) {
   if (name == "m1") return &p.m1;
   if (name == "m2") return &p.m2;
@@ -184,11 +177,11 @@ Evaluator::Evaluator(const io::Scenario& base, const TuningSpec& spec) : base_(b
     for (int v = 0; v < rs.variations; ++v) {
       Plant p;
       p.label = fmt::format("variation {}", v + 1);
-      p.seed = splitmix(state);
+      p.seed = splitmix64(state);
       std::uint64_t s = p.seed;
       model::TwoLinkParams q = arm->params();
       for (const auto& name : rs.params) {
-        const double u = (splitmix(s) >> 11) * 0x1.0p-53;
+        const double u = (splitmix64(s) >> 11) * 0x1.0p-53;
         double* x = field(q, name);
         *x *= 1.0 + rs.percent / 100.0 * (2.0 * u - 1.0);
         p.params.emplace_back(name, *x);

@@ -41,6 +41,13 @@ const char* to_string(StopReason r) {
   return "?";
 }
 
+std::uint64_t splitmix64(std::uint64_t& x) {
+  std::uint64_t z = (x += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
 namespace {
 
 nlopt::algorithm nlopt_of(LocalAlgorithm a) {
@@ -53,13 +60,7 @@ nlopt::algorithm nlopt_of(LocalAlgorithm a) {
   return nlopt::LN_SBPLX;
 }
 
-// SplitMix64: seeds and stream splitting, portable across standard libraries.
-std::uint64_t splitmix(std::uint64_t& x) {
-  std::uint64_t z = (x += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
+std::uint64_t splitmix(std::uint64_t& x) { return splitmix64(x); }
 double unit(std::uint64_t& state) { return (splitmix(state) >> 11) * 0x1.0p-53; }
 
 // A Latin-hypercube batch of `count` points in [0,1]^dim.

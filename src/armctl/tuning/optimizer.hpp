@@ -57,6 +57,10 @@ using Objective = std::function<double(const std::vector<double>& u, long id)>;
 // Called after each trial (from worker threads, serialised by the optimiser).
 using TrialCallback = std::function<void(const Trial& t, long done)>;
 
+// SplitMix64 step: the seed stream of the search and the robust variations, portable across
+// standard libraries (unlike std:: distributions).
+std::uint64_t splitmix64(std::uint64_t& state);
+
 // u0 (optional, may be empty): a starting point evaluated first (the scenario's own design).
 OptimizerResult minimise(int dim, const std::vector<double>& u0, const Objective& f,
                          const OptimizerOptions& options, const TrialCallback& on_trial = {});

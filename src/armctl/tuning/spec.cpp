@@ -110,6 +110,14 @@ FreeParam read_free(io::YamlReader& e, const YAML::Node& node, const std::string
   return p;
 }
 
+// An optional sub-section, or an empty one (so defaults are still recorded).
+io::YamlReader section(io::YamlReader& parent, const std::string& key, io::Json& resolved) {
+  if (auto r = parent.optional_child(key)) return std::move(*r);
+  const std::string path = parent.where(key);
+  return io::YamlReader(YAML::Node(YAML::NodeType::Map), parent.file(),
+                        path.substr(path.find(": ") + 2), resolved[key]);
+}
+
 }  // namespace
 
 Design design_at(const TuningSpec& spec, const std::vector<double>& u) {
@@ -216,11 +224,8 @@ TuningSpec read_tuning_spec(const io::Scenario& sc) {
   // envelope
   const int n = sc.robot->dof();
   const double duration = sc.simulation.duration, t0 = sc.simulation.t0;
-  auto env_opt = t.optional_child("envelope");
-  YAML::Node empty(YAML::NodeType::Map);
-  io::YamlReader env = env_opt ? std::move(*env_opt)
-                               : io::YamlReader(empty, sc.file, "tuning.envelope", spec.resolved["envelope"]);
-  const YAML::Node enode = env_opt ? tnode["envelope"] : empty;
+  io::YamlReader env = section(t, "envelope", spec.resolved);
+  const YAML::Node enode = tnode["envelope"];
   if (env.has("points")) {
     env.skip("points");
     const YAML::Node pts = enode["points"];
@@ -307,10 +312,7 @@ TuningSpec read_tuning_spec(const io::Scenario& sc) {
   }
 
   // optimizer
-  auto opt_opt = t.optional_child("optimizer");
-  YAML::Node empty_opt(YAML::NodeType::Map);
-  io::YamlReader opt = opt_opt ? std::move(*opt_opt)
-                               : io::YamlReader(empty_opt, sc.file, "tuning.optimizer", spec.resolved["optimizer"]);
+  io::YamlReader opt = section(t, "optimizer", spec.resolved);
   OptimizerOptions& o = spec.optimizer;
   o.max_evals = opt.integer("evals", 200, 1);
   o.budget_s = opt.number("budget_s", 0.0, io::Sign::non_negative);
@@ -326,10 +328,7 @@ TuningSpec read_tuning_spec(const io::Scenario& sc) {
   opt.finish();
 
   // robust
-  auto rob_opt = t.optional_child("robust");
-  YAML::Node empty_rob(YAML::NodeType::Map);
-  io::YamlReader rob = rob_opt ? std::move(*rob_opt)
-                               : io::YamlReader(empty_rob, sc.file, "tuning.robust", spec.resolved["robust"]);
+  io::YamlReader rob = section(t, "robust", spec.resolved);
   RobustSpec& rs = spec.robust;
   rs.variations = static_cast<int>(rob.integer("variations", 0, 0));
   rs.percent = rob.number("percent", 10.0, io::Sign::positive);
@@ -338,7 +337,7 @@ TuningSpec read_tuning_spec(const io::Scenario& sc) {
   rs.include_nominal = rob.boolean("include_nominal", true);
   rob.skip("params");
   if (rob.has("params")) {
-    const YAML::Node pn = rob_opt ? tnode["robust"]["params"] : YAML::Node();
+    const YAML::Node pn = tnode["robust"]["params"];
     const std::vector<std::string> known = {"m1", "m2", "l1", "lc1", "lc2", "I1", "I2", "fd1", "fd2"};
     if (!pn.IsSequence() || pn.size() == 0)
       rob.fail("params", "expected a list of arm parameters, e.g. [m2, I2]; known: " + join(known));

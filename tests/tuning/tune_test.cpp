@@ -233,3 +233,22 @@ TEST(TuneInput, BadTuningSectionsExitWithCode2) {
   EXPECT_EQ(none.code, 2);
   EXPECT_NE(none.output.find("paper.yaml: tuning: missing section"), std::string::npos) << none.output;
 }
+
+TEST(Tune, CtrlCStopsCleanlyAndWritesTheBestSoFar) {
+  const std::string dir = tmp_dir("sigint");
+  // A budget it cannot finish (the 20 s cap turns a missing handler into a failure, not a hang);
+  // SIGINT after 1 s must end it with the usual outputs.
+  const std::string cmd = "sh -c '" + std::string(ARMCTL_BINARY) + " tune " + kSmall + " --out " + dir +
+                          " --evals 1000000 --budget-s 20 --threads 2 & pid=$!; sleep 1; kill -INT $pid; wait $pid; echo rc=$?'";
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p)) out += buf;
+  pclose(p);
+  EXPECT_NE(out.find("(interrupted)"), std::string::npos) << out;
+  EXPECT_NE(out.find("rc=0"), std::string::npos) << out;  // the small problem is feasible at once
+  const auto j = nlohmann::json::parse(slurp(dir + "/tune.json"));
+  EXPECT_EQ(j["stop_reason"], "interrupted");
+  EXPECT_LT(j["evaluations"].get<long>(), 1000000);
+  EXPECT_FALSE(slurp(dir + "/tuned.yaml").empty());
+}

@@ -15,7 +15,11 @@ namespace armctl::cli {
 namespace {
 
 std::atomic<bool> g_interrupted{false};
-extern "C" void on_sigint(int) { g_interrupted = true; }
+// First Ctrl-C: finish the running trials and write the best so far; a second one aborts.
+extern "C" void on_sigint(int) {
+  g_interrupted = true;
+  std::signal(SIGINT, SIG_DFL);
+}
 
 struct TuneArgs {
   std::string scenario, out;

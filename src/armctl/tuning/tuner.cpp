@@ -6,6 +6,7 @@
 #include <mutex>
 
 #include <fmt/format.h>
+#include <tbb/task_arena.h>
 
 #include "armctl/io/files.hpp"
 #include "armctl/io/run.hpp"
@@ -173,7 +174,7 @@ TuneOutcome tune(const io::Scenario& sc, const TuningSpec& spec, const TuneOptio
   j["scenario_file"] = sc.file;
   j["command"] = opt.command;
   j["seed"] = oo.seed;
-  j["threads"] = oo.threads;
+  j["threads"] = oo.threads > 0 ? oo.threads : tbb::this_task_arena::max_concurrency();
   j["budget"] = {{"evals", oo.max_evals}, {"budget_s", oo.budget_s}};
   j["stop_reason"] = to_string(res.stop);
   j["wall_s"] = res.wall_s;

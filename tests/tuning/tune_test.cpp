@@ -252,3 +252,17 @@ TEST(Tune, CtrlCStopsCleanlyAndWritesTheBestSoFar) {
   EXPECT_LT(j["evaluations"].get<long>(), 1000000);
   EXPECT_FALSE(slurp(dir + "/tuned.yaml").empty());
 }
+
+TEST(Constraints, GainConditionMakesAnOtherwiseFeasibleDesignInfeasible) {
+  // Kp = 300 tracks (see ViolationIsZero...), but kp_2 + kv_2 = 310 > tau_max_2 = 35.
+  for (bool with : {false, true}) {
+    std::vector<std::string> set = {"controller.Kp=[300, 300]"};
+    if (with) set.push_back("tuning.constraints=[gains_below_tau_max]");
+    const auto sc = io::load_scenario(kSmall, set);
+    const auto spec = tuning::read_tuning_spec(sc);
+    const auto r = tuning::Evaluator(sc, spec).evaluate_scenario(sc);
+    EXPECT_EQ(r.worst.feasible, !with);
+    // (310 - 35) / 35: the worst relative excess, joint 2.
+    EXPECT_NEAR(r.worst.violation_constraints, with ? 275.0 / 35.0 : 0.0, 1e-12);
+  }
+}

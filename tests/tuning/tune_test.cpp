@@ -11,6 +11,7 @@
 #include "armctl/error.hpp"
 #include "armctl/io/run.hpp"
 #include "armctl/io/scenario.hpp"
+#include "armctl/tuning/constraints.hpp"
 #include "armctl/tuning/evaluate.hpp"
 #include "armctl/tuning/spec.hpp"
 #include "armctl/tuning/tuner.hpp"
@@ -265,4 +266,17 @@ TEST(Constraints, GainConditionMakesAnOtherwiseFeasibleDesignInfeasible) {
     // (310 - 35) / 35: the worst relative excess, joint 2.
     EXPECT_NEAR(r.worst.violation_constraints, with ? 275.0 / 35.0 : 0.0, 1e-12);
   }
+}
+
+TEST(Constraints, AdmissibilityHookFollowsArmctlCheck) {
+  const auto& reg = tuning::constraint_registry();
+  // scenarios/admissible-example.yaml passes every row of `armctl check`; the paper's design fails
+  // (17) (nonzero initial error), (18) and (19).
+  const auto good = io::load_scenario(std::string(ARMCTL_SOURCE_DIR) + "/scenarios/admissible-example.yaml");
+  const auto paper = io::load_scenario(kPaper);
+  for (const char* name : {"admissible", "condition_18", "condition_19"}) {
+    EXPECT_EQ(reg.at(name).violation(good), 0.0) << name;
+    EXPECT_GT(reg.at(name).violation(paper), 0.0) << name;
+  }
+  EXPECT_GT(reg.at("admissible").violation(paper), reg.at("condition_18").violation(paper));
 }

@@ -1,9 +1,11 @@
 #include "armctl/tuning/constraints.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "armctl/control/bounded_adaptive_ofb.hpp"
 #include "armctl/error.hpp"
+#include "armctl/io/check.hpp"
 
 namespace armctl::tuning {
 
@@ -30,6 +32,32 @@ double gains_below_tau_max(const io::Scenario& sc) {
 const ConstraintRegistration reg_gains{
     "gains_below_tau_max",
     {"kp_i + kv_i <= tau_max_i (the gain part of the torque condition (18))", gains_below_tau_max}};
+
+// The admissibility conditions of `armctl check` (io::check_scenario, default options), all of them
+// or those of one equation. Violation: the sum over failed conditions of |margin| / max(|required|,
+// 1e-9), and 1 for a condition that cannot be evaluated (NaN margin).
+double admissibility(const io::Scenario& sc, const std::string& equation) {
+  const auto report = io::check_scenario(sc);
+  double v = 0;
+  for (const auto& c : report.conditions) {
+    if (c.pass || (!equation.empty() && c.equation != equation)) continue;
+    v += std::isfinite(c.margin) ? std::abs(c.margin) / std::max(std::abs(c.required), 1e-9) : 1.0;
+  }
+  return v;
+}
+
+const ConstraintRegistration reg_admissible{
+    "admissible",
+    {"every admissibility condition (16)-(19) of armctl check holds",
+     [](const io::Scenario& sc) { return admissibility(sc, ""); }}};
+const ConstraintRegistration reg_18{
+    "condition_18",
+    {"the torque conditions (18) of armctl check hold (no saturation by design)",
+     [](const io::Scenario& sc) { return admissibility(sc, "(18)"); }}};
+const ConstraintRegistration reg_19{
+    "condition_19",
+    {"the gain conditions (19) of armctl check hold (lambda_min(Kp) > gamma1, xi_min < xi < xi_max)",
+     [](const io::Scenario& sc) { return admissibility(sc, "(19)"); }}};
 
 }  // namespace
 }  // namespace armctl::tuning

@@ -1,8 +1,10 @@
 #pragma once
 // Design constraints checked before a trial is simulated (`tuning.constraints`). Each returns a
 // violation >= 0 (0: satisfied) for a built scenario. This is the hook for the admissibility
-// conditions of Sections 4-5: a module (e.g. `armctl check`) registers a named constraint with a
-// static ConstraintRegistration and scenarios list its name; nothing else changes.
+// conditions of Sections 4-5: constraints.cpp registers `admissible`, `condition_18` and
+// `condition_19` from `armctl check` (io::check_scenario); more can be added with a static
+// ConstraintRegistration in constraints.cpp (a registration in another object file of the static
+// library is linked only if something else in that file is referenced).
 #include <functional>
 #include <map>
 #include <string>

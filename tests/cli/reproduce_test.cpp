@@ -1,0 +1,162 @@
+// armctl reproduce --quick: a report whose claims table has one row per claim, each with a verdict.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+
+#include "../support/test_support.hpp"
+#include "armctl/error.hpp"
+#include "armctl/io/reproduce.hpp"
+
+namespace fs = std::filesystem;
+using namespace armctl;
+using armctl::test::shell;
+using armctl::test::slurp;
+
+namespace {
+
+// Cells of a markdown table row, honouring \| escapes.
+std::vector<std::string> cells(const std::string& row) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (std::size_t i = 1; i < row.size(); ++i) {
+    if (row[i] == '\\' && i + 1 < row.size() && row[i + 1] == '|') {
+      cur += '|';
+      ++i;
+    } else if (row[i] == '|') {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += row[i];
+    }
+  }
+  return out;
+}
+
+// The rows of the "## Claims" table.
+std::vector<std::vector<std::string>> claim_rows(const std::string& report) {
+  std::vector<std::vector<std::string>> rows;
+  const auto start = report.find("## Claims");
+  if (start == std::string::npos) return rows;
+  std::istringstream in(report.substr(start, report.find("\n## ", start + 1) - start));
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("| C", 0) == 0) rows.push_back(cells(line));
+  return rows;
+}
+
+
+const std::string kScenarios = std::string(ARMCTL_SOURCE_DIR) + "/scenarios";
+
+}  // namespace
+
+TEST(Reproduce, QuickReportHasOneRowPerClaimEachWithAVerdict) {
+  const fs::path out = armctl::test::scratch_dir("reproduce-test");
+  fs::remove_all(out);
+  fs::create_directories(out);
+  ASSERT_EQ(shell(std::string(ARMCTL_BINARY) + " reproduce --quick --quiet --scenarios " + kScenarios +
+                  " --out " + out.string() + " > " + (out / "stdout.txt").string()),
+            0);
+  const std::string report = slurp(out / "report.md");
+  const auto rows = claim_rows(report);
+  // The same claims as the library's table (built without runs: every claim still has its row).
+  const auto expected = io::evaluate_claims(io::Reproduction{});
+  ASSERT_EQ(rows.size(), expected.size());
+  std::set<std::string> ids;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const auto& r = rows[k];
+    ASSERT_EQ(r.size(), 8u) << "row " << k;
+    const std::string id = r[0].substr(1, r[0].size() - 2);
+    EXPECT_EQ(id, expected[k].id);
+    EXPECT_TRUE(ids.insert(id).second) << "duplicate claim " << id;
+    const std::string& v = r[5];
+    const bool verdict = v.find("**holds**") != std::string::npos ||
+                         v.find("**does not hold**") != std::string::npos ||
+                         v.find("**not evaluated**") != std::string::npos;
+    EXPECT_TRUE(verdict) << id << ": '" << v << "'";
+    if (v.find("not evaluated") != std::string::npos) {
+      EXPECT_GT(r[6].size(), 3u) << id << ": a claim not evaluated says why";
+    } else if (id.rfind("C5", 0) != 0 && id.rfind("C6", 0) != 0) {  // C5, C6: armctl check, no run
+      EXPECT_NE(v.find("(quick)"), std::string::npos) << id << ": quick verdicts say so";
+    }
+  }
+  for (const char* id : {"C1", "C1z", "C2", "C2z", "C3", "C3b", "C4", "C5", "C6", "C6z"}) EXPECT_TRUE(ids.count(id)) << id;
+  // The printed gains: kv + kp = 250 exceeds both bounds (150, 35), so (18) fails outright
+  // (whatever armctl check computes for the sup ||Yd|| ||theta_hat||_M term, which only adds).
+  for (const auto& r : rows) {
+    if (r[0] == " C5 ") {
+      EXPECT_NE(r[5].find("does not hold"), std::string::npos);
+    }
+  }
+  // Both required runs ran and their figures are linked with relative paths that exist.
+  for (const char* fig : {"figures/paper/errors.png", "figures/paper-zero-error/theta_hat.png",
+                          "figures/compare/compare_errors.png"}) {
+    EXPECT_NE(report.find(std::string("(") + fig + ")"), std::string::npos) << fig;
+    EXPECT_TRUE(fs::exists(out / fig)) << fig;
+  }
+  EXPECT_TRUE(fs::exists(out / "runs/paper/summary.json"));
+  EXPECT_NE(report.find("Quick mode"), std::string::npos);
+}
+
+TEST(Reproduce, ClaimsWithoutRunsAreNotEvaluatedWithAReason) {
+  for (const auto& c : io::evaluate_claims(io::Reproduction{})) {
+    EXPECT_EQ(c.verdict, io::Verdict::not_evaluated) << c.id;
+    EXPECT_FALSE(c.why.empty()) << c.id;
+  }
+}
+
+TEST(Reproduce, MissingRequiredScenarioIsExitCode2) {
+  const fs::path dir = armctl::test::scratch_dir("reproduce-test-missing");
+  fs::remove_all(dir);
+  fs::create_directories(dir / "scenarios");
+  fs::copy_file(kScenarios + "/paper.yaml", dir / "scenarios/paper.yaml");
+  const fs::path err = dir / "stderr.txt";
+  EXPECT_EQ(shell(std::string(ARMCTL_BINARY) + " reproduce --quick --no-figures --quiet --scenarios " +
+                  (dir / "scenarios").string() + " --out " + (dir / "out").string() + " > /dev/null 2> " +
+                  err.string()),
+            2);
+  EXPECT_NE(slurp(err).find("paper-zero-error.yaml"), std::string::npos) << slurp(err);
+}
+
+// Optional scenarios: present ones are run and judged, unloadable ones are skipped with the reason.
+TEST(Reproduce, OptionalScenariosAreJudgedWhenPresent) {
+  const fs::path dir = armctl::test::scratch_dir("reproduce-test-optional");
+  fs::remove_all(dir);
+  fs::create_directories(dir / "scenarios");
+  for (const char* f : {"paper.yaml", "paper-zero-error.yaml"})
+    fs::copy_file(kScenarios + "/" + f, dir / "scenarios" / f);
+  auto derived = [&](const char* from, const char* to, const std::string& a, const std::string& b) {
+    std::string text = slurp(kScenarios + "/" + from);
+    const auto name = text.find("\nname: ");
+    text.replace(name + 7, text.find('\n', name + 1) - name - 7, fs::path(to).stem().string());
+    text.replace(text.find(a), a.size(), b);
+    std::ofstream(dir / "scenarios" / to) << text;
+  };
+  // A stand-in comparison run (the paper's controller with a small sigma) and a controller type
+  // this build does not know.
+  derived("paper-zero-error.yaml", "compare-dcal.yaml", "sigma: 6620", "sigma: 100");
+  derived("paper.yaml", "compare-slotine-li.yaml", "type: bounded_adaptive_ofb", "type: no_such_controller");
+  ASSERT_EQ(shell(std::string(ARMCTL_BINARY) + " reproduce --quick --no-figures --quiet --scenarios " +
+                  (dir / "scenarios").string() + " --out " + (dir / "out").string() + " > /dev/null"),
+            0);
+  const std::string report = slurp(dir / "out/report.md");
+  bool c4 = false, c4s = false;
+  for (const auto& r : claim_rows(report)) {
+    if (r[0] == " C4 ") {
+      c4 = true;
+      EXPECT_EQ(r[5].find("not evaluated"), std::string::npos) << r[5];
+      EXPECT_NE(r[2].find("paper-zero-error.yaml vs compare-dcal.yaml"), std::string::npos)
+          << "compared from the same initial state: " << r[2];
+    }
+    if (r[0] == " C4s ") {
+      c4s = true;
+      EXPECT_NE(r[5].find("not evaluated"), std::string::npos);
+      EXPECT_NE(r[6].find("could not be loaded"), std::string::npos) << r[6];
+    }
+  }
+  EXPECT_TRUE(c4 && c4s);
+  EXPECT_TRUE(fs::exists(dir / "out/runs/compare-dcal/log.csv"));
+}

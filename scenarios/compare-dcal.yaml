@@ -1,7 +1,7 @@
 # Comparison controller of the paper's Section 8: filter-based DCAL adaptive output feedback
 # (Burg, Dawson & Vedagarbha 1997 / Zhang et al. 2000 family; not Zhang et al.'s exact global law).
 # Same arm, trajectory, limits and initial state as scenarios/paper.yaml.
-# Gains: bandwidth-matched at wc = 30 rad/s (docs/reproduction-compare.md, scripts/compare_sweep.sh).
+# Gains: bandwidth-matched at wc = 30 rad/s (docs/reproduction.md, scripts/compare_sweep.sh).
 name: compare-dcal
 description: DCAL output feedback on the paper's case study (paper.yaml's arm, trajectory, limits, q(0))
 robot:

@@ -1,6 +1,6 @@
 # The paper's controller on its case study (scenarios/paper.yaml) with sigma lowered so that joint 2's
 # linearised loop has natural frequency wc = 30 rad/s: sigma = M22 wc^2 / Kp2 = 1.6667 * 900 / 240.
-# (The printed sigma = 6620 corresponds to wc ~ 976 rad/s.) docs/reproduction-compare.md.
+# (The printed sigma = 6620 corresponds to wc ~ 976 rad/s.) docs/reproduction.md.
 name: compare-paper-w30
 description: the paper's controller, bandwidth-matched (sigma = 6.25), paper.yaml's arm, trajectory, limits, q(0)
 robot:

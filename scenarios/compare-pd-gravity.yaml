@@ -1,7 +1,7 @@
 # PD with exact gravity compensation from position and a dirty-derivative velocity: the simplest
 # non-adaptive baseline (knows G exactly, no feedforward of M qd'' + Vm qd').
 # Same arm, trajectory, limits and initial state as scenarios/paper.yaml.
-# Gains: bandwidth-matched at wc = 30 rad/s (docs/reproduction-compare.md, scripts/compare_sweep.sh).
+# Gains: bandwidth-matched at wc = 30 rad/s (docs/reproduction.md, scripts/compare_sweep.sh).
 name: compare-pd-gravity
 description: PD + exact gravity compensation, filtered velocity, on the paper's case study
 robot:

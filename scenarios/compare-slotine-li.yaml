@@ -1,7 +1,7 @@
 # Slotine & Li 1987 adaptive control with MEASURED joint velocity (a tachometer): the reference
 # an output-feedback law is measured against, not an output-feedback law itself.
 # Same arm, trajectory, limits and initial state as scenarios/paper.yaml.
-# Gains: bandwidth-matched at wc = 30 rad/s (docs/reproduction-compare.md, scripts/compare_sweep.sh).
+# Gains: bandwidth-matched at wc = 30 rad/s (docs/reproduction.md, scripts/compare_sweep.sh).
 name: compare-slotine-li
 description: Slotine-Li with measured velocity (not output feedback) on the paper's case study
 robot:

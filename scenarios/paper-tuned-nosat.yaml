@@ -3,7 +3,7 @@
 # torque within +-150 / +-35 N m at every logged instant, so the saturation (16) never acts. Produced by
 #   nice armctl tune scenarios/paper-tune.yaml --out runs/paper-tune-nosat --budget-s 180 --threads 2 \
 #     --seed 1 --set tuning.allow_saturation=false --set controller.<key>=<value of paper-tuned-robust.yaml>
-# (1199 trials, best trial 321; see docs/reproduction-tune.md). Run with: armctl run scenarios/paper-tuned-nosat.yaml
+# (1199 trials, best trial 321; see docs/reproduction.md). Run with: armctl run scenarios/paper-tuned-nosat.yaml
 name: paper-tuned-nosat
 description: Aboud, Section 7, stated initial state, gains tuned by armctl tune without saturation (envelope 0.001 rad after 6 s)
 robot:

@@ -3,7 +3,7 @@
 # 4 arms with m1, m2, lc1, lc2, I1, I2 each scaled by a seeded U(0.9, 1.1). Produced by
 #   nice armctl tune scenarios/paper-tune.yaml --out runs/paper-tune-robust --budget-s 600 --threads 2 \
 #     --seed 1 --robust 4 --set controller.<key>=<value of scenarios/paper-tuned.yaml> (all free keys)
-# (497 trials, best trial 295; see docs/reproduction-tune.md). Run with: armctl run scenarios/paper-tuned-robust.yaml
+# (497 trials, best trial 295; see docs/reproduction.md). Run with: armctl run scenarios/paper-tuned-robust.yaml
 name: paper-tuned-robust
 description: Aboud, Section 7, stated initial state, gains tuned by armctl tune --robust 4 (envelope 0.001 rad after 6 s)
 robot:

@@ -3,7 +3,7 @@
 # after 6 s. Produced by
 #   nice armctl tune scenarios/paper-tune.yaml --out runs/paper-tune-sampled --budget-s 300 --threads 2 \
 #     --seed 1 --set simulation.mode=sampled
-# (13773 trials, best trial 7337; see docs/reproduction-tune.md). Also inside the envelope in continuous
+# (13773 trials, best trial 7337; see docs/reproduction.md). Also inside the envelope in continuous
 # mode. Run with: armctl run scenarios/paper-tuned-sampled.yaml
 name: paper-tuned-sampled
 description: Aboud, Section 7, stated initial state, gains tuned by armctl tune at 1 kHz sampled (envelope 0.001 rad after 6 s)

@@ -2,7 +2,7 @@
 # q(0) = (-90, 30) deg: Table I arm, the paper's trajectory and torque limits, its controller
 # (bounded_adaptive_ofb, closed-loop update law). Produced by
 #   nice armctl tune scenarios/paper-tune.yaml --out runs/paper-tune --budget-s 600 --threads 2 --seed 1
-# (2054 trials, best trial 1977; see docs/reproduction-tune.md). Run with: armctl run scenarios/paper-tuned.yaml
+# (2054 trials, best trial 1977; see docs/reproduction.md). Run with: armctl run scenarios/paper-tuned.yaml
 name: paper-tuned
 description: Aboud, Section 7, stated initial state, gains tuned by armctl tune (envelope 0.001 rad after 6 s)
 robot:

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Equal-effort gain sweep for the comparison of issue 3 (docs/reproduction-compare.md).
+# Equal-effort gain sweep for the comparison of issue 3 (docs/reproduction.md).
 # For each controller one scalar knob, the same kind of geometric grid, every other gain fixed;
 # the paper's Gamma and theta_hat0 = 0 for every adaptive law. Prints one line per run:
 #   controller knob initial  settle1 settle2  maxe1 maxe2  peak1 peak2  sat1 sat2  param_err
@@ -47,7 +47,7 @@ done
 fi
 
 # Bandwidth-matched gains: every joint's linearised small-error loop gets natural frequency wc,
-# with the nominal inertias m = (M11, M22) at qd(0) = (10, 1.6667) kg m^2 (docs/reproduction-compare.md).
+# with the nominal inertias m = (M11, M22) at qd(0) = (10, 1.6667) kg m^2 (docs/reproduction.md).
 m1=10 m2=1.6666666666666667
 g() { /usr/bin/python3 -c "import math; wc=$1; m=[$m1,$m2]; print($2)"; }
 for wc in 10 30 100; do

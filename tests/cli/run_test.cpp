@@ -8,25 +8,13 @@
 #include <nlohmann/json.hpp>
 
 #include "scenario_fixture.hpp"
+#include "test_support.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string out;
-};
-
-Result run_armctl(const std::string& args) {
-  const std::string cmd = std::string(ARMCTL_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, p)) out += buf;
-  const int status = pclose(p);
-  return {WEXITSTATUS(status), out};
-}
+using armctl::test::run_armctl;
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("armctl-cli-test-" + name);
@@ -40,8 +28,8 @@ TEST(CliRun, WritesLogAndSummary) {
   const auto dir = fresh_dir("ok");
   const auto r = run_armctl("run " + armctl::fixture::scenario_path("paper-zero-error.yaml") +
                         " --set simulation.duration=2 --out " + dir.string());
-  ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_NE(r.out.find("max|e|"), std::string::npos);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("max|e|"), std::string::npos);
   std::ifstream csv(dir / "log.csv");
   std::string header;
   std::getline(csv, header);
@@ -66,9 +54,9 @@ TEST(CliRun, BadInputExitsTwoWithOneClearMessage) {
   const auto dir = fresh_dir("bad");
   const auto r = run_armctl("run " + armctl::fixture::scenario_path("paper.yaml") +
                         " --set controller.Kpp=[1,1] --out " + dir.string());
-  EXPECT_EQ(r.code, 2) << r.out;
-  EXPECT_NE(r.out.find("paper.yaml: controller.Kpp: unknown key (did you mean 'Kp'?)"), std::string::npos)
-      << r.out;
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("paper.yaml: controller.Kpp: unknown key (did you mean 'Kp'?)"), std::string::npos)
+      << r.output;
   EXPECT_FALSE(fs::exists(dir / "log.csv"));
   EXPECT_EQ(run_armctl("run /nonexistent.yaml").code, 2);
   EXPECT_EQ(run_armctl("run").code, 2);
@@ -79,8 +67,8 @@ TEST(CliRun, DivergedRunExitsThreeAndKeepsTheLog) {
   const auto dir = fresh_dir("diverged");
   const auto r = run_armctl("run " + armctl::fixture::scenario_path("paper.yaml") +
                         " --set simulation.max_qdot=0.5 --out " + dir.string());
-  EXPECT_EQ(r.code, 3) << r.out;
-  EXPECT_NE(r.out.find("diverged"), std::string::npos);
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("diverged"), std::string::npos);
   std::ifstream js(dir / "summary.json");
   const auto j = nlohmann::json::parse(js);
   EXPECT_EQ(j["status"], "diverged");

@@ -1,5 +1,6 @@
 #pragma once
 // Small helpers shared by test files: read a file, run a shell command, scratch directories.
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -23,6 +24,21 @@ inline std::string slurp(const std::filesystem::path& p) {
 inline int shell(const std::string& cmd) {
   const int rc = std::system(cmd.c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+// Runs the armctl binary under test with `args` (stderr merged into the output).
+struct CliResult {
+  int code;  // exit code, -1 if it did not exit normally
+  std::string output;
+};
+inline CliResult run_armctl(const std::string& args) {
+  const std::string cmd = std::string(ARMCTL_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (p && std::fgets(buf, sizeof buf, p)) out += buf;
+  const int status = p ? pclose(p) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
 // A scratch directory name under /tmp, unique per process (several build trees may run their

@@ -11,6 +11,7 @@
 #include "armctl/error.hpp"
 #include "armctl/io/run.hpp"
 #include "armctl/io/scenario.hpp"
+#include "test_support.hpp"
 #include "armctl/tuning/constraints.hpp"
 #include "armctl/tuning/evaluate.hpp"
 #include "armctl/tuning/spec.hpp"
@@ -23,20 +24,8 @@ namespace {
 const std::string kSmall = std::string(ARMCTL_SOURCE_DIR) + "/tests/tuning/small-tune.yaml";
 const std::string kPaper = std::string(ARMCTL_SOURCE_DIR) + "/scenarios/paper-tune.yaml";
 
-struct Cli {
-  int code;
-  std::string output;
-};
-
-Cli run_cli(const std::string& args) {
-  const std::string cmd = std::string(ARMCTL_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, p)) out += buf;
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using Cli = test::CliResult;
+Cli run_cli(const std::string& args) { return test::run_armctl(args); }
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path);

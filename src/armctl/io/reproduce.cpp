@@ -23,12 +23,18 @@ const std::vector<ReproScenario>& reproduction_scenarios() {
        true, ""},
       {"paper-zero-error.yaml", "proposed", "the same, started on the trajectory: q(0) = qd(0)", true, ""},
       {"paper-tuned.yaml", "proposed", "the paper's controller with gains from `armctl tune`", false,
-       "written by `armctl tune` (tuning issue), not on this branch yet"},
+       "written by `armctl tune`"},
+      {"paper-tuned-nosat.yaml", "proposed",
+       "the paper's controller tuned with `allow_saturation: false` (commanded torque within the limits)",
+       false, "written by `armctl tune`"},
+      {"paper-tuned-sampled.yaml", "proposed",
+       "the paper's controller tuned as a digital loop at 1 kHz (sampled mode)", false,
+       "written by `armctl tune`"},
       {"compare-dcal.yaml", "comparison",
        "filter-based DCAL output feedback (Burg et al. 1997 / Zhang et al. 2000 family), the paper's comparison",
-       false, "the dcal_ofb controller and `armctl compare` land on another branch"},
+       false, "the dcal_ofb comparison scenario"},
       {"compare-slotine-li.yaml", "comparison", "Slotine-Li adaptive controller, an extra reference", false,
-       "the slotine_li controller lands on another branch"},
+       "the slotine_li comparison scenario"},
   };
   return list;
 }
@@ -108,7 +114,11 @@ struct Proposed {
   const char* file;
   const char* suffix;
 };
-constexpr Proposed kProposed[] = {{"paper.yaml", ""}, {"paper-zero-error.yaml", "z"}, {"paper-tuned.yaml", "t"}};
+constexpr Proposed kProposed[] = {{"paper.yaml", ""},
+                                  {"paper-zero-error.yaml", "z"},
+                                  {"paper-tuned.yaml", "t"},
+                                  {"paper-tuned-nosat.yaml", "n"},
+                                  {"paper-tuned-sampled.yaml", "d"}};
 
 std::string tau_max_text(const Vec& tau_max) {
   return per_joint(static_cast<int>(tau_max.size()), [&](int i) { return fmt::format("{:g}", tau_max[i]); });

@@ -59,6 +59,17 @@ TEST(CliRun, BadInputExitsTwoWithOneClearMessage) {
       << r.output;
   EXPECT_FALSE(fs::exists(dir / "log.csv"));
   EXPECT_EQ(run_armctl("run /nonexistent.yaml").code, 2);
+  // --out naming an existing file: exit 2, the file is left as it was.
+  fs::create_directories(dir);
+  { std::ofstream(dir / "a-file") << "keep"; }
+  const auto f = run_armctl("run " + armctl::fixture::scenario_path("paper-zero-error.yaml") +
+                            " --set simulation.duration=1 --out " + (dir / "a-file").string());
+  EXPECT_EQ(f.code, 2) << f.output;
+  EXPECT_NE(f.output.find("exists and is not a directory"), std::string::npos) << f.output;
+  std::ifstream kept(dir / "a-file");
+  std::string content;
+  kept >> content;
+  EXPECT_EQ(content, "keep");
   EXPECT_EQ(run_armctl("run").code, 2);
   EXPECT_EQ(run_armctl("frobnicate").code, 2);
 }

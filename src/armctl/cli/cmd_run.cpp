@@ -4,6 +4,7 @@
 #include "armctl/cli/command.hpp"
 #include "armctl/error.hpp"
 #include "armctl/io/check.hpp"
+#include "armctl/io/files.hpp"
 #include "armctl/io/run.hpp"
 #include "armctl/io/scenario.hpp"
 
@@ -30,6 +31,7 @@ Registration reg{"run", "Simulate one scenario; writes log.csv and summary.json"
       std::cerr << "armctl: warning: outside the paper's guarantees, fails " << failed
                 << " (see armctl check)\n";
     const std::string out = a->out.empty() ? "runs/" + sc.name : a->out;
+    io::ensure_directory(out);  // fail on a bad --out before spending the simulation
     const io::RunResult run = io::run_scenario(sc);
     io::write_run_dir(out, sc, run);
     if (!a->quiet || run.log.status != simulation::Status::ok)

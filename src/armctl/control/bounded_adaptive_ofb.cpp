@@ -1,5 +1,6 @@
 #include "armctl/control/bounded_adaptive_ofb.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace armctl::control {
@@ -38,25 +39,37 @@ void BoundedAdaptiveOFB::law(double t, const Vec& q, const Vec& /*qdot: never us
                              const StateVec& s, Vec& tau_cmd, StateVec& s_dot) const {
   trajectory::Desired d;
   desired_->evaluate(t, d);
-  const Vec e = d.q - q;
-  const Vec vartheta = s.head(n_) + k_.B.cwiseProduct(e);                  // (12)
   Regressor Yd, Yd_dot;
   model_->Y_and_Y_dot(d.q, d.qdot, d.qddot, d.qdddot, Yd, Yd_dot);
-  // lazyProduct: coefficient-wise products, no GEMV dispatch for these tiny sizes.
-  const ParamVec theta_hat =
-      k_.theta_hat0 + k_.Gamma.cwiseProduct(Yd.transpose().lazyProduct(e) + s.segment(n_, r_));  // (13)
-  const Vec tanh_vartheta = tanh_of(vartheta);
-  const Vec tanh_sigma_e = tanh_of(k_.sigma * e);
-
-  tau_cmd = Yd.lazyProduct(theta_hat) + k_.Kv.cwiseProduct(tanh_vartheta) +
-            k_.Kp.cwiseProduct(tanh_sigma_e);                                 // (10)
-
+  // Plain loops over the (tiny) joint and parameter counts: Eigen's dynamic-size expression
+  // machinery costs more than the arithmetic here.
+  double e[kMaxDof], tanh_vartheta[kMaxDof], tanh_sigma_e[kMaxDof];
+  for (int i = 0; i < n_; ++i) {
+    e[i] = d.q(i) - q(i);
+    tanh_vartheta[i] = std::tanh(s(i) + k_.B(i) * e[i]);  // (12)
+    tanh_sigma_e[i] = std::tanh(k_.sigma * e[i]);
+  }
+  const bool closed_loop = k_.update_law == UpdateLaw::closed_loop;
+  double theta_hat[kMaxParams];
   s_dot.resize(n_ + r_);
-  s_dot.head(n_) = -k_.A.cwiseProduct(tanh_vartheta);                         // (11)
-  Vec drive = tanh_sigma_e;
-  if (k_.update_law == UpdateLaw::closed_loop) drive -= tanh_vartheta;       // (15), (28)
-  s_dot.segment(n_, r_) =
-      k_.xi * Yd.transpose().lazyProduct(drive) - Yd_dot.transpose().lazyProduct(e);
+  for (int j = 0; j < r_; ++j) {
+    double Yte = 0, Ydte = 0, Ytdrive = 0;
+    for (int i = 0; i < n_; ++i) {
+      Yte += Yd(i, j) * e[i];
+      Ydte += Yd_dot(i, j) * e[i];
+      Ytdrive += Yd(i, j) * (closed_loop ? tanh_sigma_e[i] - tanh_vartheta[i]  // (15), (28)
+                                         : tanh_sigma_e[i]);
+    }
+    theta_hat[j] = k_.theta_hat0(j) + k_.Gamma(j) * (Yte + s(n_ + j));  // (13)
+    s_dot(n_ + j) = k_.xi * Ytdrive - Ydte;
+  }
+  tau_cmd.resize(n_);
+  for (int i = 0; i < n_; ++i) {
+    double Ytheta = 0;
+    for (int j = 0; j < r_; ++j) Ytheta += Yd(i, j) * theta_hat[j];
+    tau_cmd(i) = Ytheta + k_.Kv(i) * tanh_vartheta[i] + k_.Kp(i) * tanh_sigma_e[i];  // (10)
+    s_dot(i) = -k_.A(i) * tanh_vartheta[i];                                            // (11)
+  }
 }
 
 void BoundedAdaptiveOFB::signals(double t, const Vec& q, const StateVec& s,

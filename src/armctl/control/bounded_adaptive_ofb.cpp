@@ -6,19 +6,12 @@
 namespace armctl::control {
 
 BoundedAdaptiveOFB::BoundedAdaptiveOFB(std::shared_ptr<const model::Manipulator> model,
-                                       std::shared_ptr<const trajectory::Trajectory> desired,
-                                       BoundedAdaptiveOFBGains gains, Vec tau_max)
-    : Controller(std::move(tau_max)),
-      model_(std::move(model)),
-      desired_(std::move(desired)),
-      k_(std::move(gains)),
-      n_(model_->dof()),
-      r_(model_->num_params()) {
-  if (desired_->dof() != n_ || k_.Kp.size() != n_ || k_.Kv.size() != n_ || k_.A.size() != n_ ||
-      k_.B.size() != n_ || this->tau_max().size() != n_)
-    throw std::invalid_argument("BoundedAdaptiveOFB: per-joint sizes differ from the arm's dof");
-  if (k_.Gamma.size() != r_ || k_.theta_hat0.size() != r_)
-    throw std::invalid_argument("BoundedAdaptiveOFB: Gamma/theta_hat0 size differs from r");
+                                       std::shared_ptr<const trajectory::Trajectory> desired, BoundedAdaptiveOFBGains gains,
+                                       Vec tau_max)
+    : TrackingController("BoundedAdaptiveOFB", std::move(model), std::move(desired), std::move(tau_max)),
+      k_(std::move(gains)) {
+  require_per_joint({k_.Kp.size(), k_.Kv.size(), k_.A.size(), k_.B.size()});
+  require_per_parameter({k_.Gamma.size(), k_.theta_hat0.size()});
 }
 
 std::vector<Channel> BoundedAdaptiveOFB::channels() const {

@@ -12,7 +12,7 @@
 // d/dt theta_hat = Gamma [ Yd^T e' + xi Yd^T (...) ].  Internal state s = [x; z].
 #include <memory>
 
-#include "armctl/control/controller.hpp"
+#include "armctl/control/tracking_controller.hpp"
 #include "armctl/model/manipulator.hpp"
 #include "armctl/trajectory/trajectory.hpp"
 
@@ -29,14 +29,13 @@ struct BoundedAdaptiveOFBGains {
   ParamVec theta_hat0;   // theta_hat(0)
 };
 
-class BoundedAdaptiveOFB final : public Controller {
+class BoundedAdaptiveOFB final : public TrackingController {
  public:
   BoundedAdaptiveOFB(std::shared_ptr<const model::Manipulator> model,
                      std::shared_ptr<const trajectory::Trajectory> desired,
                      BoundedAdaptiveOFBGains gains, Vec tau_max);
 
   std::string type() const override { return "bounded_adaptive_ofb"; }
-  int dof() const override { return n_; }
   int state_size() const override { return n_ + r_; }
   std::vector<Channel> channels() const override;
 
@@ -48,10 +47,7 @@ class BoundedAdaptiveOFB final : public Controller {
   const BoundedAdaptiveOFBGains& gains() const { return k_; }
 
  private:
-  std::shared_ptr<const model::Manipulator> model_;
-  std::shared_ptr<const trajectory::Trajectory> desired_;
   BoundedAdaptiveOFBGains k_;
-  int n_, r_;
 };
 
 }  // namespace armctl::control

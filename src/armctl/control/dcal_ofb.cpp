@@ -7,16 +7,10 @@ namespace armctl::control {
 DcalOFB::DcalOFB(std::shared_ptr<const model::Manipulator> model,
                  std::shared_ptr<const trajectory::Trajectory> desired, DcalOFBGains gains,
                  Vec tau_max)
-    : Controller(std::move(tau_max)),
-      model_(std::move(model)),
-      desired_(std::move(desired)),
-      k_(std::move(gains)),
-      n_(model_->dof()),
-      r_(model_->num_params()) {
-  if (desired_->dof() != n_ || k_.k.size() != n_ || this->tau_max().size() != n_)
-    throw std::invalid_argument("DcalOFB: per-joint sizes differ from the arm's dof");
-  if (k_.Gamma.size() != r_ || k_.theta_hat0.size() != r_)
-    throw std::invalid_argument("DcalOFB: Gamma/theta_hat0 size differs from r");
+    : TrackingController("DcalOFB", std::move(model), std::move(desired), std::move(tau_max)),
+      k_(std::move(gains)) {
+  require_per_joint({k_.k.size()});
+  require_per_parameter({k_.Gamma.size(), k_.theta_hat0.size()});
 }
 
 std::vector<Channel> DcalOFB::channels() const { return {{"theta_hat", r_}, {"e_f", n_}}; }

@@ -16,7 +16,7 @@
 // Closed loop, Lyapunov argument and its limits: docs/controllers.md.  State s = [p; z].
 #include <memory>
 
-#include "armctl/control/controller.hpp"
+#include "armctl/control/tracking_controller.hpp"
 #include "armctl/model/manipulator.hpp"
 #include "armctl/trajectory/trajectory.hpp"
 
@@ -28,13 +28,12 @@ struct DcalOFBGains {
   ParamVec theta_hat0;  // theta_hat(0)
 };
 
-class DcalOFB final : public Controller {
+class DcalOFB final : public TrackingController {
  public:
   DcalOFB(std::shared_ptr<const model::Manipulator> model,
           std::shared_ptr<const trajectory::Trajectory> desired, DcalOFBGains gains, Vec tau_max);
 
   std::string type() const override { return "dcal_ofb"; }
-  int dof() const override { return n_; }
   int state_size() const override { return n_ + r_; }
   std::vector<Channel> channels() const override;  // theta_hat, e_f
 
@@ -52,10 +51,7 @@ class DcalOFB final : public Controller {
   const DcalOFBGains& gains() const { return k_; }
 
  private:
-  std::shared_ptr<const model::Manipulator> model_;
-  std::shared_ptr<const trajectory::Trajectory> desired_;
   DcalOFBGains k_;
-  int n_, r_;
 };
 
 }  // namespace armctl::control

@@ -7,14 +7,9 @@ namespace armctl::control {
 PdGravity::PdGravity(std::shared_ptr<const model::Manipulator> model,
                      std::shared_ptr<const trajectory::Trajectory> desired, PdGravityGains gains,
                      Vec tau_max)
-    : Controller(std::move(tau_max)),
-      model_(std::move(model)),
-      desired_(std::move(desired)),
-      k_(std::move(gains)),
-      n_(model_->dof()) {
-  if (desired_->dof() != n_ || k_.Kp.size() != n_ || k_.Kd.size() != n_ || k_.b.size() != n_ ||
-      this->tau_max().size() != n_)
-    throw std::invalid_argument("PdGravity: per-joint sizes differ from the arm's dof");
+    : TrackingController("PdGravity", std::move(model), std::move(desired), std::move(tau_max)),
+      k_(std::move(gains)) {
+  require_per_joint({k_.Kp.size(), k_.Kd.size(), k_.b.size()});
 }
 
 std::vector<Channel> PdGravity::channels() const { return {{"edot_f", n_}}; }

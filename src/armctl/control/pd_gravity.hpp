@@ -10,7 +10,7 @@
 // unsaturated; Kelly 1997 for the filtered-velocity version). docs/controllers.md.  State = w.
 #include <memory>
 
-#include "armctl/control/controller.hpp"
+#include "armctl/control/tracking_controller.hpp"
 #include "armctl/model/manipulator.hpp"
 #include "armctl/trajectory/trajectory.hpp"
 
@@ -21,14 +21,13 @@ struct PdGravityGains {
   Vec b;       // dirty-derivative bandwidth, rad/s, > 0
 };
 
-class PdGravity final : public Controller {
+class PdGravity final : public TrackingController {
  public:
   PdGravity(std::shared_ptr<const model::Manipulator> model,
             std::shared_ptr<const trajectory::Trajectory> desired, PdGravityGains gains,
             Vec tau_max);
 
   std::string type() const override { return "pd_gravity"; }
-  int dof() const override { return n_; }
   int state_size() const override { return n_; }
   std::vector<Channel> channels() const override;  // v (filtered e')
 
@@ -40,10 +39,7 @@ class PdGravity final : public Controller {
   const PdGravityGains& gains() const { return k_; }
 
  private:
-  std::shared_ptr<const model::Manipulator> model_;
-  std::shared_ptr<const trajectory::Trajectory> desired_;
   PdGravityGains k_;
-  int n_;
 };
 
 }  // namespace armctl::control

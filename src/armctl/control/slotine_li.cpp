@@ -7,17 +7,10 @@ namespace armctl::control {
 SlotineLi::SlotineLi(std::shared_ptr<const model::Manipulator> model,
                      std::shared_ptr<const trajectory::Trajectory> desired, SlotineLiGains gains,
                      Vec tau_max)
-    : Controller(std::move(tau_max)),
-      model_(std::move(model)),
-      desired_(std::move(desired)),
-      k_(std::move(gains)),
-      n_(model_->dof()),
-      r_(model_->num_params()) {
-  if (desired_->dof() != n_ || k_.Lambda.size() != n_ || k_.Kd.size() != n_ ||
-      this->tau_max().size() != n_)
-    throw std::invalid_argument("SlotineLi: per-joint sizes differ from the arm's dof");
-  if (k_.Gamma.size() != r_ || k_.theta_hat0.size() != r_)
-    throw std::invalid_argument("SlotineLi: Gamma/theta_hat0 size differs from r");
+    : TrackingController("SlotineLi", std::move(model), std::move(desired), std::move(tau_max)),
+      k_(std::move(gains)) {
+  require_per_joint({k_.Lambda.size(), k_.Kd.size()});
+  require_per_parameter({k_.Gamma.size(), k_.theta_hat0.size()});
 }
 
 std::vector<Channel> SlotineLi::channels() const { return {{"theta_hat", r_}}; }

@@ -12,7 +12,7 @@
 // while the torque is not saturated. Details: docs/controllers.md.  State = theta_hat.
 #include <memory>
 
-#include "armctl/control/controller.hpp"
+#include "armctl/control/tracking_controller.hpp"
 #include "armctl/model/manipulator.hpp"
 #include "armctl/trajectory/trajectory.hpp"
 
@@ -24,14 +24,13 @@ struct SlotineLiGains {
   ParamVec theta_hat0;  // theta_hat(0)
 };
 
-class SlotineLi final : public Controller {
+class SlotineLi final : public TrackingController {
  public:
   SlotineLi(std::shared_ptr<const model::Manipulator> model,
             std::shared_ptr<const trajectory::Trajectory> desired, SlotineLiGains gains,
             Vec tau_max);
 
   std::string type() const override { return "slotine_li"; }
-  int dof() const override { return n_; }
   int state_size() const override { return r_; }
   bool needs_velocity() const override { return true; }
   std::vector<Channel> channels() const override;  // theta_hat
@@ -44,10 +43,7 @@ class SlotineLi final : public Controller {
   const SlotineLiGains& gains() const { return k_; }
 
  private:
-  std::shared_ptr<const model::Manipulator> model_;
-  std::shared_ptr<const trajectory::Trajectory> desired_;
   SlotineLiGains k_;
-  int n_, r_;
 };
 
 }  // namespace armctl::control

@@ -24,8 +24,7 @@ Registration reg{"check", "Check the paper's admissibility conditions (16)-(19) 
   auto a = std::make_shared<CheckArgs>();
   sub.add_option("scenario", a->scenario, "scenario file (YAML)")->required();
   sub.add_option("--json", a->json, "also write the report as JSON to FILE");
-  sub.add_option("--set", a->set, "override a scenario key, e.g. --set controller.sigma=100")
-      ->allow_extra_args(false);
+  add_set_option(sub, a->set);
   sub.add_option("--d", a->d, "bound d > 0 on |vartheta_i| of the region of (19) (default 1)");
   sub.add_flag("--quiet", a->quiet, "print nothing; the exit code tells");
   return Action([a] {

@@ -54,8 +54,7 @@ Registration reg{
                    "compare even if robot, trajectory, limits, initial state or settling window differ");
       sub.add_option("--jobs", a->jobs, "runs at once (wall times then include contention)")
           ->check(CLI::Range(1, 64));
-      sub.add_option("--set", a->set, "override a key in every scenario, e.g. --set initial.q_deg=[-90,-90]")
-          ->allow_extra_args(false);
+      add_set_option(sub, a->set, "initial.q_deg=[-90,-90] (applied to every scenario)");
       sub.add_flag("--quiet", a->quiet, "print nothing on success");
       return Action([a] {
         std::vector<io::Scenario> scs;

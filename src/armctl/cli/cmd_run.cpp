@@ -21,8 +21,7 @@ Registration reg{"run", "Simulate one scenario; writes log.csv and summary.json"
   auto a = std::make_shared<RunArgs>();
   sub.add_option("scenario", a->scenario, "scenario file (YAML)")->required();
   sub.add_option("--out", a->out, "output directory (default: runs/<scenario name>)");
-  sub.add_option("--set", a->set, "override a scenario key, e.g. --set controller.sigma=100")
-      ->allow_extra_args(false);
+  add_set_option(sub, a->set);
   sub.add_flag("--quiet", a->quiet, "print nothing on success");
   return Action([a] {
     const io::Scenario sc = io::load_scenario(a->scenario, a->set);

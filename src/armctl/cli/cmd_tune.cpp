@@ -46,8 +46,7 @@ Registration reg{"tune", "Tune controller parameters to meet an error envelope; 
       ->check(CLI::NonNegativeNumber);
   sub.add_option("--robust", a->robust, "score each trial on the worst of N perturbed arms (tuning.robust)")
       ->check(CLI::NonNegativeNumber);
-  sub.add_option("--set", a->set, "override a scenario key, e.g. --set tuning.envelope.points=[[5,0.002]]")
-      ->allow_extra_args(false);
+  add_set_option(sub, a->set, "tuning.envelope.points=[[5,0.002]]");
   sub.add_flag("--quiet", a->quiet, "no progress line");
   return Action([a] {
     const io::Scenario sc = io::load_scenario(a->scenario, a->set);

@@ -19,6 +19,13 @@ struct Command {
 
 std::vector<Command>& registry();
 
+// The `--set key.path=value` option every scenario-reading command takes (repeatable).
+inline void add_set_option(CLI::App& sub, std::vector<std::string>& set,
+                           const std::string& example = "controller.sigma=100") {
+  sub.add_option("--set", set, "override a scenario key, e.g. --set " + example)
+      ->allow_extra_args(false);
+}
+
 struct Registration {
   Registration(std::string name, std::string description, Setup setup) {
     registry().push_back({std::move(name), std::move(description), std::move(setup)});

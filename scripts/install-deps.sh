@@ -3,6 +3,7 @@
 # packages already present are skipped, so a second call does no network work.
 set -euo pipefail
 
+# python3: only scripts/compare_sweep.sh (tables of docs/reproduction.md) uses it.
 packages=(
   build-essential cmake pkg-config git ccache
   libeigen3-dev libboost-dev libsundials-dev libnlopt-cxx-dev
@@ -10,6 +11,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   libmujoco-dev liborocos-kdl-dev
   gnuplot-nox
+  python3
 )
 
 missing=()

@@ -53,9 +53,8 @@ TEST(Metrics, KnownSettlingPeaksAndSaturation) {
 
 TEST(Metrics, NeverSettlingJointHasNoSettlingTime) {
   analysis::MetricsOptions o;
-  o.settle_band = 1e-4;  // e1 ends at 0.01 e^-10 = 4.5e-7 but e2 ... set tighter band for e1 only
   auto log = synthetic_log();
-  o.settle_band = 1e-7;  // e1(10) = 4.5e-7 > 1e-7: never settles
+  o.settle_band = 1e-7;  // e1(10) = 0.01 e^-10 = 4.5e-7 > 1e-7: joint 1 never settles
   const auto m = analysis::compute_metrics(log, o);
   EXPECT_FALSE(m.joints[0].settling_time.has_value());
   EXPECT_FALSE(m.within_band_after);

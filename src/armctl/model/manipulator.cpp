@@ -129,4 +129,14 @@ std::shared_ptr<const Manipulator> Manipulator::with_physical_parameters(
   throw InputError("", "robot type " + type() + " lists no physical parameters to change");
 }
 
+std::vector<std::string> Manipulator::joint_names() const {
+  std::vector<std::string> names;
+  for (int i = 1; i <= dof(); ++i) names.push_back("joint" + std::to_string(i));
+  return names;
+}
+
+std::shared_ptr<const Manipulator> Manipulator::with_payload(const Payload&) const {
+  throw InputError("", "robot type " + type() + " cannot carry a payload");
+}
+
 }  // namespace armctl::model

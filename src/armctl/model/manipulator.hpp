@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "armctl/model/payload.hpp"
 #include "armctl/types.hpp"
 
 namespace armctl::model {
@@ -30,6 +31,8 @@ class Manipulator {
   virtual std::vector<std::string> param_names() const = 0;
   virtual const Vec& Fd() const = 0;          // diagonal of viscous friction
   virtual const ParamVec& theta() const = 0;  // true parameters
+  // Joint names in order, as a plant or a robot driver names them; the default is joint1..jointN.
+  virtual std::vector<std::string> joint_names() const;
 
   // A workspace for the forms below; the default is an empty ManipulatorData.
   virtual std::unique_ptr<ManipulatorData> make_data() const;
@@ -93,6 +96,9 @@ class Manipulator {
   // InputError if they are invalid (wrong count, not finite, a mass not positive ...).
   virtual std::shared_ptr<const Manipulator> with_physical_parameters(
       const std::vector<double>& values) const;
+  // The same arm carrying `payload` rigidly on link `payload.link` (the plant's payload change);
+  // throws InputError when this arm type cannot carry one or the payload is not physical.
+  virtual std::shared_ptr<const Manipulator> with_payload(const Payload& payload) const;
 };
 
 }  // namespace armctl::model

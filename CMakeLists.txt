@@ -33,6 +33,18 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(TBB REQUIRED)
 find_package(Threads REQUIRED)
+# The MuJoCo plant (simulation/plant_mujoco.cpp) and the cross-check tests.
+find_package(mujoco REQUIRED CONFIG)
+# Debian's libmujoco-dev 2.2.2 exports /usr/include/libqhull_r/ (a libqhull-dev path; not a declared
+# dependency, and MuJoCo's public headers do not include it): drop include dirs that do not exist.
+get_target_property(_mujoco_inc mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+set(_mujoco_inc_existing "")
+foreach(_dir IN LISTS _mujoco_inc)
+  if(EXISTS "${_dir}")
+    list(APPEND _mujoco_inc_existing "${_dir}")
+  endif()
+endforeach()
+set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mujoco_inc_existing}")
 include(GNUInstallDirs)
 
 # Version and git revision, baked into every summary.json.
@@ -68,7 +80,7 @@ target_link_libraries(armctl_core
   PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
   PRIVATE Boost::headers
           SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
-          NLopt::nlopt fmt::fmt TBB::tbb Threads::Threads)
+          NLopt::nlopt fmt::fmt TBB::tbb Threads::Threads mujoco::mujoco)
 
 # The command line: one file per subcommand, registered statically.
 file(GLOB ARMCTL_CLI_SOURCES CONFIGURE_DEPENDS src/armctl/cli/*.cpp)

@@ -19,6 +19,8 @@ install(FILES ${PROJECT_BINARY_DIR}/generated/armctl/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/armctl)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/armctl/scenarios
         FILES_MATCHING PATTERN "*.yaml")
+# The plant models the scenarios name (plant.model: ../models/...).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/armctl/models)
 install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/armctl)
 
 install(EXPORT armctlTargets NAMESPACE armctl:: DESTINATION ${ARMCTL_INSTALL_CMAKEDIR})

@@ -30,6 +30,23 @@ const std::vector<ReproScenario>& reproduction_scenarios() {
        false, "the dcal_ofb comparison scenario"},
       {"compare-slotine-li.yaml", "comparison", "Slotine-Li adaptive controller, an extra reference", false,
        "the slotine_li comparison scenario"},
+      {"paper-tuned-mujoco.yaml", "cross-engine",
+       "paper-tuned-sampled with MuJoCo 2.2 as the simulated arm (same arm, RK4, 10 substeps)", false,
+       "the MuJoCo plant scenario"},
+      {"mismatch-payload.yaml", "mismatch", "1 kg payload (20 % of m2) at the tip from t = 8 s, adaptation on",
+       false, "a mismatch scenario"},
+      {"mismatch-payload-fixed.yaml", "mismatch",
+       "1 kg payload (20 % of m2) at the tip from t = 8 s, adaptation off (Gamma = 0, nominal theta_hat)",
+       false, "a mismatch scenario"},
+      {"mismatch-friction.yaml", "mismatch", "unmodelled friction (20 % of sup |G| at peak speed) from t = 8 s, adaptation on",
+       false, "a mismatch scenario"},
+      {"mismatch-friction-fixed.yaml", "mismatch",
+       "unmodelled friction (20 % of sup |G| at peak speed) from t = 8 s, adaptation off", false,
+       "a mismatch scenario"},
+      {"mismatch-disturbance.yaml", "mismatch", "step disturbance of 10 % of tau_max from t = 8 s, adaptation on",
+       false, "a mismatch scenario"},
+      {"mismatch-disturbance-fixed.yaml", "mismatch",
+       "step disturbance of 10 % of tau_max from t = 8 s, adaptation off", false, "a mismatch scenario"},
   };
   return list;
 }

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "armctl/app/claims.hpp"
+#include "armctl/app/mismatch.hpp"
 #include "armctl/error.hpp"
 #include "armctl/io/enum_names.hpp"
 #include "armctl/io/files.hpp"
@@ -111,8 +112,9 @@ bool run_and_draw(const ReproduceOptions& o, ReproRun& r) {
 std::vector<Figure> compare_figures(const Reproduction& rep) {
   const ReproduceOptions& o = rep.options;
   std::vector<RunData> data;
-  for (const auto& r : rep.runs)
-    if (r.ran()) data.push_back(load_run_dir(out_path(o, r.run_dir)));
+  for (const auto& r : rep.runs)  // the paper's figures compare controllers, not plants
+    if (r.ran() && (r.spec.role == "proposed" || r.spec.role == "comparison"))
+      data.push_back(load_run_dir(out_path(o, r.run_dir)));
   if (data.size() < 2) return {};
   FigureOptions fo;
   fo.format = o.format;
@@ -237,6 +239,41 @@ std::string claims_section(const Reproduction& rep) {
   return s;
 }
 
+std::string number_list(const std::vector<double>& v) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += fmt::format("{}{:.4g}", i ? ", " : "", v[i]);
+  return v.empty() ? "-" : s;
+}
+
+// The mismatch runs: what the change of the plant did, joint by joint (app/mismatch.hpp).
+std::string mismatch_section(const Reproduction& rep) {
+  std::string rows;
+  for (const auto& r : rep.runs) {
+    if (!r.ran()) continue;
+    const auto m = measure_mismatch(*r.scenario, r.result.log);
+    if (!m) continue;
+    const int n = static_cast<int>(m->joints.size());
+    rows += fmt::format(
+        "| {} | {} | {:g} s | {} | {} | {} | {} | {} |\n", r.scenario->name, md(r.spec.what), m->t_change,
+        per_joint(n, [&](int i) { return fmt::format("{:.3g}", m->joints[i].error_before); }),
+        per_joint(n, [&](int i) { return fmt::format("{:.3g}", m->joints[i].peak_after); }),
+        per_joint(n, [&](int i) {
+          const auto& t = m->joints[i].reconverged;
+          return t ? fmt::format("{:.2f} s", *t) : std::string("not by the end");
+        }),
+        number_list(m->theta_hat_end), number_list(m->theta_plant));
+  }
+  if (rows.empty()) return "";
+  std::string s = "## Model mismatch\n\n";
+  s += "The plant changes at t_change while the controller keeps its nominal model. |e| before: max over "
+       "the 2 s before the change; peak after: max after it; back in band: time after the change from which "
+       "|e_i| stays within settle_band to the end of the run. Joint 1 / joint 2.\n\n";
+  s += "| scenario | change | t_change | max \\|e\\| before [rad] | peak \\|e\\| after [rad] | back in band | "
+       "theta_hat(T) | plant theta after |\n";
+  s += "|---|---|---|---|---|---|---|---|\n";
+  return s + rows + "\n";
+}
+
 std::string figure_list(const std::vector<Figure>& figs, const std::string& out_dir) {
   std::string s;
   for (const auto& f : figs) {
@@ -269,7 +306,8 @@ std::string figures_section(const Reproduction& rep) {
 }  // namespace
 
 std::string report_markdown(const Reproduction& rep) {
-  return report_head(rep.options) + scenarios_section(rep) + claims_section(rep) + figures_section(rep);
+  return report_head(rep.options) + scenarios_section(rep) + claims_section(rep) + mismatch_section(rep) +
+         figures_section(rep);
 }
 
 std::string claims_text(const std::vector<Claim>& claims) {

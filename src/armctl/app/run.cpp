@@ -8,7 +8,18 @@
 
 namespace armctl::app {
 
-RunResult run_scenario(const io::Scenario& sc) { return run_scenario(sc, *sc.robot); }
+RunResult run_scenario(const io::Scenario& sc) {
+  if (!sc.plant) return run_scenario(sc, *sc.robot);
+  RunResult r;
+  r.log = simulation::simulate(*sc.plant, *sc.controller, *sc.trajectory, sc.initial, sc.simulation,
+                               sc.sensor, &r.stats);
+  if (r.log.rows() > 0) {
+    analysis::MetricsOptions mo = sc.metrics;  // theta_hat against the plant's theta, when known
+    if (const auto theta = sc.plant->final_theta()) mo.theta = *theta;
+    r.metrics = analysis::compute_metrics(r.log, mo);
+  }
+  return r;
+}
 
 RunResult run_scenario(const io::Scenario& sc, const model::Manipulator& plant) {
   RunResult r;

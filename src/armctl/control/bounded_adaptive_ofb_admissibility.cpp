@@ -52,7 +52,9 @@ double estimate_bound(const AdmissibilityContext& ctx, const BoundedAdaptiveOFBG
   out.conditions.push_back(make_condition("theta_max_bounds_theta", "(17)", std::nullopt, worst, "<=", 1.0,
                                           "max_i |theta_i| / theta_max_i: the bound holds for the true arm",
                                           theta_note));
-  const double kappa = g.Gamma.maxCoeff() / g.Gamma.minCoeff();  // lambda_max(Gamma^-1)/lambda_min(Gamma^-1)
+  // lambda_max(Gamma^-1)/lambda_min(Gamma^-1); a zero gain (adaptation off) is outside the proof.
+  const double kappa = g.Gamma.minCoeff() > 0 ? g.Gamma.maxCoeff() / g.Gamma.minCoeff()
+                                              : std::numeric_limits<double>::infinity();
   const double tilde0 = (theta_max + g.theta_hat0.cwiseAbs()).norm();  // >= ||theta - theta_hat(0)||
   const double theta_hat_M = theta_max.norm() + std::sqrt(kappa) * tilde0;
   const double theta_hat_M_printed =

@@ -5,6 +5,7 @@
 #include "armctl/error.hpp"
 #include "armctl/io/builders.hpp"
 #include "armctl/io/enum_names.hpp"
+#include "armctl/io/plant_section.hpp"
 #include "armctl/io/yaml_reader.hpp"
 
 namespace armctl::io {
@@ -120,6 +121,7 @@ Scenario build_scenario(const YAML::Node& doc_in, const std::string& label) {
   read_simulation(sim, sc);
   auto sensor = root.section("sensor");
   read_sensor(sensor, sc);
+  if (auto plant = root.optional_child("plant")) sc.plant = read_plant(*plant, sc);
 
   // Sections other commands read; `run` leaves them alone.
   root.skip("tuning");

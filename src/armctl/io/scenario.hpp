@@ -14,6 +14,7 @@
 #include "armctl/control/controller.hpp"
 #include "armctl/model/manipulator.hpp"
 #include "armctl/registry/parameters.hpp"
+#include "armctl/simulation/plant.hpp"
 #include "armctl/simulation/simulator.hpp"
 #include "armctl/trajectory/trajectory.hpp"
 
@@ -41,6 +42,9 @@ struct Scenario {
   simulation::InitialState initial;          ///< q(0), q'(0) (rad, rad/s)
   simulation::SimulationOptions simulation;  ///< mode, duration, solver settings
   simulation::SensorOptions sensor;          ///< quantisation, noise, delay (sampled mode)
+  /// `plant:` the simulated robot when it differs from `robot` (simulation/plant.hpp); null when
+  /// the section is absent (the plant is then the nominal robot).
+  std::shared_ptr<const simulation::Plant> plant;
   analysis::MetricsOptions metrics;          ///< claim window and band
   Json resolved;      ///< every key with the value used, defaults filled in (angles in rad)
   YAML::Node source;  ///< the document after --set overrides (tune edits and rebuilds it)

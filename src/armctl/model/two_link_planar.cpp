@@ -203,3 +203,46 @@ std::shared_ptr<const Manipulator> TwoLinkPlanar::with_physical_parameters(
 }
 
 }  // namespace armctl::model
+
+namespace armctl::model {
+
+namespace {
+
+// A rigid body of mass mp at distance c along the link merged into (m, lc, I): the combined mass,
+// centre of mass and in-plane moment about it (parallel-axis theorem).
+void merge(double& m, double& lc, double& I, double mp, double c, double Ip) {
+  const double m_new = m + mp;
+  const double lc_new = lc + mp * (c - lc) / m_new;
+  I = I + m * (lc - lc_new) * (lc - lc_new) + Ip + mp * (c - lc_new) * (c - lc_new);
+  m = m_new;
+  lc = lc_new;
+}
+
+}  // namespace
+
+std::shared_ptr<const Manipulator> TwoLinkPlanar::with_payload(const Payload& pl) const {
+  const int link = pl.link < 0 ? 1 : pl.link;
+  if (link > 1)
+    throw InputError("", fmt::format("two_link_planar: payload link {} does not exist (0 or 1, "
+                                     "-1 = the last)", pl.link));
+  if (!std::isfinite(pl.mass) || pl.mass < 0)
+    throw InputError("", fmt::format("two_link_planar: payload mass {} kg is not a non-negative "
+                                     "number", pl.mass));
+  if (!pl.com.allFinite() || !pl.inertia.allFinite())
+    throw InputError("", "two_link_planar: payload com and inertia must be finite");
+  if (pl.com.y() != 0.0 || pl.com.z() != 0.0)
+    throw InputError("", fmt::format("two_link_planar: payload com = ({:g}, {:g}, {:g}) m is off "
+                                     "the link's axis; this planar model keeps every centre of "
+                                     "mass on its link's x axis (com y and z must be 0)",
+                                     pl.com.x(), pl.com.y(), pl.com.z()));
+  const double Ip = pl.inertia(1, 1);
+  if (Ip < 0)
+    throw InputError("", fmt::format("two_link_planar: payload in-plane inertia (y y) = {:g} "
+                                     "kg m^2 is negative", Ip));
+  TwoLinkParams p = p_;
+  if (link == 0) merge(p.m1, p.lc1, p.I1, pl.mass, pl.com.x(), Ip);
+  else merge(p.m2, p.lc2, p.I2, pl.mass, pl.com.x(), Ip);
+  return std::make_shared<TwoLinkPlanar>(p);
+}
+
+}  // namespace armctl::model

@@ -59,6 +59,12 @@ class TwoLinkPlanar final : public Manipulator {
   std::vector<PhysicalParameter> physical_parameters() const override;
   std::shared_ptr<const Manipulator> with_physical_parameters(
       const std::vector<double>& values) const override;
+  // The payload merged into link 1 or 2 (payload.link 0, 1 or -1 = the last). The link frame is
+  // the one of models/two_link_planar.xml: x along the link from its joint, z in the plane of
+  // motion, y along the joint axis (normal to the plane); the in-plane moment is inertia(1,1).
+  // The model keeps each centre of mass on its link's axis, so a payload off the axis (com y or
+  // z not zero) is an InputError, with the numbers.
+  std::shared_ptr<const Manipulator> with_payload(const Payload& payload) const override;
 
   const TwoLinkParams& params() const { return p_; }
 

@@ -15,6 +15,11 @@ Log::Log(int dof, std::vector<control::Channel> channels)
 
 void Log::append(double t, const Vec& q, const Vec& qd, const Vec& tau, const Vec& tau_cmd,
                  const SignalVec& signals) {
+  append(t, q, qd, tau, tau_cmd, signals, Vec());
+}
+
+void Log::append(double t, const Vec& q, const Vec& qd, const Vec& tau, const Vec& tau_cmd,
+                 const SignalVec& signals, const Vec& extra) {
   values_.push_back(t);
   for (int i = 0; i < n_; ++i) values_.push_back(q(i));
   for (int i = 0; i < n_; ++i) values_.push_back(qd(i));
@@ -22,6 +27,7 @@ void Log::append(double t, const Vec& q, const Vec& qd, const Vec& tau, const Ve
   for (int i = 0; i < n_; ++i) values_.push_back(tau(i));
   for (int i = 0; i < n_; ++i) values_.push_back(tau_cmd(i));
   for (int i = 0; i < signals.size(); ++i) values_.push_back(signals(i));
+  for (int i = 0; i < extra.size(); ++i) values_.push_back(extra(i));
   if (values_.size() % width() != 0) throw std::logic_error("Log::append: row width mismatch");
 }
 

@@ -28,6 +28,10 @@ class Log {
   // Appends a row; the signals vector must have the channels' total size.
   void append(double t, const Vec& q, const Vec& qd, const Vec& tau, const Vec& tau_cmd,
               const SignalVec& signals);
+  // The same with per-joint values after the signals (a plant's tau_ext, declared as the last
+  // channel of the constructor's list).
+  void append(double t, const Vec& q, const Vec& qd, const Vec& tau, const Vec& tau_cmd,
+              const SignalVec& signals, const Vec& extra);
   void append_raw(const std::vector<double>& row);  // for logs read back from CSV
 
   double at(std::size_t row, int col) const { return values_[row * width() + col]; }

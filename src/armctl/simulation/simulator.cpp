@@ -1,5 +1,6 @@
 #include "armctl/simulation/simulator.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -15,6 +16,8 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <fmt/format.h>
+
+#include "armctl/simulation/plant.hpp"
 
 namespace armctl::simulation {
 namespace {
@@ -259,34 +262,31 @@ class Sensor {
   std::deque<Vec> buffer_;
 };
 
-void run_sampled(const model::Manipulator& plant, const control::Controller& c,
+// The applied torque of sample k: the controller's (already within tau_max) moved at most
+// torque_rate_max * h from the previous sample's. The first sample is applied as commanded (the
+// arm is held until t0 with that torque, so the rate limit starts from it).
+void rate_limit(const Vec& rate, double h, long k, const Vec& tau, Vec& applied) {
+  if (rate.size() == 0 || k == 0) {
+    applied = tau;
+    return;
+  }
+  for (int i = 0; i < tau.size(); ++i) {
+    const double step = rate(i) * h;
+    applied(i) = std::clamp(tau(i), applied(i) - step, applied(i) + step);
+  }
+}
+
+void run_sampled(const Plant& plant, const control::Controller& c,
                  const trajectory::Trajectory& desired, const InitialState& x0,
                  const SimulationOptions& o, const SensorOptions& so, Log& log, RunStats& st) {
-  const int n = plant.dof();
   const long ticks = std::lround(o.duration * o.rate_hz);
   const double h = 1.0 / o.rate_hz;
-  const double dt = h / o.substeps;
   auto tick_time = [&](long k) { return o.t0 + static_cast<double>(k) / o.rate_hz; };
-
-  State x(2 * n);
-  for (int i = 0; i < n; ++i) {
-    x[i] = x0.q(i);
-    x[n + i] = x0.qdot(i);
-  }
-  Vec tau = Vec::Zero(n), qddot;
-  const auto plant_data = plant.make_data();
-  auto plant_rhs = [&](const State& xs, State& dxdt, double) {
-    ++st.rhs_evals;
-    const Vec q = Eigen::Map<const Eigen::VectorXd>(xs.data(), n);
-    const Vec qdot = Eigen::Map<const Eigen::VectorXd>(xs.data() + n, n);
-    plant.forward_dynamics(q, qdot, tau, *plant_data, qddot);
-    for (int i = 0; i < n; ++i) {
-      dxdt[i] = qdot(i);
-      dxdt[n + i] = qddot(i);
-    }
-  };
-  odeint::runge_kutta4<State> rk4;
-  Sensor sensor(so, n);
+  const auto pd = plant.make_data();
+  plant.reset(o.t0, x0.q, x0.qdot, *pd);
+  const bool extra = !plant.nominal();
+  Vec tau = Vec::Zero(plant.dof()), applied = tau;
+  Sensor sensor(so, plant.dof());
   control::ControllerData data = c.make_data();
   trajectory::Desired d;
   SignalVec sig;
@@ -294,23 +294,52 @@ void run_sampled(const model::Manipulator& plant, const control::Controller& c,
 
   for (long k = 0; k <= ticks; ++k) {
     const double t = tick_time(k);
-    const Vec q = Eigen::Map<const Eigen::VectorXd>(x.data(), n);
-    const Vec qdot = Eigen::Map<const Eigen::VectorXd>(x.data() + n, n);
-    check_state(t, q, qdot, data.s, o.max_qdot);
-    const Vec q_meas = sensor.measure(q);
+    st.rhs_evals = pd->rhs_evals;
+    check_state(t, pd->q, pd->qdot, data.s, o.max_qdot);
+    const Vec q_meas = sensor.measure(pd->q);
     if (k == 0) c.reset(t, q_meas, data);
-    tau = c.needs_velocity() ? c.update(t, q_meas, qdot, data) : c.update(t, q_meas, data);
+    tau = c.needs_velocity() ? c.update(t, q_meas, pd->qdot, data) : c.update(t, q_meas, data);
     if (!tau.allFinite() || !data.s.allFinite())
       throw Diverged{t, "controller produced a non-finite torque or state"};
+    rate_limit(plant.effects().torque_rate_max, h, k, tau, applied);
     if (k % o.log_every == 0 || k == ticks) {
       desired.evaluate(t, d);
       c.signals(t, q_meas, data.s, *data.model_data, sig);
-      log.append(t, q, d.q, tau, data.tau_cmd, sig);
+      if (extra) log.append(t, pd->q, d.q, applied, data.tau_cmd, sig, pd->tau_ext);
+      else log.append(t, pd->q, d.q, applied, data.tau_cmd, sig);
     }
     if (k == ticks) break;
-    for (int j = 0; j < o.substeps; ++j) rk4.do_step(plant_rhs, x, t + j * dt, dt);
+    const std::string failed = plant.step(t, h, applied, *pd);
+    if (!failed.empty()) throw Diverged{t + h, failed};
     ++st.steps;
   }
+  st.rhs_evals = pd->rhs_evals;
+}
+
+// The log's channels: the controller's, then the plant's external torque when there is a plant.
+std::vector<control::Channel> log_channels(const Plant& plant, const control::Controller& c) {
+  auto channels = c.channels();
+  if (!plant.nominal()) channels.push_back({"tau_ext", plant.dof()});
+  return channels;
+}
+
+Log run_logged(const Plant& plant, const control::Controller& c, const trajectory::Trajectory& desired,
+               const InitialState& x0, const SimulationOptions& o, const SensorOptions& so,
+               RunStats* stats) {
+  RunStats local;
+  RunStats& st = stats ? *stats : local;
+  st = {};
+  const auto start = std::chrono::steady_clock::now();
+  Log log(plant.dof(), log_channels(plant, c));
+  try {
+    run_sampled(plant, c, desired, x0, o, so, log, st);
+  } catch (const Diverged& d) {
+    log.status = Status::diverged;
+    log.t_failure = d.t;
+    log.message = fmt::format("diverged at t = {:.6g} s: {}", d.t, d.why);
+  }
+  st.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return log;
 }
 
 }  // namespace
@@ -320,16 +349,18 @@ Log simulate(const model::Manipulator& plant, const control::Controller& control
              const SimulationOptions& options, const SensorOptions& sensor, RunStats* stats) {
   if (plant.dof() != controller.dof() || desired.dof() != plant.dof())
     throw std::invalid_argument("simulate: plant, controller and trajectory dof differ");
+  if (options.mode == Mode::sampled) {  // the nominal arm as a plant with nothing added
+    const ArmctlPlant nominal(std::shared_ptr<const model::Manipulator>(std::shared_ptr<void>(), &plant),
+                              options.substeps);
+    return run_logged(nominal, controller, desired, x0, options, sensor, stats);
+  }
   RunStats local;
   RunStats& st = stats ? *stats : local;
   st = {};
   const auto start = std::chrono::steady_clock::now();
   Log log(plant.dof(), controller.channels());
   try {
-    if (options.mode == Mode::continuous)
-      run_continuous(plant, controller, desired, x0, options, log, st);
-    else
-      run_sampled(plant, controller, desired, x0, options, sensor, log, st);
+    run_continuous(plant, controller, desired, x0, options, log, st);
   } catch (const Diverged& d) {
     log.status = Status::diverged;
     log.t_failure = d.t;
@@ -337,6 +368,16 @@ Log simulate(const model::Manipulator& plant, const control::Controller& control
   }
   st.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return log;
+}
+
+Log simulate(const Plant& plant, const control::Controller& controller,
+             const trajectory::Trajectory& desired, const InitialState& x0,
+             const SimulationOptions& options, const SensorOptions& sensor, RunStats* stats) {
+  if (plant.dof() != controller.dof() || desired.dof() != plant.dof())
+    throw std::invalid_argument("simulate: plant, controller and trajectory dof differ");
+  if (options.mode != Mode::sampled)
+    throw std::invalid_argument("simulate: a plant runs in sampled mode only");
+  return run_logged(plant, controller, desired, x0, options, sensor, stats);
 }
 
 }  // namespace armctl::simulation

@@ -57,4 +57,14 @@ Log simulate(const model::Manipulator& plant, const control::Controller& control
              const SimulationOptions& options, const SensorOptions& sensor = {},
              RunStats* stats = nullptr);
 
+class Plant;
+// The same with a plant that may differ from the controller's model (simulation/plant.hpp):
+// sampled mode only (the controller is digital); the applied torque obeys the plant's
+// torque-rate limit, and the log gains the plant's external torque tau_ext1..n when the plant
+// is not nominal.
+Log simulate(const Plant& plant, const control::Controller& controller,
+             const trajectory::Trajectory& desired, const InitialState& x0,
+             const SimulationOptions& options, const SensorOptions& sensor = {},
+             RunStats* stats = nullptr);
+
 }  // namespace armctl::simulation

@@ -13,7 +13,7 @@ ControllerType bounded_adaptive_ofb() {
            list("Kv", Size::per_joint, Sign::positive, "N m", "filter gain of Kv tanh(vartheta) (10)"),
            list("A", Size::per_joint, Sign::positive, "1/s", "filter rate, x' = -A tanh(vartheta) (11)"),
            list("B", Size::per_joint, Sign::positive, "1/rad", "filter input, vartheta = x + B e (12)"),
-           list("Gamma", Size::per_parameter, Sign::positive, "SI", "adaptation gain (13)"),
+           list("Gamma", Size::per_parameter, Sign::non_negative, "SI", "adaptation gain (13), 0 = off"),
            number("sigma", Sign::positive, "1/rad", "slope of tanh(sigma e) (10)"),
            number("xi", Sign::positive, "rad/s", "update-law coupling (13), xi_min < xi < xi_max (19)"),
            with_default_choice(choice("update_law", {"closed_loop", "printed"},

@@ -1,0 +1,50 @@
+# Model mismatch on the paper's tuned digital design (paper-tuned-sampled.yaml, controller at
+# 1 kHz): the controller keeps its nominal model (robot), the simulated arm (plant) changes at
+# t = 8 s, after the 6 s settling window. A constant external torque of 10 % of tau_max (15 and 3.5 N m) acts on the joints from t = 8 s.
+# Adaptation ON: the tuned Gamma, theta_hat(0) = 0 as in paper-tuned-sampled.yaml.
+# armctl reproduce runs it and docs/reproduction.md reports the error before, the peak after,
+# the re-convergence time and the estimates. Run with: armctl run scenarios/mismatch-disturbance.yaml
+name: mismatch-disturbance
+description: paper-tuned-sampled with disturbance mismatch at t = 8 s, adaptation on
+robot:
+  type: two_link_planar
+  m: [10, 5]
+  l: [1, 1]
+  lc: [0.5, 0.5]
+  I: [0.8333333333333334, 0.4166666666666667]
+  g: 9.81
+trajectory:
+  type: cosine
+  offset_deg: [-90, -90]
+  amplitude_deg: [52.5, 52.5]
+  omega: [1.26, 1.26]
+controller:
+  type: bounded_adaptive_ofb
+  Kp: [122.316, 55.5205]
+  Kv: [500, 60.5377]
+  A: [145.214, 73.8243]
+  B: [200, 38.1864]
+  Gamma: [0.1796, 0.50288, 1.11352, 2.89306, 0.362193]
+  sigma: 343.753
+  xi: 1
+  update_law: closed_loop
+  theta_hat0: [0, 0, 0, 0, 0]
+limits:
+  tau_max: [150, 35]
+initial:
+  q_deg: [-90, 30]
+  qdot: [0, 0]
+simulation:
+  mode: sampled
+  duration: 20
+  integrator: dopri5
+  rtol: 1.0e-8
+  atol: 1.0e-10
+  settle_after: 6
+  settle_band: 0.001
+plant:
+  engine: armctl
+  disturbance:
+    type: step
+    amplitude: [15, 3.5]
+    t_start: 8

@@ -1,0 +1,74 @@
+#include "armctl/app/mismatch.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace armctl::app {
+
+std::optional<double> change_time(const io::Scenario& sc) {
+  if (!sc.plant || !sc.resolved.contains("plant")) return std::nullopt;
+  const auto& p = sc.resolved["plant"];
+  std::optional<double> t;
+  auto take = [&](const char* section, const char* key) {
+    if (p.contains(section) && p[section].contains(key)) {
+      const double v = p[section][key].get<double>();
+      t = t ? std::min(*t, v) : v;
+    }
+  };
+  take("payload", "t_attach");
+  take("friction", "t_start");
+  take("disturbance", "t_start");
+  return t;
+}
+
+namespace {
+
+std::vector<double> row_values(const simulation::Log& log, std::size_t row, int col, int size) {
+  std::vector<double> v;
+  for (int j = 0; j < size; ++j) v.push_back(log.at(row, col + j));
+  return v;
+}
+
+}  // namespace
+
+std::optional<MismatchResult> measure_mismatch(const io::Scenario& sc, const simulation::Log& log) {
+  const auto tc = change_time(sc);
+  if (!tc || log.rows() == 0 || log.t(log.rows() - 1) <= *tc) return std::nullopt;
+  MismatchResult m;
+  m.t_change = *tc;
+  m.band = sc.metrics.settle_band;
+  const int n = log.dof();
+  m.joints.resize(n);
+  std::size_t first_after = log.rows();
+  for (std::size_t r = 0; r < log.rows(); ++r) {
+    const double t = log.t(r);
+    if (t >= m.t_change && first_after == log.rows()) first_after = r;
+    for (int i = 0; i < n; ++i) {
+      const double e = std::abs(log.at(r, log.col_e(i)));
+      if (t < m.t_change && t >= m.t_change - m.window)
+        m.joints[i].error_before = std::max(m.joints[i].error_before, e);
+      if (t >= m.t_change) m.joints[i].peak_after = std::max(m.joints[i].peak_after, e);
+    }
+  }
+  for (int i = 0; i < n; ++i) {  // the last row outside the band, scanned from the end
+    std::optional<double> last_out;
+    for (std::size_t r = log.rows(); r-- > first_after;)
+      if (std::abs(log.at(r, log.col_e(i))) > m.band) {
+        last_out = log.t(r);
+        break;
+      }
+    if (!last_out) m.joints[i].reconverged = 0.0;
+    else if (*last_out < log.t(log.rows() - 1)) m.joints[i].reconverged = *last_out - m.t_change;
+  }
+  for (const auto& ch : log.channels())
+    if (ch.name == "theta_hat") {
+      const int c = log.col_channel("theta_hat");
+      if (first_after > 0) m.theta_hat_before = row_values(log, first_after - 1, c, ch.size);
+      m.theta_hat_end = row_values(log, log.rows() - 1, c, ch.size);
+    }
+  if (const auto th = sc.plant->final_theta())
+    for (int j = 0; j < th->size(); ++j) m.theta_plant.push_back((*th)(j));
+  return m;
+}
+
+}  // namespace armctl::app

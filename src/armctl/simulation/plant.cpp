@@ -1,0 +1,151 @@
+#include "armctl/simulation/plant.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include <boost/numeric/odeint.hpp>
+
+namespace armctl::simulation {
+namespace {
+
+// splitmix64: a stateless, well-mixed hash, so noise at sample k needs no generator state.
+std::uint64_t mix(std::uint64_t z) {
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+double unit(std::uint64_t z) { return (static_cast<double>(mix(z) >> 11) + 0.5) * 0x1.0p-53; }
+
+}  // namespace
+
+void Disturbance::evaluate(double t, Vec& out) const {
+  out.setZero();
+  if (type == Type::none || t < t_start) return;
+  const int n = static_cast<int>(amplitude.size());
+  const double tau_t = t - t_start;
+  for (int i = 0; i < n; ++i) {
+    switch (type) {
+      case Type::step: out(i) = amplitude(i); break;
+      case Type::sine: out(i) = amplitude(i) * std::sin(2.0 * M_PI * frequency * tau_t); break;
+      case Type::noise: {  // Box-Muller on two hashed uniforms of (seed, joint, hold index)
+        const auto k = static_cast<std::uint64_t>(std::floor(tau_t / hold + 1e-9));
+        const std::uint64_t key = mix(seed) ^ mix(k * 16 + static_cast<std::uint64_t>(i));
+        const double u1 = unit(key), u2 = unit(key ^ 0x5555555555555555ULL);
+        out(i) = amplitude(i) * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+        break;
+      }
+      case Type::none: break;
+    }
+  }
+}
+
+void Friction::evaluate(double t, const Vec& qdot, Vec& out) const {
+  if (t < t_start) return;
+  for (int i = 0; i < qdot.size(); ++i) {
+    if (viscous.size()) out(i) -= viscous(i) * qdot(i);
+    if (coulomb.size()) out(i) -= coulomb(i) * std::tanh(qdot(i) / coulomb_velocity);
+  }
+}
+
+namespace {
+
+struct ArmctlData final : PlantData {
+  std::vector<double> x;  // [q; qdot], the odeint state
+  std::unique_ptr<model::ManipulatorData> arm_data, loaded_data;
+  Vec tau, qddot, tau_total, qs, qdots;
+  boost::numeric::odeint::runge_kutta4<std::vector<double>> rk4;
+};
+
+}  // namespace
+
+ArmctlPlant::ArmctlPlant(std::shared_ptr<const model::Manipulator> arm, int substeps,
+                         PlantEffects effects, std::shared_ptr<const model::Manipulator> loaded,
+                         double t_attach)
+    : Plant(std::move(effects)), arm_(std::move(arm)), loaded_(std::move(loaded)),
+      t_attach_(t_attach), substeps_(substeps) {
+  if (!arm_ || substeps_ < 1) throw std::invalid_argument("ArmctlPlant: no arm or substeps < 1");
+  if (loaded_ && loaded_->dof() != arm_->dof())
+    throw std::invalid_argument("ArmctlPlant: the loaded arm's dof differs");
+}
+
+bool ArmctlPlant::nominal() const {
+  return !loaded_ && effects_.friction.empty() && effects_.disturbance.type == Disturbance::Type::none &&
+         effects_.torque_rate_max.size() == 0;
+}
+
+std::optional<ParamVec> ArmctlPlant::final_theta() const {
+  return loaded_ ? loaded_->theta() : arm_->theta();
+}
+
+const model::Manipulator& ArmctlPlant::at(double t) const {
+  return loaded_ && t >= t_attach_ ? *loaded_ : *arm_;
+}
+
+std::unique_ptr<PlantData> ArmctlPlant::make_data() const {
+  auto d = std::make_unique<ArmctlData>();
+  const int n = dof();
+  d->x.assign(2 * n, 0.0);
+  d->arm_data = arm_->make_data();
+  if (loaded_) d->loaded_data = loaded_->make_data();
+  d->q = d->qdot = d->tau = d->qddot = d->qs = d->qdots = Vec::Zero(n);
+  d->tau_ext = d->tau_total = Vec::Zero(n);
+  d->rk4.adjust_size(d->x);  // odeint's stage buffers, sized once here
+  return d;
+}
+
+void ArmctlPlant::reset(double t0, const Vec& q, const Vec& qdot, PlantData& base) const {
+  auto& d = static_cast<ArmctlData&>(base);  // our own make_data()'s type
+  const int n = dof();
+  for (int i = 0; i < n; ++i) {
+    d.x[i] = q(i);
+    d.x[n + i] = qdot(i);
+  }
+  d.q = q;
+  d.qdot = qdot;
+  if (!nominal()) {
+    effects_.disturbance.evaluate(t0, d.tau_ext);
+    effects_.friction.evaluate(t0, d.qdot, d.tau_ext);
+  }
+}
+
+std::string ArmctlPlant::step(double t, double h, const Vec& tau, PlantData& base) const {
+  auto& d = static_cast<ArmctlData&>(base);
+  const int n = dof();
+  const double dt = h / substeps_;
+  d.tau = tau;
+  const bool effects = !nominal();
+  for (int j = 0; j < substeps_; ++j) {
+    const double ts = t + j * dt;
+    const model::Manipulator& arm = at(ts);
+    model::ManipulatorData& ad = &arm == arm_.get() ? *d.arm_data : *d.loaded_data;
+    if (effects) effects_.disturbance.evaluate(ts, d.tau_ext);
+    auto rhs = [&](const std::vector<double>& xs, std::vector<double>& dxdt, double) {
+      ++d.rhs_evals;
+      d.qs = Eigen::Map<const Eigen::VectorXd>(xs.data(), n);
+      d.qdots = Eigen::Map<const Eigen::VectorXd>(xs.data() + n, n);
+      if (effects) {  // tau + disturbance (held) + friction (at this stage's velocity)
+        d.tau_total = d.tau + d.tau_ext;
+        effects_.friction.evaluate(ts, d.qdots, d.tau_total);
+        arm.forward_dynamics(d.qs, d.qdots, d.tau_total, ad, d.qddot);
+      } else {
+        arm.forward_dynamics(d.qs, d.qdots, d.tau, ad, d.qddot);
+      }
+      for (int i = 0; i < n; ++i) {
+        dxdt[i] = d.qdots(i);
+        dxdt[n + i] = d.qddot(i);
+      }
+    };
+    d.rk4.do_step(rhs, d.x, ts, dt);
+  }
+  d.q = Eigen::Map<const Eigen::VectorXd>(d.x.data(), n);
+  d.qdot = Eigen::Map<const Eigen::VectorXd>(d.x.data() + n, n);
+  if (effects) {  // what friction and disturbance do at the new state (for the log)
+    effects_.disturbance.evaluate(t + h, d.tau_ext);
+    effects_.friction.evaluate(t + h, d.qdot, d.tau_ext);
+  }
+  return {};
+}
+
+}  // namespace armctl::simulation

@@ -1,0 +1,113 @@
+#pragma once
+/// @file
+/// The plant: the robot that is simulated, as distinct from the controller's model (the
+/// scenario's `robot`). A Plant is what the simulated robot *is* (const, shareable); a PlantData
+/// is what one run of it *holds* (its state, its scratch), made once by make_data().
+///
+/// Two engines: ArmctlPlant (our dynamics, a Manipulator, here) and MujocoPlant
+/// (plant_mujoco.hpp). Effects common to both (the torque-rate limit, external torques) are in
+/// PlantEffects; how the applied torque is formed is in the simulator's sampled loop.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "armctl/model/manipulator.hpp"
+#include "armctl/types.hpp"
+
+namespace armctl::simulation {
+
+/// An external joint torque (N m) acting from `t_start` on: a constant step, a sine
+/// amplitude sin(2 pi frequency (t - t_start)), or Gaussian noise of standard deviation
+/// `amplitude`, drawn anew each `hold` seconds from `seed` (so a run is repeatable).
+struct Disturbance {
+  enum class Type { none, step, sine, noise };
+  Type type = Type::none;
+  Vec amplitude;            ///< N m per joint
+  double t_start = 0.0;     ///< s
+  double frequency = 1.0;   ///< Hz (sine)
+  double hold = 1e-3;       ///< s (noise)
+  std::uint64_t seed = 1;   ///< noise
+  /// The torque at time t (no allocation: a stateless hash of (seed, t / hold) for noise).
+  void evaluate(double t, Vec& out) const;
+};
+
+/// Unmodelled joint friction from `t_start` on: tau_f = -viscous qdot - coulomb tanh(qdot / v_c).
+/// The Coulomb part is smoothed over v_c = coulomb_velocity so that RK4 sees a Lipschitz force.
+struct Friction {
+  Vec viscous, coulomb;              ///< N m s/rad, N m; empty = none
+  double coulomb_velocity = 0.01;    ///< rad/s
+  double t_start = 0.0;              ///< s
+  bool empty() const { return viscous.size() == 0 && coulomb.size() == 0; }
+  void evaluate(double t, const Vec& qdot, Vec& out) const;  // adds into out
+};
+
+/// What the plant adds to the nominal arm, in either engine.
+struct PlantEffects {
+  Friction friction;
+  Disturbance disturbance;
+  Vec torque_rate_max;  ///< N m/s per joint; empty = no rate limit
+};
+
+/// The state of one run of a plant. q and qdot are kept current by reset() and step().
+struct PlantData {
+  virtual ~PlantData() = default;
+  Vec q, qdot;
+  Vec tau_ext;          ///< friction + disturbance at the last substep's start (logged)
+  long rhs_evals = 0;   ///< dynamics evaluations so far
+};
+
+class Plant {
+ public:
+  virtual ~Plant() = default;
+  virtual std::string engine() const = 0;  ///< "armctl" or "mujoco"
+  virtual int dof() const = 0;
+  /// Joint names in order, as the plant names them (matched to the robot's by the reader).
+  virtual std::vector<std::string> joint_names() const = 0;
+  virtual std::unique_ptr<PlantData> make_data() const = 0;
+  /// Sets the state at t0 (q, qdot).
+  virtual void reset(double t0, const Vec& q, const Vec& qdot, PlantData& d) const = 0;
+  /// Advances the state over one control period [t, t + h] with the motor torque `tau` held
+  /// (zero-order hold), in substeps(). Returns empty on success, else why the plant failed
+  /// (a MuJoCo warning); no allocation on success.
+  virtual std::string step(double t, double h, const Vec& tau, PlantData& d) const = 0;
+  /// Integration steps per control period.
+  virtual int substeps() const = 0;
+  /// The plant's parameters in the controller model's theta at the end of the run, when known
+  /// (armctl engine: the arm with its payload); the metrics compare theta_hat with it.
+  virtual std::optional<ParamVec> final_theta() const { return std::nullopt; }
+  /// True when the plant is the nominal robot with nothing added (no plant section): the log
+  /// then has exactly today's columns.
+  virtual bool nominal() const { return false; }
+  const PlantEffects& effects() const { return effects_; }
+
+ protected:
+  explicit Plant(PlantEffects effects) : effects_(std::move(effects)) {}
+  PlantEffects effects_;
+};
+
+/// Our own dynamics as the plant: `arm` until `t_attach`, `loaded` (the arm with its payload) from
+/// then on, plus the effects; RK4 (odeint runge_kutta4) with `substeps` steps per period.
+class ArmctlPlant final : public Plant {
+ public:
+  ArmctlPlant(std::shared_ptr<const model::Manipulator> arm, int substeps, PlantEffects effects = {},
+              std::shared_ptr<const model::Manipulator> loaded = nullptr, double t_attach = 0.0);
+  std::string engine() const override { return "armctl"; }
+  int dof() const override { return arm_->dof(); }
+  std::vector<std::string> joint_names() const override { return arm_->joint_names(); }
+  std::unique_ptr<PlantData> make_data() const override;
+  void reset(double t0, const Vec& q, const Vec& qdot, PlantData& d) const override;
+  std::string step(double t, double h, const Vec& tau, PlantData& d) const override;
+  int substeps() const override { return substeps_; }
+  std::optional<ParamVec> final_theta() const override;
+  bool nominal() const override;
+
+ private:
+  const model::Manipulator& at(double t) const;
+  std::shared_ptr<const model::Manipulator> arm_, loaded_;
+  double t_attach_;
+  int substeps_;
+};
+
+}  // namespace armctl::simulation

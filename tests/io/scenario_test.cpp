@@ -85,7 +85,8 @@ TEST(Scenario, NonFiniteAndNonNumeric) {
 
 TEST(Scenario, NonPositiveGains) {
   expect_error({"controller.Kv=[10,0]"}, {"controller.Kv[1]", "positive"});
-  expect_error({"controller.Gamma=[1,1,-1,1,1]"}, {"controller.Gamma[2]", "positive"});
+  // Gamma = 0 is adaptation off (the mismatch scenarios' fixed-model runs); negative is refused.
+  expect_error({"controller.Gamma=[1,1,-1,1,1]"}, {"controller.Gamma[2]", "non-negative"});
   expect_error({"controller.sigma=0"}, {"controller.sigma", "positive"});
 }
 

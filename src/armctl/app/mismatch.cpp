@@ -29,6 +29,18 @@ std::vector<double> row_values(const simulation::Log& log, std::size_t row, int 
   return v;
 }
 
+// Time after t_change from which |e_i| stays within `band` to the end: the last row outside it,
+// scanned from the end; 0 if it never left, nullopt if it is outside at the end.
+std::optional<double> back_within(const simulation::Log& log, int i, std::size_t from, double band,
+                                  double t_change) {
+  for (std::size_t r = log.rows(); r-- > from;)
+    if (std::abs(log.at(r, log.col_e(i))) > band) {
+      if (r + 1 == log.rows()) return std::nullopt;
+      return log.t(r + 1) - t_change;
+    }
+  return 0.0;
+}
+
 }  // namespace
 
 std::optional<MismatchResult> measure_mismatch(const io::Scenario& sc, const simulation::Log& log) {
@@ -50,15 +62,13 @@ std::optional<MismatchResult> measure_mismatch(const io::Scenario& sc, const sim
       if (t >= m.t_change) m.joints[i].peak_after = std::max(m.joints[i].peak_after, e);
     }
   }
-  for (int i = 0; i < n; ++i) {  // the last row outside the band, scanned from the end
-    std::optional<double> last_out;
-    for (std::size_t r = log.rows(); r-- > first_after;)
-      if (std::abs(log.at(r, log.col_e(i))) > m.band) {
-        last_out = log.t(r);
-        break;
-      }
-    if (!last_out) m.joints[i].reconverged = 0.0;
-    else if (*last_out < log.t(log.rows() - 1)) m.joints[i].reconverged = *last_out - m.t_change;
+  const double t_end = log.t(log.rows() - 1);
+  for (int i = 0; i < n; ++i) {
+    m.joints[i].reconverged = back_within(log, i, first_after, m.band, m.t_change);
+    m.joints[i].recovered = back_within(log, i, first_after, 2.0 * m.joints[i].error_before, m.t_change);
+    for (std::size_t r = first_after; r < log.rows(); ++r)
+      if (log.t(r) >= t_end - m.window)
+        m.joints[i].error_end = std::max(m.joints[i].error_end, std::abs(log.at(r, log.col_e(i))));
   }
   for (const auto& ch : log.channels())
     if (ch.name == "theta_hat") {

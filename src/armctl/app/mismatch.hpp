@@ -16,6 +16,9 @@ struct MismatchJoint {
   double error_before = 0.0;          // max |e_i| over [t_change - window, t_change), rad
   double peak_after = 0.0;            // max |e_i| over [t_change, T], rad
   std::optional<double> reconverged;  // s after t_change from which |e_i| <= band to the end
+  // s after t_change from which |e_i| <= 2 error_before to the end (back to the accuracy it had)
+  std::optional<double> recovered;
+  double error_end = 0.0;             // max |e_i| over the last `window` s of the run, rad
 };
 
 struct MismatchResult {

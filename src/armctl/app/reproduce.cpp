@@ -245,6 +245,10 @@ std::string number_list(const std::vector<double>& v) {
   return v.empty() ? "-" : s;
 }
 
+std::string seconds_or_never(const std::optional<double>& t) {
+  return t ? fmt::format("{:.2f} s", *t) : std::string("not by the end");
+}
+
 // The mismatch runs: what the change of the plant did, joint by joint (app/mismatch.hpp).
 std::string mismatch_section(const Reproduction& rep) {
   std::string rows;
@@ -254,23 +258,23 @@ std::string mismatch_section(const Reproduction& rep) {
     if (!m) continue;
     const int n = static_cast<int>(m->joints.size());
     rows += fmt::format(
-        "| {} | {} | {:g} s | {} | {} | {} | {} | {} |\n", r.scenario->name, md(r.spec.what), m->t_change,
-        per_joint(n, [&](int i) { return fmt::format("{:.3g}", m->joints[i].error_before); }),
+        "| {} | {} | {:g} s | {} | {} | {} | {} | {} | {} | {} |\n", r.scenario->name, md(r.spec.what),
+        m->t_change, per_joint(n, [&](int i) { return fmt::format("{:.3g}", m->joints[i].error_before); }),
         per_joint(n, [&](int i) { return fmt::format("{:.3g}", m->joints[i].peak_after); }),
-        per_joint(n, [&](int i) {
-          const auto& t = m->joints[i].reconverged;
-          return t ? fmt::format("{:.2f} s", *t) : std::string("not by the end");
-        }),
+        per_joint(n, [&](int i) { return fmt::format("{:.3g}", m->joints[i].error_end); }),
+        per_joint(n, [&](int i) { return seconds_or_never(m->joints[i].reconverged); }),
+        per_joint(n, [&](int i) { return seconds_or_never(m->joints[i].recovered); }),
         number_list(m->theta_hat_end), number_list(m->theta_plant));
   }
   if (rows.empty()) return "";
   std::string s = "## Model mismatch\n\n";
   s += "The plant changes at t_change while the controller keeps its nominal model. |e| before: max over "
-       "the 2 s before the change; peak after: max after it; back in band: time after the change from which "
-       "|e_i| stays within settle_band to the end of the run. Joint 1 / joint 2.\n\n";
-  s += "| scenario | change | t_change | max \\|e\\| before [rad] | peak \\|e\\| after [rad] | back in band | "
-       "theta_hat(T) | plant theta after |\n";
-  s += "|---|---|---|---|---|---|---|---|\n";
+       "the 2 s before the change; peak after: max after it; end: max over the last 2 s; back in band: time after "
+       "the change from which |e_i| stays within settle_band to the end (0 = it never left); back to 2x before: "
+       "the same for twice the error before the change. Joint 1 / joint 2.\n\n";
+  s += "| scenario | change | t_change | max \\|e\\| before [rad] | peak \\|e\\| after [rad] | max \\|e\\| end [rad] | "
+       "back in band | back to 2x before | theta_hat(T) | plant theta after |\n";
+  s += "|---|---|---|---|---|---|---|---|---|---|\n";
   return s + rows + "\n";
 }
 

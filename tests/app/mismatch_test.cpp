@@ -1,0 +1,66 @@
+// app/mismatch: the numbers the reproduction reports for a change of the plant, on a log whose
+// answers are known by construction.
+#include <gtest/gtest.h>
+
+#include "armctl/app/mismatch.hpp"
+#include "scenario_fixture.hpp"
+
+namespace {
+
+using namespace armctl;
+
+// A 1-joint-like log of the paper's 2-dof arm: e = qd - q with qd = 0 and q = -e(t) chosen here.
+simulation::Log synthetic(double (*e)(double)) {
+  simulation::Log log(2, {});
+  const SignalVec none;
+  for (int k = 0; k <= 2000; ++k) {  // 20 s every 10 ms
+    const double t = k * 0.01;
+    Vec q(2), qd = Vec::Zero(2), tau = Vec::Zero(2);
+    q << -e(t), -0.5 * e(t);
+    log.append(t, q, qd, tau, tau, none);
+  }
+  return log;
+}
+
+// Before 8 s: 1e-4; a spike of 5e-3 at 8 s decaying to 1e-4 by 8.5 s (linear), then 1e-4.
+double bump(double t) {
+  if (t < 8.0) return 1e-4;
+  if (t < 8.5) return 5e-3 - (5e-3 - 1e-4) * (t - 8.0) / 0.5;
+  return 1e-4;
+}
+
+// Catches: the change time not taken from the plant section, windows off by a row, the
+// re-convergence measured from the wrong end or against the wrong band.
+TEST(Mismatch, MeasuresBeforePeakAndReconvergenceOfAKnownLog) {
+  const auto sc = fixture::build_with(fixture::paper_doc("paper-tuned-sampled.yaml"),
+                                      {"plant.disturbance={type: step, amplitude: [1, 1], t_start: 8}"});
+  ASSERT_EQ(app::change_time(sc), 8.0);
+  const auto m = app::measure_mismatch(sc, synthetic(bump));
+  ASSERT_TRUE(m);
+  EXPECT_DOUBLE_EQ(m->joints[0].error_before, 1e-4);
+  EXPECT_DOUBLE_EQ(m->joints[0].peak_after, 5e-3);
+  EXPECT_DOUBLE_EQ(m->joints[1].peak_after, 2.5e-3);
+  EXPECT_NEAR(m->joints[0].error_end, 1e-4, 1e-18);
+  // |e| = 5e-3 - 9.8e-3 (t - 8) <= 1e-3 from t = 8.408..; the first row inside is 8.41 s.
+  ASSERT_TRUE(m->joints[0].reconverged);
+  EXPECT_NEAR(*m->joints[0].reconverged, 0.41, 1e-9);
+  // 2 x before = 2e-4: from t = 8.4898..; the first row inside is 8.49 s.
+  ASSERT_TRUE(m->joints[0].recovered);
+  EXPECT_NEAR(*m->joints[0].recovered, 0.49, 1e-9);
+  EXPECT_TRUE(m->theta_hat_end.empty());  // no theta_hat channel in this log
+}
+
+// Catches: an error still outside at the end reported as re-converged.
+TEST(Mismatch, NotBackByTheEndIsNotReconverged) {
+  const auto sc = fixture::build_with(fixture::paper_doc("paper-tuned-sampled.yaml"),
+                                      {"plant.payload={mass: 1, com: [1, 0, 0], t_attach: 8}"});
+  const auto m = app::measure_mismatch(sc, synthetic([](double t) { return t < 8 ? 1e-4 : 2e-3; }));
+  ASSERT_TRUE(m);
+  EXPECT_FALSE(m->joints[0].reconverged);
+  EXPECT_FALSE(m->joints[0].recovered);
+  // Without a plant section there is nothing to measure.
+  const auto plain = io::load_scenario(fixture::scenario_path("paper-tuned-sampled.yaml"));
+  EXPECT_FALSE(app::measure_mismatch(plain, synthetic(bump)));
+}
+
+}  // namespace

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 
 #include "armctl/app/run.hpp"
 #include "armctl/model/two_link_planar.hpp"
@@ -44,6 +45,8 @@ TEST(MujocoPlant, AgreesWithArmctlOnAnOpenLoopTorqueProfile) {
     worst_v = std::max(worst_v, (a->qdot - b->qdot).cwiseAbs().maxCoeff());
     travel = std::max(travel, (b->q - q0).cwiseAbs().maxCoeff());
   }
+  std::cout << "open loop, MuJoCo vs armctl plant: max |dq| = " << worst_q
+            << " rad, max |dqdot| = " << worst_v << " rad/s\n";
   EXPECT_LT(worst_q, 1e-9);
   EXPECT_LT(worst_v, 1e-8);
   EXPECT_GT(travel, 0.3);  // the arm really moved (a test of a resting arm would prove nothing)

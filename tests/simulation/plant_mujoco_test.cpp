@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -26,7 +27,8 @@ const std::string kModel = std::string(ARMCTL_SOURCE_DIR) + "/models/two_link_pl
 // torque profile, no controller, from the hanging arm. Both are RK4 at 0.1 ms with the torque held
 // over each 1 ms period, so they differ only by the round-off of two different evaluations of
 // the same dynamics (~1e-15 per step); near the stable hanging equilibrium that does not grow, and
-// 1e-9 rad / 1e-8 rad/s leaves six orders of margin while any modelling error shows at 1e-3.
+// 1e-9 rad / 1e-8 rad/s (measured: 4e-14 rad, 2e-13 rad/s) leaves four orders of margin while any
+// modelling error shows at 1e-3.
 TEST(MujocoPlant, AgreesWithArmctlOnAnOpenLoopTorqueProfile) {
   const simulation::MujocoPlant mj(kModel, {"joint1", "joint2"}, 1e-4, 10, {}, "test");
   const simulation::ArmctlPlant ours(std::make_shared<model::TwoLinkPlanar>(), 10);
@@ -56,7 +58,7 @@ TEST(MujocoPlant, AgreesWithArmctlOnAnOpenLoopTorqueProfile) {
 // at the same 10 substeps. Catches what the open-loop test cannot: the controller reading the
 // wrong MuJoCo state (qvel for qpos, a joint permutation) or the torque applied a period late.
 // The closed loop is exponentially stable, so round-off differences stay round-off times the
-// loop's sensitivity; 1e-8 rad over 20 s is far below the 1e-3 rad tracking band.
+// loop's sensitivity; 1e-8 rad over 20 s (measured: 2.6e-14 rad) is far below the 1e-3 rad band.
 TEST(MujocoPlant, ClosedLoopAgreesWithArmctl) {
   const auto mj = io::load_scenario(fixture::scenario_path("paper-tuned-mujoco.yaml"));
   ASSERT_TRUE(mj.plant);
@@ -123,6 +125,28 @@ TEST(MujocoPlant, BadInputExitsTwoNamingFileAndKeyWithNothingWritten) {
   const auto names = run_with("names2", "{engine: mujoco, model: arm.xml}", renamed_model());
   EXPECT_NE(names.result.output.find("'elbow'"), std::string::npos) << names.result.output;
   EXPECT_NE(names.result.output.find("'joint2'"), std::string::npos) << names.result.output;
+}
+
+// Catches: a MuJoCo failure (it resets the state and carries on) passed off as a good run. An arm
+// of 1e-9 kg links with 1e-10 kg m^2 driven by 150 N m has |qacc| > 1e10, MuJoCo's bad-qacc threshold:
+// the run must stop as diverged (exit 3) with MuJoCo's own words.
+TEST(MujocoPlant, MujocoWarningEndsTheRunAsDiverged) {
+  std::string x = test::slurp(kModel);
+  for (const char* from : {"mass=\"10\"", "mass=\"5\""}) x.replace(x.find(from), std::strlen(from), "mass=\"1e-9\"");
+  for (const char* from : {"0.008333333333333333 0.8333333333333334 0.8333333333333334",
+                           "0.004166666666666667 0.4166666666666667 0.4166666666666667"})
+    x.replace(x.find(from), std::strlen(from), "1e-10 1e-10 1e-10");
+  const fs::path dir = test::scratch_dir("plant-diverge");
+  fs::create_directories(dir);
+  std::ofstream(dir / "light.xml") << x;
+  const simulation::MujocoPlant mj((dir / "light.xml").string(), {"joint1", "joint2"}, 1e-4, 10, {}, "test");
+  auto d = mj.make_data();
+  mj.reset(0, Vec::Zero(2), Vec::Zero(2), *d);
+  const std::string why = mj.step(0, 1e-3, Vec::Constant(2, 150.0), *d);
+  EXPECT_NE(why.find("MuJoCo"), std::string::npos) << why;
+  const auto r = run_with("diverge", "{engine: mujoco, model: arm.xml}", x,
+                          "--set limits.tau_max=[150,35] --set robot.m=[10,5]");
+  EXPECT_EQ(r.result.code, 3) << r.result.output;
 }
 
 }  // namespace

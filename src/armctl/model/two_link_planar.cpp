@@ -178,10 +178,11 @@ void TwoLinkPlanar::fill_Y_dot(const Trig& tr, const Vec& qdot, const Vec& qddot
 namespace armctl::model {
 
 std::vector<Manipulator::PhysicalParameter> TwoLinkPlanar::physical_parameters() const {
-  return {{"m1", p_.m1, "kg"},        {"m2", p_.m2, "kg"},        {"l1", p_.l1, "m"},
-          {"l2", p_.l2, "m"},         {"lc1", p_.lc1, "m"},       {"lc2", p_.lc2, "m"},
-          {"I1", p_.I1, "kg m^2"},    {"I2", p_.I2, "kg m^2"},    {"g", p_.g, "m/s^2"},
-          {"fd1", p_.fd1, "N m s/rad"}, {"fd2", p_.fd2, "N m s/rad"}};
+  // Robust tuning perturbs the mass distribution by default: masses, centres of mass, inertias.
+  return {{"m1", p_.m1, "kg", true},      {"m2", p_.m2, "kg", true},      {"l1", p_.l1, "m"},
+          {"l2", p_.l2, "m"},             {"lc1", p_.lc1, "m", true},     {"lc2", p_.lc2, "m", true},
+          {"I1", p_.I1, "kg m^2", true},  {"I2", p_.I2, "kg m^2", true},  {"g", p_.g, "m/s^2"},
+          {"fd1", p_.fd1, "N m s/rad"},   {"fd2", p_.fd2, "N m s/rad"}};
 }
 
 std::shared_ptr<const Manipulator> TwoLinkPlanar::with_physical_parameters(

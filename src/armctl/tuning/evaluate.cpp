@@ -185,8 +185,10 @@ Evaluator::Evaluator(const io::Scenario& base, const TuningSpec& spec) : base_(b
                        fmt::format("robust variations need an arm with named physical parameters; "
                                    "robot type {} has none",
                                    base.robot->type()));
+    const std::vector<std::string> names = rs.params.empty() ? default_robust_params(*base.robot)
+                                                             : rs.params;
     std::vector<std::size_t> index;
-    for (const auto& name : rs.params) index.push_back(parameter_index(nominal, name, base));
+    for (const auto& name : names) index.push_back(parameter_index(nominal, name, base));
     std::uint64_t state = rs.seed;
     for (int v = 0; v < rs.variations; ++v) {
       Plant p;
@@ -195,11 +197,11 @@ Evaluator::Evaluator(const io::Scenario& base, const TuningSpec& spec) : base_(b
       std::uint64_t s = p.seed;
       std::vector<double> values;
       for (const auto& x : nominal) values.push_back(x.value);
-      for (std::size_t j = 0; j < rs.params.size(); ++j) {
+      for (std::size_t j = 0; j < names.size(); ++j) {
         const double u = (splitmix64(s) >> 11) * 0x1.0p-53;
         double& x = values[index[j]];
         x *= 1.0 + rs.percent / 100.0 * (2.0 * u - 1.0);
-        p.params.emplace_back(rs.params[j], x);
+        p.params.emplace_back(names[j], x);
       }
       p.arm = base.robot->with_physical_parameters(values);
       plants_.push_back(std::move(p));

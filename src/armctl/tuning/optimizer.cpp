@@ -1,6 +1,7 @@
 #include "armctl/tuning/optimizer.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -58,53 +59,59 @@ double distance(const std::vector<double>& a, const std::vector<double>& b) {
 
 bool better(const Trial& a, const Trial& b) { return a.f < b.f || (a.f == b.f && a.id < b.id); }
 
-}  // namespace
+using Clock = std::chrono::steady_clock;
 
-OptimizerResult minimise(int dim, const std::vector<double>& u0, const Objective& f,
-                         const OptimizerOptions& o, const TrialCallback& on_trial) {
-  if (dim < 1) throw std::invalid_argument("minimise: no free coordinates");
-  if (o.max_evals <= 0 && o.budget_s <= 0)
-    throw std::invalid_argument("minimise: neither an evaluation nor a time budget");
-  using Clock = std::chrono::steady_clock;
-  const auto t_start = Clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t_start).count(); };
-  const long max_evals = o.max_evals > 0 ? o.max_evals : std::numeric_limits<long>::max() / 4;
-  const int samples = o.samples > 0 ? o.samples : std::max(16, 8 * dim);
-  const int starts = std::max(1, o.starts);
-  const int local_evals = o.local_evals > 0 ? o.local_evals : std::max(30, 25 * dim);
-  const int threads = o.threads > 0 ? o.threads : tbb::this_task_arena::max_concurrency();
-  tbb::task_arena arena(threads);
+// One call of minimise(): the options resolved against the dimension, the shared trial list, the
+// stop conditions, and one method per stage of the search.
+class Search {
+ public:
+  Search(int dim, const std::vector<double>& u0, const Objective& f, const OptimizerOptions& o,
+         const TrialCallback& on_trial)
+      : dim_(dim), u0_(u0), f_(f), o_(o), on_trial_(on_trial),
+        max_evals_(o.max_evals > 0 ? o.max_evals : std::numeric_limits<long>::max() / 4),
+        samples_(o.samples > 0 ? o.samples : std::max(16, 8 * dim)),
+        starts_(std::max(1, o.starts)),
+        local_evals_(o.local_evals > 0 ? o.local_evals : std::max(30, 25 * dim)),
+        arena_(o.threads > 0 ? o.threads : tbb::this_task_arena::max_concurrency()),
+        seed_state_(o.seed) {}
 
-  OptimizerResult res;
-  std::mutex mu;
-  std::atomic<bool> timed_out{false};
-  const auto should_stop = [&] {
-    if (o.stop && o.stop->load()) return true;
-    if (o.budget_s > 0 && elapsed() > o.budget_s) {
-      timed_out = true;
+  OptimizerResult run() {
+    for (int round = 0; used_ < max_evals_ && !should_stop(); ++round) {
+      global_stage(round);
+      if (should_stop() || used_ >= max_evals_) break;
+      local_stage(round);
+    }
+    return finish();
+  }
+
+ private:
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - t_start_).count(); }
+
+  bool should_stop() {
+    if (o_.stop && o_.stop->load()) return true;
+    if (o_.budget_s > 0 && elapsed() > o_.budget_s) {
+      timed_out_ = true;
       return true;
     }
     return false;
-  };
-  const auto record = [&](Trial t) {
-    if (!std::isfinite(t.f)) throw std::logic_error("minimise: objective returned a non-finite value");
-    std::lock_guard<std::mutex> lock(mu);
-    res.trials.push_back(std::move(t));
-    if (on_trial) on_trial(res.trials.back(), static_cast<long>(res.trials.size()));
-  };
+  }
 
-  long used = 0, next_id = 0;
-  std::vector<std::vector<double>> used_starts;
-  std::uint64_t seed_state = o.seed;
-  for (int round = 0; used < max_evals && !should_stop(); ++round) {
-    // 1. Global stage: one batch, in parallel.
-    const std::uint64_t batch_seed = splitmix(seed_state);
-    const int g = static_cast<int>(std::min<long>(samples, max_evals - used));
-    std::vector<std::vector<double>> batch = latin_hypercube(g, dim, batch_seed);
-    const bool with_baseline = round == 0 && static_cast<int>(u0.size()) == dim;
-    if (with_baseline) batch[0] = u0;
-    const long base = next_id;
-    arena.execute([&] {
+  void record(Trial t) {
+    if (!std::isfinite(t.f)) throw std::logic_error("minimise: objective returned a non-finite value");
+    std::lock_guard<std::mutex> lock(mu_);
+    res_.trials.push_back(std::move(t));
+    if (on_trial_) on_trial_(res_.trials.back(), static_cast<long>(res_.trials.size()));
+  }
+
+  // 1. Global stage: one seeded Latin-hypercube batch (the baseline first in round 0), in parallel.
+  void global_stage(int round) {
+    const std::uint64_t batch_seed = splitmix(seed_state_);
+    const int g = static_cast<int>(std::min<long>(samples_, max_evals_ - used_));
+    std::vector<std::vector<double>> batch = latin_hypercube(g, dim_, batch_seed);
+    const bool with_baseline = round == 0 && static_cast<int>(u0_.size()) == dim_;
+    if (with_baseline) batch[0] = u0_;
+    const long base = next_id_;
+    arena_.execute([&] {
       tbb::parallel_for(0, g, [&](int i) {
         if (should_stop()) return;
         Trial t;
@@ -112,105 +119,148 @@ OptimizerResult minimise(int dim, const std::vector<double>& u0, const Objective
         t.u = batch[i];
         t.stage = with_baseline && i == 0 ? "baseline" : "global";
         t.round = round;
-        t.f = f(t.u, t.id);
+        t.f = f_(t.u, t.id);
         record(std::move(t));
       });
     });
-    next_id += g;
-    used += g;
-    if (should_stop() || used >= max_evals) break;
+    next_id_ += g;
+    used_ += g;
+  }
 
-    // 2. Local stage: runs from the best distinct points so far (sorted by f, then id).
+  // The best distinct points so far (sorted by f, then id), away from earlier starts.
+  std::vector<std::vector<double>> choose_starts() {
     std::vector<Trial> ranked;
     {
-      std::lock_guard<std::mutex> lock(mu);
-      ranked = res.trials;
+      std::lock_guard<std::mutex> lock(mu_);
+      ranked = res_.trials;
     }
     std::sort(ranked.begin(), ranked.end(), better);
     std::vector<std::vector<double>> chosen;
     for (const auto& t : ranked) {
-      if (static_cast<int>(chosen.size()) == starts) break;
+      if (static_cast<int>(chosen.size()) == starts_) break;
       bool near = false;
-      for (const auto& s : used_starts) near = near || distance(s, t.u) < 0.05;
+      for (const auto& s : used_starts_) near = near || distance(s, t.u) < 0.05;
       for (const auto& s : chosen) near = near || distance(s, t.u) < 0.05;
       if (!near) chosen.push_back(t.u);
     }
-    const long left = max_evals - used;
-    int k_runs = static_cast<int>(chosen.size());
-    int per_run = local_evals;
-    if (static_cast<long>(k_runs) * per_run > left) {
-      per_run = static_cast<int>(std::max<long>(1, left / std::max(1, k_runs)));
-      if (per_run < 2 * dim + 2) {  // too few for a local model: fewer, longer runs
-        per_run = static_cast<int>(std::min<long>(left, 2 * dim + 2));
-        k_runs = static_cast<int>(std::max<long>(1, std::min<long>(k_runs, left / per_run)));
-      }
-    }
-    if (k_runs == 0) continue;
-    chosen.resize(k_runs);
-    used_starts.insert(used_starts.end(), chosen.begin(), chosen.end());
-    std::vector<long> counts(k_runs, 0);
-    const long lbase = next_id;
-    arena.execute([&] {
-      tbb::parallel_for(0, k_runs, [&](int k) {
-        nlopt::opt opt(nlopt_of(o.local), static_cast<unsigned>(dim));
-        opt.set_lower_bounds(std::vector<double>(dim, 0.0));
-        opt.set_upper_bounds(std::vector<double>(dim, 1.0));
-        opt.set_maxeval(per_run);
-        opt.set_xtol_abs(o.xtol);
-        opt.set_initial_step(o.initial_step);
-        struct Ctx {
-          const Objective* f;
-          long base;
-          long* count;
-          int per_run, round, k;
-          const std::function<bool()>* stop;
-          const std::function<void(Trial)>* record;
-        };
-        const std::function<bool()> stop_fn = should_stop;
-        const std::function<void(Trial)> record_fn = record;
-        Ctx ctx{&f, lbase + static_cast<long>(k) * per_run, &counts[k], per_run, round, k, &stop_fn,
-                &record_fn};
-        opt.set_min_objective(
-            [](unsigned n, const double* x, double*, void* data) -> double {
-              auto& c = *static_cast<Ctx*>(data);
-              if (*c.count >= c.per_run || (*c.stop)()) throw nlopt::forced_stop();
-              Trial t;
-              t.id = c.base + (*c.count)++;
-              t.u.assign(x, x + n);
-              for (auto& v : t.u) v = std::clamp(v, 0.0, 1.0);
-              t.stage = "local";
-              t.round = c.round;
-              t.start = c.k;
-              t.f = (*c.f)(t.u, t.id);
-              const double fx = t.f;
-              (*c.record)(std::move(t));
-              return fx;
-            },
-            &ctx);
-        std::vector<double> x = chosen[k];
-        double fx = 0;
-        try {
-          opt.optimize(x, fx);
-        } catch (const nlopt::forced_stop&) {
-        } catch (const nlopt::roundoff_limited&) {
-        } catch (const std::runtime_error&) {  // NLopt's generic failure: this run ends
-        }
-      });
-    });
-    next_id += static_cast<long>(k_runs) * per_run;
-    for (long c : counts) used += c;
+    return chosen;
   }
 
-  std::sort(res.trials.begin(), res.trials.end(),
-            [](const Trial& a, const Trial& b) { return a.id < b.id; });
-  for (std::size_t i = 1; i < res.trials.size(); ++i)
-    if (better(res.trials[i], res.trials[res.best])) res.best = i;
-  res.wall_s = elapsed();
-  if (o.stop && o.stop->load()) res.stop = StopReason::interrupted;
-  else if (timed_out) res.stop = StopReason::budget;
-  else res.stop = StopReason::evals;
-  if (res.trials.empty()) throw std::runtime_error("minimise: stopped before the first trial");
-  return res;
+  // How many local runs of how many trials fit in what is left of the budget.
+  void plan_local_runs(int& k_runs, int& per_run) const {
+    const long left = max_evals_ - used_;
+    per_run = local_evals_;
+    if (static_cast<long>(k_runs) * per_run <= left) return;
+    per_run = static_cast<int>(std::max<long>(1, left / std::max(1, k_runs)));
+    if (per_run < 2 * dim_ + 2) {  // too few for a local model: fewer, longer runs
+      per_run = static_cast<int>(std::min<long>(left, 2 * dim_ + 2));
+      k_runs = static_cast<int>(std::max<long>(1, std::min<long>(k_runs, left / per_run)));
+    }
+  }
+
+  // 2. Local stage: derivative-free NLopt runs from the chosen starts, in parallel.
+  void local_stage(int round) {
+    std::vector<std::vector<double>> chosen = choose_starts();
+    int k_runs = static_cast<int>(chosen.size());
+    int per_run = 0;
+    plan_local_runs(k_runs, per_run);
+    if (k_runs == 0) return;
+    chosen.resize(k_runs);
+    used_starts_.insert(used_starts_.end(), chosen.begin(), chosen.end());
+    std::vector<long> counts(k_runs, 0);
+    const long lbase = next_id_;
+    arena_.execute([&] {
+      tbb::parallel_for(0, k_runs, [&](int k) {
+        local_run(LocalRun{lbase + static_cast<long>(k) * per_run, &counts[k], per_run, round, k},
+                  chosen[k]);
+      });
+    });
+    next_id_ += static_cast<long>(k_runs) * per_run;
+    for (long c : counts) used_ += c;
+  }
+
+  struct LocalRun {
+    long base;  // id of its first trial
+    long* count;
+    int per_run, round, k;
+  };
+  struct LocalContext {
+    Search* search;
+    LocalRun run;
+  };
+
+  static double local_objective(unsigned n, const double* x, double*, void* data) {
+    auto& c = *static_cast<LocalContext*>(data);
+    if (*c.run.count >= c.run.per_run || c.search->should_stop()) throw nlopt::forced_stop();
+    Trial t;
+    t.id = c.run.base + (*c.run.count)++;
+    t.u.assign(x, x + n);
+    for (auto& v : t.u) v = std::clamp(v, 0.0, 1.0);
+    t.stage = "local";
+    t.round = c.run.round;
+    t.start = c.run.k;
+    t.f = c.search->f_(t.u, t.id);
+    const double fx = t.f;
+    c.search->record(std::move(t));
+    return fx;
+  }
+
+  void local_run(const LocalRun& run, std::vector<double> x) {
+    nlopt::opt opt(nlopt_of(o_.local), static_cast<unsigned>(dim_));
+    opt.set_lower_bounds(std::vector<double>(dim_, 0.0));
+    opt.set_upper_bounds(std::vector<double>(dim_, 1.0));
+    opt.set_maxeval(run.per_run);
+    opt.set_xtol_abs(o_.xtol);
+    opt.set_initial_step(o_.initial_step);
+    LocalContext ctx{this, run};
+    opt.set_min_objective(&Search::local_objective, &ctx);
+    double fx = 0;
+    try {
+      opt.optimize(x, fx);
+    } catch (const nlopt::forced_stop&) {
+    } catch (const nlopt::roundoff_limited&) {
+    } catch (const std::runtime_error&) {  // NLopt's generic failure: this run ends
+    }
+  }
+
+  OptimizerResult finish() {
+    std::sort(res_.trials.begin(), res_.trials.end(),
+              [](const Trial& a, const Trial& b) { return a.id < b.id; });
+    for (std::size_t i = 1; i < res_.trials.size(); ++i)
+      if (better(res_.trials[i], res_.trials[res_.best])) res_.best = i;
+    res_.wall_s = elapsed();
+    if (o_.stop && o_.stop->load()) res_.stop = StopReason::interrupted;
+    else if (timed_out_) res_.stop = StopReason::budget;
+    else res_.stop = StopReason::evals;
+    if (res_.trials.empty()) throw std::runtime_error("minimise: stopped before the first trial");
+    return std::move(res_);
+  }
+
+  const int dim_;
+  const std::vector<double>& u0_;
+  const Objective& f_;
+  const OptimizerOptions& o_;
+  const TrialCallback& on_trial_;
+  const long max_evals_;
+  const int samples_, starts_, local_evals_;
+  tbb::task_arena arena_;
+  const Clock::time_point t_start_ = Clock::now();
+  std::uint64_t seed_state_;
+  OptimizerResult res_;
+  std::mutex mu_;
+  std::atomic<bool> timed_out_{false};
+  long used_ = 0, next_id_ = 0;
+  std::vector<std::vector<double>> used_starts_;
+};
+
+}  // namespace
+
+OptimizerResult minimise(int dim, const std::vector<double>& u0, const Objective& f,
+                         const OptimizerOptions& o, const TrialCallback& on_trial) {
+  if (dim < 1) throw std::invalid_argument("minimise: no free coordinates");
+  if (o.max_evals <= 0 && o.budget_s <= 0)
+    throw std::invalid_argument("minimise: neither an evaluation nor a time budget");
+  return Search(dim, u0, f, o, on_trial).run();
 }
 
 }  // namespace armctl::tuning

@@ -177,19 +177,11 @@ io::Scenario with_design(const io::Scenario& base, const TuningSpec& spec, const
   return sc;
 }
 
-TuningSpec read_tuning_spec(const io::Scenario& sc) {
-  TuningSpec spec;
-  spec.resolved = io::Json::object();
-  io::Json scratch = io::Json::object();
-  io::YamlReader root(sc.source, sc.file, "", scratch);
-  if (!root.has("tuning"))
-    root.fail("tuning", "missing section; armctl tune needs tuning.free (which controller "
-                        "parameters to tune, with ranges): see docs/tuning.md");
-  const YAML::Node tnode = sc.source["tuning"];
-  if (!tnode.IsMap()) root.fail("tuning", "expected a mapping (free:, envelope:, ...)");
-  io::YamlReader t(tnode, sc.file, "tuning", spec.resolved);
+namespace {
 
-  // free
+// tuning.free: which controller parameters are searched, with their ranges.
+void read_free_section(io::YamlReader& t, const YAML::Node& tnode, const io::Scenario& sc,
+                       TuningSpec& spec) {
   auto free = t.child("free");
   const YAML::Node fnode = tnode["free"];
   const auto keys = tunable_keys(sc);
@@ -210,47 +202,34 @@ TuningSpec read_tuning_spec(const io::Scenario& sc) {
     spec.free.push_back(std::move(p));
   }
   free.finish();
+}
 
-  // envelope
-  const int n = sc.robot->dof();
-  const double duration = sc.simulation.duration, t0 = sc.simulation.t0;
-  io::YamlReader env = t.section("envelope");
-  const YAML::Node enode = tnode["envelope"];
-  if (env.has("points")) {
-    env.skip("points");
-    const YAML::Node pts = enode["points"];
-    const std::string where = env.where("points");
-    if (!pts.IsSequence() || pts.size() == 0)
-      throw InputError(where, "expected a list of [time, bound] pairs, e.g. [[6, 0.001], [20, 0.001]]");
-    for (std::size_t k = 0; k < pts.size(); ++k) {
-      const std::string at = fmt::format("{}[{}]", where, k);
-      if (!pts[k].IsSequence() || pts[k].size() != 2)
-        throw InputError(at, "expected a [time, bound] pair");
-      double tk = 0, bk = 0;
-      try {
-        tk = pts[k][0].as<double>();
-        bk = pts[k][1].as<double>();
-      } catch (const YAML::Exception&) {
-        throw InputError(at, "expected two numbers [time in s, bound in rad]");
-      }
-      if (!std::isfinite(tk) || !std::isfinite(bk)) throw InputError(at, "expected finite numbers");
-      if (!(bk > 0)) throw InputError(at, "the bound must be positive (rad)");
-      if (tk < t0) throw InputError(at, "the time must not be before the start of the run");
-      if (k > 0 && !(tk > spec.envelope.points.back().first))
-        throw InputError(at, "times must increase strictly");
-      spec.envelope.points.emplace_back(tk, bk);
+// tuning.envelope.points: [[time, bound], ...], strictly increasing times.
+void read_envelope_points(io::YamlReader& env, const YAML::Node& enode, double t0, Envelope& out) {
+  const YAML::Node pts = enode["points"];
+  const std::string where = env.where("points");
+  if (!pts.IsSequence() || pts.size() == 0)
+    throw InputError(where, "expected a list of [time, bound] pairs, e.g. [[6, 0.001], [20, 0.001]]");
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    const std::string at = fmt::format("{}[{}]", where, k);
+    if (!pts[k].IsSequence() || pts[k].size() != 2) throw InputError(at, "expected a [time, bound] pair");
+    double tk = 0, bk = 0;
+    try {
+      tk = pts[k][0].as<double>();
+      bk = pts[k][1].as<double>();
+    } catch (const YAML::Exception&) {
+      throw InputError(at, "expected two numbers [time in s, bound in rad]");
     }
-  } else {
-    env.skip("points");
-    spec.envelope.points = {{sc.metrics.settle_after, sc.metrics.settle_band},
-                            {t0 + duration, sc.metrics.settle_band}};
+    if (!std::isfinite(tk) || !std::isfinite(bk)) throw InputError(at, "expected finite numbers");
+    if (!(bk > 0)) throw InputError(at, "the bound must be positive (rad)");
+    if (tk < t0) throw InputError(at, "the time must not be before the start of the run");
+    if (k > 0 && !(tk > out.points.back().first)) throw InputError(at, "times must increase strictly");
+    out.points.emplace_back(tk, bk);
   }
-  if (spec.envelope.start() >= t0 + duration)
-    env.fail("points", fmt::format("the envelope starts at t = {:g} s, not before the end of the run "
-                                   "({:g} s)", spec.envelope.start(), t0 + duration));
-  io::Json pts = io::Json::array();
-  for (const auto& [tk, bk] : spec.envelope.points) pts.push_back({tk, bk});
-  spec.resolved["envelope"]["points"] = pts;
+}
+
+// tuning.envelope.joints: 1-based joint numbers; default: every joint.
+void read_envelope_joints(io::YamlReader& env, const YAML::Node& enode, int n, Envelope& out) {
   Eigen::VectorXd all(n);
   for (int i = 0; i < n; ++i) all(i) = i + 1;
   const Eigen::VectorXd joints = env.has("joints")
@@ -265,36 +244,56 @@ TuningSpec read_tuning_spec(const io::Scenario& sc) {
     const double j = joints(k);
     if (j != std::floor(j) || j < 1 || j > n)
       env.fail("joints", fmt::format("expected joint numbers 1..{}, got {:g}", n, j));
-    spec.envelope.joints.push_back(static_cast<int>(j) - 1);
+    out.joints.push_back(static_cast<int>(j) - 1);
   }
+}
+
+// tuning.envelope: the error bound the design must stay inside; default: the settling band from
+// metrics.settle_after to the end.
+void read_envelope(io::YamlReader& t, const YAML::Node& tnode, const io::Scenario& sc,
+                   TuningSpec& spec) {
+  const double duration = sc.simulation.duration, t0 = sc.simulation.t0;
+  io::YamlReader env = t.section("envelope");
+  env.skip("points");
+  if (env.has("points"))
+    read_envelope_points(env, tnode["envelope"], t0, spec.envelope);
+  else
+    spec.envelope.points = {{sc.metrics.settle_after, sc.metrics.settle_band},
+                            {t0 + duration, sc.metrics.settle_band}};
+  if (spec.envelope.start() >= t0 + duration)
+    env.fail("points", fmt::format("the envelope starts at t = {:g} s, not before the end of the run "
+                                   "({:g} s)", spec.envelope.start(), t0 + duration));
+  io::Json pts = io::Json::array();
+  for (const auto& [tk, bk] : spec.envelope.points) pts.push_back({tk, bk});
+  spec.resolved["envelope"]["points"] = pts;
+  read_envelope_joints(env, tnode["envelope"], sc.robot->dof(), spec.envelope);
   env.finish();
+}
 
-  spec.allow_saturation = t.boolean("allow_saturation", true);
-  spec.secondary = t.choice("objective", kSecondaryNames, Secondary::settling_time);
-
-  // constraints
+// tuning.constraints: names of registered constraints, each checked to apply to this scenario.
+void read_constraints(io::YamlReader& t, const YAML::Node& tnode, const io::Scenario& sc,
+                      TuningSpec& spec) {
   t.skip("constraints");
   spec.resolved["constraints"] = io::Json::array();
-  if (t.has("constraints")) {
-    const YAML::Node c = tnode["constraints"];
-    std::vector<std::string> known;
-    const std::vector<std::string> known_names = constraints().names();
-    known.insert(known.end(), known_names.begin(), known_names.end());
-    if (!c.IsSequence()) t.fail("constraints", "expected a list of names; known: " + join(known));
-    for (std::size_t k = 0; k < c.size(); ++k) {
-      const std::string where = fmt::format("{}[{}]", t.where("constraints"), k);
-      const std::string name = c[k].IsScalar() ? c[k].Scalar() : "";
-      if (!constraints().get(name)) {
-        throw InputError(where, "unknown constraint '" + name + "'" + did_you_mean(name, known) +
-                                    "; known: " + join(known));
-      }
-      constraints().get(name)->build(sc);  // throws InputError if it does not apply
-      spec.constraints.push_back(name);
-      spec.resolved["constraints"].push_back(name);
+  if (!t.has("constraints")) return;
+  const YAML::Node c = tnode["constraints"];
+  const std::vector<std::string> known = constraints().names();
+  if (!c.IsSequence()) t.fail("constraints", "expected a list of names; known: " + join(known));
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const std::string where = fmt::format("{}[{}]", t.where("constraints"), k);
+    const std::string name = c[k].IsScalar() ? c[k].Scalar() : "";
+    if (!constraints().get(name)) {
+      throw InputError(where, "unknown constraint '" + name + "'" + did_you_mean(name, known) +
+                                  "; known: " + join(known));
     }
+    constraints().get(name)->build(sc);  // throws InputError if it does not apply
+    spec.constraints.push_back(name);
+    spec.resolved["constraints"].push_back(name);
   }
+}
 
-  // optimizer
+// tuning.optimizer: budget, seed and the two stages' settings (optimizer.hpp).
+void read_optimizer(io::YamlReader& t, TuningSpec& spec) {
   io::YamlReader opt = t.section("optimizer");
   OptimizerOptions& o = spec.optimizer;
   o.max_evals = opt.integer("evals", 200, 1);
@@ -308,48 +307,91 @@ TuningSpec read_tuning_spec(const io::Scenario& sc) {
   if (o.initial_step > 1) opt.fail("initial_step", "expected a step in unit-box coordinates, at most 1");
   o.xtol = opt.number("xtol", 1e-4, io::Sign::positive);
   opt.finish();
+}
 
-  // robust
+// tuning.robust.params: names among the arm's physical parameters (its perturbation hook).
+std::vector<std::string> read_robust_params(io::YamlReader& rob, const YAML::Node& pn,
+                                            const model::Manipulator& arm) {
+  std::vector<std::string> known;
+  for (const auto& p : arm.physical_parameters()) known.push_back(p.name);
+  if (known.empty())
+    rob.fail("params", "robot type " + arm.type() + " has no physical parameters to perturb");
+  if (!pn.IsSequence() || pn.size() == 0)
+    rob.fail("params", "expected a list of arm parameters, e.g. [" + known.front() +
+                           "]; known: " + join(known));
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < pn.size(); ++k) {
+    const std::string name = pn[k].IsScalar() ? pn[k].Scalar() : "";
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      throw InputError(fmt::format("{}[{}]", rob.where("params"), k),
+                       "unknown arm parameter '" + name + "'" + did_you_mean(name, known) +
+                           "; known: " + join(known));
+    }
+    names.push_back(name);
+  }
+  return names;
+}
+
+// tuning.robust: variations of the arm's physical parameters scored with the nominal arm.
+void read_robust(io::YamlReader& t, const YAML::Node& tnode, const io::Scenario& sc,
+                 TuningSpec& spec) {
   io::YamlReader rob = t.section("robust");
   RobustSpec& rs = spec.robust;
   rs.variations = static_cast<int>(rob.integer("variations", 0, 0));
   rs.percent = rob.number("percent", 10.0, io::Sign::positive);
   if (rs.percent >= 100) rob.fail("percent", "expected a percentage below 100");
-  rs.seed = static_cast<std::uint64_t>(rob.integer("seed", static_cast<long>(o.seed), 0));
+  rs.seed = static_cast<std::uint64_t>(rob.integer("seed", static_cast<long>(spec.optimizer.seed), 0));
   rs.include_nominal = rob.boolean("include_nominal", true);
   rob.skip("params");
-  if (rob.has("params")) {
-    const YAML::Node pn = tnode["robust"]["params"];
-    const std::vector<std::string> known = {"m1", "m2", "l1", "lc1", "lc2", "I1", "I2", "fd1", "fd2"};
-    if (!pn.IsSequence() || pn.size() == 0)
-      rob.fail("params", "expected a list of arm parameters, e.g. [m2, I2]; known: " + join(known));
-    rs.params.clear();
-    for (std::size_t k = 0; k < pn.size(); ++k) {
-      const std::string name = pn[k].IsScalar() ? pn[k].Scalar() : "";
-      if (std::find(known.begin(), known.end(), name) == known.end()) {
-        throw InputError(fmt::format("{}[{}]", rob.where("params"), k),
-                         "unknown arm parameter '" + name + "'" + did_you_mean(name, known) +
-                             "; known: " + join(known));
-      }
-      rs.params.push_back(name);
-    }
-  }
+  rs.params = rob.has("params") ? read_robust_params(rob, tnode["robust"]["params"], *sc.robot)
+                                : default_robust_params(*sc.robot);
   spec.resolved["robust"]["params"] = rs.params;
   rob.finish();
+}
 
-  t.finish();
-
-  // The ranges must give valid controllers: build the scenario at both corners of the box.
+// The ranges must give valid controllers: build the controller at both corners of the box.
+void check_corners(const io::Scenario& sc, const TuningSpec& spec) {
   for (double corner : {0.0, 1.0}) {
     const std::vector<double> u(spec.dim, corner);
     try {
-      io::build_scenario(apply_design(sc.source, spec, design_at(spec, u)), sc.file);
+      with_design(sc, spec, design_at(spec, u));
     } catch (const InputError& e) {
       throw InputError(sc.file + ": tuning.free",
                        fmt::format("at the {} ends of the ranges the controller is invalid: {}",
                                    corner == 0 ? "lower" : "upper", e.what()));
     }
   }
+}
+
+}  // namespace
+
+std::vector<std::string> default_robust_params(const model::Manipulator& arm) {
+  std::vector<std::string> names;
+  for (const auto& p : arm.physical_parameters())
+    if (p.robust_default) names.push_back(p.name);
+  return names;
+}
+
+TuningSpec read_tuning_spec(const io::Scenario& sc) {
+  TuningSpec spec;
+  spec.resolved = io::Json::object();
+  io::Json scratch = io::Json::object();
+  io::YamlReader root(sc.source, sc.file, "", scratch);
+  if (!root.has("tuning"))
+    root.fail("tuning", "missing section; armctl tune needs tuning.free (which controller "
+                        "parameters to tune, with ranges): see docs/tuning.md");
+  const YAML::Node tnode = sc.source["tuning"];
+  if (!tnode.IsMap()) root.fail("tuning", "expected a mapping (free:, envelope:, ...)");
+  io::YamlReader t(tnode, sc.file, "tuning", spec.resolved);
+  read_free_section(t, tnode, sc, spec);
+  read_envelope(t, tnode, sc, spec);
+  spec.allow_saturation = t.boolean("allow_saturation", true);
+  spec.secondary = t.choice("objective", kSecondaryNames, Secondary::settling_time);
+  read_constraints(t, tnode, sc, spec);
+  read_optimizer(t, spec);
+  read_robust(t, tnode, sc, spec);
+  t.finish();
+  check_corners(sc, spec);
   return spec;
 }
 

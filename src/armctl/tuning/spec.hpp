@@ -51,7 +51,7 @@ inline const char* to_string(Secondary s) { return enum_name(kSecondaryNames, s)
 struct RobustSpec {
   int variations = 0;            // 0: off; --robust N sets it
   double percent = 10.0;         // each parameter scaled by 1 + U(-p, p)/100
-  std::vector<std::string> params = {"m1", "m2", "lc1", "lc2", "I1", "I2"};
+  std::vector<std::string> params;  // physical parameters of the arm; default: its robust_default ones
   std::uint64_t seed = 1;        // default: the optimiser's seed
   bool include_nominal = true;   // the scenario's own arm is one of the plants scored
 };
@@ -70,6 +70,9 @@ struct TuningSpec {
 
 // Reads sc.source["tuning"]; checks each free range by building the scenario at its corners.
 TuningSpec read_tuning_spec(const io::Scenario& sc);
+// The physical parameters robust tuning perturbs when none are named: those the arm marks
+// robust_default (for the 2-link arm: masses, centres of mass and inertias).
+std::vector<std::string> default_robust_params(const model::Manipulator& arm);
 
 // The keys of the scenario's controller section that can be tuned (numbers and lists of numbers).
 std::vector<std::string> tunable_keys(const io::Scenario& sc);

@@ -105,23 +105,23 @@ TEST(BoundedAdaptiveOFB, IntegratedUpdateLawMatchesDerivativeForm) {
     const int r = 5;
     using State = std::vector<double>;  // [q(2), q'(2), s(2 + r), theta_hat_derivative_form(r)]
     auto rhs = [&](const State& x, State& dx, double t) {
-      Vec q(2), qd(2), tau_cmd, tau;
+      Vec q(2), qdot(2), tau_cmd, tau;
       q << x[0], x[1];
-      qd << x[2], x[3];
+      qdot << x[2], x[3];
       StateVec s = Eigen::Map<const Eigen::VectorXd>(x.data() + 4, 2 + r);
       StateVec sdot;
-      c.law(t, q, qd, s, tau_cmd, sdot);
+      c.law(t, q, qdot, s, tau_cmd, sdot);
       c.saturate(tau_cmd, tau);
-      const Vec qdd = arm.forward_dynamics(q, qd, tau);
+      const Vec qddot = arm.forward_dynamics(q, qdot, tau);
       const auto d = sc.trajectory->at(t);
-      const Vec e = d.q - q, e_dot = d.qdot - qd;
+      const Vec e = d.q - q, e_dot = d.qdot - qdot;
       const Vec vartheta = s.head(2) + k.B.cwiseProduct(e);
       Vec drive = (k.sigma * e).array().tanh().matrix();
       if (k.update_law == control::UpdateLaw::closed_loop) drive -= vartheta.array().tanh().matrix();
       const Regressor Yd = arm.Y(d.q, d.qdot, d.qddot);
       const ParamVec th_dot = k.Gamma.cwiseProduct(Yd.transpose() * (e_dot + k.xi * drive));
       dx.assign(x.size(), 0.0);
-      dx[0] = qd(0), dx[1] = qd(1), dx[2] = qdd(0), dx[3] = qdd(1);
+      dx[0] = qdot(0), dx[1] = qdot(1), dx[2] = qddot(0), dx[3] = qddot(1);
       for (int i = 0; i < 2 + r; ++i) dx[4 + i] = sdot(i);
       for (int i = 0; i < r; ++i) dx[4 + 2 + r + i] = th_dot(i);
     };

@@ -37,10 +37,10 @@ TEST(TwoLinkPlanar, RegressorTimesThetaIsInverseDynamics) {
     p.friction_in_regressor = fr;
     const TwoLinkPlanar arm(p);
     for (int k = 0; k < 500; ++k) {
-      const Vec q = random_vec(rng, M_PI), qd = random_vec(rng, 3), qdd = random_vec(rng, 10);
-      const Vec lhs = arm.Y(q, qd, qdd) * arm.theta();
-      Vec rhs = arm.M(q) * qdd + arm.Vm(q, qd) * qd + arm.G(q);
-      if (fr) rhs += arm.Fd().cwiseProduct(qd);
+      const Vec q = random_vec(rng, M_PI), qdot = random_vec(rng, 3), qddot = random_vec(rng, 10);
+      const Vec lhs = arm.Y(q, qdot, qddot) * arm.theta();
+      Vec rhs = arm.M(q) * qddot + arm.Vm(q, qdot) * qdot + arm.G(q);
+      if (fr) rhs += arm.Fd().cwiseProduct(qdot);
       // Both sides are sums of ~10 terms of magnitude <= 1e3: 1e-10 is a few ulps of that.
       EXPECT_LT((lhs - rhs).norm(), 1e-10) << "q = " << q.transpose();
     }
@@ -72,10 +72,10 @@ TEST(TwoLinkPlanar, Property3ByFiniteDifferences) {
   std::mt19937_64 rng(7);
   const TwoLinkPlanar arm;
   for (int k = 0; k < 200; ++k) {
-    const Vec q = random_vec(rng, M_PI), qd = random_vec(rng, 3), x = random_vec(rng, 1);
+    const Vec q = random_vec(rng, M_PI), qdot = random_vec(rng, 3), x = random_vec(rng, 1);
     const double h = 1e-6;
-    const Mat Mdot = (arm.M(q + h * qd) - arm.M(q - h * qd)) / (2 * h);
-    const Mat V = arm.Vm(q, qd);
+    const Mat Mdot = (arm.M(q + h * qdot) - arm.M(q - h * qdot)) / (2 * h);
+    const Mat V = arm.Vm(q, qdot);
     // Central differences: error O(h^2 |q'|^3) ~ 1e-11; round-off ~ 1e-16/h ~ 1e-10.
     EXPECT_LT((Mdot - (V + V.transpose())).norm(), 1e-8);
     EXPECT_NEAR(x.dot((Mdot - 2 * V) * x), 0.0, 1e-8);
@@ -90,15 +90,15 @@ TEST(TwoLinkPlanar, RegressorDerivativeMatchesFiniteDifferences) {
     p.friction_in_regressor = fr;
     const TwoLinkPlanar arm(p);
     for (int k = 0; k < 200; ++k) {
-      const Vec q = random_vec(rng, M_PI), qd = random_vec(rng, 2), qdd = random_vec(rng, 5),
-                qddd = random_vec(rng, 20);
+      const Vec q = random_vec(rng, M_PI), qdot = random_vec(rng, 2), qddot = random_vec(rng, 5),
+                qdddot = random_vec(rng, 20);
       const double h = 1e-6;
       auto at = [&](double s) {
-        return arm.Y(q + s * qd + 0.5 * s * s * qdd + s * s * s / 6 * qddd,
-                     qd + s * qdd + 0.5 * s * s * qddd, qdd + s * qddd);
+        return arm.Y(q + s * qdot + 0.5 * s * s * qddot + s * s * s / 6 * qdddot,
+                     qdot + s * qddot + 0.5 * s * s * qdddot, qddot + s * qdddot);
       };
       const armctl::Regressor fd = (at(h) - at(-h)) / (2 * h);
-      EXPECT_LT((arm.Y_dot(q, qd, qdd, qddd) - fd).norm(), 1e-6);
+      EXPECT_LT((arm.Y_dot(q, qdot, qddot, qdddot) - fd).norm(), 1e-6);
     }
   }
 }
@@ -129,17 +129,17 @@ TEST(TwoLinkPlanar, EnergyConservedWithoutTorque) {
     const TwoLinkPlanar arm(friction ? with_friction() : TwoLinkParams{});
     using State = std::vector<double>;
     auto rhs = [&](const State& x, State& dx, double) {
-      Vec q(2), qd(2);
+      Vec q(2), qdot(2);
       q << x[0], x[1];
-      qd << x[2], x[3];
-      const Vec qdd = arm.forward_dynamics(q, qd, Vec::Zero(2));
-      dx = {x[2], x[3], qdd(0), qdd(1)};
+      qdot << x[2], x[3];
+      const Vec qddot = arm.forward_dynamics(q, qdot, Vec::Zero(2));
+      dx = {x[2], x[3], qddot(0), qddot(1)};
     };
     auto energy = [&](const State& x) {
-      Vec q(2), qd(2);
+      Vec q(2), qdot(2);
       q << x[0], x[1];
-      qd << x[2], x[3];
-      return arm.kinetic_energy(q, qd) + arm.potential_energy(q);
+      qdot << x[2], x[3];
+      return arm.kinetic_energy(q, qdot) + arm.potential_energy(q);
     };
     State x = {0.3, -1.0, 1.5, -2.0};
     const double E0 = energy(x);

@@ -32,6 +32,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(TBB REQUIRED)
+find_package(urdfdom REQUIRED CONFIG)  # model/urdf_loader: URDF files
 find_package(Threads REQUIRED)
 include(GNUInstallDirs)
 
@@ -68,7 +69,7 @@ target_link_libraries(armctl_core
   PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
   PRIVATE Boost::headers
           SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
-          NLopt::nlopt fmt::fmt TBB::tbb Threads::Threads)
+          NLopt::nlopt fmt::fmt TBB::tbb Threads::Threads urdfdom::urdfdom_model)
 
 # The command line: one file per subcommand, registered statically.
 file(GLOB ARMCTL_CLI_SOURCES CONFIGURE_DEPENDS src/armctl/cli/*.cpp)

@@ -4,13 +4,15 @@
 set -euo pipefail
 
 # python3: scripts/compare_sweep.sh (tables of docs/reproduction.md) and the Python bindings
-# (pybind11, NumPy, pytest); doxygen: the API reference (build target docs).
+# (pybind11, NumPy, pytest); doxygen: the API reference (build target docs); liburdfdom-dev: the
+# `urdf` robot type reads URDF files.
 packages=(
   build-essential cmake pkg-config git ccache
   libeigen3-dev libboost-dev libsundials-dev libnlopt-cxx-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev libtbb-dev
   libgtest-dev libbenchmark-dev
   libmujoco-dev liborocos-kdl-dev
+  liburdfdom-dev
   gnuplot-nox
   python3 python3-dev pybind11-dev python3-numpy python3-pytest
   doxygen

@@ -3,7 +3,8 @@ include(GoogleTest)
 
 # One executable per test file: tests/<concern>/<name>_test.cpp -> test_<concern>_<name>.
 file(GLOB_RECURSE ARMCTL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-set(ARMCTL_CROSSCHECK_TESTS mujoco_crosscheck_test.cpp kdl_crosscheck_test.cpp)
+set(ARMCTL_CROSSCHECK_TESTS mujoco_crosscheck_test.cpp kdl_crosscheck_test.cpp
+    serial_chain_mujoco_test.cpp serial_chain_kdl_test.cpp)
 foreach(src ${ARMCTL_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   get_filename_component(dir ${src} DIRECTORY)
@@ -24,7 +25,7 @@ foreach(src ${ARMCTL_TEST_SOURCES})
   if(MPI_CXX_FOUND)  # the sweep tests also run `mpirun -n 2 armctl sweep run --mpi`
     target_compile_definitions(${target} PRIVATE ARMCTL_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   endif()
-  if(file STREQUAL "mujoco_crosscheck_test.cpp")
+  if(file MATCHES "mujoco_(crosscheck_)?test.cpp$")
     find_package(mujoco REQUIRED CONFIG)
     # Debian's libmujoco-dev 2.2.2 exports /usr/include/libqhull_r/ (a libqhull-dev path; not a declared
     # dependency, and MuJoCo's public headers do not include it): drop include dirs that do not exist.
@@ -37,10 +38,10 @@ foreach(src ${ARMCTL_TEST_SOURCES})
     endforeach()
     set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mujoco_inc_existing}")
     target_link_libraries(${target} PRIVATE mujoco::mujoco)
-  elseif(file STREQUAL "kdl_crosscheck_test.cpp")
+  elseif(file MATCHES "kdl_(crosscheck_)?test.cpp$")
     find_package(orocos_kdl REQUIRED CONFIG)
     target_include_directories(${target} PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-    target_link_libraries(${target} PRIVATE ${orocos_kdl_LIBRARIES})
+    target_link_libraries(${target} PRIVATE ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model)
   endif()
   gtest_discover_tests(${target} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endforeach()

@@ -46,6 +46,14 @@ registry::ParameterSet::Value read_box(YamlReader& r, const registry::KeySpec& k
   return b;
 }
 
+// A word; a file name is taken relative to the scenario file's directory (recorded as written).
+registry::ParameterSet::Value read_text(YamlReader& r, const registry::KeySpec& k) {
+  std::string v = r.text(k.name, k.required ? std::nullopt : std::optional<std::string>(k.default_choice));
+  if (!k.file || v.empty() || v.front() == '/') return v;
+  const auto slash = r.file().find_last_of('/');
+  return slash == std::string::npos ? v : r.file().substr(0, slash + 1) + v;
+}
+
 registry::ParameterSet::Value read_key(YamlReader& r, const registry::KeySpec& k, int dof, int params) {
   using registry::Kind;
   switch (k.kind) {
@@ -57,6 +65,7 @@ registry::ParameterSet::Value read_key(YamlReader& r, const registry::KeySpec& k
       return r.choice(k.name, k.choices,
                       k.required ? std::nullopt : std::optional<std::string>(k.default_choice));
     case Kind::box: return read_box(r, k, k.entries(dof, params));
+    case Kind::text: return read_text(r, k);
     case Kind::list: break;
   }
   return read_list(r, k, k.entries(dof, params));

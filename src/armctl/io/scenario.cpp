@@ -38,7 +38,14 @@ std::string read_name(YamlReader& root, const YAML::Node& doc, const std::string
 
 void read_limits(YamlReader& limits, Scenario& sc) {
   const int n = sc.robot->dof(), r = sc.robot->num_params();
-  sc.tau_max = limits.list("tau_max", n, Sign::positive);
+  const Vec efforts = sc.robot->effort_limits();  // a URDF's joint efforts, if it states them
+  limits.skip("tau_max_from");                    // written below; accepted when read back
+  if (!limits.has("tau_max") && efforts.size() == n) {
+    sc.tau_max = limits.list("tau_max", n, Eigen::VectorXd(efforts), Sign::positive);
+    limits.note("tau_max_from", "robot: the joint efforts of its description");
+  } else {
+    sc.tau_max = limits.list("tau_max", n, Sign::positive);
+  }
   if (limits.has("theta_max")) sc.theta_max = limits.list("theta_max", r, Sign::positive);
   else limits.skip("theta_max");
   const Vec g_sup = sc.robot->gravity_bound();

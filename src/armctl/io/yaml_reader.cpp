@@ -132,6 +132,20 @@ std::string YamlReader::choice(const std::string& key, const std::vector<std::st
   return v;
 }
 
+std::string YamlReader::text(const std::string& key, std::optional<std::string> fallback) {
+  mark(key);
+  std::string v;
+  if (!has(key)) {
+    if (!fallback) fail(key, "missing; expected a name");
+    v = *fallback;
+  } else {
+    if (!node_[key].IsScalar()) fail(key, "expected a single word (a name)");
+    v = node_[key].Scalar();
+  }
+  resolved_[key] = v;
+  return v;
+}
+
 Eigen::VectorXd YamlReader::list(const std::string& key, int size, Sign sign, bool allow_deg) {
   mark(key);
   const std::string deg = key + "_deg";

@@ -50,6 +50,10 @@ class YamlReader {
                                       : std::nullopt);
     return *enum_value(table, name);
   }
+  // A single word (a file or link name), or `fallback` when absent.
+  std::string text(const std::string& key, std::optional<std::string> fallback = std::nullopt);
+  // Records a value the reader did not read (a default taken from elsewhere), for the resolved tree.
+  void note(const std::string& key, const std::string& value) { mark(key), resolved_[key] = value; }
   // A list of exactly `size` numbers. With allow_deg, `key_deg` (degrees) may stand for `key`.
   Eigen::VectorXd list(const std::string& key, int size, Sign sign = Sign::any,
                        bool allow_deg = false);

@@ -135,6 +135,8 @@ std::vector<std::string> Manipulator::joint_names() const {
   return names;
 }
 
+Vec Manipulator::effort_limits() const { return Vec(); }
+
 std::shared_ptr<const Manipulator> Manipulator::with_payload(const Payload&) const {
   throw InputError("", "robot type " + type() + " cannot carry a payload");
 }

@@ -33,6 +33,9 @@ class Manipulator {
   virtual const ParamVec& theta() const = 0;  // true parameters
   // Joint names in order, as a plant or a robot driver names them; the default is joint1..jointN.
   virtual std::vector<std::string> joint_names() const;
+  // Torque (force) limit of each joint as the arm's description states it (a URDF's efforts), the
+  // default of `limits.tau_max`; empty (the default) when the arm type states none.
+  virtual Vec effort_limits() const;
 
   // A workspace for the forms below; the default is an empty ManipulatorData.
   virtual std::unique_ptr<ManipulatorData> make_data() const;

@@ -9,6 +9,7 @@ Registry<RobotType>& robots() {
   static Registry<RobotType> r = [] {
     Registry<RobotType> x("robot type");
     x.add(types::two_link_planar());
+    x.add(types::urdf());
     return x;
   }();
   return r;

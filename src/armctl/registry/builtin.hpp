@@ -5,6 +5,7 @@
 namespace armctl::registry::types {
 
 RobotType two_link_planar();
+RobotType urdf();
 TrajectoryType cosine();
 TrajectoryType quintic();
 ControllerType bounded_adaptive_ofb();

@@ -24,6 +24,7 @@ std::string KeySpec::default_text() const {
   if (required) return "required";
   switch (kind) {
     case Kind::choice: return default_choice;
+    case Kind::text: return default_choice.empty() ? "none" : default_choice;
     case Kind::flag: return default_flag ? "true" : "false";
     case Kind::box: return "none";
     case Kind::number: return fmt::format("{:g}", default_value.at(0));
@@ -70,6 +71,22 @@ KeySpec flag(std::string name, bool fallback, std::string meaning) {
   k.required = false;
   k.default_flag = fallback;
   k.meaning = std::move(meaning);
+  return k;
+}
+
+KeySpec text(std::string name, bool required, std::string fallback, std::string meaning) {
+  KeySpec k;
+  k.name = std::move(name);
+  k.kind = Kind::text;
+  k.required = required;
+  k.default_choice = std::move(fallback);
+  k.meaning = std::move(meaning);
+  return k;
+}
+
+KeySpec file_name(std::string name, std::string meaning) {
+  KeySpec k = text(std::move(name), true, "", std::move(meaning));
+  k.file = true;
   return k;
 }
 
@@ -146,7 +163,8 @@ void check_box(const Box& b, int size, const std::string& at) {
 
 ParameterSet::Value default_of(const KeySpec& k, int size) {
   switch (k.kind) {
-    case Kind::choice: return k.default_choice;
+    case Kind::choice:
+    case Kind::text: return k.default_choice;
     case Kind::flag: return k.default_flag;
     case Kind::box: return Box{};
     case Kind::number: return k.default_value.at(0);
@@ -161,6 +179,7 @@ void check_value(const KeySpec& k, const ParameterSet::Value& v, int size, const
     switch (k.kind) {
       case Kind::number: check_sign(std::get<double>(v), k.sign, at); break;
       case Kind::flag: std::get<bool>(v); break;
+      case Kind::text: std::get<std::string>(v); break;
       case Kind::box: check_box(std::get<Box>(v), size, at); break;
       case Kind::choice: {
         const auto& s = std::get<std::string>(v);

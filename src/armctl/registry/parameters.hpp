@@ -12,7 +12,7 @@
 
 namespace armctl::registry {
 
-enum class Kind { number, list, choice, flag, box };
+enum class Kind { number, list, choice, flag, box, text };  // text: any word, e.g. a file name
 enum class Size { scalar, per_joint, per_parameter, fixed };  // entries of a list
 enum class Sign { any, positive, non_negative };
 
@@ -26,7 +26,8 @@ struct KeySpec {
   bool required = true;                      // else the default below is used
   std::vector<double> default_value;         // number: one entry; list: every entry, or empty = zeros
   std::vector<std::string> choices;          // kind == choice
-  std::string default_choice;                // kind == choice and !required
+  std::string default_choice;                // kind == choice or text, and !required
+  bool file = false;                         // kind == text: a file name, relative to the scenario file
   bool default_flag = false;                 // kind == flag
   std::string unit, meaning;
   // Entries of a list key for an arm with `dof` joints and `params` parameters.
@@ -39,6 +40,10 @@ KeySpec number(std::string name, Sign sign, std::string unit, std::string meanin
 KeySpec list(std::string name, Size size, Sign sign, std::string unit, std::string meaning);
 KeySpec choice(std::string name, std::vector<std::string> choices, std::string meaning);
 KeySpec flag(std::string name, bool fallback, std::string meaning);
+// A free word; `fallback` empty and `required` false: the empty word stands for "not given".
+KeySpec text(std::string name, bool required, std::string fallback, std::string meaning);
+// A required file name; read from a scenario, relative to the scenario file's directory.
+KeySpec file_name(std::string name, std::string meaning);
 // `none` (default) or {theta_min: [...], theta_max: [...], layer: 0.01}, one entry per parameter.
 KeySpec parameter_box(std::string name, std::string meaning);
 KeySpec with_default(KeySpec k, std::vector<double> value);     // value empty: zeros

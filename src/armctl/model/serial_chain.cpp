@@ -1,0 +1,302 @@
+#include "armctl/model/serial_chain.hpp"
+
+#include <cmath>
+#include <random>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <fmt/format.h>
+
+#include "armctl/error.hpp"
+#include "armctl/model/serial_chain_recursion.hpp"
+
+namespace armctl::model {
+namespace {
+
+namespace rc = recursion;
+
+// The recursion scratch of one thread (what SerialChain::make_data() returns).
+struct SerialChainData final : ManipulatorData {
+  rc::Kinematics<double> k;
+  rc::Kinematics<Dual> kd;
+  rc::RegressorOf<double> Yf, Yf2;
+  rc::RegressorOf<Dual> Yd;
+  rc::JointArray<double> q, qdot, qddot, tau;
+  rc::JointArray<Dual> dq, dqdot, dqddot, dtau;
+};
+
+SerialChainData& data_of(ManipulatorData& d) { return static_cast<SerialChainData&>(d); }
+
+void load(const Vec& v, int n, rc::JointArray<double>& a) {
+  for (int i = 0; i < n; ++i) a[i] = v(i);
+}
+void load_zero(int n, rc::JointArray<double>& a) {
+  for (int i = 0; i < n; ++i) a[i] = 0.0;
+}
+// x + eps xdot
+void load(const Vec& v, const Vec& vdot, int n, rc::JointArray<Dual>& a) {
+  for (int i = 0; i < n; ++i) a[i] = Dual(v(i), vdot(i));
+}
+
+std::string full_name(int col, int n, const ExtraColumns& e) {
+  static const char* const kInertial[10] = {"m", "m*cx", "m*cy", "m*cz", "Ixx",
+                                            "Ixy", "Iyy", "Ixz", "Iyz", "Izz"};
+  if (col < 10 * n) {
+    const int link = col / 10 + 1, k = col % 10;
+    if (k == 0) return fmt::format("m{}", link);
+    if (k < 4) return fmt::format("m{}*c{}{}", link, "xyz"[k - 1], link);
+    return fmt::format("{}{}", kInertial[k], link);
+  }
+  int rest = col - 10 * n;
+  const char* groups[3] = {"Ia", "fv", "fc"};
+  const bool on[3] = {e.armature, e.viscous, e.coulomb};
+  for (int g = 0; g < 3; ++g) {
+    if (!on[g]) continue;
+    if (rest < n) return fmt::format("{}{}", groups[g], rest + 1);
+    rest -= n;
+  }
+  return "?";
+}
+
+}  // namespace
+
+SerialChain::SerialChain(ChainDescription c, ParameterSetKind kind) : c_(std::move(c)), kind_(kind) {
+  const int n = c_.dof();
+  if (n < 1) throw InputError(c_.source, "the chain has no moving joint between its base and tip");
+  if (n > kMaxDof)
+    throw InputError(c_.source, fmt::format("{} moving joints; at most {} are supported", n, kMaxDof));
+  if (c_.num_full_params() > kMaxParams)
+    throw InputError(c_.source, fmt::format("{} parameters; at most {} are supported",
+                                            c_.num_full_params(), kMaxParams));
+  const int p = c_.num_full_params();
+  pi_full_.resize(p);
+  for (int i = 0; i < n; ++i) pi_full_.segment<10>(10 * i) = c_.pi[i];
+  int col = 10 * n;
+  Fd_ = Vec::Zero(n);
+  for (int i = 0; i < n; ++i) Fd_(i) = c_.joints[i].damping;
+  if (c_.extra.armature) {
+    for (int i = 0; i < n; ++i) pi_full_(col + i) = c_.joints[i].armature;
+    col += n;
+  }
+  if (c_.extra.viscous) {
+    pi_full_.segment(col, n) = Fd_;
+    col += n;
+  }
+  if (c_.extra.coulomb)
+    for (int i = 0; i < n; ++i) pi_full_(col + i) = c_.joints[i].friction;
+  base_ = compute_base_parameters(c_);
+  const auto full = full_param_names();
+  if (kind_ == ParameterSetKind::full) {
+    theta_ = pi_full_;
+    names_ = full;
+  } else {
+    theta_ = base_.map(pi_full_);
+    names_ = base_.names(full);
+  }
+}
+
+std::vector<std::string> SerialChain::full_param_names() const {
+  std::vector<std::string> names;
+  for (int k = 0; k < c_.num_full_params(); ++k) names.push_back(full_name(k, dof(), c_.extra));
+  return names;
+}
+
+std::vector<std::string> SerialChain::joint_names() const {
+  std::vector<std::string> names;
+  for (const auto& j : c_.joints) names.push_back(j.name);
+  return names;
+}
+
+Vec SerialChain::effort_limits() const {
+  Vec e(dof());
+  for (int i = 0; i < dof(); ++i) {
+    if (!(c_.joints[i].effort > 0)) return Vec();
+    e(i) = c_.joints[i].effort;
+  }
+  return e;
+}
+
+std::unique_ptr<ManipulatorData> SerialChain::make_data() const {
+  auto d = std::make_unique<SerialChainData>();
+  d->Yf.resize(dof(), c_.num_full_params());
+  d->Yf2.resize(dof(), c_.num_full_params());
+  d->Yd.resize(dof(), c_.num_full_params());
+  return d;
+}
+
+void SerialChain::select(const Regressor& full, Regressor& out) const {
+  if (kind_ == ParameterSetKind::full) {
+    out = full;
+    return;
+  }
+  const int b = static_cast<int>(base_.independent.size());
+  out.resize(dof(), b);
+  for (int k = 0; k < b; ++k) out.col(k) = full.col(base_.independent[k]);
+}
+
+void SerialChain::Y_full(const Vec& q, const Vec& qdot, const Vec& qddot, ManipulatorData& dd,
+                         Regressor& Y_out) const {
+  auto& d = data_of(dd);
+  const int n = dof();
+  load(q, n, d.q), load(qdot, n, d.qdot), load(qddot, n, d.qddot);
+  rc::forward_pass(c_, d.q, d.qdot, d.qddot, true, d.k);
+  rc::regressor(c_, d.k, d.qdot, d.qddot, d.Yf);
+  Y_out = d.Yf;
+}
+
+void SerialChain::Y(const Vec& q, const Vec& qdot, const Vec& qddot, ManipulatorData& dd,
+                    Regressor& Y_out) const {
+  auto& d = data_of(dd);
+  const int n = dof();
+  load(q, n, d.q), load(qdot, n, d.qdot), load(qddot, n, d.qddot);
+  rc::forward_pass(c_, d.q, d.qdot, d.qddot, true, d.k);
+  rc::regressor(c_, d.k, d.qdot, d.qddot, d.Yf);
+  select(d.Yf, Y_out);
+}
+
+// One pass on q + eps qdot, qdot + eps qddot, qddot + eps qdddot: Y + eps dY/dt (exact).
+void SerialChain::Y_and_Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot, const Vec& qdddot,
+                              ManipulatorData& dd, Regressor& Y_out, Regressor& Y_dot_out) const {
+  auto& d = data_of(dd);
+  const int n = dof();
+  load(q, qdot, n, d.dq), load(qdot, qddot, n, d.dqdot), load(qddot, qdddot, n, d.dqddot);
+  rc::forward_pass(c_, d.dq, d.dqdot, d.dqddot, true, d.kd);
+  rc::regressor(c_, d.kd, d.dqdot, d.dqddot, d.Yd);
+  const int p = c_.num_full_params();
+  for (int j = 0; j < p; ++j)
+    for (int i = 0; i < n; ++i) {
+      d.Yf(i, j) = d.Yd(i, j).v;
+      d.Yf2(i, j) = d.Yd(i, j).d;
+    }
+  select(d.Yf, Y_out);
+  select(d.Yf2, Y_dot_out);
+}
+
+void SerialChain::Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot, const Vec& qdddot,
+                        ManipulatorData& dd, Regressor& Y_dot_out) const {
+  auto& d = data_of(dd);
+  Regressor unused;
+  Y_and_Y_dot(q, qdot, qddot, qdddot, dd, unused, Y_dot_out);
+  (void)d;
+}
+
+// Column j of M is the rigid-body inverse dynamics at qdot = 0, qddot = e_j, without gravity, plus
+// armature on the diagonal.
+void SerialChain::M(const Vec& q, ManipulatorData& dd, Mat& M_out) const {
+  auto& d = data_of(dd);
+  const int n = dof();
+  load(q, n, d.q), load_zero(n, d.qdot), load_zero(n, d.qddot);
+  M_out.resize(n, n);
+  for (int j = 0; j < n; ++j) {
+    d.qddot[j] = 1.0;
+    rc::rnea(c_, d.q, d.qdot, d.qddot, false, d.k, d.tau);
+    d.qddot[j] = 0.0;
+    for (int i = 0; i < n; ++i) M_out(i, j) = d.tau[i];
+  }
+  M_out = (0.5 * (M_out + M_out.transpose())).eval();
+  for (int i = 0; i < n; ++i) M_out(i, i) += c_.joints[i].armature;
+}
+
+void SerialChain::G(const Vec& q, ManipulatorData& dd, Vec& G_out) const {
+  auto& d = data_of(dd);
+  const int n = dof();
+  load(q, n, d.q), load_zero(n, d.qdot), load_zero(n, d.qddot);
+  rc::rnea(c_, d.q, d.qdot, d.qddot, true, d.k, d.tau);
+  G_out.resize(n);
+  for (int i = 0; i < n; ++i) G_out(i) = d.tau[i];
+}
+
+void SerialChain::Vm(const Vec& q, const Vec& qdot, ManipulatorData& dd, Mat& V) const {
+  auto& d = data_of(dd);
+  const int n = dof();
+  Mat Mdot(n, n), D(n, n);
+  // M' = dM/dq qdot: M's columns on q + eps qdot.
+  for (int i = 0; i < n; ++i) d.dq[i] = Dual(q(i), qdot(i)), d.dqdot[i] = 0.0, d.dqddot[i] = 0.0;
+  for (int j = 0; j < n; ++j) {
+    d.dqddot[j] = 1.0;
+    rc::rnea(c_, d.dq, d.dqdot, d.dqddot, false, d.kd, d.dtau);
+    d.dqddot[j] = 0.0;
+    for (int i = 0; i < n; ++i) Mdot(i, j) = d.dtau[i].d;
+  }
+  // D(:, j) = d(M(q) qdot)/dq_j: M qdot is the inverse dynamics at velocity 0, acceleration qdot.
+  for (int i = 0; i < n; ++i) d.dq[i] = q(i), d.dqddot[i] = qdot(i);
+  for (int j = 0; j < n; ++j) {
+    d.dq[j].d = 1.0;
+    rc::rnea(c_, d.dq, d.dqdot, d.dqddot, false, d.kd, d.dtau);
+    d.dq[j].d = 0.0;
+    for (int i = 0; i < n; ++i) D(i, j) = d.dtau[i].d;
+  }
+  Mdot = (0.5 * (Mdot + Mdot.transpose())).eval();
+  V = 0.5 * (Mdot + D - D.transpose());
+}
+
+void SerialChain::forward_dynamics(const Vec& q, const Vec& qdot, const Vec& tau,
+                                   ManipulatorData& dd, Vec& qddot_out) const {
+  auto& d = data_of(dd);
+  const int n = dof();
+  Mat Mq;
+  M(q, dd, Mq);
+  load(q, n, d.q), load(qdot, n, d.qdot), load_zero(n, d.qddot);
+  rc::rnea(c_, d.q, d.qdot, d.qddot, true, d.k, d.tau);
+  Vec rhs(n);
+  for (int i = 0; i < n; ++i) {
+    const ChainJoint& j = c_.joints[i];
+    rhs(i) = tau(i) - d.tau[i] - j.damping * qdot(i);
+    if (c_.extra.coulomb) rhs(i) -= j.friction * std::tanh(qdot(i) / c_.extra.coulomb_eps);
+  }
+  Eigen::LLT<Mat> llt(Mq);
+  qddot_out = llt.solve(rhs);
+}
+
+double SerialChain::potential_energy(const Vec& q) const {
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  double V = 0.0;
+  for (int i = 0; i < dof(); ++i) {
+    const ChainJoint& j = c_.joints[i];
+    Eigen::Vector3d pi_local = j.p0;
+    Eigen::Matrix3d Ri = j.R0;
+    if (j.kind == JointKind::revolute) Ri = j.R0 * rc::axis_rotation(j.axis, q(i));
+    else pi_local += j.R0 * j.axis * q(i);
+    p += R * pi_local;
+    R = R * Ri;
+    // -g . (m p + R h): the centre of mass m c = m p + R h in the base frame.
+    V -= c_.gravity.dot(c_.pi[i](0) * p + R * c_.pi[i].segment<3>(1));
+  }
+  return V;
+}
+
+Vec SerialChain::gravity_bound() const {
+  const int n = dof();
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const auto d = make_data();
+  Vec bound = Vec::Zero(n), q(n), g;
+  const int samples = n <= 2 ? 65536 : 20000;
+  for (int k = 0; k < samples; ++k) {
+    for (int i = 0; i < n; ++i) {
+      const ChainJoint& j = c_.joints[i];
+      const double lo = j.limited() ? j.lower : -M_PI, hi = j.limited() ? j.upper : M_PI;
+      q(i) = lo + (hi - lo) * u(rng);
+    }
+    G(q, *d, g);
+    bound = bound.cwiseMax(g.cwiseAbs());
+  }
+  return bound;
+}
+
+std::shared_ptr<const Manipulator> SerialChain::with_payload(const Payload& payload) const {
+  const int link = payload.link < 0 ? dof() - 1 : payload.link;
+  if (link >= dof())
+    throw InputError("", fmt::format("payload link {} is not one of the {} moving links", link, dof()));
+  if (!(payload.mass > 0) || !payload.com.allFinite() || !payload.inertia.allFinite())
+    throw InputError("", "payload: mass must be positive and every number finite");
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(payload.inertia);
+  if (es.eigenvalues().minCoeff() < 0)
+    throw InputError("", "payload: inertia is not positive semi-definite");
+  ChainDescription c = c_;
+  c.pi[link] += inertial_parameters(payload.mass, payload.com, payload.inertia);
+  return std::make_shared<SerialChain>(c, kind_);
+}
+
+}  // namespace armctl::model

@@ -1,0 +1,83 @@
+#pragma once
+/// @file
+/// Any serial arm of revolute and prismatic joints (usually read from a URDF: model/urdf_loader):
+/// the Newton-Euler regressor with ten inertial parameters per link plus optional armature,
+/// viscous and Coulomb columns, its time derivative from one pass on dual numbers, M, a
+/// Christoffel-consistent Vm, G and forward dynamics. The controllers adapt the base parameters
+/// (default) or the full set. docs/model.md, "Serial chains".
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "armctl/model/base_parameters.hpp"
+#include "armctl/model/manipulator.hpp"
+#include "armctl/model/serial_chain_description.hpp"
+
+namespace armctl::model {
+
+enum class ParameterSetKind { base, full };
+
+class SerialChain final : public Manipulator {
+ public:
+  /// Throws InputError when the chain is empty, too long (kMaxDof) or has too many parameters.
+  SerialChain(ChainDescription c, ParameterSetKind kind = ParameterSetKind::base);
+
+  std::string type() const override { return "urdf"; }
+  int dof() const override { return c_.dof(); }
+  int num_params() const override { return static_cast<int>(theta_.size()); }
+  std::vector<std::string> param_names() const override { return names_; }
+  const Vec& Fd() const override { return Fd_; }
+  const ParamVec& theta() const override { return theta_; }
+  std::vector<std::string> joint_names() const override;
+  Vec effort_limits() const override;
+  std::unique_ptr<ManipulatorData> make_data() const override;
+
+  using Manipulator::forward_dynamics;
+  using Manipulator::G;
+  using Manipulator::M;
+  using Manipulator::Vm;
+  using Manipulator::Y;
+  using Manipulator::Y_and_Y_dot;
+  using Manipulator::Y_dot;
+  using Manipulator::Y_sl;
+
+  void M(const Vec& q, ManipulatorData& d, Mat& M_out) const override;
+  // Vm = (M' + D - D^T) / 2 with D = d(M qdot)/dq: the Christoffel symbols of the first kind.
+  void Vm(const Vec& q, const Vec& qdot, ManipulatorData& d, Mat& Vm_out) const override;
+  void G(const Vec& q, ManipulatorData& d, Vec& G_out) const override;
+  void Y(const Vec& q, const Vec& qdot, const Vec& qddot, ManipulatorData& d,
+         Regressor& Y_out) const override;
+  void Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot, const Vec& qdddot,
+             ManipulatorData& d, Regressor& Y_dot_out) const override;
+  void Y_and_Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot, const Vec& qdddot,
+                   ManipulatorData& d, Regressor& Y_out, Regressor& Y_dot_out) const override;
+  // qddot = M^-1 (tau - rnea(q, qdot, 0) - friction); Coulomb friction included when modelled.
+  void forward_dynamics(const Vec& q, const Vec& qdot, const Vec& tau, ManipulatorData& d,
+                        Vec& qddot_out) const override;
+  double potential_energy(const Vec& q) const override;
+  // Sampled over the joint limits (a full turn for unlimited joints): a lower estimate.
+  Vec gravity_bound() const override;
+  std::shared_ptr<const Manipulator> with_payload(const Payload& payload) const override;
+
+  /// Full regressor (10 n inertial columns, then the extra groups), whatever param set is adapted.
+  void Y_full(const Vec& q, const Vec& qdot, const Vec& qddot, ManipulatorData& d,
+              Regressor& Y_out) const;
+  const ChainDescription& description() const { return c_; }
+  ParameterSetKind parameter_kind() const { return kind_; }
+  const BaseParameters& base() const { return base_; }
+  const Eigen::VectorXd& pi_full() const { return pi_full_; }
+  std::vector<std::string> full_param_names() const;
+
+ private:
+  void select(const Regressor& full, Regressor& out) const;  // Y_b = Y P_b (or Y)
+
+  ChainDescription c_;
+  ParameterSetKind kind_;
+  BaseParameters base_;
+  Eigen::VectorXd pi_full_;
+  ParamVec theta_;
+  Vec Fd_;
+  std::vector<std::string> names_;
+};
+
+}  // namespace armctl::model

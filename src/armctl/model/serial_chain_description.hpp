@@ -1,0 +1,76 @@
+#pragma once
+/// @file
+/// What a serial chain *is*: its joints (kind, fixed placement, axis, limits, friction) and the ten
+/// inertial parameters of each moving link, in the order and convention of docs/model.md
+/// (Atkeson, An & Hollerbach 1986): pi = [m, m cx, m cy, m cz, Ixx, Ixy, Iyy, Ixz, Iyz, Izz], the
+/// inertia about the link frame's origin, everything in the link frame.
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace armctl::model {
+
+using Vector10d = Eigen::Matrix<double, 10, 1>;
+
+enum class JointKind { revolute, prismatic };
+
+struct ChainJoint {
+  std::string name;        ///< the joint's name (URDF)
+  std::string link;        ///< the moving link it carries
+  JointKind kind = JointKind::revolute;
+  Eigen::Matrix3d R0 = Eigen::Matrix3d::Identity();  ///< joint frame in the parent link frame, at q = 0
+  Eigen::Vector3d p0 = Eigen::Vector3d::Zero();      ///< joint origin in the parent link frame (m)
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();   ///< unit axis, in the joint (= link) frame
+  double lower = -std::numeric_limits<double>::infinity();  ///< rad or m
+  double upper = std::numeric_limits<double>::infinity();
+  double effort = 0.0;    ///< N m or N; 0 = not given
+  double velocity = 0.0;  ///< rad/s or m/s; 0 = not given
+  double damping = 0.0;   ///< viscous friction (N m s/rad)
+  double friction = 0.0;  ///< Coulomb friction (N m)
+  double armature = 0.0;  ///< reflected rotor inertia (kg m^2), diagonal
+  bool limited() const { return std::isfinite(lower) && std::isfinite(upper); }
+};
+
+/// Which per-joint columns follow the 10 n inertial ones (each a group of n): armature diag(qddot),
+/// viscous diag(qdot), Coulomb diag(tanh(qdot / coulomb_eps)).
+struct ExtraColumns {
+  bool armature = false, viscous = false, coulomb = false;
+  double coulomb_eps = 0.01;  ///< rad/s: the smooth sign's width
+  int groups() const { return int(armature) + int(viscous) + int(coulomb); }
+};
+
+struct ChainDescription {
+  std::string source;     ///< file it was read from, for messages
+  std::string base_link;  ///< the fixed link the chain starts from
+  std::string tip_link;
+  std::vector<ChainJoint> joints;
+  std::vector<Vector10d> pi;  ///< per moving link, as above
+  Eigen::Vector3d gravity{0.0, 0.0, -9.81};  ///< in the base frame (m/s^2)
+  ExtraColumns extra;
+  int dof() const { return static_cast<int>(joints.size()); }
+  int num_full_params() const { return 10 * dof() + extra.groups() * dof(); }
+};
+
+/// pi of a body with mass m, centre of mass c and inertia Ic about c (all in the link frame):
+/// I_o = Ic + m (|c|^2 E - c c^T) (parallel-axis theorem).
+inline Vector10d inertial_parameters(double m, const Eigen::Vector3d& c, const Eigen::Matrix3d& Ic) {
+  const Eigen::Matrix3d Io = Ic + m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+  Vector10d pi;
+  pi << m, m * c.x(), m * c.y(), m * c.z(), Io(0, 0), Io(0, 1), Io(1, 1), Io(0, 2), Io(1, 2), Io(2, 2);
+  return pi;
+}
+
+/// The inverse: mass, centre of mass and inertia about the centre of mass (m > 0).
+inline void body_of(const Vector10d& pi, double& m, Eigen::Vector3d& c, Eigen::Matrix3d& Ic) {
+  m = pi(0);
+  c = pi.segment<3>(1) / m;
+  Eigen::Matrix3d Io;
+  Io << pi(4), pi(5), pi(7), pi(5), pi(6), pi(8), pi(7), pi(8), pi(9);
+  Ic = Io - m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+}
+
+}  // namespace armctl::model

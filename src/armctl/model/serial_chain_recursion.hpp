@@ -1,0 +1,179 @@
+#pragma once
+/// @file
+/// The two-pass Newton-Euler recursions of a serial chain, templated on the scalar S (double, or
+/// Dual for one-pass time derivatives). Body-frame quantities; gravity enters as the base's
+/// acceleration a_0 = -g. Algorithm and conventions: docs/model.md, "Serial chains".
+#include <array>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "armctl/model/dual.hpp"
+#include "armctl/model/serial_chain_description.hpp"
+#include "armctl/types.hpp"
+
+namespace Eigen {
+// Mixed double/Dual products in fixed-size expressions (a constant axis times a dual angle).
+template <typename Op>
+struct ScalarBinaryOpTraits<armctl::model::Dual, double, Op> {
+  using ReturnType = armctl::model::Dual;
+};
+template <typename Op>
+struct ScalarBinaryOpTraits<double, armctl::model::Dual, Op> {
+  using ReturnType = armctl::model::Dual;
+};
+}  // namespace Eigen
+
+namespace armctl::model::recursion {
+
+template <typename S>
+using V3 = Eigen::Matrix<S, 3, 1>;
+template <typename S>
+using M3 = Eigen::Matrix<S, 3, 3>;
+template <typename S>
+using JointArray = std::array<S, kMaxDof>;
+template <typename S>
+using RegressorOf = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxDof, kMaxParams>;
+
+/// Per moving link, in its own frame: placement in the parent frame and the motion of the origin.
+template <typename S>
+struct Kinematics {
+  std::array<M3<S>, kMaxDof> R;  ///< parent-from-link rotation
+  std::array<V3<S>, kMaxDof> p;  ///< link origin in the parent frame
+  std::array<V3<S>, kMaxDof> w, wd, a;  ///< angular velocity, acceleration, origin acceleration
+};
+
+/// Rotation by angle q about the unit axis k (Rodrigues).
+template <typename S>
+M3<S> axis_rotation(const Eigen::Vector3d& k, const S& q) {
+  using std::cos;
+  using std::sin;
+  const S s = sin(q), c = cos(q), v = S(1.0) - c;
+  M3<S> R;
+  R(0, 0) = c + v * k.x() * k.x();
+  R(0, 1) = v * k.x() * k.y() - s * k.z();
+  R(0, 2) = v * k.x() * k.z() + s * k.y();
+  R(1, 0) = v * k.x() * k.y() + s * k.z();
+  R(1, 1) = c + v * k.y() * k.y();
+  R(1, 2) = v * k.y() * k.z() - s * k.x();
+  R(2, 0) = v * k.x() * k.z() - s * k.y();
+  R(2, 1) = v * k.y() * k.z() + s * k.x();
+  R(2, 2) = c + v * k.z() * k.z();
+  return R;
+}
+
+/// Forward pass: placements, velocities and accelerations of every link (research note section 1,
+/// Atkeson et al. 1986). With `gravity` false the base does not accelerate.
+template <typename S>
+void forward_pass(const ChainDescription& c, const JointArray<S>& q, const JointArray<S>& qdot,
+                  const JointArray<S>& qddot, bool gravity, Kinematics<S>& k) {
+  const int n = c.dof();
+  V3<S> w_par = V3<S>::Zero(), wd_par = V3<S>::Zero(), a_par = V3<S>::Zero();
+  if (gravity) a_par = (-c.gravity).template cast<S>();
+  for (int i = 0; i < n; ++i) {
+    const ChainJoint& j = c.joints[i];
+    const V3<S> s = j.axis.template cast<S>();
+    if (j.kind == JointKind::revolute) {
+      k.R[i] = j.R0.template cast<S>() * axis_rotation(j.axis, q[i]);
+      k.p[i] = j.p0.template cast<S>();
+    } else {
+      k.R[i] = j.R0.template cast<S>();
+      k.p[i] = j.p0.template cast<S>() + k.R[i] * (s * q[i]);
+    }
+    const M3<S> Rt = k.R[i].transpose();
+    const V3<S>& p = k.p[i];
+    const V3<S> wi = Rt * w_par;
+    k.a[i] = Rt * (a_par + wd_par.cross(p) + w_par.cross(w_par.cross(p)));
+    k.wd[i] = Rt * wd_par;
+    k.w[i] = wi;
+    if (j.kind == JointKind::revolute) {
+      k.w[i] += s * qdot[i];
+      k.wd[i] += s * qddot[i] + wi.cross(s * qdot[i]);
+    } else {
+      k.a[i] += S(2.0) * wi.cross(s * qdot[i]) + s * qddot[i];
+    }
+    w_par = k.w[i], wd_par = k.wd[i], a_par = k.a[i];
+  }
+}
+
+/// Row of the body regressor seen through the dual wrench selector (u, v) in the body's frame:
+/// u.F + v.N_o with F = m a + wd x h + w x (w x h), N_o = I_o wd + w x (I_o w) + h x a, as a
+/// 1 x 10 row in pi = [m, h, Ixx, Ixy, Iyy, Ixz, Iyz, Izz].
+template <typename S, typename Row>
+void body_row(const V3<S>& u, const V3<S>& v, const V3<S>& w, const V3<S>& wd, const V3<S>& a,
+              Row&& row) {
+  row(0) = u.dot(a);
+  row.template segment<3>(1) = u.cross(wd) + u.cross(w).cross(w) + a.cross(v);
+  const V3<S> x = v.cross(w);  // (skew(w)^T v)
+  // v^T L(wd) + x^T L(w), with I y = L(y) [Ixx, Ixy, Iyy, Ixz, Iyz, Izz]
+  row(4) = v(0) * wd(0) + x(0) * w(0);
+  row(5) = v(0) * wd(1) + v(1) * wd(0) + x(0) * w(1) + x(1) * w(0);
+  row(6) = v(1) * wd(1) + x(1) * w(1);
+  row(7) = v(0) * wd(2) + v(2) * wd(0) + x(0) * w(2) + x(2) * w(0);
+  row(8) = v(1) * wd(2) + v(2) * wd(1) + x(1) * w(2) + x(2) * w(1);
+  row(9) = v(2) * wd(2) + x(2) * w(2);
+}
+
+/// The joint-torque regressor Y (n x (10 n + extra columns)) from a forward pass (Y theta = tau).
+/// Joint j's torque is its axis' component of the wrench of every body k >= j about its origin;
+/// the selector (u, v) of joint j is carried out to body k's frame: u' = R^T (u + v x p), v' = R^T v.
+template <typename S>
+void regressor(const ChainDescription& c, const Kinematics<S>& k, const JointArray<S>& qdot,
+               const JointArray<S>& qddot, RegressorOf<S>& Y) {
+  const int n = c.dof();
+  Y.setZero(n, c.num_full_params());
+  for (int j = 0; j < n; ++j) {
+    const V3<S> s = c.joints[j].axis.template cast<S>();
+    V3<S> u = V3<S>::Zero(), v = V3<S>::Zero();
+    (c.joints[j].kind == JointKind::revolute ? v : u) = s;
+    for (int b = j; b < n; ++b) {
+      if (b > j) {
+        const M3<S> Rt = k.R[b].transpose();
+        const V3<S> u_new = Rt * (u + v.cross(k.p[b]));
+        v = Rt * v;
+        u = u_new;
+      }
+      body_row(u, v, k.w[b], k.wd[b], k.a[b], Y.row(j).template segment<10>(10 * b));
+    }
+  }
+  int col = 10 * n;
+  using std::tanh;
+  if (c.extra.armature) {
+    for (int j = 0; j < n; ++j) Y(j, col + j) = qddot[j];
+    col += n;
+  }
+  if (c.extra.viscous) {
+    for (int j = 0; j < n; ++j) Y(j, col + j) = qdot[j];
+    col += n;
+  }
+  if (c.extra.coulomb)
+    for (int j = 0; j < n; ++j) Y(j, col + j) = tanh(qdot[j] / S(c.extra.coulomb_eps));
+}
+
+/// Inverse dynamics of the rigid bodies (no joint friction or armature): tau = M qddot + c(q, qdot)
+/// + G(q) (G only when `gravity`), the classical recursive Newton-Euler with the links' own pi.
+template <typename S>
+void rnea(const ChainDescription& c, const JointArray<S>& q, const JointArray<S>& qdot,
+          const JointArray<S>& qddot, bool gravity, Kinematics<S>& k, JointArray<S>& tau) {
+  forward_pass(c, q, qdot, qddot, gravity, k);
+  const int n = c.dof();
+  V3<S> f = V3<S>::Zero(), nn = V3<S>::Zero();  // wrench of bodies > i on body i, in frame i
+  for (int i = n - 1; i >= 0; --i) {
+    const Vector10d& pi = c.pi[i];
+    const V3<S> h = pi.segment<3>(1).template cast<S>();
+    M3<S> Io;
+    Io << S(pi(4)), S(pi(5)), S(pi(7)), S(pi(5)), S(pi(6)), S(pi(8)), S(pi(7)), S(pi(8)), S(pi(9));
+    const V3<S>&w = k.w[i], &wd = k.wd[i], &a = k.a[i];
+    if (i < n - 1) {  // the child's wrench, into this frame
+      const V3<S> fc = k.R[i + 1] * f;
+      nn = k.R[i + 1] * nn + k.p[i + 1].cross(fc);
+      f = fc;
+    }
+    f += S(pi(0)) * a + wd.cross(h) + w.cross(w.cross(h));
+    nn += Io * wd + w.cross(Io * w) + h.cross(a);
+    const V3<S> s = c.joints[i].axis.template cast<S>();
+    tau[i] = c.joints[i].kind == JointKind::revolute ? s.dot(nn) : s.dot(f);
+  }
+}
+
+}  // namespace armctl::model::recursion

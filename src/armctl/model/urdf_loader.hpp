@@ -1,0 +1,25 @@
+#pragma once
+/// @file
+/// A serial chain from a URDF (urdfdom): the joints from `base` to `tip` (defaults: the root and
+/// the single leaf), links behind fixed joints lumped into the moving link before them, joint
+/// limits and <dynamics damping friction> read, every moving link through the physical-validity
+/// gate. Errors are InputError naming the file and the link or joint.
+#include <string>
+
+#include "armctl/model/serial_chain_description.hpp"
+
+namespace armctl::model {
+
+struct UrdfOptions {
+  std::string base, tip;  ///< empty: the root link, and the single leaf
+  Eigen::Vector3d gravity{0.0, 0.0, -9.81};  ///< in the base link's frame (m/s^2)
+  double coulomb_eps = 0.01;                 ///< rad/s, the smooth Coulomb sign's width
+  bool validity_gate = true;                 ///< refuse links that are not rigid bodies
+};
+
+ChainDescription load_urdf(const std::string& path, const UrdfOptions& options = {});
+/// The same from the document's text; `label` names it in messages.
+ChainDescription parse_urdf(const std::string& xml, const std::string& label,
+                            const UrdfOptions& options = {});
+
+}  // namespace armctl::model

@@ -1,0 +1,123 @@
+// Cross-check of SerialChain on every URDF of models/ against MuJoCo 2.2.2, which loads the same URDF
+// with its own parser and computes the dynamics with its own algorithms (composite rigid body for M,
+// recursive Newton-Euler for the bias): M vs mj_fullM, Vm qdot + G vs qfrc_bias, Y theta vs
+// mj_inverse's qfrc_inverse; and a 2 % change of one link's mass is detected.
+#include <gtest/gtest.h>
+
+#include <mujoco/mujoco.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+
+#include "urdf_models.hpp"
+
+namespace {
+
+using namespace armctl;
+using armctl::test::ChainStates;
+using armctl::test::load_model;
+using armctl::test::model_files;
+using armctl::test::model_path;
+using armctl::test::scaled_error;
+
+struct ModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+struct DataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
+using DataPtr = std::unique_ptr<mjData, DataDeleter>;
+
+ModelPtr load(const std::string& path) {
+  char error[1000] = "";
+  ModelPtr m(mj_loadXML(path.c_str(), nullptr, error, sizeof(error)));
+  if (!m) throw std::runtime_error("mj_loadXML(" + path + "): " + error);
+  return m;
+}
+
+// Both sides evaluate rigid-body dynamics in double precision by different algorithms (MuJoCo also
+// diagonalises each inertia into principal axes): differences are round-off, ~1e-14 relative; 1e-9
+// keeps orders of margin while a 2 % parameter change moves results by ~1e-3 (tested below).
+constexpr double kRelTol = 1e-9;
+
+struct Errors {
+  double M = 0, bias = 0, inverse = 0;
+};
+
+Errors compare(const model::SerialChain& arm, const mjModel* m, mjData* d, unsigned seed) {
+  const int n = arm.dof();
+  Errors e;
+  ChainStates states(arm.description(), seed);
+  std::vector<mjtNum> dense(n * n);
+  for (int k = 0; k < 100; ++k) {
+    const auto s = states.next();
+    for (int i = 0; i < n; ++i) d->qpos[i] = s.q(i), d->qvel[i] = s.qdot(i), d->qacc[i] = s.qddot(i);
+    mj_forward(m, d);
+    mj_fullM(m, dense.data(), d->qM);
+    Mat M_mj(n, n);
+    Vec bias(n);
+    for (int i = 0; i < n; ++i) {
+      bias(i) = d->qfrc_bias[i];
+      for (int j = 0; j < n; ++j) M_mj(i, j) = dense[i * n + j];
+    }
+    for (int i = 0; i < n; ++i) d->qacc[i] = s.qddot(i);
+    mj_inverse(m, d);
+    Vec inv(n);
+    for (int i = 0; i < n; ++i) inv(i) = d->qfrc_inverse[i];
+    e.M = std::max(e.M, scaled_error(arm.M(s.q), M_mj));
+    e.bias = std::max(e.bias, scaled_error(Vec(arm.Vm(s.q, s.qdot) * s.qdot + arm.G(s.q)), bias));
+    e.inverse = std::max(e.inverse, scaled_error(Vec(arm.Y(s.q, s.qdot, s.qddot) * arm.theta()), inv));
+  }
+  return e;
+}
+
+class MujocoUrdf : public ::testing::TestWithParam<std::string> {};
+INSTANTIATE_TEST_SUITE_P(Models, MujocoUrdf, ::testing::ValuesIn(model_files()), [](const auto& info) {
+  return info.param.substr(0, info.param.find('.'));
+});
+
+// Catches any disagreement of our URDF reading (frames, rpy, inertia rotation, lumping) or dynamics
+// with an independent engine.
+TEST_P(MujocoUrdf, DynamicsMatchMujocoAtRandomStates) {
+  const auto arm = load_model(GetParam());
+  const ModelPtr m = load(model_path(GetParam()));
+  ASSERT_EQ(m->nv, arm->dof());
+  const DataPtr d(mj_makeData(m.get()));
+  const Errors e = compare(*arm, m.get(), d.get(), 41);
+  std::cout << GetParam() << ": max scaled |diff| M " << e.M << ", bias " << e.bias << ", Y theta vs "
+            << "qfrc_inverse " << e.inverse << "\n";
+  EXPECT_LE(e.M, kRelTol);
+  EXPECT_LE(e.bias, kRelTol);
+  EXPECT_LE(e.inverse, kRelTol);
+}
+
+// The comparison can fail: MuJoCo on the URDF with one link's mass 2 % higher disagrees.
+TEST_P(MujocoUrdf, DetectsATwoPercentMassChange) {
+  const auto arm = load_model(GetParam());
+  std::ifstream in(model_path(GetParam()));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string xml = text.str();
+  // The last link's <mass value="x"/> (every model has one on its last moving link).
+  const std::regex mass(R"(<mass value="([0-9.eE+-]+)\"/>)");
+  std::smatch last;
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), mass); it != std::sregex_iterator(); ++it)
+    last = *it;
+  ASSERT_FALSE(last.empty());
+  const double value = std::stod(last[1].str()) * 1.02;
+  xml.replace(last.position(0), last.length(0), "<mass value=\"" + std::to_string(value) + "\"/>");
+  const auto path = std::filesystem::temp_directory_path() / ("armctl-mass-" + GetParam());
+  std::ofstream(path) << xml;
+  const ModelPtr m = load(path.string());
+  const DataPtr d(mj_makeData(m.get()));
+  const Errors e = compare(*arm, m.get(), d.get(), 42);
+  std::filesystem::remove(path);
+  EXPECT_GT(std::max({e.M, e.bias, e.inverse}), 100 * kRelTol);
+}
+
+}  // namespace

@@ -6,6 +6,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include <Eigen/Geometry>
+
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -40,10 +42,33 @@ ModelPtr load(const std::string& path) {
   return m;
 }
 
-// Both sides evaluate rigid-body dynamics in double precision by different algorithms (MuJoCo also
-// diagonalises each inertia into principal axes): differences are round-off, ~1e-14 relative; 1e-9
-// keeps orders of margin while a 2 % parameter change moves results by ~1e-3 (tested below).
+// Both sides evaluate rigid-body dynamics in double precision by different algorithms: differences
+// are round-off, ~1e-14 relative; 1e-9 keeps orders of margin while a 2 % parameter change moves
+// results by ~1e-3 (tested below). But MuJoCo stores each body's inertia in principal axes found by
+// its own iterative eigensolver, which for a non-diagonal inertia (the Panda's) reproduces the URDF
+// tensor only to ~1e-6 relative (measured below as `inertia_error`); the dynamics then differ by up to
+// that much, so the tolerance is 1e-9 plus the measured reconstruction error (KDL, which keeps
+// the tensor as given, agrees with the Panda to 1e-14: serial_chain_kdl_test.cpp).
 constexpr double kRelTol = 1e-9;
+
+// max over moving links of |R diag(I) R^T - I_C| / |I_C| (MuJoCo's principal-axis form vs ours).
+double inertia_error(const model::SerialChain& arm, const mjModel* m) {
+  double e = 0.0;
+  for (int i = 0; i < arm.dof(); ++i) {
+    const auto& link = arm.description().joints[i].link;
+    const int b = mj_name2id(m, mjOBJ_BODY, link.c_str());
+    if (b < 0) throw std::runtime_error("MuJoCo has no body " + link);
+    const mjtNum* q = m->body_iquat + 4 * b;
+    const Eigen::Matrix3d R = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
+    const Eigen::Vector3d d(m->body_inertia[3 * b], m->body_inertia[3 * b + 1], m->body_inertia[3 * b + 2]);
+    double mass;
+    Eigen::Vector3d c;
+    Eigen::Matrix3d Ic;
+    model::body_of(arm.description().pi[i], mass, c, Ic);
+    e = std::max(e, (R * d.asDiagonal() * R.transpose() - Ic).cwiseAbs().maxCoeff() / Ic.cwiseAbs().maxCoeff());
+  }
+  return e;
+}
 
 struct Errors {
   double M = 0, bias = 0, inverse = 0;
@@ -89,11 +114,13 @@ TEST_P(MujocoUrdf, DynamicsMatchMujocoAtRandomStates) {
   ASSERT_EQ(m->nv, arm->dof());
   const DataPtr d(mj_makeData(m.get()));
   const Errors e = compare(*arm, m.get(), d.get(), 41);
+  const double ie = inertia_error(*arm, m.get()), tol = kRelTol + ie;
   std::cout << GetParam() << ": max scaled |diff| M " << e.M << ", bias " << e.bias << ", Y theta vs "
-            << "qfrc_inverse " << e.inverse << "\n";
-  EXPECT_LE(e.M, kRelTol);
-  EXPECT_LE(e.bias, kRelTol);
-  EXPECT_LE(e.inverse, kRelTol);
+            << "qfrc_inverse " << e.inverse << "; MuJoCo's inertia reconstruction error " << ie << "\n";
+  EXPECT_LE(ie, 1e-5);  // beyond that MuJoCo did not read the inertia we did
+  EXPECT_LE(e.M, tol);
+  EXPECT_LE(e.bias, tol);
+  EXPECT_LE(e.inverse, tol);
 }
 
 // The comparison can fail: MuJoCo on the URDF with one link's mass 2 % higher disagrees.
@@ -117,7 +144,7 @@ TEST_P(MujocoUrdf, DetectsATwoPercentMassChange) {
   const DataPtr d(mj_makeData(m.get()));
   const Errors e = compare(*arm, m.get(), d.get(), 42);
   std::filesystem::remove(path);
-  EXPECT_GT(std::max({e.M, e.bias, e.inverse}), 100 * kRelTol);
+  EXPECT_GT(std::max({e.M, e.bias, e.inverse}), 1e-4);  // far above any tolerance above
 }
 
 }  // namespace

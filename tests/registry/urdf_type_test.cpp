@@ -30,13 +30,15 @@ std::string read(const std::string& path) {
 
 std::string model_file(const std::string& name) { return std::string(ARMCTL_SOURCE_DIR) + "/models/" + name; }
 
-// The serial-chain model of the same arm gives the same closed loop as the closed form: the two
-// dynamics agree to ~1e-15 relative, so the integrated trajectories differ by round-off amplified
-// by the error dynamics, far below 1e-9 rad. Catches any modelling difference (a 1e-6 change of a
-// parameter moves q by more than 1e-9 rad over 20 s).
+// The serial-chain model of the same arm gives the same closed loop as the closed form. The two
+// dynamics agree to ~1e-15 relative, but the adaptive integrator's step sequence reacts to
+// round-off, so the runs differ by the integration error: 3e-7 rad at the scenarios' rtol = 1e-8.
+// With rtol = 1e-12, atol = 1e-14 that error is ~1e-11 rad and 1e-9 rad is a sharp test. Catches any
+// modelling difference (a 1e-6 relative change of a parameter moves q by more than 1e-9 rad).
 TEST(UrdfType, PdGravityClosedLoopEqualsClosedFormArm) {
-  const auto a = io::load_scenario(fixture::scenario_path("urdf-two-link-pd-gravity.yaml"));
-  const auto b = io::load_scenario(fixture::scenario_path("compare-pd-gravity.yaml"));
+  const std::vector<std::string> tight = {"simulation.rtol=1e-12", "simulation.atol=1e-14"};
+  const auto a = io::load_scenario(fixture::scenario_path("urdf-two-link-pd-gravity.yaml"), tight);
+  const auto b = io::load_scenario(fixture::scenario_path("compare-pd-gravity.yaml"), tight);
   ASSERT_EQ(a.robot->type(), "urdf");
   ASSERT_EQ(b.robot->type(), "two_link_planar");
   const auto ra = app::run_scenario(a), rb = app::run_scenario(b);

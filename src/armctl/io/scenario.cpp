@@ -116,7 +116,7 @@ Scenario build_scenario(const YAML::Node& doc_in, const std::string& label) {
   sc.robot = build_robot(robot);
   auto traj = root.child("trajectory");
   sc.trajectory = build_trajectory(traj, sc.robot->dof());
-  auto limits = root.child("limits");
+  auto limits = root.section("limits");  // may be absent when the robot states its efforts
   read_limits(limits, sc);
   auto ctrl = root.child("controller");
   sc.controller = build_controller(ctrl, ControllerContext{sc.robot, sc.trajectory, sc.tau_max},

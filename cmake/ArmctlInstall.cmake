@@ -19,6 +19,9 @@ install(FILES ${PROJECT_BINARY_DIR}/generated/armctl/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/armctl)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/armctl/scenarios
         FILES_MATCHING PATTERN "*.yaml")
+# The URDF models, beside the scenarios that name them as ../models/*.urdf.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/armctl/models
+        FILES_MATCHING PATTERN "*.urdf")
 install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/armctl)
 
 install(EXPORT armctlTargets NAMESPACE armctl:: DESTINATION ${ARMCTL_INSTALL_CMAKEDIR})

@@ -21,7 +21,8 @@ bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// The URDF options of a scenario's robot section (type urdf), read with the type's own keys.
+// The URDF options of a scenario's robot section (type urdf), read with the type's own keys (the
+// reader takes `file` relative to the scenario's directory).
 model::UrdfOptions options_from_scenario(const std::string& path, std::string& urdf_file) {
   YAML::Node doc;
   try {
@@ -129,9 +130,7 @@ Json model_report(const ModelRequest& r) {
   model::UrdfOptions o;
   std::string urdf = r.file;
   if (ends_with(r.file, ".yaml") || ends_with(r.file, ".yml")) {
-    o = options_from_scenario(r.file, urdf);
-    const auto slash = r.file.find_last_of('/');
-    if (!urdf.empty() && urdf.front() != '/' && slash != std::string::npos) urdf = r.file.substr(0, slash + 1) + urdf;
+    o = options_from_scenario(r.file, urdf);  // the file relative to the scenario's directory
   }
   if (!r.base.empty()) o.base = r.base;
   if (!r.tip.empty()) o.tip = r.tip;

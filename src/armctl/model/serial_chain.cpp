@@ -181,18 +181,30 @@ void SerialChain::Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot, const V
 }
 
 // Column j of M is the rigid-body inverse dynamics at qdot = 0, qddot = e_j, without gravity, plus
-// armature on the diagonal.
+// armature on the diagonal; the placements at q are computed once for all columns.
+template <typename S>
+static void mass_matrix_placed(const ChainDescription& c, recursion::Kinematics<S>& k,
+                               recursion::JointArray<S>& zero, recursion::JointArray<S>& e,
+                               recursion::JointArray<S>& tau, int n, Mat* M_out, Mat* Mdot_out) {
+  for (int i = 0; i < n; ++i) zero[i] = 0.0, e[i] = 0.0;
+  for (int j = 0; j < n; ++j) {
+    e[j] = 1.0;
+    recursion::rnea_placed(c, zero, e, false, k, tau);
+    e[j] = 0.0;
+    for (int i = 0; i < n; ++i) {
+      if (M_out) (*M_out)(i, j) = value_of(tau[i]);
+      if (Mdot_out) (*Mdot_out)(i, j) = deriv_of(tau[i]);
+    }
+  }
+}
+
 void SerialChain::M(const Vec& q, ManipulatorData& dd, Mat& M_out) const {
   auto& d = data_of(dd);
   const int n = dof();
-  load(q, n, d.q), load_zero(n, d.qdot), load_zero(n, d.qddot);
+  load(q, n, d.q);
+  rc::placements(c_, d.q, d.k);
   M_out.resize(n, n);
-  for (int j = 0; j < n; ++j) {
-    d.qddot[j] = 1.0;
-    rc::rnea(c_, d.q, d.qdot, d.qddot, false, d.k, d.tau);
-    d.qddot[j] = 0.0;
-    for (int i = 0; i < n; ++i) M_out(i, j) = d.tau[i];
-  }
+  mass_matrix_placed(c_, d.k, d.qdot, d.qddot, d.tau, n, &M_out, nullptr);
   M_out = (0.5 * (M_out + M_out.transpose())).eval();
   for (int i = 0; i < n; ++i) M_out(i, i) += c_.joints[i].armature;
 }
@@ -211,13 +223,10 @@ void SerialChain::Vm(const Vec& q, const Vec& qdot, ManipulatorData& dd, Mat& V)
   const int n = dof();
   Mat Mdot(n, n), D(n, n);
   // M' = dM/dq qdot: M's columns on q + eps qdot.
-  for (int i = 0; i < n; ++i) d.dq[i] = Dual(q(i), qdot(i)), d.dqdot[i] = 0.0, d.dqddot[i] = 0.0;
-  for (int j = 0; j < n; ++j) {
-    d.dqddot[j] = 1.0;
-    rc::rnea(c_, d.dq, d.dqdot, d.dqddot, false, d.kd, d.dtau);
-    d.dqddot[j] = 0.0;
-    for (int i = 0; i < n; ++i) Mdot(i, j) = d.dtau[i].d;
-  }
+  load(q, qdot, n, d.dq);
+  rc::placements(c_, d.dq, d.kd);
+  mass_matrix_placed(c_, d.kd, d.dqdot, d.dqddot, d.dtau, n, nullptr, &Mdot);
+  for (int i = 0; i < n; ++i) d.dqdot[i] = 0.0;
   // D(:, j) = d(M(q) qdot)/dq_j: M qdot is the inverse dynamics at velocity 0, acceleration qdot.
   for (int i = 0; i < n; ++i) d.dq[i] = q(i), d.dqddot[i] = qdot(i);
   for (int j = 0; j < n; ++j) {
@@ -234,10 +243,13 @@ void SerialChain::forward_dynamics(const Vec& q, const Vec& qdot, const Vec& tau
                                    ManipulatorData& dd, Vec& qddot_out) const {
   auto& d = data_of(dd);
   const int n = dof();
-  Mat Mq;
-  M(q, dd, Mq);
-  load(q, n, d.q), load(qdot, n, d.qdot), load_zero(n, d.qddot);
-  rc::rnea(c_, d.q, d.qdot, d.qddot, true, d.k, d.tau);
+  Mat Mq(n, n);
+  load(q, n, d.q);
+  rc::placements(c_, d.q, d.k);  // shared by the bias and the columns of M
+  mass_matrix_placed(c_, d.k, d.qdot, d.qddot, d.tau, n, &Mq, nullptr);
+  for (int i = 0; i < n; ++i) Mq(i, i) += c_.joints[i].armature;
+  load(qdot, n, d.qdot), load_zero(n, d.qddot);
+  rc::rnea_placed(c_, d.qdot, d.qddot, true, d.k, d.tau);
   Vec rhs(n);
   for (int i = 0; i < n; ++i) {
     const ChainJoint& j = c_.joints[i];

@@ -62,24 +62,31 @@ M3<S> axis_rotation(const Eigen::Vector3d& k, const S& q) {
   return R;
 }
 
-/// Forward pass: placements, velocities and accelerations of every link (research note section 1,
-/// Atkeson et al. 1986). With `gravity` false the base does not accelerate.
+/// Placements of every link in its parent's frame at q (the trigonometry of a forward pass).
 template <typename S>
-void forward_pass(const ChainDescription& c, const JointArray<S>& q, const JointArray<S>& qdot,
-                  const JointArray<S>& qddot, bool gravity, Kinematics<S>& k) {
-  const int n = c.dof();
-  V3<S> w_par = V3<S>::Zero(), wd_par = V3<S>::Zero(), a_par = V3<S>::Zero();
-  if (gravity) a_par = (-c.gravity).template cast<S>();
-  for (int i = 0; i < n; ++i) {
+void placements(const ChainDescription& c, const JointArray<S>& q, Kinematics<S>& k) {
+  for (int i = 0; i < c.dof(); ++i) {
     const ChainJoint& j = c.joints[i];
-    const V3<S> s = j.axis.template cast<S>();
     if (j.kind == JointKind::revolute) {
       k.R[i] = j.R0.template cast<S>() * axis_rotation(j.axis, q[i]);
       k.p[i] = j.p0.template cast<S>();
     } else {
       k.R[i] = j.R0.template cast<S>();
-      k.p[i] = j.p0.template cast<S>() + k.R[i] * (s * q[i]);
+      k.p[i] = j.p0.template cast<S>() + k.R[i] * (j.axis.template cast<S>() * q[i]);
     }
+  }
+}
+
+/// Velocities and accelerations of every link from its placements (research note section 1,
+/// Atkeson et al. 1986). With `gravity` false the base does not accelerate.
+template <typename S>
+void motion(const ChainDescription& c, const JointArray<S>& qdot, const JointArray<S>& qddot,
+            bool gravity, Kinematics<S>& k) {
+  V3<S> w_par = V3<S>::Zero(), wd_par = V3<S>::Zero(), a_par = V3<S>::Zero();
+  if (gravity) a_par = (-c.gravity).template cast<S>();
+  for (int i = 0; i < c.dof(); ++i) {
+    const ChainJoint& j = c.joints[i];
+    const V3<S> s = j.axis.template cast<S>();
     const M3<S> Rt = k.R[i].transpose();
     const V3<S>& p = k.p[i];
     const V3<S> wi = Rt * w_par;
@@ -94,6 +101,14 @@ void forward_pass(const ChainDescription& c, const JointArray<S>& q, const Joint
     }
     w_par = k.w[i], wd_par = k.wd[i], a_par = k.a[i];
   }
+}
+
+/// Forward pass: placements, velocities and accelerations of every link.
+template <typename S>
+void forward_pass(const ChainDescription& c, const JointArray<S>& q, const JointArray<S>& qdot,
+                  const JointArray<S>& qddot, bool gravity, Kinematics<S>& k) {
+  placements(c, q, k);
+  motion(c, qdot, qddot, gravity, k);
 }
 
 /// Row of the body regressor seen through the dual wrench selector (u, v) in the body's frame:
@@ -150,12 +165,13 @@ void regressor(const ChainDescription& c, const Kinematics<S>& k, const JointArr
     for (int j = 0; j < n; ++j) Y(j, col + j) = tanh(qdot[j] / S(c.extra.coulomb_eps));
 }
 
-/// Inverse dynamics of the rigid bodies (no joint friction or armature): tau = M qddot + c(q, qdot)
-/// + G(q) (G only when `gravity`), the classical recursive Newton-Euler with the links' own pi.
+/// Inverse dynamics of the rigid bodies (no joint friction or armature) on placements already in
+/// `k`: tau = M qddot + c(q, qdot) + G(q) (G only when `gravity`), recursive Newton-Euler with the
+/// links' own pi.
 template <typename S>
-void rnea(const ChainDescription& c, const JointArray<S>& q, const JointArray<S>& qdot,
-          const JointArray<S>& qddot, bool gravity, Kinematics<S>& k, JointArray<S>& tau) {
-  forward_pass(c, q, qdot, qddot, gravity, k);
+void rnea_placed(const ChainDescription& c, const JointArray<S>& qdot, const JointArray<S>& qddot,
+                 bool gravity, Kinematics<S>& k, JointArray<S>& tau) {
+  motion(c, qdot, qddot, gravity, k);
   const int n = c.dof();
   V3<S> f = V3<S>::Zero(), nn = V3<S>::Zero();  // wrench of bodies > i on body i, in frame i
   for (int i = n - 1; i >= 0; --i) {
@@ -174,6 +190,14 @@ void rnea(const ChainDescription& c, const JointArray<S>& q, const JointArray<S>
     const V3<S> s = c.joints[i].axis.template cast<S>();
     tau[i] = c.joints[i].kind == JointKind::revolute ? s.dot(nn) : s.dot(f);
   }
+}
+
+/// The same at q.
+template <typename S>
+void rnea(const ChainDescription& c, const JointArray<S>& q, const JointArray<S>& qdot,
+          const JointArray<S>& qddot, bool gravity, Kinematics<S>& k, JointArray<S>& tau) {
+  placements(c, q, k);
+  rnea_placed(c, qdot, qddot, gravity, k, tau);
 }
 
 }  // namespace armctl::model::recursion

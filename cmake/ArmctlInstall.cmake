@@ -19,7 +19,7 @@ install(FILES ${PROJECT_BINARY_DIR}/generated/armctl/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/armctl)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/armctl/scenarios
         FILES_MATCHING PATTERN "*.yaml")
-# The plant models the scenarios name (plant.model: ../models/...).
+# The models the scenarios name (robot.file and plant.model: ../models/...).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/armctl/models)
 install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/armctl)
 

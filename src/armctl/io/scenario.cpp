@@ -39,7 +39,14 @@ std::string read_name(YamlReader& root, const YAML::Node& doc, const std::string
 
 void read_limits(YamlReader& limits, Scenario& sc) {
   const int n = sc.robot->dof(), r = sc.robot->num_params();
-  sc.tau_max = limits.list("tau_max", n, Sign::positive);
+  const Vec efforts = sc.robot->effort_limits();  // a URDF's joint efforts, if it states them
+  limits.skip("tau_max_from");                    // written below; accepted when read back
+  if (!limits.has("tau_max") && efforts.size() == n) {
+    sc.tau_max = limits.list("tau_max", n, Eigen::VectorXd(efforts), Sign::positive);
+    limits.note("tau_max_from", "robot: the joint efforts of its description");
+  } else {
+    sc.tau_max = limits.list("tau_max", n, Sign::positive);
+  }
   if (limits.has("theta_max")) sc.theta_max = limits.list("theta_max", r, Sign::positive);
   else limits.skip("theta_max");
   const Vec g_sup = sc.robot->gravity_bound();
@@ -110,7 +117,7 @@ Scenario build_scenario(const YAML::Node& doc_in, const std::string& label) {
   sc.robot = build_robot(robot);
   auto traj = root.child("trajectory");
   sc.trajectory = build_trajectory(traj, sc.robot->dof());
-  auto limits = root.child("limits");
+  auto limits = root.section("limits");  // may be absent when the robot states its efforts
   read_limits(limits, sc);
   auto ctrl = root.child("controller");
   sc.controller = build_controller(ctrl, ControllerContext{sc.robot, sc.trajectory, sc.tau_max},

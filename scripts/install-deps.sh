@@ -4,7 +4,9 @@
 set -euo pipefail
 
 # python3: scripts/compare_sweep.sh (tables of docs/reproduction.md) and the Python bindings
-# (pybind11, NumPy, pytest); doxygen: the API reference (build target docs).
+# (pybind11, NumPy, pytest); doxygen: the API reference (build target docs); chromium: a real
+# browser, headless, that renders report.html to a screenshot in the tests (the report is checked
+# as a reader sees it, not only parsed).
 packages=(
   build-essential cmake pkg-config git ccache
   libeigen3-dev libboost-dev libsundials-dev libnlopt-cxx-dev
@@ -14,6 +16,7 @@ packages=(
   gnuplot-nox
   python3 python3-dev pybind11-dev python3-numpy python3-pytest
   doxygen
+  chromium
   libopenmpi-dev openmpi-bin
 )
 

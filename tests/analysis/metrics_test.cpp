@@ -9,7 +9,7 @@ namespace {
 
 // e1(t) = 0.01 exp(-t) (leaves 1e-3 band at t = ln 10), e2 = 0.002 until 3 s then 0.
 simulation::Log synthetic_log() {
-  simulation::Log log(2, {{"theta_hat", 2}});
+  simulation::Log log(2, {{"theta_hat", 2}}, /*with_velocity=*/false);
   for (int k = 0; k <= 1000; ++k) {
     const double t = k * 0.01;
     Vec q(2), qd(2), tau(2), cmd(2);
@@ -19,7 +19,7 @@ simulation::Log synthetic_log() {
     tau << std::min(cmd(0), 150.0), cmd(1);
     SignalVec s(2);
     s << 1.0 + t, 2.0;
-    log.append(t, q, qd, tau, cmd, s);
+    log.append(t, q, qd, tau, cmd, s, Vec(), Vec());  // no velocity blocks in this log
   }
   return log;
 }
@@ -65,12 +65,12 @@ TEST(Metrics, NeverSettlingJointHasNoSettlingTime) {
 // the band counts as inside, a joint that starts inside settles at the first instant, and the
 // arm's settling time is the slowest joint's, none as soon as one joint never settles.
 TEST(Metrics, SettlingTimeEdgesAndSlowestJoint) {
-  simulation::Log log(2, {});
+  simulation::Log log(2, {}, /*with_velocity=*/false);
   for (int k = 0; k <= 10; ++k) {
     const double t = 0.5 + 0.1 * k;
     Vec q(2), qd = Vec::Zero(2), tau = Vec::Zero(2);
     q << (k < 4 ? -0.01 : -1e-3), (k == 10 ? -1.0 : 0.0);  // e = -q: joint 1 on the band from k = 4
-    log.append(t, q, qd, tau, tau, SignalVec(0));
+    log.append(t, q, qd, tau, tau, SignalVec(0), Vec(), Vec());
   }
   EXPECT_DOUBLE_EQ(*analysis::settling_time(log, 0, 1e-3), 0.5 + 0.4);
   EXPECT_FALSE(analysis::settling_time(log, 1, 1e-3));      // outside at the last instant

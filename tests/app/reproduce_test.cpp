@@ -99,6 +99,22 @@ TEST(Reproduce, QuickReportHasOneRowPerClaimEachWithAVerdict) {
   }
   EXPECT_TRUE(fs::exists(out / "runs/paper/summary.json"));
   EXPECT_NE(report.find("Quick mode"), std::string::npos);
+
+  // report.html: parses (html.parser), has a table of contents, every img is an existing
+  // relative file, every claim has a row with a verdict, and headless chromium renders it to a
+  // non-blank screenshot. Catches a broken or absolute image link, a dropped claim row, and a
+  // page a browser shows empty (unclosed tag, CSS hiding the body).
+  std::string ids;
+  for (const auto& c : expected) ids += (ids.empty() ? "" : ",") + c.id;
+  const std::string check = "/usr/bin/python3 " + std::string(ARMCTL_SOURCE_DIR) +
+                            "/scripts/check-report-html.py " + (out / "report.html").string() +
+                            " --claims " + ids + " --screenshot " + (out / "report.png").string();
+  EXPECT_EQ(shell(check + " > " + (out / "html-check.txt").string() + " 2>&1"), 0)
+      << slurp(out / "html-check.txt");
+  // The paper's figure numbers: the comparison controller's estimates are Fig. 10, its errors
+  // Fig. 9; tuning-verification runs carry none.
+  const std::string html = slurp(out / "report.html");
+  EXPECT_NE(html.find("<b>theta_hat</b> (paper Fig. 10)"), std::string::npos);
 }
 
 TEST(Reproduce, ClaimsWithoutRunsAreNotEvaluatedWithAReason) {

@@ -35,7 +35,7 @@ TEST(CliRun, WritesLogAndSummary) {
   std::getline(csv, header);
   EXPECT_EQ(header,
             "t,q1,q2,qd1,qd2,e1,e2,tau1,tau2,tau_cmd1,tau_cmd2,theta_hat1,theta_hat2,theta_hat3,"
-            "theta_hat4,theta_hat5,vartheta1,vartheta2");
+            "theta_hat4,theta_hat5,vartheta1,vartheta2,qdot1,qdot2,qd_dot1,qd_dot2");
   int lines = 0;
   for (std::string l; std::getline(csv, l);) ++lines;
   EXPECT_EQ(lines, 2001);

@@ -53,8 +53,9 @@ void expect_reproduces_log(const io::Scenario& sc, bool streamed) {
   ASSERT_EQ(log.status, simulation::Status::ok) << log.message;
   auto rt = rt::Controller::from_scenario(
       sc, {}, streamed ? rt::Reference::streamed : rt::Reference::scenario);
-  const int n = log.dof(), w = log.width();
+  const int n = log.dof();
   const int sig0 = log.col_tau_cmd(n - 1) + 1;
+  const int w = sig0 + sc.controller->num_signals();  // the velocity ground truth follows
   Vec tau(n);
   for (std::size_t k = 0; k < log.rows(); ++k) {
     const double t = log.t(k);

@@ -189,3 +189,67 @@ TEST(Simulator, SensorEffectsAreSeededAndEffective) {
 TEST(Simulator, SensorEffectsNeedSampledMode) {
   EXPECT_THROW(fixture::build_with(fixture::paper_doc(), {"sensor.noise_std=1e-3"}), InputError);
 }
+
+// The ground-truth velocity columns hold the plant's q' and the desired qd': a central finite
+// difference of the logged q (and qd) agrees with them. Catches logging the wrong state (a solver
+// stage, the controller's surrogate), swapped blocks, or a shifted row. Tolerance: the central
+// difference's error is dt^2/6 |q'''| (dt = 1 ms, |q'''| < 100 rad/s^3 here: < 2e-5 rad/s), far
+// below 1e-3 rad/s; a wrong signal is off by O(1) rad/s.
+TEST(Simulator, VelocityColumnsAgreeWithFiniteDifferenceOfPositions) {
+  const auto doc = fixture::paper_doc("paper-zero-error.yaml");
+  for (const std::string mode : {"continuous", "sampled"}) {
+    auto sets = benign(3.0);
+    sets.push_back("simulation.mode=" + mode);
+    const auto run = app::run_scenario(fixture::build_with(doc, sets));
+    const auto& log = run.log;
+    ASSERT_EQ(log.status, simulation::Status::ok) << log.message;
+    ASSERT_TRUE(log.has_velocity());
+    EXPECT_EQ(log.columns()[log.col_qdot(0)], "qdot1");
+    EXPECT_EQ(log.columns()[log.col_qd_dot(1)], "qd_dot2");
+    double worst = 0, largest = 0;
+    for (std::size_t r = 1; r + 1 < log.rows(); ++r) {
+      const double dt2 = log.t(r + 1) - log.t(r - 1);
+      for (int i = 0; i < log.dof(); ++i) {
+        const double fd_q = (log.at(r + 1, log.col_q(i)) - log.at(r - 1, log.col_q(i))) / dt2;
+        const double fd_qd = (log.at(r + 1, log.col_qd(i)) - log.at(r - 1, log.col_qd(i))) / dt2;
+        worst = std::max({worst, std::abs(fd_q - log.at(r, log.col_qdot(i))),
+                          std::abs(fd_qd - log.at(r, log.col_qd_dot(i)))});
+        largest = std::max(largest, std::abs(log.at(r, log.col_qdot(i))));
+      }
+    }
+    EXPECT_LT(worst, 1e-3) << mode;
+    EXPECT_GT(largest, 0.1) << mode << ": the arm must move for the check to mean anything";
+  }
+}
+
+// Peak torques and the saturated fraction are measured in the loop, so logging every 10 ms or
+// every 1 ms gives the same figures. Catches computing them from logged rows: on the paper's
+// chattering start the row peaks differ by a factor of several between the two (the commanded
+// torque spikes last well under 10 ms). 1 %: the agreement requirement; dopri5's steps do
+// not depend on log_dt, so the in-loop figures agree far closer.
+TEST(Simulator, PeaksAndSaturationDoNotDependOnLogDt) {
+  const auto doc = fixture::paper_doc("paper.yaml");
+  auto run_at = [&](const std::vector<std::string>& extra) {
+    std::vector<std::string> sets{"simulation.duration=1.5"};
+    sets.insert(sets.end(), extra.begin(), extra.end());
+    return app::run_scenario(fixture::build_with(doc, sets));
+  };
+  for (const auto& [coarse, fine] :
+       {std::pair<std::string, std::string>{"simulation.log_dt=0.01", "simulation.log_dt=0.001"},
+        {"simulation.log_every=10", "simulation.log_every=1"}}) {
+    const bool sampled = coarse.find("log_every") != std::string::npos;
+    std::vector<std::string> a{coarse}, b{fine};
+    if (sampled) {
+      for (auto* v : {&a, &b}) v->insert(v->end(), {"simulation.mode=sampled", "simulation.rate_hz=10000"});
+    }
+    const auto ra = run_at(a), rb = run_at(b);
+    ASSERT_EQ(ra.log.status, simulation::Status::ok) << ra.log.message;
+    ASSERT_EQ(rb.log.status, simulation::Status::ok) << rb.log.message;
+    for (std::size_t i = 0; i < ra.metrics.joints.size(); ++i) {
+      const auto &ja = ra.metrics.joints[i], &jb = rb.metrics.joints[i];
+      EXPECT_NEAR(ja.peak_tau_cmd, jb.peak_tau_cmd, 0.01 * jb.peak_tau_cmd) << coarse << " joint " << i + 1;
+      EXPECT_NEAR(ja.peak_tau, jb.peak_tau, 0.01 * jb.peak_tau) << coarse << " joint " << i + 1;
+      EXPECT_NEAR(ja.saturated_fraction, jb.saturated_fraction, 0.01) << coarse << " joint " << i + 1;
+    }
+  }
+}

@@ -48,6 +48,13 @@ JointMetrics joint_metrics(const simulation::Log& log, int i, const MetricsOptio
   }
   j.rms_e_after = count_after ? std::sqrt(sum_sq / count_after) : 0.0;
   j.saturated_fraction = static_cast<double>(saturated) / rows;
+  // Measured in the loop (simulator), so independent of log_dt: these replace the row figures.
+  const auto& lt = log.loop_torque;
+  if (lt.measured && lt.peak_tau.size() == log.dof()) {
+    j.peak_tau = lt.peak_tau(i);
+    j.peak_tau_cmd = lt.peak_tau_cmd(i);
+    if (limits) j.saturated_fraction = lt.time > 0 ? lt.saturated_time(i) / lt.time : 0.0;
+  }
   j.settling_time = settling_time(log, i, o.settle_band);
   return j;
 }

@@ -22,9 +22,11 @@ struct JointMetrics {
   double max_abs_e_after = 0;         // max |e_i(t)| for t >= settle_after
   std::optional<double> settling_time;  // settling_time() below with the settle band
   double rms_e_after = 0;             // RMS of e_i over t >= settle_after
+  // Torque figures: from the loop when the log has them (simulation::LoopTorque: every accepted
+  // solver step / every control sample), else from the logged rows.
   double peak_tau = 0;                // max |tau_i| applied
   double peak_tau_cmd = 0;            // max |tau_cmd_i| commanded
-  double saturated_fraction = 0;      // fraction of logged instants with |tau_cmd_i| > tau_max_i
+  double saturated_fraction = 0;      // fraction of time with |tau_cmd_i| > tau_max_i (rows: of instants)
 };
 
 struct Metrics {

@@ -15,8 +15,9 @@ const PaperValues& paper_values() {
 const std::vector<ReproScenario>& reproduction_scenarios() {
   static const std::vector<ReproScenario> list{
       {"paper.yaml", "proposed", "the paper's case study as printed: printed gains, q(0) = (-90, 30) deg",
-       true, ""},
-      {"paper-zero-error.yaml", "proposed", "the same, started on the trajectory: q(0) = qd(0)", true, ""},
+       true, "", ReproScenario::PaperFigures::case_study},
+      {"paper-zero-error.yaml", "proposed", "the same, started on the trajectory: q(0) = qd(0)", true, "",
+       ReproScenario::PaperFigures::case_study},
       {"paper-tuned.yaml", "proposed", "the paper's controller with gains from `armctl tune`", false,
        "written by `armctl tune`"},
       {"paper-tuned-nosat.yaml", "proposed",
@@ -27,7 +28,7 @@ const std::vector<ReproScenario>& reproduction_scenarios() {
        "written by `armctl tune`"},
       {"compare-dcal.yaml", "comparison",
        "filter-based DCAL output feedback (Burg et al. 1997 / Zhang et al. 2000 family), the paper's comparison",
-       false, "the dcal_ofb comparison scenario"},
+       false, "the dcal_ofb comparison scenario", ReproScenario::PaperFigures::comparison},
       {"compare-slotine-li.yaml", "comparison", "Slotine-Li adaptive controller, an extra reference", false,
        "the slotine_li comparison scenario"},
   };

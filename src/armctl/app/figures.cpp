@@ -205,10 +205,34 @@ Script channel_script(const RunData& r, const control::Channel& ch) {
   return s;
 }
 
+// The true error rate e' = qd_dot - qdot (ground truth the controller never sees) against the
+// controller's velocity surrogate scaled to rad/s, one panel per joint. The paper has no such figure.
+Script velocity_script(const RunData& r) {
+  const int n = r.log.dof();
+  const auto& vs = *r.velocity_surrogate;
+  Script s{"velocity",
+           "true error rate e' = qd_dot - qdot [rad/s] (simulation ground truth) against the "
+           "controller's velocity surrogate " + vs.meaning,
+           "", "", n, 1, 0};
+  s.body = multiplot(s, "Velocity estimation, run " + r.label);
+  for (int i = 1; i <= n; ++i) {
+    const std::string scale = fmt_num(vs.scale(i - 1));
+    s.body += fmt::format(
+        "set title 'Joint {0}'\nset ylabel 'rad/s'\n"
+        "plot {1} using 't':(column('qd_dot{0}')-column('qdot{0}')) with lines ls 20 title \"e'{0} (true)\", \\\n"
+        "     {1} using 't':({3}*column('{2}{0}')) with lines ls {4} title {5}\n",
+        i, L, vs.channel, scale, ls(i - 1),
+        gnuplot_quote(fmt::format("{} * {}{} (surrogate)", scale, vs.channel, i)));
+    ++s.panels;
+  }
+  return s;
+}
+
 std::vector<Script> run_scripts(const RunData& r) {
   std::vector<Script> out{positions_script(r), errors_script(r)};
   for (int i = 1; i <= r.log.dof(); ++i) out.push_back(torque_script(r, i));
   for (const auto& ch : r.log.channels()) out.push_back(channel_script(r, ch));
+  if (r.velocity_surrogate && r.log.has_velocity()) out.push_back(velocity_script(r));
   for (auto& s : out) s.body += "unset multiplot\n";
   return out;
 }
@@ -241,6 +265,7 @@ std::vector<Figure> render(const std::vector<Script>& scripts, const std::string
       if (ec) throw InputError(f.image, "cannot move the image into place: " + ec.message());
     }
     figs.push_back(f);
+    if (o.progress) o.progress(f);
   }
   return figs;
 }

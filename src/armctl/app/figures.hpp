@@ -4,6 +4,7 @@
 //   one run : positions (paper Fig. 4), errors (Fig. 5), torque<i> (Figs. 6-7),
 //             theta_hat (Fig. 8), one figure per other controller channel (vartheta, ...)
 //   compare : compare_errors, compare_torques (Figs. 9-10 style, several runs overlaid)
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,6 +23,8 @@ inline constexpr EnumTable<FigureFormat, 3> kFigureFormatNames{
 FigureFormat parse_figure_format(const std::string& name);  // InputError if not png|svg|pdf
 inline const char* extension(FigureFormat f) { return enum_name(kFigureFormatNames, f); }
 
+struct Figure;
+
 struct FigureOptions {
   FigureFormat format = FigureFormat::png;
   int width = 1200;        // px (svg, png); pdf uses the same aspect at 100 px per inch
@@ -29,6 +32,7 @@ struct FigureOptions {
   int font_size = 12;
   bool render = true;      // false: write the .gp scripts only
   int every = 1;           // plot every k-th row (faster; drops peaks of chattering signals)
+  std::function<void(const Figure&)> progress;  // called after each figure is written
 };
 
 struct Figure {

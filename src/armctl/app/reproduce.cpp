@@ -82,6 +82,18 @@ bool load_run(const ReproduceOptions& o, ReproRun& r) {
   return true;
 }
 
+// The paper's figure numbers of a run's figures (ReproScenario::PaperFigures); plot_run's own
+// numbers are the case study's.
+void assign_paper_figures(ReproScenario::PaperFigures which, std::vector<Figure>& figs) {
+  using P = ReproScenario::PaperFigures;
+  for (auto& f : figs) {
+    if (which == P::none) f.paper_ref.clear();
+    if (which != P::comparison) continue;
+    const bool errors_or_torques = f.id == "errors" || f.id.rfind("torque", 0) == 0;
+    f.paper_ref = errors_or_torques ? "Fig. 9" : f.id == "theta_hat" ? "Fig. 10" : "";
+  }
+}
+
 // Runs a loaded scenario, writes its run directory and figures; false when it logged nothing.
 bool run_and_draw(const ReproduceOptions& o, ReproRun& r) {
   std::ostream* log = o.progress;
@@ -104,6 +116,7 @@ bool run_and_draw(const ReproduceOptions& o, ReproRun& r) {
   fo.format = o.format;
   r.figure_dir = "figures/" + r.scenario->name;
   r.figures = plot_run(load_run_dir(out_path(o, r.run_dir)), out_path(o, r.figure_dir), fo);
+  assign_paper_figures(r.spec.paper_figures, r.figures);
   if (log) *log << "     " << r.figures.size() << " figures in " << shown_path(out_path(o, r.figure_dir)) << "\n";
   return true;
 }
@@ -143,6 +156,9 @@ Reproduction reproduce(const ReproduceOptions& o) {
   rep.report_path = out_path(o, "report.md");
   const std::string text = report_markdown(rep);
   io::write_file_atomically(rep.report_path, [&](std::ostream& os) { os << text; });
+  rep.html_path = out_path(o, "report.html");
+  const std::string html = report_html(rep);
+  io::write_file_atomically(rep.html_path, [&](std::ostream& os) { os << html; });
   return rep;
 }
 

@@ -23,6 +23,10 @@ struct ReproScenario {
   std::string what;         // one line for the report
   bool required = false;    // absent required file: InputError; absent optional: skipped, reported
   std::string if_absent;    // why an optional file may be missing
+  // Which of the paper's figures this run's figures stand for: its case study (Figs. 4-8), its
+  // comparison controller (errors and torques Fig. 9, estimates Fig. 10), or none (our own runs,
+  // e.g. tuning verification).
+  enum class PaperFigures { none, case_study, comparison } paper_figures = PaperFigures::none;
 };
 
 struct ReproRun {
@@ -72,13 +76,14 @@ struct Reproduction {
   std::vector<ReproRun> runs;
   std::vector<Figure> compare_figures;
   std::vector<Claim> claims;
-  std::string report_path;
+  std::string report_path, html_path;
   const ReproRun* find(const std::string& file) const;  // a run that ran, or nullptr
 };
 
 // Runs everything and writes the report.
 Reproduction reproduce(const ReproduceOptions& options);
 std::string report_markdown(const Reproduction& r);
+std::string report_html(const Reproduction& r);  // report_html.cpp
 std::string claims_text(const std::vector<Claim>& claims);  // for the terminal
 
 // Shown form of a path: relative to the working directory when below it, else absolute.

@@ -27,6 +27,7 @@ Registration reg{"check", "Check the paper's admissibility conditions (16)-(19) 
   add_set_option(sub, a->set);
   sub.add_option("--d", a->d, "bound d > 0 on |vartheta_i| of the region of (19) (default 1)");
   sub.add_flag("--quiet", a->quiet, "print nothing; the exit code tells");
+  set_examples(sub, {"armctl check scenarios/paper.yaml", "armctl check my.yaml --json check.json"});
   return Action([a] {
     if (!(a->d > 0) || !std::isfinite(a->d))
       throw InputError("--d", "must be a positive number (the bound on |vartheta_i| of Section 5)");

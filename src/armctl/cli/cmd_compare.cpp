@@ -22,8 +22,9 @@ Registration reg{
     [](CLI::App& sub) {
       auto a = std::make_shared<CompareArgs>();
       sub.add_option("scenarios", a->scenarios, "scenario files (YAML), two or more")
+          ->type_name("A.yaml B.yaml ...")
           ->required()
-          ->expected(2, 1 << 20);
+          ->expected(-1);  // at least two: checked below (CLI11 would print `scenarios(2x)`)
       sub.add_option("--out", a->out, "output directory")->required();
       sub.add_flag("--allow-different", a->allow_different,
                    "compare even if robot, trajectory, limits, initial state or settling window differ");
@@ -31,7 +32,12 @@ Registration reg{
           ->check(CLI::Range(1, 64));
       add_set_option(sub, a->set, "initial.q_deg=[-90,-90] (applied to every scenario)");
       sub.add_flag("--quiet", a->quiet, "print nothing on success");
+      set_examples(sub, {"armctl compare scenarios/paper.yaml scenarios/compare-dcal.yaml --out runs/cmp",
+                         "armctl compare a.yaml b.yaml c.yaml --out runs/abc --jobs 2"});
       return Action([a] {
+        if (a->scenarios.size() < 2)
+          throw InputError("armctl compare", "needs two or more scenario files, got " +
+                                                 std::to_string(a->scenarios.size()));
         const app::CompareOutcome r = app::compare_files(
             {a->scenarios, a->set, a->out, a->allow_different, a->jobs}, &std::cerr);
         if (!a->quiet || r.diverged)

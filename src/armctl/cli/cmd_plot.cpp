@@ -27,6 +27,9 @@ Registration reg{"plot", "Figures of a run (or several, --compare) with gnuplot;
   sub.add_option("--every", a->every, "plot every N-th logged row (faster drafts; drops peaks)")
       ->check(CLI::PositiveNumber);
   sub.add_flag("--scripts-only", a->scripts_only, "write the .gp scripts, do not run gnuplot");
+  set_examples(sub, {"armctl plot runs/paper                       # runs/paper/figures/*.png and *.gp",
+                     "armctl plot runs/paper --format svg --out figs",
+                     "armctl plot --compare runs/cmp/paper runs/cmp/compare-dcal --out runs/cmp/figures"});
   return Action([a] {
     if (a->run_dir.empty() == a->compare.empty())
       throw InputError("armctl plot", "give either one RUNDIR or --compare DIR1 DIR2 ...");
@@ -34,6 +37,11 @@ Registration reg{"plot", "Figures of a run (or several, --compare) with gnuplot;
     o.format = app::parse_figure_format(a->format);
     o.render = !a->scripts_only;
     o.every = a->every;
+    // One line per figure as it is drawn.
+    o.progress = [&](const app::Figure& f) {
+      std::cout << (o.render ? f.image : f.script) << "  " << f.caption
+                << (f.paper_ref.empty() ? "" : " (paper " + f.paper_ref + ")") << std::endl;
+    };
     std::vector<app::Figure> figs;
     std::string out = a->out;
     if (!a->run_dir.empty()) {
@@ -45,9 +53,7 @@ Registration reg{"plot", "Figures of a run (or several, --compare) with gnuplot;
       for (const auto& d : a->compare) runs.push_back(app::load_run_dir(d));
       figs = app::plot_compare(runs, out, o);
     }
-    for (const auto& f : figs)
-      std::cout << (o.render ? f.image : f.script) << "  " << f.caption
-                << (f.paper_ref.empty() ? "" : " (paper " + f.paper_ref + ")") << "\n";
+    std::cout << figs.size() << " figures in " << out << "\n";
     return kExitOk;
   });
 }};

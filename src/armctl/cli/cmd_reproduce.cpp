@@ -25,10 +25,13 @@ Registration reg{"reproduce",
   sub.add_option("--out", a->out, "output directory (default: reproduction)");
   sub.add_flag("--quick", a->quick, "short runs (10 s, log every 10 ms) for CI; verdicts say so");
   sub.add_option("--scenarios", a->scenarios,
-                 "directory with paper.yaml etc. (default: the source tree's scenarios/, else ./scenarios)");
+                 "directory with paper.yaml etc. (default: ./scenarios when it exists, else the source tree's)");
   sub.add_option("--format", a->format, "figure format: png (default), svg or pdf");
   sub.add_flag("--no-figures", a->no_figures, "skip the figures (no gnuplot needed)");
-  sub.add_flag("--quiet", a->quiet, "print only the claims table");
+  sub.add_flag("--quiet", a->quiet, "print only the scenario directory and the claims table");
+  set_examples(sub, {"armctl reproduce --out out                 # full 20 s runs, figures, out/report.md and out/report.html",
+                     "armctl reproduce --out out-quick --quick   # short runs for CI",
+                     "armctl reproduce --scenarios my-scenarios --no-figures"});
   return Action([a] {
     app::ReproduceOptions o;
     o.out_dir = a->out;
@@ -36,12 +39,15 @@ Registration reg{"reproduce",
     o.figures = !a->no_figures;
     o.format = app::parse_figure_format(a->format);
     o.scenarios_dir = a->scenarios;
-    if (o.scenarios_dir.empty())
-      o.scenarios_dir = std::filesystem::is_directory(ARMCTL_SCENARIOS_DIR) ? ARMCTL_SCENARIOS_DIR : "scenarios";
+    if (o.scenarios_dir.empty())  // the working directory's first: what a user has edited
+      o.scenarios_dir = std::filesystem::is_directory("scenarios") || !std::filesystem::is_directory(ARMCTL_SCENARIOS_DIR)
+                            ? "scenarios"
+                            : ARMCTL_SCENARIOS_DIR;
+    std::cout << "scenarios: " << o.scenarios_dir << "\n" << std::flush;
     if (!a->quiet) o.progress = &std::cout;
     const app::Reproduction rep = app::reproduce(o);
     std::cout << "claims (" << (o.quick ? "quick runs, marked *" : "full runs") << "):\n"
-              << app::claims_text(rep.claims) << "wrote " << rep.report_path << "\n";
+              << app::claims_text(rep.claims) << "wrote " << rep.report_path << " and " << rep.html_path << "\n";
     return kExitOk;
   });
 }};

@@ -22,6 +22,9 @@ Registration reg{"run", "Simulate one scenario; writes log.csv and summary.json"
   add_set_option(sub, a->set);
   sub.add_flag("--quiet", a->quiet, "print nothing on success");
   sub.footer("Scenario types and their keys (docs/scenario.md):\n" + registry::describe_types());
+  set_examples(sub, {"armctl run scenarios/paper.yaml --out runs/paper",
+                     "armctl run scenarios/paper-zero-error.yaml --set simulation.mode=sampled --set simulation.rate_hz=10000",
+                     "armctl run my.yaml --set 'controller.Kp=[50,20]'    # quote lists: zsh globs [...]"});
   return Action([a] {
     const app::RunOutcome r = app::run_file({a->scenario, a->set, a->out}, &std::cerr);
     if (!a->quiet || r.diverged())

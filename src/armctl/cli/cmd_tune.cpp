@@ -46,6 +46,8 @@ Registration reg{"tune", "Tune controller parameters to meet an error envelope; 
       ->check(CLI::NonNegativeNumber);
   add_set_option(sub, a->set, "tuning.envelope.points=[[5,0.002]]");
   sub.add_flag("--quiet", a->quiet, "no progress line");
+  set_examples(sub, {"armctl tune scenarios/paper-tune.yaml --out runs/tune --budget-s 600",
+                     "armctl plot runs/tune    # the tuning view"});
   return Action([a] {
     app::TuneRequest rq{a->scenario, a->set, a->out, a->budget_s, a->evals, a->seed, a->threads,
                         a->robust};

@@ -13,6 +13,30 @@ std::vector<Command>& registry() {
   static std::vector<Command> commands;
   return commands;
 }
+
+// For an unexpected argument that looks like a flag: the nearest flag of the subcommand given.
+std::string flag_hint(CLI::App& app, const CLI::ParseError& e, int argc, char** argv) {
+  if (e.get_name() != "ExtrasError") return {};
+  CLI::App* scope = &app;
+  for (const auto& c : registry())
+    if (argc > 1 && c.name == argv[1]) scope = app.get_subcommand(c.name);
+  std::vector<std::string> flags;
+  for (const CLI::Option* o : scope->get_options())
+    for (const auto& l : o->get_lnames()) flags.push_back("--" + l);
+  const std::string what = e.what();
+  std::string out;
+  std::size_t pos = what.find(": ");
+  for (std::size_t p = pos == std::string::npos ? what.size() : pos + 2; p < what.size();) {
+    const std::size_t q = std::min(what.find(' ', p), what.size());
+    const std::string word = what.substr(p, q - p);
+    const std::string flag = word.substr(0, word.find('='));
+    if (flag.rfind("--", 0) == 0)
+      if (const auto near = nearest(flag, flags))
+        out += "armctl: " + flag + ": did you mean '" + *near + "'?\n";
+    p = q + 1;
+  }
+  return out;
+}
 }  // namespace armctl::cli
 
 int main(int argc, char** argv) {
@@ -27,11 +51,14 @@ int main(int argc, char** argv) {
   for (auto& c : cli::registry()) {
     CLI::App* sub = app.add_subcommand(c.name, c.description);
     actions[sub] = c.setup(*sub);
+    sub->footer(sub->get_footer() + (sub->get_footer().empty() ? "" : "\n") + cli::kExitCodesHelp);
   }
+  app.footer(app.get_footer() + "\n" + cli::kExitCodesHelp);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
+    if (code != 0) std::cerr << cli::flag_hint(app, e, argc, argv);
     return code == 0 ? 0 : kExitBadInput;
   }
   try {

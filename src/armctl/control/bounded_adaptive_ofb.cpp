@@ -18,6 +18,11 @@ std::vector<Channel> BoundedAdaptiveOFB::channels() const {
   return {{"theta_hat", r_}, {"vartheta", n_}};
 }
 
+std::optional<VelocitySurrogate> BoundedAdaptiveOFB::velocity_surrogate() const {
+  return VelocitySurrogate{"vartheta", gains_.A.cwiseQuotient(gains_.B),
+                           "(A/B) vartheta: e' low-passed at A rad/s (linearised (11)-(12))"};
+}
+
 void BoundedAdaptiveOFB::initial_state(double t0, const Vec& q0, StateVec& s) const {
   trajectory::Desired d;
   desired_->evaluate(t0, d);

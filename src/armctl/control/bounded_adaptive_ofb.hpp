@@ -40,6 +40,8 @@ class BoundedAdaptiveOFB final : public TrackingController {
   std::string type() const override { return "bounded_adaptive_ofb"; }
   int state_size() const override { return n_ + r_; }
   std::vector<Channel> channels() const override;
+  // vartheta (12): linearised, vartheta' = -A vartheta + B e', so (A/B) vartheta = A/(s+A) e'.
+  std::optional<VelocitySurrogate> velocity_surrogate() const override;
 
   void initial_state(double t0, const Vec& q0, StateVec& s) const override;
   using Controller::law;      // the convenience forms without a workspace

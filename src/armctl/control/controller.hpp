@@ -10,6 +10,7 @@
 // with s its internal state (filters, integrals). The simulator integrates s together with the
 // plant in `continuous` mode; `update()` discretises it for a real sampled loop.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,15 @@ namespace armctl::control {
 struct Channel {
   std::string name;
   int size;
+};
+
+// What a velocity-free controller uses in place of the error rate e' = qd' - q': one of its
+// logged channels times a per-joint scale that puts it in rad/s, so that it can be drawn against
+// the true e' (which only the simulation knows).
+struct VelocitySurrogate {
+  std::string channel;  // a name from channels(), one component per joint
+  Vec scale;            // per joint: e'_i ~ scale_i * channel_i
+  std::string meaning;  // how it stands in for e', for captions
 };
 
 struct ControllerData {
@@ -48,6 +58,8 @@ class Controller {
   // Only controllers that declare it receive a measured velocity; others are handed NaN.
   virtual bool needs_velocity() const { return false; }
   virtual std::vector<Channel> channels() const = 0;
+  // The signal standing in for e' (see VelocitySurrogate); none by default.
+  virtual std::optional<VelocitySurrogate> velocity_surrogate() const { return std::nullopt; }
 
   // The model workspace law() and signals() compute in (ControllerData::model_data); the
   // default is an empty one, for controllers without a model.

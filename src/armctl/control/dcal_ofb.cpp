@@ -15,6 +15,11 @@ DcalOFB::DcalOFB(std::shared_ptr<const model::Manipulator> model,
 
 std::vector<Channel> DcalOFB::channels() const { return {{"theta_hat", r_}, {"e_f", n_}}; }
 
+std::optional<VelocitySurrogate> DcalOFB::velocity_surrogate() const {
+  return VelocitySurrogate{"e_f", Vec::Constant(n_, -1.0),
+                           "-e_f = (k e' + (k-1) e)/(s+k+1): e' + e low-passed at k+1 rad/s (D1, D4)"};
+}
+
 void DcalOFB::initial_state(double t0, const Vec& q0, StateVec& s) const {
   trajectory::Desired d;
   desired_->evaluate(t0, d);

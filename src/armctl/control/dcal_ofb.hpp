@@ -38,6 +38,8 @@ class DcalOFB final : public TrackingController {
   std::string type() const override { return "dcal_ofb"; }
   int state_size() const override { return n_ + r_; }
   std::vector<Channel> channels() const override;  // theta_hat, e_f
+  // -e_f (D1, D4): -e_f = (k e' + (k - 1) e) / (s + k + 1), i.e. e' + e low-passed for k >> 1.
+  std::optional<VelocitySurrogate> velocity_surrogate() const override;
 
   void initial_state(double t0, const Vec& q0, StateVec& s) const override;
   using Controller::law;      // the convenience forms without a workspace

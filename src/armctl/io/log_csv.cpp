@@ -49,7 +49,7 @@ std::string stem(const std::string& col) {
 }
 
 // The log's shape from its header: joints (the q block), then the fixed blocks in order, then the
-// controller channels name1..namek.
+// controller channels name1..namek, then (new logs) the velocity blocks.
 simulation::Log log_of_header(const std::vector<std::string>& cols, const std::string& path) {
   // Count joints from the q block, then check the fixed blocks are complete and in order.
   int n = 0;
@@ -63,8 +63,15 @@ simulation::Log log_of_header(const std::vector<std::string>& cols, const std::s
       if (c >= static_cast<int>(cols.size()) || cols[c] != want)
         throw InputError(path + ": header", fmt::format("missing column '{}' (column {})", want, c + 1));
     }
+  // The ground-truth velocity blocks qdot1..n, qd_dot1..n close the header (absent in old logs).
+  int end = static_cast<int>(cols.size());
+  bool velocity = end - c >= 2 * n;
+  for (int i = 0; velocity && i < n; ++i)
+    velocity = cols[end - 2 * n + i] == fmt::format("qdot{}", i + 1) &&
+               cols[end - n + i] == fmt::format("qd_dot{}", i + 1);
+  if (velocity) end -= 2 * n;
   std::vector<control::Channel> channels;
-  for (; c < static_cast<int>(cols.size()); ++c) {
+  for (; c < end; ++c) {
     const std::string s = stem(cols[c]);
     if (s.empty() || s == cols[c])
       throw InputError(path + ": header", "column '" + cols[c] + "' is not of the form name<k>");
@@ -73,7 +80,7 @@ simulation::Log log_of_header(const std::vector<std::string>& cols, const std::s
     else
       channels.push_back({s, 1});
   }
-  return simulation::Log(n, channels);
+  return simulation::Log(n, channels, velocity);
 }
 
 }  // namespace

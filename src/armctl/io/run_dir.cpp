@@ -26,6 +26,10 @@ Json summary_json(const Scenario& sc, const RunResult& run) {
   j["theta_true"] = std::vector<double>(th.data(), th.data() + th.size());
   j["settle_after"] = sc.metrics.settle_after;
   j["settle_band"] = sc.metrics.settle_band;
+  if (const auto vs = sc.controller->velocity_surrogate())
+    j["velocity_surrogate"] = {{"channel", vs->channel},
+                               {"scale", std::vector<double>(vs->scale.data(), vs->scale.data() + vs->scale.size())},
+                               {"meaning", vs->meaning}};
   j["stats"] = {{"wall_s", run.stats.wall_s},
                 {"rhs_evals", run.stats.rhs_evals},
                 {"steps", run.stats.steps},
@@ -78,6 +82,15 @@ void read_summary(const Json& s, const std::string& sp, RunData& r) {
   if (s.contains("metrics") && s["metrics"].is_object() && s["metrics"].contains("theta_names"))
     for (const auto& x : s["metrics"]["theta_names"])
       if (x.is_string()) r.theta_names.push_back(x.get<std::string>());
+  if (s.contains("velocity_surrogate") && s["velocity_surrogate"].is_object()) {
+    const auto& v = s["velocity_surrogate"];
+    const std::string where = sp + ": velocity_surrogate";
+    const auto scale = numbers(v.value("scale", Json::array()), where + ".scale");
+    if (static_cast<int>(scale.size()) == n && v.value("channel", "") != "" &&
+        r.log.col_channel(v["channel"].get<std::string>()) >= 0)
+      r.velocity_surrogate = control::VelocitySurrogate{
+          v["channel"].get<std::string>(), Eigen::Map<const Vec>(scale.data(), n), v.value("meaning", "")};
+  }
   r.settle_band = optional_number(s, "settle_band");
   r.settle_after = optional_number(s, "settle_after");
 }

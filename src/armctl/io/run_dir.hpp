@@ -34,6 +34,7 @@ struct RunData {
   std::vector<double> theta_true;   // empty: true values not drawn
   std::vector<std::string> theta_names;
   std::optional<double> settle_band, settle_after;
+  std::optional<control::VelocitySurrogate> velocity_surrogate;  // when the controller has one
   bool has_summary = false;
 };
 // InputError (exit 2) if log.csv is missing or lacks a column; summary.json is optional.

@@ -69,20 +69,24 @@ const char* size_text(const KeySpec& k) {
 template <typename E>
 std::string describe(const char* section, const Registry<E>& reg) {
   std::string s;
-  for (const auto& e : reg.entries()) {
-    s += fmt::format("{}.type: {}  -- {}\n", section, e.name, e.description);
-    for (const auto& k : e.keys) {
-      std::string unit = k.unit.empty() ? "" : " " + k.unit;
-      if (k.kind == Kind::choice) unit = " one of " + join(k.choices, "|");
-      if (k.kind == Kind::box) unit = " none | {theta_min, theta_max, layer}";
-      s += fmt::format("    {}{}{}{}  (default: {}){}\n", k.name, k.degrees ? " (or " + k.name + "_deg)" : "",
-                       size_text(k), unit, k.default_text(), k.meaning.empty() ? "" : ": " + k.meaning);
-    }
-  }
+  for (const auto& e : reg.entries())
+    s += fmt::format("{}.type: {}  -- {}\n", section, e.name, e.description) + describe_keys(e.keys);
   return s;
 }
 
 }  // namespace
+
+std::string describe_keys(const std::vector<KeySpec>& keys) {
+  std::string s;
+  for (const auto& k : keys) {
+    std::string unit = k.unit.empty() ? "" : " " + k.unit;
+    if (k.kind == Kind::choice) unit = " one of " + join(k.choices, "|");
+    if (k.kind == Kind::box) unit = " none | {theta_min, theta_max, layer}";
+    s += fmt::format("    {}{}{}{}  (default: {}){}\n", k.name, k.degrees ? " (or " + k.name + "_deg)" : "",
+                     size_text(k), unit, k.default_text(), k.meaning.empty() ? "" : ": " + k.meaning);
+  }
+  return s;
+}
 
 std::string describe_types() {
   return describe("robot", robots()) + describe("trajectory", trajectories()) +

@@ -78,6 +78,8 @@ std::shared_ptr<const control::Controller> build_controller(const std::string& t
 
 // Every type and its keys as text (armctl --help, docs).
 std::string describe_types();
+// One type's keys, one line each: name, size, unit, default, meaning (armctl describe).
+std::string describe_keys(const std::vector<KeySpec>& keys);
 
 }  // namespace armctl::registry
 

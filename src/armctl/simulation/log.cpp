@@ -4,17 +4,20 @@
 
 namespace armctl::simulation {
 
-Log::Log(int dof, std::vector<control::Channel> channels)
-    : n_(dof), channels_(std::move(channels)) {
+Log::Log(int dof, std::vector<control::Channel> channels, bool with_velocity)
+    : n_(dof), with_velocity_(with_velocity), channels_(std::move(channels)) {
   columns_.emplace_back("t");
   for (const char* block : {"q", "qd", "e", "tau", "tau_cmd"})
     for (int i = 0; i < n_; ++i) columns_.push_back(block + std::to_string(i + 1));
   for (const auto& c : channels_)
     for (int i = 0; i < c.size; ++i) columns_.push_back(c.name + std::to_string(i + 1));
+  if (with_velocity_)
+    for (const char* block : {"qdot", "qd_dot"})
+      for (int i = 0; i < n_; ++i) columns_.push_back(block + std::to_string(i + 1));
 }
 
 void Log::append(double t, const Vec& q, const Vec& qd, const Vec& tau, const Vec& tau_cmd,
-                 const SignalVec& signals) {
+                 const SignalVec& signals, const Vec& qdot, const Vec& qd_dot) {
   values_.push_back(t);
   for (int i = 0; i < n_; ++i) values_.push_back(q(i));
   for (int i = 0; i < n_; ++i) values_.push_back(qd(i));
@@ -22,6 +25,12 @@ void Log::append(double t, const Vec& q, const Vec& qd, const Vec& tau, const Ve
   for (int i = 0; i < n_; ++i) values_.push_back(tau(i));
   for (int i = 0; i < n_; ++i) values_.push_back(tau_cmd(i));
   for (int i = 0; i < signals.size(); ++i) values_.push_back(signals(i));
+  if (with_velocity_) {
+    if (qdot.size() != n_ || qd_dot.size() != n_)
+      throw std::logic_error("Log::append: this log records qdot and qd_dot");
+    for (int i = 0; i < n_; ++i) values_.push_back(qdot(i));
+    for (int i = 0; i < n_; ++i) values_.push_back(qd_dot(i));
+  }
   if (values_.size() % width() != 0) throw std::logic_error("Log::append: row width mismatch");
 }
 

@@ -30,6 +30,54 @@ struct Diverged {
 
 bool finite(const Vec& v) { return v.allFinite(); }
 
+// Fills the log's LoopTorque (log.hpp) from inside the loop.
+class TorqueTracker {
+ public:
+  TorqueTracker(LoopTorque& out, const Vec& tau_max, int n)
+      : out_(out), tau_max_(tau_max), limits_(tau_max.size() == n), prev_sat_(n, false) {
+    out_.measured = true;
+    out_.peak_tau = out_.peak_tau_cmd = out_.saturated_time = Vec::Zero(n);
+    out_.time = 0.0;
+  }
+  // A point of the trajectory: peaks only.
+  void point(const Vec& tau, const Vec& tau_cmd) {
+    out_.peak_tau = out_.peak_tau.cwiseMax(tau.cwiseAbs());
+    out_.peak_tau_cmd = out_.peak_tau_cmd.cwiseMax(tau_cmd.cwiseAbs());
+  }
+  // The end of an accepted step (or the initial state): peaks, and the saturated time of the step
+  // by the trapezoidal rule on the indicator |tau_cmd_i| > tau_max_i.
+  void step_end(double t, const Vec& tau, const Vec& tau_cmd) {
+    point(tau, tau_cmd);
+    const double h = started_ ? t - t_prev_ : 0.0;
+    for (int i = 0; i < tau_cmd.size(); ++i) {
+      const bool sat = saturated(tau_cmd, i);
+      out_.saturated_time(i) += 0.5 * h * (static_cast<double>(sat) + static_cast<double>(prev_sat_[i]));
+      prev_sat_[i] = sat;
+    }
+    out_.time += h;
+    t_prev_ = t;
+    started_ = true;
+  }
+  // Sampled mode: a torque held over the next h seconds (zero-order hold).
+  void held(double h, const Vec& tau, const Vec& tau_cmd) {
+    point(tau, tau_cmd);
+    for (int i = 0; i < tau_cmd.size(); ++i)
+      if (saturated(tau_cmd, i)) out_.saturated_time(i) += h;
+    out_.time += h;
+  }
+
+ private:
+  bool saturated(const Vec& tau_cmd, int i) const {
+    return limits_ && std::abs(tau_cmd(i)) > tau_max_(i);
+  }
+  LoopTorque& out_;
+  Vec tau_max_;
+  bool limits_;
+  std::vector<bool> prev_sat_;
+  double t_prev_ = 0.0;
+  bool started_ = false;
+};
+
 // The closed loop in continuous time: x = [q; q'; s].
 class ClosedLoop {
  public:
@@ -60,6 +108,12 @@ class ClosedLoop {
   void signals(double t, const Vec& q, const StateVec& s, SignalVec& out) {
     c_.signals(t, q, s, *controller_data_, out);
   }
+  // The torques at an accepted step's end state x(t), into the tracker.
+  void accepted_step(const double* x, double t, TorqueTracker& tracker) {
+    unpack(x, q_, qdot_, s_);
+    torque(t, q_, qdot_, s_, tau_cmd_, tau_, s_dot_);
+    tracker.step_end(t, tau_, tau_cmd_);
+  }
   void rhs(const double* x, double* dxdt, double t) {
     ++evals;
     Vec q, qdot, tau_cmd, tau;
@@ -84,6 +138,8 @@ class ClosedLoop {
   const SimulationOptions& o_;
   int n_, m_;
   Vec nan_, qddot_;
+  Vec q_, qdot_, tau_cmd_, tau_;  // accepted_step()'s scratch
+  StateVec s_, s_dot_;
   // Workspaces of the plant and of the controller's model, made once here.
   std::unique_ptr<model::ManipulatorData> plant_data_, controller_data_;
 };
@@ -98,7 +154,7 @@ void check_state(double t, const Vec& q, const Vec& qdot, const StateVec& s, dou
 
 // Logs one row of the continuous loop at state x and time t.
 void log_row(Log& log, ClosedLoop& loop, const trajectory::Trajectory& desired, const double* x,
-             double t, double max_qdot) {
+             double t, double max_qdot, TorqueTracker& tracker) {
   Vec q, qdot, tau_cmd, tau;
   StateVec s, s_dot;
   loop.unpack(x, q, qdot, s);
@@ -108,7 +164,8 @@ void log_row(Log& log, ClosedLoop& loop, const trajectory::Trajectory& desired, 
   desired.evaluate(t, d);
   SignalVec sig;
   loop.signals(t, q, s, sig);
-  log.append(t, q, d.q, tau, tau_cmd, sig);
+  tracker.point(tau, tau_cmd);
+  log.append(t, q, d.q, tau, tau_cmd, sig, qdot, d.qdot);
 }
 
 std::vector<double> output_times(const SimulationOptions& o) {
@@ -119,14 +176,51 @@ std::vector<double> output_times(const SimulationOptions& o) {
   return times;
 }
 
+// A dense-output stepper that reports each accepted step's end state to `on_step` and otherwise
+// forwards to the wrapped one, so integrate_times() steps and interpolates exactly as without it.
+template <class Dense, class OnStep>
+class StepReporting {
+ public:
+  using stepper_category = odeint::dense_output_stepper_tag;
+  using state_type = typename Dense::state_type;
+  using value_type = typename Dense::value_type;
+  using deriv_type = typename Dense::deriv_type;
+  using time_type = typename Dense::time_type;
+  StepReporting(Dense& st, OnStep& on_step) : st_(&st), on_(&on_step) {}
+  template <class System>
+  std::pair<time_type, time_type> do_step(System system) {
+    const auto r = st_->do_step(system);
+    (*on_)(st_->current_state(), st_->current_time());
+    return r;
+  }
+  template <class S>
+  void initialize(const S& x0, time_type t0, time_type dt0) { st_->initialize(x0, t0, dt0); }
+  template <class S>
+  void calc_state(time_type t, S& x) const { st_->calc_state(t, x); }
+  template <class S>
+  void calc_state(time_type t, const S& x) const { st_->calc_state(t, x); }
+  const state_type& current_state() const { return st_->current_state(); }
+  time_type current_time() const { return st_->current_time(); }
+  const state_type& previous_state() const { return st_->previous_state(); }
+  time_type previous_time() const { return st_->previous_time(); }
+  time_type current_time_step() const { return st_->current_time_step(); }
+
+ private:
+  Dense* st_;
+  OnStep* on_;
+};
+
 void run_dopri5(ClosedLoop& loop, Log& log, const trajectory::Trajectory& desired, State x,
-                const SimulationOptions& o, RunStats& st) {
+                const SimulationOptions& o, RunStats& st, TorqueTracker& tracker) {
   auto system = [&](const State& xs, State& dxdt, double t) { loop.rhs(xs.data(), dxdt.data(), t); };
   auto observer = [&](const State& xs, double t) {
-    log_row(log, loop, desired, xs.data(), t, o.max_qdot);
+    log_row(log, loop, desired, xs.data(), t, o.max_qdot, tracker);
   };
+  auto on_step = [&](const State& xs, double t) { loop.accepted_step(xs.data(), t, tracker); };
   const auto times = output_times(o);
-  auto stepper = odeint::make_dense_output(o.atol, o.rtol, odeint::runge_kutta_dopri5<State>());
+  auto dense = odeint::make_dense_output(o.atol, o.rtol, odeint::runge_kutta_dopri5<State>());
+  StepReporting<decltype(dense), decltype(on_step)> stepper(dense, on_step);
+  loop.accepted_step(x.data(), o.t0, tracker);
   try {
     st.steps = static_cast<long>(odeint::integrate_times(
         stepper, system, x, times.begin(), times.end(), 1e-4, observer,
@@ -156,13 +250,36 @@ int cvode_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   }
 }
 
+// Advances CVODE to `tout` one step at a time (CV_ONE_STEP), reporting each accepted step to the
+// tracker, then interpolates at tout into `out` - what CV_NORMAL does internally, so the logged
+// values are the same. `t` is the solver's time, updated.
+void cvode_advance(void* mem, CvodeUser& user, ClosedLoop& loop, sunrealtype tout, N_Vector y,
+                   N_Vector out, sunrealtype& t, long max_steps, TorqueTracker& tracker) {
+  for (long steps = 0; t < tout; ++steps) {
+    if (steps >= max_steps)
+      throw Diverged{t, fmt::format("CVODE took more than simulation.max_steps = {} steps "
+                                    "between two logged instants", max_steps)};
+    const int flag = CVode(mem, tout, y, &t, CV_ONE_STEP);
+    if (user.failed) throw user.why;
+    if (flag < 0)
+      throw Diverged{t, fmt::format("CVODE failed with flag {} ({})", flag,
+                                    CVodeGetReturnFlagName(flag))};
+    loop.accepted_step(N_VGetArrayPointer(y), t, tracker);
+  }
+  const int flag = CVodeGetDky(mem, tout, 0, out);
+  if (flag < 0)
+    throw Diverged{t, fmt::format("CVodeGetDky failed with flag {} ({})", flag,
+                                  CVodeGetReturnFlagName(flag))};
+}
+
 void run_cvode(ClosedLoop& loop, Log& log, const trajectory::Trajectory& desired, const State& x0,
-               const SimulationOptions& o, RunStats& st) {
+               const SimulationOptions& o, RunStats& st, TorqueTracker& tracker) {
   const int N = loop.size();
   SUNContext ctx = nullptr;
   if (SUNContext_Create(nullptr, &ctx) != 0) throw std::runtime_error("SUNContext_Create failed");
   N_Vector y = N_VNew_Serial(N, ctx);
   for (int i = 0; i < N; ++i) NV_Ith_S(y, i) = x0[i];
+  N_Vector y_out = N_VClone(y);  // the state interpolated at a logged instant
   void* mem = CVodeCreate(CV_BDF, ctx);
   SUNMatrix A = SUNDenseMatrix(N, N, ctx);
   SUNLinearSolver LS = SUNLinSol_Dense(y, A, ctx);
@@ -171,6 +288,7 @@ void run_cvode(ClosedLoop& loop, Log& log, const trajectory::Trajectory& desired
     CVodeFree(&mem);
     SUNLinSolFree(LS);
     SUNMatDestroy(A);
+    N_VDestroy(y_out);
     N_VDestroy(y);
     SUNContext_Free(&ctx);
   };
@@ -182,15 +300,12 @@ void run_cvode(ClosedLoop& loop, Log& log, const trajectory::Trajectory& desired
   CVodeSetMaxStep(mem, o.log_dt);  // never step over a logging instant's worth of relay switching
   const auto times = output_times(o);
   try {
-    log_row(log, loop, desired, N_VGetArrayPointer(y), times[0], o.max_qdot);
+    log_row(log, loop, desired, N_VGetArrayPointer(y), times[0], o.max_qdot, tracker);
+    loop.accepted_step(N_VGetArrayPointer(y), times[0], tracker);
+    sunrealtype t = times[0];
     for (std::size_t k = 1; k < times.size(); ++k) {
-      sunrealtype t = 0;
-      const int flag = CVode(mem, times[k], y, &t, CV_NORMAL);
-      if (user.failed) throw user.why;
-      if (flag < 0)
-        throw Diverged{t, fmt::format("CVODE failed with flag {} ({})", flag,
-                                      CVodeGetReturnFlagName(flag))};
-      log_row(log, loop, desired, N_VGetArrayPointer(y), times[k], o.max_qdot);
+      cvode_advance(mem, user, loop, times[k], y, y_out, t, o.max_steps, tracker);
+      log_row(log, loop, desired, N_VGetArrayPointer(y_out), times[k], o.max_qdot, tracker);
     }
   } catch (...) {
     long steps = 0;
@@ -210,6 +325,7 @@ void run_continuous(const model::Manipulator& plant, const control::Controller& 
                     const SimulationOptions& o, Log& log, RunStats& st) {
   ClosedLoop loop(plant, c, o);
   const int n = plant.dof();
+  TorqueTracker tracker(log.loop_torque, c.tau_max(), n);
   StateVec s;
   c.initial_state(o.t0, x0.q, s);
   State x(loop.size());
@@ -221,9 +337,9 @@ void run_continuous(const model::Manipulator& plant, const control::Controller& 
   log.reserve(static_cast<std::size_t>(o.duration / o.log_dt) + 2);
   try {
     if (o.integrator == Integrator::dopri5)
-      run_dopri5(loop, log, desired, x, o, st);
+      run_dopri5(loop, log, desired, x, o, st, tracker);
     else
-      run_cvode(loop, log, desired, x, o, st);
+      run_cvode(loop, log, desired, x, o, st, tracker);
   } catch (...) {
     st.rhs_evals = loop.evals;
     throw;
@@ -291,6 +407,7 @@ void run_sampled(const model::Manipulator& plant, const control::Controller& c,
   trajectory::Desired d;
   SignalVec sig;
   log.reserve(static_cast<std::size_t>(ticks / std::max(1, o.log_every)) + 2);
+  TorqueTracker tracker(log.loop_torque, c.tau_max(), n);
 
   for (long k = 0; k <= ticks; ++k) {
     const double t = tick_time(k);
@@ -305,9 +422,13 @@ void run_sampled(const model::Manipulator& plant, const control::Controller& c,
     if (k % o.log_every == 0 || k == ticks) {
       desired.evaluate(t, d);
       c.signals(t, q_meas, data.s, *data.model_data, sig);
-      log.append(t, q, d.q, tau, data.tau_cmd, sig);
+      log.append(t, q, d.q, tau, data.tau_cmd, sig, qdot, d.qdot);
     }
-    if (k == ticks) break;
+    if (k == ticks) {
+      tracker.point(tau, data.tau_cmd);
+      break;
+    }
+    tracker.held(h, tau, data.tau_cmd);
     for (int j = 0; j < o.substeps; ++j) rk4.do_step(plant_rhs, x, t + j * dt, dt);
     ++st.steps;
   }

@@ -1,0 +1,97 @@
+// `armctl init`, `armctl list`, `armctl describe`, and the help and flag hints of every subcommand.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "armctl/io/scenario.hpp"
+#include "armctl/registry/registry.hpp"
+#include "test_support.hpp"
+
+namespace fs = std::filesystem;
+using armctl::test::run_armctl;
+
+namespace {
+
+// `init`'s stdout (stderr merged: must be empty on success) into DIR/<robot>-<controller>.yaml.
+fs::path init_file(const fs::path& dir, const std::string& robot, const std::string& controller) {
+  fs::create_directories(dir);
+  const fs::path f = dir / (robot + "-" + controller + ".yaml");
+  const auto r = run_armctl("init --robot " + robot + " --controller " + controller);
+  EXPECT_EQ(r.code, 0) << r.output;
+  std::ofstream(f) << r.output;
+  return f;
+}
+
+}  // namespace
+
+// Every robot/controller pair init knows gives a scenario that runs (exit 0). Catches a
+// registered type whose required keys init has no value for, a key init writes under a wrong
+// name or size, and a non-runnable section (limits, initial, simulation).
+TEST(CliInit, EveryRobotControllerPairRuns) {
+  const fs::path dir = armctl::test::scratch_dir("init");
+  for (const auto& robot : armctl::registry::robots().names())
+    for (const auto& controller : armctl::registry::controllers().names()) {
+      const fs::path f = init_file(dir, robot, controller);
+      const auto r = run_armctl("run " + f.string() + " --set simulation.duration=0.5 --out " +
+                                (dir / (robot + "-" + controller)).string());
+      EXPECT_EQ(r.code, 0) << robot << " + " << controller << ":\n" << r.output;
+    }
+}
+
+// `describe TYPE` lists every key the scenario reader accepted for that type: the resolved
+// scenario (every key read, defaults included) is compared with describe's key lines. Catches a
+// key read by a factory or builder but missing from the registry's KeySpecs (so docs and CLI
+// would not show it).
+TEST(CliDescribe, ListsEveryKeyTheReaderAccepts) {
+  const fs::path dir = armctl::test::scratch_dir("describe");
+  for (const auto& controller : armctl::registry::controllers().names()) {
+    const fs::path f = init_file(dir, "two_link_planar", controller);
+    const auto sc = armctl::io::load_scenario(f.string());
+    for (const char* section : {"robot", "trajectory", "controller"}) {
+      const auto& part = sc.resolved[section];
+      const std::string type = part["type"].get<std::string>();
+      const auto d = run_armctl("describe " + type);
+      ASSERT_EQ(d.code, 0) << d.output;
+      for (const auto& [key, value] : part.items()) {
+        if (key == "type") continue;
+        std::string base = key;
+        if (base.size() > 4 && base.substr(base.size() - 4) == "_deg") base.resize(base.size() - 4);
+        EXPECT_NE(d.output.find("\n    " + base + " "), std::string::npos)
+            << "armctl describe " << type << " does not list '" << key << "':\n" << d.output;
+      }
+    }
+  }
+}
+
+TEST(CliDescribe, UnknownTypeIsBadInputWithSuggestion) {
+  const auto r = run_armctl("describe dcal_obf");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("did you mean 'dcal_ofb'"), std::string::npos) << r.output;
+}
+
+// `list` shows every registered name of each kind (catches a kind left out).
+TEST(CliList, ShowsEveryRegisteredType) {
+  const auto r = run_armctl("list");
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const auto* reg : {&armctl::registry::controllers()})
+    for (const auto& n : reg->names()) EXPECT_NE(r.output.find(n), std::string::npos) << n;
+  for (const auto& n : armctl::registry::robots().names()) EXPECT_NE(r.output.find(n), std::string::npos);
+  for (const auto& n : armctl::registry::trajectories().names()) EXPECT_NE(r.output.find(n), std::string::npos);
+  EXPECT_NE(r.output.find("gains_below_tau_max"), std::string::npos) << r.output;
+}
+
+// Each subcommand's --help shows examples and the exit codes; a mistyped flag is bad input (2)
+// with the nearest flag suggested; compare's usage names its files, not CLI11's `(2x)`.
+TEST(CliHelp, ExamplesExitCodesAndFlagHints) {
+  for (const char* sub : {"run", "check", "compare", "tune", "plot", "reproduce", "init", "list", "describe"}) {
+    const auto r = run_armctl(std::string(sub) + " --help");
+    EXPECT_EQ(r.code, 0) << sub;
+    EXPECT_NE(r.output.find("Examples:"), std::string::npos) << sub << ":\n" << r.output;
+    EXPECT_NE(r.output.find("Exit codes: 0 ok, 1 a check failed, 2 bad input"), std::string::npos) << sub;
+  }
+  EXPECT_EQ(run_armctl("compare --help").output.find("(2x)"), std::string::npos);
+  const auto typo = run_armctl("plot some-dir --fromat svg");
+  EXPECT_EQ(typo.code, 2) << typo.output;
+  EXPECT_NE(typo.output.find("did you mean '--format'"), std::string::npos) << typo.output;
+}

@@ -104,11 +104,11 @@ TEST(Reproduce, QuickReportHasOneRowPerClaimEachWithAVerdict) {
   // relative file, every claim has a row with a verdict, and headless chromium renders it to a
   // non-blank screenshot. Catches a broken or absolute image link, a dropped claim row, and a
   // page a browser shows empty (unclosed tag, CSS hiding the body).
-  std::string ids;
-  for (const auto& c : expected) ids += (ids.empty() ? "" : ",") + c.id;
+  std::string claim_ids;
+  for (const auto& c : expected) claim_ids += (claim_ids.empty() ? "" : ",") + c.id;
   const std::string check = "/usr/bin/python3 " + std::string(ARMCTL_SOURCE_DIR) +
                             "/scripts/check-report-html.py " + (out / "report.html").string() +
-                            " --claims " + ids + " --screenshot " + (out / "report.png").string();
+                            " --claims " + claim_ids + " --screenshot " + (out / "report.png").string();
   EXPECT_EQ(shell(check + " > " + (out / "html-check.txt").string() + " 2>&1"), 0)
       << slurp(out / "html-check.txt");
   // The paper's figure numbers: the comparison controller's estimates are Fig. 10, its errors

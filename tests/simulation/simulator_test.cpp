@@ -223,33 +223,28 @@ TEST(Simulator, VelocityColumnsAgreeWithFiniteDifferenceOfPositions) {
 }
 
 // Peak torques and the saturated fraction are measured in the loop, so logging every 10 ms or
-// every 1 ms gives the same figures. Catches computing them from logged rows: on the paper's
-// chattering start the row peaks differ by a factor of several between the two (the commanded
-// torque spikes last well under 10 ms). 1 %: the agreement requirement; dopri5's steps do
-// not depend on log_dt, so the in-loop figures agree far closer.
+// every 1 ms gives the same figures. Catches computing them from logged rows: on the paper's gains
+// from q(0) = qd(0) (3 s), the rows at 10 ms give a peak commanded torque of 118.3 / 42.7 N m against
+// 121.3 / 45.5 N m at 1 ms (2.5 % / 6 %: the relay-like spikes last under 10 ms); in the loop both
+// give 121.7 / 46.2 N m. 1 %: the agreement required of the in-loop figures (dopri5's steps do not
+// depend on log_dt, the sampled loop runs the same samples, so they agree far closer).
 TEST(Simulator, PeaksAndSaturationDoNotDependOnLogDt) {
-  const auto doc = fixture::paper_doc("paper.yaml");
-  auto run_at = [&](const std::vector<std::string>& extra) {
-    std::vector<std::string> sets{"simulation.duration=1.5"};
-    sets.insert(sets.end(), extra.begin(), extra.end());
-    return app::run_scenario(fixture::build_with(doc, sets));
-  };
-  for (const auto& [coarse, fine] :
-       {std::pair<std::string, std::string>{"simulation.log_dt=0.01", "simulation.log_dt=0.001"},
-        {"simulation.log_every=10", "simulation.log_every=1"}}) {
-    const bool sampled = coarse.find("log_every") != std::string::npos;
-    std::vector<std::string> a{coarse}, b{fine};
-    if (sampled) {
-      for (auto* v : {&a, &b}) v->insert(v->end(), {"simulation.mode=sampled", "simulation.rate_hz=10000"});
-    }
-    const auto ra = run_at(a), rb = run_at(b);
+  const auto doc = fixture::paper_doc("paper-zero-error.yaml");
+  for (const std::string mode : {"continuous", "sampled"}) {
+    auto run_at = [&](const std::string& log_dt) {
+      return app::run_scenario(fixture::build_with(
+          doc, {"simulation.duration=3", "simulation.mode=" + mode, "simulation.rate_hz=10000",
+                "simulation.log_dt=" + log_dt}));
+    };
+    const auto ra = run_at("0.01"), rb = run_at("0.001");
     ASSERT_EQ(ra.log.status, simulation::Status::ok) << ra.log.message;
     ASSERT_EQ(rb.log.status, simulation::Status::ok) << rb.log.message;
+    ASSERT_GT(rb.log.rows(), 5 * ra.log.rows()) << mode << ": the two runs must log differently";
     for (std::size_t i = 0; i < ra.metrics.joints.size(); ++i) {
       const auto &ja = ra.metrics.joints[i], &jb = rb.metrics.joints[i];
-      EXPECT_NEAR(ja.peak_tau_cmd, jb.peak_tau_cmd, 0.01 * jb.peak_tau_cmd) << coarse << " joint " << i + 1;
-      EXPECT_NEAR(ja.peak_tau, jb.peak_tau, 0.01 * jb.peak_tau) << coarse << " joint " << i + 1;
-      EXPECT_NEAR(ja.saturated_fraction, jb.saturated_fraction, 0.01) << coarse << " joint " << i + 1;
+      EXPECT_NEAR(ja.peak_tau_cmd, jb.peak_tau_cmd, 0.01 * jb.peak_tau_cmd) << mode << " joint " << i + 1;
+      EXPECT_NEAR(ja.peak_tau, jb.peak_tau, 0.01 * jb.peak_tau) << mode << " joint " << i + 1;
+      EXPECT_NEAR(ja.saturated_fraction, jb.saturated_fraction, 0.01) << mode << " joint " << i + 1;
     }
   }
 }

@@ -57,7 +57,8 @@ class Result:
 
     t (N,), q, qd, e, tau (applied), tau_cmd (commanded) as (N, n) arrays; signals: dict of the
     controller's logged blocks, e.g. signals["theta_hat"] (N, r), signals["vartheta"] (N, n);
-    columns: the log.csv column names; metrics: dict as in summary.json; status: "ok" or
+    qdot, qd_dot: the true and the desired joint velocity (N, n), simulation ground truth the
+    controller never sees; columns: the log.csv column names; metrics: dict as in summary.json; status: "ok" or
     "diverged" (message says why); wall_s: in-process run time in s.
     """
 
@@ -69,6 +70,8 @@ class Result:
         self.tau = fields["tau"]
         self.tau_cmd = fields["tau_cmd"]
         self.signals = fields["signals"]
+        self.qdot = fields["qdot"]
+        self.qd_dot = fields["qd_dot"]
         self.columns = fields["columns"]
         self.metrics = fields["metrics"]
         self.status = fields["status"]
@@ -76,10 +79,11 @@ class Result:
         self.wall_s = fields["wall_s"]
 
     def to_dict(self):
-        """One 1-D array per log.csv column (t, q1.., qd1.., e1.., tau1.., tau_cmd1.., signals),
+        """One 1-D array per log.csv column (t, q1.., qd1.., e1.., tau1.., tau_cmd1.., signals, qdot1.., qd_dot1..),
         shaped for pandas.DataFrame(result.to_dict())."""
         blocks = [self.t[:, None], self.q, self.qd, self.e, self.tau, self.tau_cmd]
         blocks += [self.signals[name] for name in self.signals]
+        blocks += [self.qdot, self.qd_dot]
         out, k = {}, 0
         for b in blocks:
             for j in range(b.shape[1]):

@@ -54,6 +54,8 @@ py::dict result_fields(const io::Scenario& sc, const io::RunResult& run) {
   py::dict signals;
   for (const auto& c : log.channels()) signals[c.name.c_str()] = block(log, log.col_channel(c.name), c.size);
   d["signals"] = signals;
+  d["qdot"] = block(log, log.col_qdot(0), n);  // simulate() always logs the velocity blocks
+  d["qd_dot"] = block(log, log.col_qd_dot(0), n);
   d["columns"] = log.columns();
   d["metrics"] = to_python(analysis::to_json(run.metrics, sc.robot->param_names()));
   d["status"] = simulation::to_string(log.status);

@@ -16,7 +16,7 @@ std::vector<Command>& registry() {
 
 // For an unexpected argument that looks like a flag: the nearest flag of the subcommand given.
 std::string flag_hint(CLI::App& app, const CLI::ParseError& e, int argc, char** argv) {
-  if (e.get_name() != "ExtrasError") return {};
+  if (e.get_exit_code() != static_cast<int>(CLI::ExitCodes::ExtrasError)) return {};
   CLI::App* scope = &app;
   for (const auto& c : registry())
     if (argc > 1 && c.name == argv[1]) scope = app.get_subcommand(c.name);

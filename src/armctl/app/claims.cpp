@@ -172,12 +172,10 @@ Claim claim_torque_on(const Reproduction& rep, const ReproRun& r, Claim c, bool 
                  per_joint(n, [&](int i) { return fmt::format("{:.1f}", js[i].peak_tau_cmd); }) +
                  " N m; saturated " +
                  per_joint(n, [&](int i) { return fmt::format("{:.1f}%", 100 * js[i].saturated_fraction); }) +
-                 " of the logged instants";
-    c.why = "our stricter reading of Figs. 6-7 (the paper shows the input torque inside the bounds); peaks "
-            "over the logged instants" +
-            (sc.simulation.mode == simulation::Mode::continuous
-                 ? fmt::format(" (every {:g} s)", sc.simulation.log_dt)
-                 : std::string());
+                 " of the time";
+    c.why = std::string("our stricter reading of Figs. 6-7 (the paper shows the input torque inside the bounds); "
+                        "peaks and saturation measured in the loop, at every ") +
+            (sc.simulation.mode == simulation::Mode::continuous ? "accepted solver step" : "control sample");
   }
   if (diverged(r)) c.why += "; " + diverged_text(r);
   return c;

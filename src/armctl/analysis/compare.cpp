@@ -109,7 +109,7 @@ std::string compare_markdown(const std::vector<CompareEntry>& entries, const Com
   std::string out = fmt::format(
       "# armctl compare\n\nBand {:g} rad; \"after\" means t >= {:g} s. Settling time: first t after "
       "which |e_i| stays inside the band (\"never\" if it leaves it at the end). Saturated: fraction "
-      "of logged instants with |tau_cmd_i| > tau_max_i. Parameter error: ||theta - "
+      "of time with |tau_cmd_i| > tau_max_i (measured in the loop). Parameter error: ||theta - "
       "theta_hat(T)||.{}\n\n",
       s.settle_band, s.settle_after,
       s.allow_different ? " **--allow-different: the scenarios differ in robot, trajectory, "

@@ -5,7 +5,8 @@ set -euo pipefail
 
 # python3: scripts/compare_sweep.sh (tables of docs/reproduction.md) and the Python bindings
 # (pybind11, NumPy, pytest); doxygen: the API reference (build target docs); liburdfdom-dev: the
-# `urdf` robot type reads URDF files.
+# `urdf` robot type reads URDF files; chromium: a real browser, headless, that renders report.html
+# to a screenshot in the tests (the report is checked as a reader sees it, not only parsed).
 packages=(
   build-essential cmake pkg-config git ccache
   libeigen3-dev libboost-dev libsundials-dev libnlopt-cxx-dev
@@ -16,6 +17,7 @@ packages=(
   gnuplot-nox
   python3 python3-dev pybind11-dev python3-numpy python3-pytest
   doxygen
+  chromium
   libopenmpi-dev openmpi-bin
 )
 

@@ -11,13 +11,13 @@ using namespace armctl;
 
 // A 1-joint-like log of the paper's 2-dof arm: e = qd - q with qd = 0 and q = -e(t) chosen here.
 simulation::Log synthetic(double (*e)(double)) {
-  simulation::Log log(2, {});
+  simulation::Log log(2, {}, /*with_velocity=*/false);
   const SignalVec none;
   for (int k = 0; k <= 2000; ++k) {  // 20 s every 10 ms
     const double t = k * 0.01;
     Vec q(2), qd = Vec::Zero(2), tau = Vec::Zero(2);
     q << -e(t), -0.5 * e(t);
-    log.append(t, q, qd, tau, tau, none);
+    log.append(t, q, qd, tau, tau, none, Vec(), Vec());
   }
   return log;
 }

@@ -47,6 +47,21 @@ configure_file(src/armctl/version.hpp.in ${PROJECT_BINARY_DIR}/generated/armctl/
 
 set(ARMCTL_WARNINGS -Wall -Wextra -Wpedantic -Wno-maybe-uninitialized)
 
+# scripts/sanitize.sh: AddressSanitizer (leaks included) + UndefinedBehaviorSanitizer with
+# float-cast-overflow (GCC's `undefined` group omits it), halting on the first report. Only the
+# library, the CLI and the test folders in ARMCTL_SANITIZE_TESTS are built (docs/security.md).
+option(ARMCTL_SANITIZE "Build with -fsanitize=address,undefined,float-cast-overflow" OFF)
+set(ARMCTL_SANITIZE_TESTS "io;cli;simulation;analysis;tuning" CACHE STRING
+    "test folders built in a sanitizer build (suites that replace malloc are always left out)")
+if(ARMCTL_SANITIZE)
+  set(_san -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(${_san})
+  add_link_options(${_san})
+endif()
+
+# scripts/fuzz.sh: libFuzzer targets (clang) for the YAML and log readers, in fuzz/.
+option(ARMCTL_FUZZ "Build the libFuzzer targets (needs clang and libclang-rt-dev)" OFF)
+
 # The library: every concern under src/armctl except the CLI. Installed as armctl::armctl.
 # Eigen, yaml-cpp and nlohmann-json appear in public headers (types, io/scenario, analysis), so they
 # are PUBLIC; the solvers, fmt and TBB are implementation details (PRIVATE).
@@ -87,6 +102,9 @@ if(MPI_CXX_FOUND)
   target_compile_definitions(armctl PRIVATE ARMCTL_HAVE_MPI=1)
 endif()
 
+if(ARMCTL_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 if(ARMCTL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -34,5 +34,6 @@ simulation:
   integrator: dopri5
   rtol: 1.0e-8
   atol: 1.0e-10
+  max_steps: 20000000       # the whole run takes ~7.0 M solver steps (stiff sliding phase)
   settle_after: 6
   settle_band: 0.001

@@ -4,7 +4,8 @@
 set -euo pipefail
 
 # python3: scripts/compare_sweep.sh (tables of docs/reproduction.md) and the Python bindings
-# (pybind11, NumPy, pytest); doxygen: the API reference (build target docs).
+# (pybind11, NumPy, pytest); doxygen: the API reference (build target docs); clang-14 and
+# libclang-rt-14-dev: the libFuzzer targets of the readers (scripts/fuzz.sh, fuzz/).
 packages=(
   build-essential cmake pkg-config git ccache
   libeigen3-dev libboost-dev libsundials-dev libnlopt-cxx-dev
@@ -15,6 +16,7 @@ packages=(
   python3 python3-dev pybind11-dev python3-numpy python3-pytest
   doxygen
   libopenmpi-dev openmpi-bin
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()

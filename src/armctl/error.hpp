@@ -26,5 +26,6 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitCheckFailed = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitDiverged = 3;
+inline constexpr int kExitInternal = 4;  // a bug in armctl: no input should ever cause it
 
 }  // namespace armctl

@@ -50,3 +50,14 @@ TEST(TrajectoryBounds, QuinticPeaksAndContinuity) {
   EXPECT_NEAR(b.qd_dddot_max, 60.0 * D / (T * T * T), 1e-3 * 60.0 * D / (T * T * T));
   EXPECT_EQ(b.continuity, 2);
 }
+
+TEST(TrajectoryBounds, LongWindowUsesMaxSamples) {
+  // Bug: over 2.15e6 s or more, ceil((t1 - t0) / dt) overflowed int (float-cast overflow, UB) and
+  // `check` silently sampled the trajectory twice. A small max_samples keeps the test quick.
+  const trajectory::Cosine qd(v2(-1.5, 0.2), v2(0.9, -0.4), v2(1.26, 1.26));
+  const model::TwoLinkPlanar arm;
+  analysis::TrajectoryBoundsOptions o;
+  o.max_samples = 1001;
+  const auto b = analysis::trajectory_bounds(qd, arm, 0.0, 3.0e6, o);
+  EXPECT_EQ(b.samples, 1001);
+}

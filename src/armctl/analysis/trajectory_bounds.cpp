@@ -53,7 +53,9 @@ TrajectoryBounds trajectory_bounds(const trajectory::Trajectory& traj, const mod
   b.t0 = t0;
   b.t1 = t1;
   b.continuity = traj.continuity();
-  const int N = std::clamp(static_cast<int>(std::ceil((t1 - t0) / o.dt)) + 1, 2, o.max_samples);
+  // Clamped as a double before the cast: a long run (2.15e6 s at dt 1e-3) overflowed int to 2.
+  const double wanted = std::ceil((t1 - t0) / o.dt) + 1;
+  const int N = static_cast<int>(std::clamp(wanted, 2.0, static_cast<double>(o.max_samples)));
   b.samples = N;
   std::vector<double> ts(N);
   for (int k = 0; k < N; ++k) ts[k] = t0 + (t1 - t0) * k / (N - 1);

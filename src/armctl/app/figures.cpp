@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
 #include <fmt/format.h>
 
 #include "armctl/error.hpp"
@@ -80,7 +82,7 @@ std::string preamble(const Script& s, const FigureOptions& o, const std::string&
       "# Restyle freely, then re-run from this directory:  gnuplot {}.gp   (writes {})\n"
       "# Another run, another name:  gnuplot -e \"logfile='../other/log.csv'; outfile='x.{}'\" {}.gp\n",
       s.id, s.caption, s.paper_ref.empty() ? "" : " (paper " + s.paper_ref + ")", kVersion,
-      kGitRevision, source, s.id, img, extension(o.format), s.id);
+      kGitRevision, io::gnuplot_text(source), s.id, img, extension(o.format), s.id);
   out += data_vars;
   out += fmt::format("if (!exists(\"outfile\")) outfile = {}\n", gnuplot_quote(img));
   out += fmt::format("if (!exists(\"every_n\")) every_n = {}  # plot every n-th row\n", o.every);
@@ -213,6 +215,24 @@ std::vector<Script> run_scripts(const RunData& r) {
   return out;
 }
 
+// A complete image ends as its format requires: PNG with the IEND chunk, SVG with </svg>, PDF
+// with %%EOF (a write cut short by a full disk does not).
+bool image_complete(const std::string& path, FigureFormat f) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  const std::streamoff size = in ? static_cast<std::streamoff>(in.tellg()) : 0;
+  if (size < 8) return false;
+  const std::streamoff tail_len = std::min<std::streamoff>(size, 64);
+  std::string tail(static_cast<std::size_t>(tail_len), '\0');
+  in.seekg(size - tail_len);
+  in.read(tail.data(), tail_len);
+  switch (f) {
+    case FigureFormat::png: return tail.compare(tail.size() - 8, 8, std::string("IEND\xae\x42\x60\x82", 8)) == 0;
+    case FigureFormat::svg: return tail.find("</svg>") != std::string::npos;
+    case FigureFormat::pdf: return tail.find("%%EOF") != std::string::npos;
+  }
+  return false;
+}
+
 std::vector<Figure> render(const std::vector<Script>& scripts, const std::string& out_dir,
                            const FigureOptions& o, const std::string& source,
                            const std::string& data_vars) {
@@ -230,15 +250,25 @@ std::vector<Figure> render(const std::vector<Script>& scripts, const std::string
     const std::string text = preamble(s, o, source, data_vars) + body;
     write_file_atomically(f.script, [&](std::ostream& os) { os << text; });
     if (o.render) {
-      // Draw to a temporary name, then move into place: no half-written image under the final name.
-      const std::string tmp = ".tmp-" + s.id + "." + extension(o.format);
-      run_gnuplot(s.id + ".gp", out_dir, {"outfile=" + gnuplot_quote(tmp)});
-      const fs::path tmp_path = fs::path(out_dir) / tmp;
-      std::error_code ec;
-      if (!fs::exists(tmp_path, ec) || fs::file_size(tmp_path, ec) == 0)
-        throw std::runtime_error("gnuplot wrote no image for " + f.script);
-      fs::rename(tmp_path, f.image, ec);
-      if (ec) throw InputError(f.image, "cannot move the image into place: " + ec.message());
+      // Draw to a fresh temporary file (random name, created without following links), check
+      // the image is complete (a full disk truncates it), then move it into place.
+      const std::string tmp_path = io::create_temporary(f.image);
+      const std::string tmp = fs::path(tmp_path).filename().string();
+      try {
+        try {
+          run_gnuplot(s.id + ".gp", out_dir, {"outfile=" + gnuplot_quote(tmp)});
+        } catch (const InputError&) {
+          throw;
+        } catch (const std::runtime_error& e) {  // gnuplot refused the data (e.g. nothing to draw)
+          throw InputError(source, std::string("cannot be drawn: ") + e.what());
+        }
+        if (!image_complete(tmp_path, o.format))
+          throw InputError(f.image, "gnuplot wrote no complete image (disk full?)");
+      } catch (...) {
+        ::unlink(tmp_path.c_str());
+        throw;
+      }
+      io::move_into_place(tmp_path, f.image);
     }
     figs.push_back(f);
   }

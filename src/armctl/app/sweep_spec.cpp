@@ -10,6 +10,7 @@
 
 #include "armctl/error.hpp"
 #include "armctl/io/scenario.hpp"
+#include "armctl/io/files.hpp"
 #include "armctl/io/yaml_reader.hpp"
 
 namespace armctl::app {
@@ -223,15 +224,7 @@ std::vector<std::string> read_scenarios(YamlReader& r, const YAML::Node& doc, co
 }  // namespace
 
 SweepSpec read_sweep_spec(const std::string& path) {
-  YAML::Node doc;
-  try {
-    doc = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path, "cannot open the sweep spec");
-  } catch (const YAML::Exception& e) {
-    throw InputError(path, fmt::format("not valid YAML (line {}, column {}): {}", e.mark.line + 1,
-                                       e.mark.column + 1, e.msg));
-  }
+  YAML::Node doc = io::load_yaml_file(path);  // strict: one document, unique keys, within limits
   if (!doc.IsMap()) throw InputError(path, "expected a mapping at the top level (scenario:, parameters:, ...)");
   SweepSpec s;
   s.file = path;
@@ -240,7 +233,11 @@ SweepSpec read_sweep_spec(const std::string& path) {
   s.scenarios = read_scenarios(r, doc, path);
   s.resolved["scenarios"] = s.scenarios;
   s.name = fs::path(path).stem().string();
-  if (r.has("name")) s.name = doc["name"].as<std::string>();
+  if (r.has("name")) {
+    if (!doc["name"].IsScalar()) r.fail("name", "expected a name (letters, digits, '.', '_', '-')");
+    s.name = doc["name"].Scalar();
+  }
+  if (const auto why = io::unsafe_name_reason(s.name)) r.fail("name", *why);
   r.skip("name");
   r.skip("description");
   const std::string m = r.choice("method", {"grid", "latin_hypercube", "monte_carlo"}, "monte_carlo");
@@ -371,12 +368,7 @@ long task_count(const SweepSpec& s) {
 }
 
 YAML::Node base_document(const SweepSpec& s, const std::string& scenario) {
-  YAML::Node doc;
-  try {
-    doc = YAML::LoadFile(scenario);
-  } catch (const YAML::Exception&) {
-    throw InputError(s.file + ": scenario", "cannot read the scenario file " + scenario);
-  }
+  YAML::Node doc = io::load_yaml_file(scenario);
   if (!doc.IsMap()) throw InputError(s.file + ": scenario", scenario + " is not a scenario (a mapping)");
   for (const auto& o : s.set) {
     try {

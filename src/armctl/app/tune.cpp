@@ -1,5 +1,6 @@
 #include "armctl/app/tune.hpp"
 
+#include "armctl/io/limits.hpp"
 #include "armctl/io/scenario.hpp"
 
 namespace armctl::app {
@@ -17,7 +18,11 @@ void apply_request(const TuneRequest& a, const io::Scenario& sc, tuning::TuningS
       spec.robust.seed = o.seed;
   }
   o.threads = a.threads;
-  if (a.robust >= 0) spec.robust.variations = a.robust;
+  if (a.robust >= 0) {
+    io::enforce_limit(io::kMaxRobustVariations, a.robust, "--robust");
+    spec.robust.variations = a.robust;
+  }
+  if (a.evals > 0) io::enforce_limit(io::kMaxTuneSamples, static_cast<double>(a.evals), "--evals");
   spec.resolved["optimizer"]["evals"] = o.max_evals;
   spec.resolved["optimizer"]["budget_s"] = o.budget_s;
   spec.resolved["optimizer"]["seed"] = o.seed;
@@ -43,7 +48,7 @@ TuneFileOutcome tune_file(const TuneRequest& a) {
   tuning::TuningSpec spec = tuning::read_tuning_spec(sc);
   apply_request(a, sc, spec);
   tuning::TuneOptions opt;
-  opt.out_dir = a.out_dir.empty() ? "runs/" + sc.name + "-tune" : a.out_dir;
+  opt.out_dir = a.out_dir.empty() ? "runs/" + sc.name + "-tune" : a.out_dir;  // name: a safe path component
   opt.command = command_line(a, opt.out_dir);
   opt.progress = a.progress;
   opt.tty = a.tty;

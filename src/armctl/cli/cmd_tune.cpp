@@ -14,10 +14,11 @@ namespace armctl::cli {
 namespace {
 
 std::atomic<bool> g_interrupted{false};
-// First Ctrl-C: finish the running trials and write the best so far; a second one aborts.
+// First Ctrl-C or SIGTERM: finish the running trials and write the best so far; a second one aborts.
 extern "C" void on_sigint(int) {
   g_interrupted = true;
   std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
 }
 
 struct TuneArgs {
@@ -35,7 +36,7 @@ Registration reg{"tune", "Tune controller parameters to meet an error envelope; 
   sub.add_option("scenario", a->scenario, "scenario file with a tuning section (YAML)")->required();
   sub.add_option("--out", a->out, "output directory (default: runs/<scenario name>-tune)");
   sub.add_option("--budget-s", a->budget_s, "wall-clock budget in seconds (alone: evaluations unlimited)")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_in(0.01, 1e9));
   sub.add_option("--evals", a->evals, "number of trials (default tuning.optimizer.evals, 200)")
       ->check(CLI::PositiveNumber);
   sub.add_option("--seed", a->seed, "seed of the search (default tuning.optimizer.seed, 1)")
@@ -54,14 +55,17 @@ Registration reg{"tune", "Tune controller parameters to meet an error envelope; 
     g_interrupted = false;
     rq.interrupt = &g_interrupted;
     auto previous = std::signal(SIGINT, on_sigint);
+    auto previous_term = std::signal(SIGTERM, on_sigint);
     app::TuneFileOutcome r;
     try {
       r = app::tune_file(rq);
     } catch (...) {
       std::signal(SIGINT, previous);
+      std::signal(SIGTERM, previous_term);
       throw;
     }
     std::signal(SIGINT, previous);
+    std::signal(SIGTERM, previous_term);
     const std::string& out = r.out_dir;
     std::cout << r.outcome.summary << "  wrote " << out << "/tuned.yaml, " << out << "/tune.json, "
               << out << "/verify/\n"

@@ -1,6 +1,8 @@
 #pragma once
 // Subcommands register themselves: each cmd_<name>.cpp defines one static Registration that adds
 // its CLI11 subcommand and returns the function to run when it is chosen.
+#include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <string>
 #include <vector>
@@ -24,6 +26,19 @@ inline void add_set_option(CLI::App& sub, std::vector<std::string>& set,
                            const std::string& example = "controller.sigma=100") {
   sub.add_option("--set", set, "override a scenario key, e.g. --set " + example)
       ->allow_extra_args(false);
+}
+
+// A number option's check: finite and in [lo, hi] (CLI11's PositiveNumber and Range let NaN pass).
+inline CLI::Validator finite_in(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !std::isfinite(v) || v < lo || v > hi)
+          return "expected a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + text + "'";
+        return {};
+      },
+      "NUMBER in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
 }
 
 struct Registration {

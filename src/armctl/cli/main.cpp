@@ -15,6 +15,18 @@ std::vector<Command>& registry() {
 }
 }  // namespace armctl::cli
 
+namespace {
+// Output that could not be written (a full disk, /dev/full, a closed pipe) is an error, not exit 0.
+int finish_output(int code) {
+  std::cout.flush();
+  if (!std::cout) {
+    std::cerr << "armctl: error: cannot write standard output\n";
+    return code == armctl::kExitOk ? armctl::kExitBadInput : code;
+  }
+  return code;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace armctl;
   CLI::App app{"armctl: adaptive output-feedback control of robot manipulators with bounded torque"};
@@ -36,16 +48,21 @@ int main(int argc, char** argv) {
   }
   try {
     for (auto& [sub, action] : actions)
-      if (sub->parsed()) return action();
+      if (sub->parsed()) return finish_output(action());
   } catch (const InputError& e) {
     std::cerr << "armctl: error: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const NumericalFailure& e) {
     std::cerr << "armctl: numerical failure: " << e.what() << "\n";
     return kExitDiverged;
+  } catch (const std::bad_alloc&) {
+    // Input limits (io/limits.hpp) keep every run inside them; reaching this is still the
+    // machine's limit, not a bug.
+    std::cerr << "armctl: error: out of memory; the input asks for more than this machine has\n";
+    return kExitBadInput;
   } catch (const std::exception& e) {
-    std::cerr << "armctl: internal error: " << e.what() << "\n";
-    return 4;
+    std::cerr << "armctl: internal error (a bug; please report it): " << e.what() << "\n";
+    return kExitInternal;
   }
   return kExitBadInput;
 }

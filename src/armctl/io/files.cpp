@@ -1,37 +1,168 @@
 #include "armctl/io/files.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <random>
+#include <streambuf>
 #include <system_error>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <fmt/format.h>
+
 #include "armctl/error.hpp"
+#include "armctl/io/limits.hpp"
+#include "armctl/json.hpp"
 
 namespace armctl::io {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// A write-only stream buffer on a file descriptor that remembers the first write error and the
+// FNV-1a 64 hash of everything written.
+class FdBuf : public std::streambuf {
+ public:
+  explicit FdBuf(int fd) : fd_(fd) { setp(buf_, buf_ + sizeof buf_); }
+  bool failed() const { return failed_; }
+  int error() const { return errno_; }
+
+ protected:
+  int overflow(int c) override {
+    if (!flush_buffer()) return traits_type::eof();
+    if (c != traits_type::eof()) {
+      *pptr() = static_cast<char>(c);
+      pbump(1);
+    }
+    return traits_type::not_eof(c);
+  }
+  int sync() override { return flush_buffer() ? 0 : -1; }
+
+ private:
+  bool flush_buffer() {
+    const char* p = pbase();
+    while (p < pptr() && !failed_) {
+      const ssize_t w = ::write(fd_, p, static_cast<std::size_t>(pptr() - p));
+      if (w < 0 && errno == EINTR) continue;
+      if (w <= 0) {
+        failed_ = true;
+        errno_ = w < 0 ? errno : ENOSPC;
+        break;
+      }
+      p += w;
+    }
+    setp(buf_, buf_ + sizeof buf_);
+    return !failed_;
+  }
+  int fd_;
+  bool failed_ = false;
+  int errno_ = 0;
+  char buf_[1 << 16];
+};
+
+std::string random_suffix() {
+  static thread_local std::mt19937_64 rng{std::random_device{}()};
+  return fmt::format("{:016x}", rng());
+}
+
+// Opens a fresh temporary file beside `target`: O_EXCL | O_NOFOLLOW, a random name.
+std::pair<int, fs::path> open_temporary(const fs::path& target) {
+  const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  for (int attempt = 0; attempt < 16; ++attempt) {
+    const fs::path tmp = dir / (".tmp-" + random_suffix() + "-" + target.filename().string());
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd >= 0) return {fd, tmp};
+    if (errno != EEXIST)
+      throw InputError(target.string(), std::string("cannot create a file here: ") + std::strerror(errno));
+  }
+  throw InputError(target.string(), "cannot create a temporary file (16 names taken)");
+}
+
+// The final name must be free, a regular file or a symbolic link (rename replaces the link
+// itself, never its target).
+void check_replaceable(const fs::path& target) {
+  struct stat st {};
+  if (::lstat(target.c_str(), &st) != 0) return;
+  if (!S_ISREG(st.st_mode) && !S_ISLNK(st.st_mode))
+    throw InputError(target.string(), S_ISDIR(st.st_mode)
+                                          ? "is a directory; give a file name"
+                                          : "exists and is not a regular file (a device or FIFO); not replaced");
+}
+
+std::uint64_t fnv1a(const std::string& path, std::uint64_t& bytes) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))  // a device or FIFO would be read forever
+    throw InputError(path, fs::exists(path, ec) ? "not a regular file" : "missing");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "missing");
+  std::uint64_t h = 1469598103934665603ULL;
+  bytes = 0;
+  char buf[1 << 16];
+  while (in) {
+    in.read(buf, sizeof buf);
+    const auto got = in.gcount();
+    for (std::streamsize i = 0; i < got; ++i) h = (h ^ static_cast<unsigned char>(buf[i])) * 1099511628211ULL;
+    bytes += static_cast<std::uint64_t>(got);
+  }
+  return h;
+}
+
+}  // namespace
+
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& body) {
   const fs::path target(path);
-  const fs::path tmp = target.parent_path() /
-                       (".tmp-" + std::to_string(::getpid()) + "-" + target.filename().string());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path, "cannot open for writing");
+  check_replaceable(target);
+  auto [fd, tmp] = open_temporary(target);
+  FdBuf buf(fd);
+  bool ok = false;
+  try {
+    std::ostream out(&buf);
     body(out);
     out.flush();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw InputError(path, "write failed (disk full?)");
-    }
+    ok = out.good() && !buf.failed();
+  } catch (...) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw;
   }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError(path, "cannot move the finished file into place: " + ec.message());
+  const int err = buf.failed() ? buf.error() : 0;
+  if (::close(fd) != 0) ok = false;
+  if (!ok) {
+    ::unlink(tmp.c_str());
+    throw InputError(path, std::string("write failed: ") + (err ? std::strerror(err) : "stream error"));
+  }
+  check_replaceable(target);
+  if (::rename(tmp.c_str(), target.c_str()) != 0) {
+    const int e = errno;
+    ::unlink(tmp.c_str());
+    throw InputError(path, std::string("cannot move the finished file into place: ") + std::strerror(e));
+  }
+}
+
+std::string create_temporary(const std::string& target) {
+  check_replaceable(target);
+  auto [fd, tmp] = open_temporary(target);
+  ::close(fd);
+  return tmp.string();
+}
+
+void move_into_place(const std::string& tmp, const std::string& target) {
+  try {
+    check_replaceable(target);
+  } catch (...) {
+    ::unlink(tmp.c_str());
+    throw;
+  }
+  if (::rename(tmp.c_str(), target.c_str()) != 0) {
+    const int e = errno;
+    ::unlink(tmp.c_str());
+    throw InputError(target, std::string("cannot move the finished file into place: ") + std::strerror(e));
   }
 }
 
@@ -41,6 +172,83 @@ void ensure_directory(const std::string& dir) {
     throw InputError(dir, "exists and is not a directory");
   fs::create_directories(dir, ec);
   if (ec) throw InputError(dir, "cannot create directory: " + ec.message());
+}
+
+std::optional<std::string> unsafe_name_reason(const std::string& name) {
+  const double max_len = limit_value(kMaxNameLength);
+  if (name.empty()) return "empty name";
+  if (static_cast<double>(name.size()) > max_len) return limit_message(kMaxNameLength, static_cast<double>(name.size()));
+  if (name[0] == '.' || name[0] == '-') return "a name must not start with '.' or '-'";
+  for (unsigned char c : name)
+    if (!(std::isalnum(c) || c == '.' || c == '_' || c == '-' || c == '+'))
+      return fmt::format("character {} is not allowed in a name (letters, digits, '.', '_', '+', '-')",
+                         c >= 0x20 && c < 0x7f ? "'" + std::string(1, static_cast<char>(c)) + "'"
+                                               : fmt::format("0x{:02x}", c));
+  return std::nullopt;
+}
+
+DirLock::DirLock(const std::string& dir) {
+  const std::string path = (fs::path(dir) / ".armctl.lock").string();
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw InputError(path, std::string("cannot open the directory's lock: ") + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd_);
+    fd_ = -1;
+    throw InputError(dir, "another armctl process is writing into this directory; wait for it or choose another --out");
+  }
+}
+
+DirLock::~DirLock() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void begin_outputs(const std::string& dir) {
+  write_file_atomically((fs::path(dir) / "manifest.json").string(),
+                        [](std::ostream& o) { o << "{\n  \"complete\": false\n}\n"; });
+}
+
+void write_manifest(const std::string& dir, const std::vector<std::string>& files) {
+  Json j = Json::object();
+  j["complete"] = true;
+  j["files"] = Json::object();
+  for (const auto& f : files) {
+    std::uint64_t bytes = 0;
+    const std::uint64_t h = fnv1a((fs::path(dir) / f).string(), bytes);
+    j["files"][f] = {{"bytes", bytes}, {"fnv1a64", fmt::format("{:016x}", h)}};
+  }
+  write_file_atomically((fs::path(dir) / "manifest.json").string(),
+                        [&](std::ostream& o) { o << j.dump(2) << '\n'; });
+}
+
+void verify_manifest(const std::string& dir, const std::vector<std::string>& files, const std::string& what) {
+  const std::string mp = (fs::path(dir) / "manifest.json").string();
+  const std::string hint = "; the directory is incomplete or mixes two runs: write it again with " + what;
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(mp, ec))) return;  // made by hand or by an older armctl
+  if (!fs::is_regular_file(mp, ec) || fs::file_size(mp, ec) > 1 << 20)
+    throw InputError(mp, "not a regular file of at most 1 MB");
+  std::ifstream in(mp);
+  if (!in) throw InputError(mp, "cannot open");
+  Json m;
+  try {
+    m = Json::parse(in);
+  } catch (const std::exception& e) {
+    throw InputError(mp, std::string("not valid JSON: ") + e.what());
+  }
+  if (!m.is_object() || !m.contains("complete") || m["complete"] != true)
+    throw InputError(mp, "says the outputs were never completed" + hint);
+  for (const auto& f : files) {
+    const std::string p = (fs::path(dir) / f).string();
+    if (!m.is_object() || !m.contains("files") || !m["files"].is_object() || !m["files"].contains(f) ||
+        !m["files"][f].is_object())
+      throw InputError(mp, "does not list " + f + hint);
+    std::uint64_t bytes = 0;
+    const std::string h = fmt::format("{:016x}", fnv1a(p, bytes));
+    const Json& e = m["files"][f];
+    if (!e.contains("bytes") || !e["bytes"].is_number_unsigned() || e["bytes"].get<std::uint64_t>() != bytes ||
+        !e.contains("fnv1a64") || !e["fnv1a64"].is_string() || e["fnv1a64"].get<std::string>() != h)
+      throw InputError(p, "differs from what manifest.json records" + hint);
+  }
 }
 
 }  // namespace armctl::io

@@ -45,9 +45,18 @@ std::string find_gnuplot() {
                                   " (or set ARMCTL_GNUPLOT to its path)");
 }
 
+std::string gnuplot_text(const std::string& text) {
+  std::string out = text;
+  for (char& c : out)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  return out;
+}
+
 std::string gnuplot_quote(const std::string& text) {
+  // Inside single quotes gnuplot expands nothing (no backquotes, macros or escapes); only a quote
+  // or a line break could end the literal, so quotes are doubled and control characters replaced.
   std::string out = "'";
-  for (char c : text) {
+  for (char c : gnuplot_text(text)) {
     if (c == '\'') out += '\'';
     out += c;
   }
@@ -71,13 +80,14 @@ void run_gnuplot(const std::string& script, const std::string& workdir,
   // File actions run in order, after the chdir: every path must be absolute.
   const fs::path dir = fs::absolute(workdir);
   const fs::path err_path = dir / (".gnuplot-" + std::to_string(::getpid()) + ".err");
+  ::unlink(err_path.c_str());  // opened with O_EXCL | O_NOFOLLOW below: never through a planted link
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addchdir_np(&fa, dir.c_str());
   posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&fa, STDERR_FILENO, err_path.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+                                   O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW, 0600);
   pid_t pid = 0;
   const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&fa);

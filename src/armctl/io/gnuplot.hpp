@@ -14,7 +14,10 @@ std::string find_gnuplot();
 void run_gnuplot(const std::string& script, const std::string& workdir,
                  const std::vector<std::string>& defines = {});
 
-// `text` as a single-quoted gnuplot string literal ('' escapes a quote).
+// `text` as a single-quoted gnuplot string literal ('' escapes a quote, control characters such as
+// a line break become '?'): user text can never end the literal and run as a command.
 std::string gnuplot_quote(const std::string& text);
+// `text` with control characters replaced by '?', for a comment line.
+std::string gnuplot_text(const std::string& text);
 
 }  // namespace armctl::io

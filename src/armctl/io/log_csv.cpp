@@ -2,13 +2,16 @@
 
 #include <cctype>
 #include <charconv>
+#include <filesystem>
 #include <fstream>
+#include <system_error>
 #include <sstream>
 
 #include <fmt/format.h>
 
 #include "armctl/error.hpp"
 #include "armctl/io/files.hpp"
+#include "armctl/io/limits.hpp"
 
 namespace armctl::io {
 
@@ -76,15 +79,49 @@ simulation::Log log_of_header(const std::vector<std::string>& cols, const std::s
   return simulation::Log(n, channels);
 }
 
+// Column names reach gnuplot scripts and figure file names: only [A-Za-z_][A-Za-z0-9_]* passes.
+void check_column_names(const std::vector<std::string>& cols, const std::string& path) {
+  enforce_limit(kMaxLogColumns, static_cast<double>(cols.size()), path + ": header");
+  for (std::size_t k = 0; k < cols.size(); ++k) {
+    const std::string& c = cols[k];
+    bool ok = !c.empty() && !std::isdigit(static_cast<unsigned char>(c[0]));
+    for (unsigned char ch : c) ok = ok && (std::isalnum(ch) || ch == '_');
+    if (!ok)
+      throw InputError(fmt::format("{}: header, column {}", path, k + 1),
+                       "a column name is letters, digits and '_' (as armctl run writes them)");
+  }
+}
+
+double parse_cell(const std::string& cell, bool& ok) {
+  double v = 0;
+  const char* end = cell.data() + cell.size();
+  // std::from_chars reads subnormals (5e-324, as run writes them) where std::stod refuses them.
+  const auto r = std::from_chars(cell.data(), end, v);
+  ok = r.ec == std::errc() && r.ptr == end;
+  return v;
+}
+
 }  // namespace
 
 simulation::Log read_log_csv(const std::string& path) {
-  std::ifstream in(path);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "is a directory, not a log file");
+  if (!std::filesystem::is_regular_file(path, ec))  // a device or FIFO would be read forever
+    throw InputError(path, std::filesystem::exists(path, ec) ? "not a regular file" : "cannot open the log file");
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "cannot open the log file");
+  const auto bytes = std::filesystem::file_size(path, ec);
+  if (!ec) enforce_limit(kMaxLogBytes, static_cast<double>(bytes), path);
+  return read_log_csv(in, path);
+}
+
+simulation::Log read_log_csv(std::istream& in, const std::string& path) {
+  const double max_rows = limit_value(kMaxLogRows);
   std::string header;
   if (!std::getline(in, header)) throw InputError(path, "empty file: expected a header row");
   if (!header.empty() && header.back() == '\r') header.pop_back();
   const auto cols = split(header);
+  check_column_names(cols, path);
   simulation::Log log = log_of_header(cols, path);
   std::string line;
   std::vector<double> row(cols.size());
@@ -98,15 +135,14 @@ simulation::Log read_log_csv(const std::string& path) {
       throw InputError(fmt::format("{}: line {}", path, line_no),
                        fmt::format("expected {} values, got {}", cols.size(), cells.size()));
     for (std::size_t k = 0; k < cells.size(); ++k) {
-      try {
-        std::size_t used = 0;
-        row[k] = std::stod(cells[k], &used);
-        if (used != cells[k].size()) throw std::invalid_argument("trailing");
-      } catch (const std::exception&) {
+      bool ok = false;
+      row[k] = parse_cell(cells[k], ok);
+      if (!ok)
         throw InputError(fmt::format("{}: line {}, column '{}'", path, line_no, cols[k]),
-                         "expected a number, got '" + cells[k] + "'");
-      }
+                         "expected a number, got '" + cells[k].substr(0, 40) + "'");
     }
+    if (static_cast<double>(log.rows()) >= max_rows)
+      throw InputError(fmt::format("{}: line {}", path, line_no), limit_message(kMaxLogRows, max_rows + 1));
     log.append_raw(row);
   }
   if (log.rows() == 0) throw InputError(path, "no data rows");

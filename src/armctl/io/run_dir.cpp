@@ -7,6 +7,7 @@
 
 #include "armctl/error.hpp"
 #include "armctl/io/files.hpp"
+#include "armctl/io/limits.hpp"
 #include "armctl/io/log_csv.hpp"
 #include "armctl/version.hpp"
 
@@ -39,9 +40,11 @@ Json summary_json(const Scenario& sc, const RunResult& run) {
 
 void write_run_dir(const std::string& dir, const Scenario& sc, const RunResult& run) {
   ensure_directory(dir);
+  begin_outputs(dir);
   write_log_csv(run.log, dir + "/log.csv");
   const Json s = summary_json(sc, run);
   write_file_atomically(dir + "/summary.json", [&](std::ostream& out) { out << s.dump(2) << '\n'; });
+  write_manifest(dir, {"log.csv", "summary.json"});
 }
 
 namespace {
@@ -92,20 +95,26 @@ RunData load_run_dir(const std::string& dir) {
   r.log_path = (fs::path(dir) / "log.csv").string();
   if (!fs::exists(r.log_path, ec))
     throw InputError(r.log_path, "missing: a run directory holds log.csv (written by `armctl run`)");
+  verify_manifest(dir, {"log.csv", "summary.json"}, "armctl run");
   r.log = read_log_csv(r.log_path);
   r.label = fs::path(dir).lexically_normal().filename().string();
   if (r.label.empty() || r.label == ".")
     r.label = fs::absolute(dir).lexically_normal().parent_path().filename().string();
 
   const std::string sp = (fs::path(dir) / "summary.json").string();
+  if (!fs::exists(sp, ec)) return r;
+  if (!fs::is_regular_file(sp, ec)) throw InputError(sp, "not a regular file");
   std::ifstream in(sp);
-  if (!in) return r;
+  if (!in) throw InputError(sp, "cannot open");
+  if (fs::file_size(sp, ec) > limit_value(kMaxInputBytes))
+    throw InputError(sp, limit_message(kMaxInputBytes, static_cast<double>(fs::file_size(sp, ec))));
   Json s;
   try {
     s = Json::parse(in);
   } catch (const std::exception& e) {
     throw InputError(sp, std::string("not valid JSON: ") + e.what());
   }
+  if (!s.is_object()) throw InputError(sp, "expected a JSON object (as armctl run writes it)");
   r.has_summary = true;
   read_summary(s, sp, r);
   return r;

@@ -1,26 +1,25 @@
 #include "armctl/io/scenario.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include <fmt/format.h>
 
 #include "armctl/error.hpp"
 #include "armctl/io/builders.hpp"
 #include "armctl/io/enum_names.hpp"
+#include "armctl/io/files.hpp"
+#include "armctl/io/limits.hpp"
 #include "armctl/io/yaml_reader.hpp"
 
 namespace armctl::io {
 
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
-  YAML::Node doc;
-  try {
-    doc = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path, "cannot open the scenario file");
-  } catch (const YAML::Exception& e) {
-    throw InputError(path, fmt::format("not valid YAML (line {}, column {}): {}", e.mark.line + 1,
-                                       e.mark.column + 1, e.msg));
-  }
+  YAML::Node doc = load_yaml_file(path);
   if (!doc.IsMap()) throw InputError(path, "expected a mapping at the top level (robot:, controller:, ...)");
   for (const auto& o : overrides) apply_override(doc, o);
+  if (!overrides.empty()) check_yaml_tree(doc, path + " (with --set)");
   return build_scenario(doc, path);
 }
 
@@ -29,10 +28,17 @@ namespace {
 // `name:`, else the file name without .yaml.
 std::string read_name(YamlReader& root, const YAML::Node& doc, const std::string& label) {
   root.skip("name");
-  if (root.has("name")) return doc["name"].as<std::string>();
+  if (root.has("name")) {
+    if (!doc["name"].IsScalar()) root.fail("name", "expected a name (letters, digits, '.', '_', '-')");
+    const std::string name = doc["name"].Scalar();
+    if (const auto why = unsafe_name_reason(name)) root.fail("name", *why);
+    return name;
+  }
   const auto slash = label.find_last_of('/');
   std::string base = label.substr(slash == std::string::npos ? 0 : slash + 1);
   if (base.size() > 5 && base.substr(base.size() - 5) == ".yaml") base.resize(base.size() - 5);
+  if (const auto why = unsafe_name_reason(base))
+    throw InputError(label, "the file name cannot serve as the run name (" + *why + "); give name: in the file");
   return base;
 }
 
@@ -58,6 +64,31 @@ void read_initial(YamlReader& init, Scenario& sc) {
   init.finish();
 }
 
+// The log's rows, the samples and the sampled mode's steps, known before the run: refused (exit 2)
+// when over their limits, before any memory or time is spent.
+void check_simulation_size(YamlReader& sim, simulation::SimulationOptions& o) {
+  // Time resolution: t0 + k * log_dt must advance (doubles near duration resolve ~1e-16 relative).
+  if (o.log_dt < 1e-12 * std::max(1.0, o.duration))
+    sim.fail("log_dt", fmt::format("{:g} s is below the time resolution of a {:g} s run (1e-12 of it)",
+                                   o.log_dt, o.duration));
+  if (o.mode == simulation::Mode::continuous) {
+    enforce_limit(kMaxLogRows, o.duration / o.log_dt, sim.where("log_dt"));
+    return;
+  }
+  const double samples = o.duration * o.rate_hz;
+  enforce_limit(kMaxSamples, samples, sim.where("rate_hz"));
+  if (samples < 1)
+    sim.fail("rate_hz", fmt::format("{:g} Hz gives no controller sample in {:g} s", o.rate_hz, o.duration));
+  const double steps = samples * o.substeps;
+  if (steps > static_cast<double>(o.max_steps))
+    sim.fail("max_steps", fmt::format("the run needs duration x rate_hz x substeps = {:.6g} plant steps, "
+                                      "over the step budget simulation.max_steps = {} (raise it there)",
+                                      steps, o.max_steps));
+  const double per = o.log_dt * o.rate_hz;
+  o.log_every = per >= 2147483647.0 ? 2147483647 : std::max(1, static_cast<int>(std::lround(per)));
+  enforce_limit(kMaxLogRows, samples / o.log_every, sim.where("log_dt"));
+}
+
 // simulation: the solver settings and the metrics' settling window.
 void read_simulation(YamlReader& sim, Scenario& sc) {
   simulation::SimulationOptions& o = sc.simulation;
@@ -68,24 +99,21 @@ void read_simulation(YamlReader& sim, Scenario& sc) {
   o.atol = sim.number("atol", 1e-10, Sign::positive);
   o.log_dt = sim.number("log_dt", 1e-3, Sign::positive);
   o.rate_hz = sim.number("rate_hz", 1000.0, Sign::positive);
-  o.substeps = static_cast<int>(sim.integer("substeps", 1, 1));
+  o.substeps = static_cast<int>(sim.integer("substeps", 1, 1, 1'000'000));
   o.max_qdot = sim.number("max_qdot", 100.0, Sign::positive);
-  o.max_steps = sim.integer("max_steps", 5'000'000, 1);
+  o.max_steps = sim.integer("max_steps", 5'000'000, 1, 1'000'000'000'000L);
   sc.metrics.settle_after = sim.number("settle_after", 6.0, Sign::non_negative);
   sc.metrics.settle_band = sim.number("settle_band", 1e-3, Sign::positive);
   if (o.log_dt > o.duration) sim.fail("log_dt", "must not exceed simulation.duration");
-  if (o.mode == simulation::Mode::sampled) {
-    const double per = o.log_dt * o.rate_hz;
-    o.log_every = std::max(1, static_cast<int>(std::lround(per)));
-  }
+  check_simulation_size(sim, o);
   sim.finish();
 }
 
 void read_sensor(YamlReader& sen, Scenario& sc) {
   sc.sensor.counts_per_rev = sen.number("counts_per_rev", 0.0, Sign::non_negative);
   sc.sensor.noise_std = sen.number("noise_std", 0.0, Sign::non_negative);
-  sc.sensor.delay_samples = static_cast<int>(sen.integer("delay_samples", 0, 0));
-  sc.sensor.seed = static_cast<std::uint64_t>(sen.integer("seed", 1, 0));
+  sc.sensor.delay_samples = static_cast<int>(sen.integer("delay_samples", 0, 0, 1'000'000));
+  sc.sensor.seed = static_cast<std::uint64_t>(sen.integer("seed", 1, 0, std::numeric_limits<long>::max()));
   sen.finish();
   const bool sensor_effects = sc.sensor.counts_per_rev > 0 || sc.sensor.noise_std > 0 ||
                               sc.sensor.delay_samples > 0;

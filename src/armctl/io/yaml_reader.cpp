@@ -1,9 +1,21 @@
 #include "armctl/io/yaml_reader.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
 
 #include "armctl/error.hpp"
+#include "armctl/io/limits.hpp"
 #include "armctl/names.hpp"
 
 namespace armctl::io {
@@ -27,7 +39,10 @@ void YamlReader::fail(const std::string& key, const std::string& what) const {
 }
 
 bool YamlReader::has(const std::string& key) const {
-  return node_ && node_.IsMap() && node_[key] && !node_[key].IsNull();
+  if (!node_ || !node_.IsMap() || !node_[key]) return false;
+  // `key: ~` or `key:` with nothing: refused rather than read as absent (the default).
+  if (node_[key].IsNull()) fail(key, "has no value; give one, or remove the key for the default");
+  return true;
 }
 
 bool YamlReader::has_angle(const std::string& key) const { return has(key) || has(key + "_deg"); }
@@ -82,21 +97,106 @@ double YamlReader::number(const std::string& key, double fallback, Sign sign) {
   return fallback;
 }
 
-long YamlReader::integer(const std::string& key, long fallback, long min_value) {
+long YamlReader::integer(const std::string& key, long fallback, long min_value, long max_value) {
   mark(key);
   long v = fallback;
   if (has(key)) {
     const YAML::Node n = node_[key];
+    const std::string range = fmt::format("an integer in [{}, {}]", min_value, max_value);
     try {
       if (!n.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
-      v = n.as<long>();
+      v = n.as<long>();  // yaml-cpp refuses what does not fit a long
     } catch (const YAML::Exception&) {
-      fail(key, "expected an integer");
+      fail(key, "expected " + range + (n.IsScalar() ? ", got '" + n.Scalar() + "'" : ""));
     }
-    if (v < min_value) fail(key, "expected an integer >= " + std::to_string(min_value));
+    if (v < min_value || v > max_value) fail(key, "expected " + range + ", got " + n.Scalar());
   }
   resolved_[key] = v;
   return v;
+}
+
+namespace {
+
+struct TreeCheck {
+  std::string label;
+  double max_nodes, max_depth, max_list;
+  long nodes = 0;
+
+  void visit(const YAML::Node& n, int depth, const std::string& at) {
+    if (++nodes > max_nodes) throw InputError(label, limit_message(kMaxYamlNodes, static_cast<double>(nodes)));
+    if (depth > max_depth) throw InputError(label + at, limit_message(kMaxYamlDepth, depth));
+    if (n.IsSequence()) {
+      if (n.size() > max_list) throw InputError(label + at, limit_message(kMaxListLength, static_cast<double>(n.size())));
+      std::size_t i = 0;
+      for (const auto& x : n) visit(x, depth + 1, fmt::format("{}[{}]", at.empty() ? ": " : at, i++));
+    } else if (n.IsMap()) {
+      if (n.size() > max_list) throw InputError(label + at, limit_message(kMaxListLength, static_cast<double>(n.size())));
+      std::set<std::string> seen;
+      for (const auto& kv : n) {
+        if (!kv.first.IsScalar())
+          throw InputError(label + at, "a key must be a plain name, not a list or a mapping");
+        const std::string k = kv.first.Scalar();
+        const std::string sub = at.empty() ? ": " + k : at + "." + k;
+        if (!seen.insert(k).second)
+          throw InputError(label + sub, "duplicate key: given twice in the same section; keep one");
+        ++nodes;
+        visit(kv.second, depth + 1, sub);
+      }
+    }
+  }
+};
+
+}  // namespace
+
+void check_yaml_tree(const YAML::Node& root, const std::string& label) {
+  TreeCheck c{label, limit_value(kMaxYamlNodes), limit_value(kMaxYamlDepth), limit_value(kMaxListLength)};
+  c.visit(root, 0, "");
+}
+
+YAML::Node load_yaml_file(const std::string& path) {
+  // Opened once, without blocking on a FIFO; checked to be a regular file within the size limit
+  // before a byte is parsed.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) throw InputError(path, std::string("cannot open: ") + std::strerror(errno));
+  struct stat st {};
+  const bool ok = ::fstat(fd, &st) == 0;
+  if (!ok || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw InputError(path, S_ISDIR(st.st_mode) ? "is a directory, not a YAML file" : "not a regular file");
+  }
+  try {
+    enforce_limit(kMaxInputBytes, static_cast<double>(st.st_size), path);
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
+  std::string text(static_cast<std::size_t>(st.st_size), '\0');
+  std::size_t got = 0;
+  while (got < text.size()) {
+    const ssize_t r = ::read(fd, text.data() + got, text.size() - got);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) break;
+    got += static_cast<std::size_t>(r);
+  }
+  ::close(fd);
+  text.resize(got);
+  return parse_yaml_text(text, path);
+}
+
+YAML::Node parse_yaml_text(const std::string& text, const std::string& path) {
+  enforce_limit(kMaxInputBytes, static_cast<double>(text.size()), path);
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, fmt::format("not valid YAML (line {}, column {}): {}", e.mark.line + 1,
+                                       e.mark.column + 1, e.msg));
+  }
+  if (docs.size() > 1)
+    throw InputError(path, fmt::format("holds {} YAML documents (separated by ---); expected one", docs.size()));
+  YAML::Node doc = docs.empty() ? YAML::Node() : docs[0];
+  check_yaml_tree(doc, path);
+  return doc;
 }
 
 bool YamlReader::boolean(const std::string& key, bool fallback) {

@@ -37,7 +37,10 @@ class YamlReader {
 
   double number(const std::string& key, Sign sign = Sign::any);
   double number(const std::string& key, double fallback, Sign sign = Sign::any);
-  long integer(const std::string& key, long fallback, long min_value);
+  // An integer in [min_value, max_value], range-checked before any narrowing (the default
+  // max_value keeps it inside an int).
+  long integer(const std::string& key, long fallback, long min_value,
+               long max_value = 2147483647L);
   bool boolean(const std::string& key, bool fallback);
   std::string choice(const std::string& key, const std::vector<std::string>& allowed,
                      std::optional<std::string> fallback = std::nullopt);
@@ -72,6 +75,15 @@ class YamlReader {
   nlohmann::ordered_json& resolved_;
   std::set<std::string> read_;
 };
+
+// Reads a YAML file strictly: InputError (exit 2) naming the file unless it is a regular file
+// within kMaxInputBytes holding exactly one document, every mapping's keys scalars and unique,
+// nesting, list lengths and node count within their limits (io/limits.hpp).
+YAML::Node load_yaml_file(const std::string& path);
+// The same checks on YAML text already read (`path` names it in errors).
+YAML::Node parse_yaml_text(const std::string& text, const std::string& path);
+// The same checks on an already parsed tree (`label` names it in errors).
+void check_yaml_tree(const YAML::Node& root, const std::string& label);
 
 // Parses "a.b.c=value" (value as YAML) and writes it into root. Setting `key` removes a sibling
 // `key_deg` and vice versa, so an override always wins.

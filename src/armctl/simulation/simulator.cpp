@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <deque>
 #include <limits>
 #include <random>
@@ -119,6 +120,23 @@ std::vector<double> output_times(const SimulationOptions& o) {
   return times;
 }
 
+// odeint's max_step_checker restarts its count at every output instant; this one counts the
+// solver's steps over the whole run, so max_steps bounds the run, not one log interval.
+class RunStepBudget {
+ public:
+  RunStepBudget(long max_steps, long* steps) : max_(max_steps), steps_(steps) {}
+  void operator()() {
+    if (++*steps_ > max_)
+      throw odeint::no_progress_error(fmt::format(
+          "the run took more than simulation.max_steps = {} solver steps (raise it there)", max_));
+  }
+  void reset() {}  // called at each output instant: the budget is for the whole run
+
+ private:
+  long max_;
+  long* steps_;  // RunStats::steps: the count so far when the budget ends the run
+};
+
 void run_dopri5(ClosedLoop& loop, Log& log, const trajectory::Trajectory& desired, State x,
                 const SimulationOptions& o, RunStats& st) {
   auto system = [&](const State& xs, State& dxdt, double t) { loop.rhs(xs.data(), dxdt.data(), t); };
@@ -130,7 +148,7 @@ void run_dopri5(ClosedLoop& loop, Log& log, const trajectory::Trajectory& desire
   try {
     st.steps = static_cast<long>(odeint::integrate_times(
         stepper, system, x, times.begin(), times.end(), 1e-4, observer,
-        odeint::max_step_checker(static_cast<int>(std::min<long>(o.max_steps, 2'000'000'000)))));
+        RunStepBudget(o.max_steps, &st.steps)));
   } catch (const odeint::step_adjustment_error& e) {
     throw Diverged{log.rows() ? log.t(log.rows() - 1) : o.t0, std::string("dopri5: ") + e.what()};
   } catch (const odeint::no_progress_error& e) {
@@ -178,18 +196,31 @@ void run_cvode(ClosedLoop& loop, Log& log, const trajectory::Trajectory& desired
   CVodeSStolerances(mem, o.rtol, o.atol);
   CVodeSetLinearSolver(mem, LS, A);
   CVodeSetUserData(mem, &user);
-  CVodeSetMaxNumSteps(mem, std::min<long>(o.max_steps, 2'000'000'000));
+
   CVodeSetMaxStep(mem, o.log_dt);  // never step over a logging instant's worth of relay switching
   const auto times = output_times(o);
   try {
     log_row(log, loop, desired, N_VGetArrayPointer(y), times[0], o.max_qdot);
     for (std::size_t k = 1; k < times.size(); ++k) {
+      // CVODE's step limit is per call: what is left of the whole run's budget.
+      long taken = 0;
+      CVodeGetNumSteps(mem, &taken);
+      if (taken >= o.max_steps)
+        throw Diverged{times[k - 1], fmt::format("the run took more than simulation.max_steps = {} "
+                                                 "solver steps (raise it there)", o.max_steps)};
+      CVodeSetMaxNumSteps(mem, o.max_steps - taken);
       sunrealtype t = 0;
       const int flag = CVode(mem, times[k], y, &t, CV_NORMAL);
       if (user.failed) throw user.why;
-      if (flag < 0)
-        throw Diverged{t, fmt::format("CVODE failed with flag {} ({})", flag,
-                                      CVodeGetReturnFlagName(flag))};
+      if (flag == CV_TOO_MUCH_WORK)
+        throw Diverged{t, fmt::format("the run took more than simulation.max_steps = {} solver steps "
+                                      "(raise it there)", o.max_steps)};
+      if (flag < 0) {
+        char* name = CVodeGetReturnFlagName(flag);  // malloc'ed by SUNDIALS
+        const std::string text = name ? name : "?";
+        std::free(name);
+        throw Diverged{t, fmt::format("CVODE failed with flag {} ({})", flag, text)};
+      }
       log_row(log, loop, desired, N_VGetArrayPointer(y), times[k], o.max_qdot);
     }
   } catch (...) {

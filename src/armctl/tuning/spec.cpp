@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
 #include "armctl/error.hpp"
+#include "armctl/io/limits.hpp"
 #include "armctl/io/yaml_reader.hpp"
 #include "armctl/registry/registry.hpp"
 #include "armctl/tuning/constraints.hpp"
@@ -297,13 +299,14 @@ TuningSpec read_tuning_spec(const io::Scenario& sc) {
   // optimizer
   io::YamlReader opt = t.section("optimizer");
   OptimizerOptions& o = spec.optimizer;
-  o.max_evals = opt.integer("evals", 200, 1);
+  const long max_n = static_cast<long>(io::limit_value(io::kMaxTuneSamples));  // io/limits.hpp
+  o.max_evals = opt.integer("evals", 200, 1, max_n);
   o.budget_s = opt.number("budget_s", 0.0, io::Sign::non_negative);
-  o.seed = static_cast<std::uint64_t>(opt.integer("seed", 1, 0));
+  o.seed = static_cast<std::uint64_t>(opt.integer("seed", 1, 0, std::numeric_limits<long>::max()));
   o.local = opt.choice("local", kLocalAlgorithmNames, LocalAlgorithm::sbplx);
-  o.samples = static_cast<int>(opt.integer("samples", std::max(16, 8 * spec.dim), 1));
-  o.starts = static_cast<int>(opt.integer("starts", 4, 1));
-  o.local_evals = static_cast<int>(opt.integer("local_evals", std::max(30, 25 * spec.dim), 1));
+  o.samples = static_cast<int>(opt.integer("samples", std::max(16, 8 * spec.dim), 1, max_n));
+  o.starts = static_cast<int>(opt.integer("starts", 4, 1, max_n));
+  o.local_evals = static_cast<int>(opt.integer("local_evals", std::max(30, 25 * spec.dim), 1, max_n));
   o.initial_step = opt.number("initial_step", 0.1, io::Sign::positive);
   if (o.initial_step > 1) opt.fail("initial_step", "expected a step in unit-box coordinates, at most 1");
   o.xtol = opt.number("xtol", 1e-4, io::Sign::positive);
@@ -312,10 +315,10 @@ TuningSpec read_tuning_spec(const io::Scenario& sc) {
   // robust
   io::YamlReader rob = t.section("robust");
   RobustSpec& rs = spec.robust;
-  rs.variations = static_cast<int>(rob.integer("variations", 0, 0));
+  rs.variations = static_cast<int>(rob.integer("variations", 0, 0, static_cast<long>(io::limit_value(io::kMaxRobustVariations))));
   rs.percent = rob.number("percent", 10.0, io::Sign::positive);
   if (rs.percent >= 100) rob.fail("percent", "expected a percentage below 100");
-  rs.seed = static_cast<std::uint64_t>(rob.integer("seed", static_cast<long>(o.seed), 0));
+  rs.seed = static_cast<std::uint64_t>(rob.integer("seed", static_cast<long>(o.seed), 0, std::numeric_limits<long>::max()));
   rs.include_nominal = rob.boolean("include_nominal", true);
   rob.skip("params");
   if (rob.has("params")) {

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <tbb/task_arena.h>
 
+#include "armctl/error.hpp"
 #include "armctl/io/files.hpp"
 #include "armctl/app/run.hpp"
 #include "armctl/version.hpp"
@@ -52,6 +53,7 @@ TuneOutcome tune(const io::Scenario& sc, const TuningSpec& spec, const TuneOptio
   OptimizerOptions oo = spec.optimizer;
   oo.stop = opt.interrupt;
   io::ensure_directory(opt.out_dir);
+  const io::DirLock dir_lock(opt.out_dir);  // a second writer is refused while this one searches
 
   std::mutex mu;
   std::map<long, Record> records;
@@ -110,7 +112,12 @@ TuneOutcome tune(const io::Scenario& sc, const TuningSpec& spec, const TuneOptio
                   << ")\n";
   }
 
-  // The best design, written out as a plain scenario.
+  if (res.trials.empty())
+    throw InputError(opt.out_dir, "no trial finished within the budget (--budget-s or tuning.optimizer.budget_s); "
+                                  "give it more time");
+  // The best design, written out as a plain scenario. tuned.yaml, verify/ and tune.json are one
+  // unit: manifest.json is marked incomplete first and written last.
+  io::begin_outputs(opt.out_dir);
   const Trial& best = res.trials[res.best];
   const Record& best_rec = records.at(best.id);
   const std::string tuned_path = opt.out_dir + "/tuned.yaml";
@@ -230,6 +237,7 @@ TuneOutcome tune(const io::Scenario& sc, const TuningSpec& spec, const TuneOptio
   j["verdict"] = out.verdict;
   out.json = j;
   io::write_file_atomically(opt.out_dir + "/tune.json", [&](std::ostream& o) { o << j.dump(1) << '\n'; });
+  io::write_manifest(opt.out_dir, {"tuned.yaml", "tune.json"});
   return out;
 }
 

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (clang-14, fuzz/) in build-fuzz/ and fuzzes each reader for
+# FUZZ_SECONDS (default 45) from its committed corpus fuzz/corpus/<reader>/. New inputs go to a
+# scratch directory (the committed corpus stays as it is); a crash leaves its input in build-fuzz/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${FUZZ_SECONDS:-45}
+CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DARMCTL_FUZZ=ON \
+  -DARMCTL_BUILD_TESTS=OFF -DARMCTL_BUILD_BENCH=OFF -DARMCTL_BUILD_PYTHON=OFF -DARMCTL_CROSSCHECK=OFF \
+  -DARMCTL_BUILD_DOCS=OFF -DARMCTL_INSTALL=OFF -DARMCTL_MPI=OFF >/dev/null
+cmake --build build-fuzz -j"$(nproc)" --target fuzz_yaml_reader fuzz_log_reader
+export ASAN_OPTIONS=detect_leaks=1
+for reader in yaml log; do
+  work=$(mktemp -d)
+  cp fuzz/corpus/$reader/* "$work"/
+  (cd build-fuzz && ./fuzz/fuzz_${reader}_reader -max_total_time="$seconds" -max_len=65536 -rss_limit_mb=2048 \
+     -timeout=10 -print_final_stats=1 "$work" 2>&1 | tail -n 12)
+  rm -rf "$work"
+done

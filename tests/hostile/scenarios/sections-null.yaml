@@ -1,0 +1,5 @@
+robot: ~
+trajectory: ~
+controller: ~
+limits: ~
+initial: ~

@@ -1,0 +1,2 @@
+robot:
+	type: two_link_planar

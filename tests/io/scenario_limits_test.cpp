@@ -45,7 +45,7 @@ TEST(ScenarioLimits, TinyLogStepRefused) {  // bug: duration 1e-300 with log_dt 
 
 TEST(ScenarioLimits, LogRowsLimited) {  // bug: duration 1e9 / log_dt 1e-12 ended in bad_alloc (exit 4)
   for (const auto& sets : std::vector<std::vector<std::string>>{{"simulation.duration=1e9"},
-                                                                 {"simulation.log_dt=1e-11"}}) {
+                                                                 {"simulation.log_dt=1e-9"}}) {
     const auto e = error_of(sets);
     EXPECT_NE(e.find("simulation.log_dt"), std::string::npos) << e;
     EXPECT_NE(e.find("max_log_rows"), std::string::npos) << e;

@@ -272,7 +272,8 @@ void YamlReader::finish(const std::vector<std::string>& also_known) const {
   std::vector<std::string> known(read_.begin(), read_.end());
   known.insert(known.end(), also_known.begin(), also_known.end());
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) fail("", "a key must be a plain name, not a list or a mapping");
+    const std::string key = kv.first.Scalar();
     if (read_.count(key) || std::find(also_known.begin(), also_known.end(), key) != also_known.end())
       continue;
     fail(key, "unknown key" + did_you_mean(key, known) + "; known keys here: " +

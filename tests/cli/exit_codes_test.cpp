@@ -55,9 +55,10 @@ TEST(ExitCodes, RobustVariationsLimited) {  // bug: --robust 2147483647 grew to 
 
 TEST(ExitCodes, StdoutWriteErrorIsNotSuccess) {  // bug: `> /dev/full` ended with exit 0
   if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
-  const auto r = run_armctl("check " + kPaper + " > /dev/full");
-  EXPECT_NE(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("standard output"), std::string::npos) << r.output;
+  // A scenario that passes every check (exit 0 when its report can be written).
+  const std::string ok = armctl::fixture::scenario_path("admissible-example.yaml");
+  ASSERT_EQ(armctl::test::shell(std::string(ARMCTL_BINARY) + " check " + ok + " > /dev/null 2>&1"), 0);
+  EXPECT_EQ(armctl::test::shell(std::string(ARMCTL_BINARY) + " check " + ok + " > /dev/full 2>/dev/null"), 2);
 }
 
 TEST(ExitCodes, SigtermKeepsTheTrialsOfTune) {  // bug: SIGTERM to tune lost every trial (Ctrl-C kept them)

@@ -122,12 +122,14 @@ TEST(YamlStrict, DirectoryAsScenarioRefused) {  // bug: a directory path ended i
 }
 
 TEST(YamlStrict, AliasBombRefusedByNodeLimit) {  // a "billion laughs" tree must not be walked in full
+  // a0 has 10 entries, each a_i 10 aliases of a_(i-1): a11 stands for 10^12 nodes.
   std::string t = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
-  for (int i = 1; i < 12; ++i)
-    t += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [" +
-         std::string("*a") + std::to_string(i - 1) + ", *a" + std::to_string(i - 1) + ", *a" +
-         std::to_string(i - 1) + ", *a" + std::to_string(i - 1) + ", *a" + std::to_string(i - 1) +
-         ", *a" + std::to_string(i - 1) + ", *a" + std::to_string(i - 1) + ", *a" + std::to_string(i - 1) + "]\n";
+  for (int i = 1; i < 12; ++i) {
+    const std::string prev = "*a" + std::to_string(i - 1);
+    std::string items;
+    for (int k = 0; k < 10; ++k) items += (k ? ", " : "") + prev;
+    t += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [" + items + "]\n";
+  }
   const auto p = write_yaml("bomb", t);
   const auto e = load_error(p);
   EXPECT_NE(e.find("max_yaml_nodes"), std::string::npos) << e;

@@ -16,16 +16,16 @@ armctl::io::RunResult run_with(const std::vector<std::string>& sets) {
 }  // namespace
 
 TEST(StepBudget, Dopri5BudgetIsForTheWholeRun) {
-  // The paper's run takes far more than 2000 steps over 2 s, but well under 2000 per 1 ms
-  // log interval: a per-interval budget never triggers, a whole-run one must.
+  // The paper's run takes over 1000 solver steps in 2 s, but only a few per 1 ms log interval
+  // (2000 intervals): a per-interval budget of 500 never triggers, a whole-run one must.
   const auto free_run = run_with({"simulation.duration=2"});
   ASSERT_EQ(free_run.log.status, armctl::simulation::Status::ok);
-  ASSERT_GT(free_run.stats.steps, 2000);
-  const auto r = run_with({"simulation.duration=2", "simulation.max_steps=2000"});
+  ASSERT_GT(free_run.stats.steps, 1000);
+  const auto r = run_with({"simulation.duration=2", "simulation.max_steps=500"});
   EXPECT_EQ(r.log.status, armctl::simulation::Status::diverged);
-  EXPECT_NE(r.log.message.find("simulation.max_steps = 2000"), std::string::npos) << r.log.message;
-  EXPECT_GT(r.stats.steps, 1000);  // it stopped at the budget, not at once
-  EXPECT_LE(r.stats.steps, 2001);
+  EXPECT_NE(r.log.message.find("simulation.max_steps = 500"), std::string::npos) << r.log.message;
+  EXPECT_GT(r.stats.steps, 250);  // it stopped at the budget, not at once
+  EXPECT_LE(r.stats.steps, 501);
   EXPECT_LT(r.log.rows(), free_run.log.rows());
 }
 

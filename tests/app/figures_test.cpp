@@ -135,6 +135,7 @@ TEST(Figures, LogWithMissingColumnIsExitCode2) {
   }
   in.close();
   std::ofstream(run / "log.csv") << kept.str();
+  fs::remove(run / "manifest.json");  // edited by hand: the log reader's own check must catch it
   EXPECT_THROW(io::load_run_dir(run.string()), InputError);
   const fs::path err = run / "stderr.txt";
   EXPECT_EQ(shell(std::string(ARMCTL_BINARY) + " plot " + run.string() + " 2> " + err.string()), 2);

@@ -109,7 +109,8 @@ long YamlReader::integer(const std::string& key, long fallback, long min_value, 
     } catch (const YAML::Exception&) {
       fail(key, "expected " + range + (n.IsScalar() ? ", got '" + n.Scalar() + "'" : ""));
     }
-    if (v < min_value || v > max_value) fail(key, "expected " + range + ", got " + n.Scalar());
+    if (v < min_value) fail(key, fmt::format("expected an integer >= {}, got {}", min_value, n.Scalar()));
+    if (v > max_value) fail(key, fmt::format("expected an integer <= {}, got {}", max_value, n.Scalar()));
   }
   resolved_[key] = v;
   return v;

@@ -1,6 +1,8 @@
 #pragma once
 // Subcommands register themselves: each cmd_<name>.cpp defines one static Registration that adds
 // its CLI11 subcommand and returns the function to run when it is chosen.
+#include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <string>
 #include <vector>
@@ -36,6 +38,19 @@ inline void set_examples(CLI::App& sub, const std::vector<std::string>& lines) {
 inline constexpr const char* kExitCodesHelp =
     "Exit codes: 0 ok, 1 a check failed, 2 bad input (the message names the file and key), "
     "3 a run diverged, 4 internal error.";
+
+// A number option's check: finite and in [lo, hi] (CLI11's PositiveNumber and Range let NaN pass).
+inline CLI::Validator finite_in(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !std::isfinite(v) || v < lo || v > hi)
+          return "expected a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + text + "'";
+        return {};
+      },
+      "NUMBER in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+}
 
 struct Registration {
   Registration(std::string name, std::string description, Setup setup) {

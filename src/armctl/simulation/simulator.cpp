@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <deque>
 #include <limits>
 #include <random>
@@ -213,6 +214,23 @@ class StepReporting {
   OnStep* on_;
 };
 
+// odeint's max_step_checker restarts its count at every output instant; this one counts the
+// solver's steps over the whole run, so max_steps bounds the run, not one log interval.
+class RunStepBudget {
+ public:
+  RunStepBudget(long max_steps, long* steps) : max_(max_steps), steps_(steps) {}
+  void operator()() {
+    if (++*steps_ > max_)
+      throw odeint::no_progress_error(fmt::format(
+          "the run took more than simulation.max_steps = {} solver steps (raise it there)", max_));
+  }
+  void reset() {}  // called at each output instant: the budget is for the whole run
+
+ private:
+  long max_;
+  long* steps_;  // RunStats::steps: the count so far when the budget ends the run
+};
+
 void run_dopri5(ClosedLoop& loop, Log& log, const trajectory::Trajectory& desired, State x,
                 const SimulationOptions& o, RunStats& st, TorqueTracker& tracker) {
   auto system = [&](const State& xs, State& dxdt, double t) { loop.rhs(xs.data(), dxdt.data(), t); };
@@ -227,7 +245,7 @@ void run_dopri5(ClosedLoop& loop, Log& log, const trajectory::Trajectory& desire
   try {
     st.steps = static_cast<long>(odeint::integrate_times(
         stepper, system, x, times.begin(), times.end(), 1e-4, observer,
-        odeint::max_step_checker(static_cast<int>(std::min<long>(o.max_steps, 2'000'000'000)))));
+        RunStepBudget(o.max_steps, &st.steps)));
   } catch (const odeint::step_adjustment_error& e) {
     throw Diverged{log.rows() ? log.t(log.rows() - 1) : o.t0, std::string("dopri5: ") + e.what()};
   } catch (const odeint::no_progress_error& e) {
@@ -253,26 +271,32 @@ int cvode_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   }
 }
 
+// "CVODE failed with flag F (NAME)"; SUNDIALS mallocs the name, freed here.
+std::string cvode_failure(const char* what, int flag) {
+  char* name = CVodeGetReturnFlagName(flag);
+  const std::string text = fmt::format("{} failed with flag {} ({})", what, flag, name ? name : "?");
+  std::free(name);
+  return text;
+}
+
 // Advances CVODE to `tout` one step at a time (CV_ONE_STEP), reporting each accepted step to the
 // tracker, then interpolates at tout into `out` - what CV_NORMAL does internally, so the logged
-// values are the same. `t` is the solver's time, updated.
+// values are the same. `t` is the solver's time, updated; `steps` counts the whole run's steps
+// against max_steps (the budget is for the run, not for one log interval).
 void cvode_advance(void* mem, CvodeUser& user, ClosedLoop& loop, sunrealtype tout, N_Vector y,
-                   N_Vector out, sunrealtype& t, long max_steps, TorqueTracker& tracker) {
-  for (long steps = 0; t < tout; ++steps) {
-    if (steps >= max_steps)
-      throw Diverged{t, fmt::format("CVODE took more than simulation.max_steps = {} steps "
-                                    "between two logged instants", max_steps)};
+                   N_Vector out, sunrealtype& t, long max_steps, long& steps,
+                   TorqueTracker& tracker) {
+  while (t < tout) {
+    if (++steps > max_steps)
+      throw Diverged{t, fmt::format("the run took more than simulation.max_steps = {} solver "
+                                    "steps (raise it there)", max_steps)};
     const int flag = CVode(mem, tout, y, &t, CV_ONE_STEP);
     if (user.failed) throw user.why;
-    if (flag < 0)
-      throw Diverged{t, fmt::format("CVODE failed with flag {} ({})", flag,
-                                    CVodeGetReturnFlagName(flag))};
+    if (flag < 0) throw Diverged{t, cvode_failure("CVODE", flag)};
     loop.accepted_step(N_VGetArrayPointer(y), t, tracker);
   }
   const int flag = CVodeGetDky(mem, tout, 0, out);
-  if (flag < 0)
-    throw Diverged{t, fmt::format("CVodeGetDky failed with flag {} ({})", flag,
-                                  CVodeGetReturnFlagName(flag))};
+  if (flag < 0) throw Diverged{t, cvode_failure("CVodeGetDky", flag)};
 }
 
 void run_cvode(ClosedLoop& loop, Log& log, const trajectory::Trajectory& desired, const State& x0,
@@ -299,15 +323,16 @@ void run_cvode(ClosedLoop& loop, Log& log, const trajectory::Trajectory& desired
   CVodeSStolerances(mem, o.rtol, o.atol);
   CVodeSetLinearSolver(mem, LS, A);
   CVodeSetUserData(mem, &user);
-  CVodeSetMaxNumSteps(mem, std::min<long>(o.max_steps, 2'000'000'000));
+
   CVodeSetMaxStep(mem, o.log_dt);  // never step over a logging instant's worth of relay switching
   const auto times = output_times(o);
   try {
     log_row(log, loop, desired, N_VGetArrayPointer(y), times[0], o.max_qdot, tracker);
     loop.accepted_step(N_VGetArrayPointer(y), times[0], tracker);
     sunrealtype t = times[0];
+    long run_steps = 0;
     for (std::size_t k = 1; k < times.size(); ++k) {
-      cvode_advance(mem, user, loop, times[k], y, y_out, t, o.max_steps, tracker);
+      cvode_advance(mem, user, loop, times[k], y, y_out, t, o.max_steps, run_steps, tracker);
       log_row(log, loop, desired, N_VGetArrayPointer(y_out), times[k], o.max_qdot, tracker);
     }
   } catch (...) {

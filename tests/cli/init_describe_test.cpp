@@ -16,7 +16,7 @@ namespace {
 // `init`'s stdout (stderr merged: must be empty on success) into DIR/<robot>-<controller>.yaml.
 fs::path init_file(const fs::path& dir, const std::string& robot, const std::string& controller) {
   fs::create_directories(dir);
-  const fs::path f = dir / (robot + "-" + controller + ".yaml");
+  const fs::path f = dir / (fs::path(robot).stem().string() + "-" + controller + ".yaml");
   const auto r = run_armctl("init --robot " + robot + " --controller " + controller);
   EXPECT_EQ(r.code, 0) << r.output;
   std::ofstream(f) << r.output;
@@ -30,11 +30,14 @@ fs::path init_file(const fs::path& dir, const std::string& robot, const std::str
 // name or size, and a non-runnable section (limits, initial, simulation).
 TEST(CliInit, EveryRobotControllerPairRuns) {
   const fs::path dir = armctl::test::scratch_dir("init");
-  for (const auto& robot : armctl::registry::robots().names())
+  // The urdf type is initialised from a file (the 3-joint arm of models/).
+  const std::string urdf = std::string(ARMCTL_SOURCE_DIR) + "/models/three_link_planar.urdf";
+  for (const auto& type : armctl::registry::robots().names())
     for (const auto& controller : armctl::registry::controllers().names()) {
+      const std::string robot = type == "urdf" ? urdf : type;
       const fs::path f = init_file(dir, robot, controller);
       const auto r = run_armctl("run " + f.string() + " --set simulation.duration=0.5 --out " +
-                                (dir / (robot + "-" + controller)).string());
+                                (dir / (type + "-" + controller)).string());
       EXPECT_EQ(r.code, 0) << robot << " + " << controller << ":\n" << r.output;
     }
 }

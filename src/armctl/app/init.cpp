@@ -1,10 +1,14 @@
 #include "armctl/app/init.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
 #include <map>
 
 #include <fmt/format.h>
 
 #include "armctl/error.hpp"
+#include "armctl/model/urdf_loader.hpp"
 #include "armctl/names.hpp"
 #include "armctl/registry/registry.hpp"
 #include "armctl/tuning/constraints.hpp"
@@ -57,18 +61,23 @@ std::string list_text(std::vector<double> v, int size) {
 }
 
 // "key: value  # unit: meaning" for one key of a type, the example or the default.
-std::string key_line(const std::string& type, const KeySpec& k, int dof, int params) {
+using Examples = std::map<std::string, std::vector<double>>;
+
+std::string key_line(const std::string& type, const KeySpec& k, int dof, int params,
+                     const Examples& examples) {
   const std::string id = type + "." + k.name;
-  const auto ex = examples().find(id);
+  const auto ex = examples.find(id);
   const auto exc = example_choices().find(id);
   std::string name = k.name, value;
+  if (k.kind == Kind::text && !k.required)  // optional text (a link name ...): shown, commented out
+    return fmt::format("  # {}:  {}\n", k.name, k.meaning);
   if (k.kind == Kind::choice) {
     value = exc != example_choices().end() ? exc->second : k.default_choice;
   } else if (k.kind == Kind::flag) {
     value = k.default_flag ? "true" : "false";
   } else if (k.kind == Kind::box) {
     value = "none";
-  } else if (ex != examples().end()) {
+  } else if (ex != examples.end()) {
     if (k.degrees) name += "_deg";
     value = k.kind == Kind::number ? fmt::format("{:g}", ex->second.at(0))
                                    : list_text(ex->second, k.entries(dof, params));
@@ -77,7 +86,7 @@ std::string key_line(const std::string& type, const KeySpec& k, int dof, int par
   } else if (k.kind == Kind::list) {
     value = list_text(k.default_value, k.entries(dof, params));
   }
-  if (value.empty() || (k.required && ex == examples().end() && exc == example_choices().end()))
+  if (value.empty() || (k.required && ex == examples.end() && exc == example_choices().end()))
     throw InputError("armctl init", fmt::format("{} '{}' has a required key '{}' with no example value; "
                                                 "write that scenario by hand (armctl describe {})",
                                                 "type", type, k.name, type));
@@ -89,44 +98,86 @@ std::string key_line(const std::string& type, const KeySpec& k, int dof, int par
 }
 
 template <typename E>
-std::string section(const char* name, const E& e, int dof, int params) {
+std::string section(const char* name, const E& e, int dof, int params, const Examples& ex,
+                    const std::string& fixed_lines = "") {
   const int pad = std::max(2, 22 - static_cast<int>(e.name.size()));
   std::string s = fmt::format("{}:\n  type: {}{}# {}\n", name, e.name, std::string(pad, ' '), e.description);
-  for (const auto& k : e.keys) s += key_line(e.name, k, dof, params);
+  s += fixed_lines;
+  for (const auto& k : e.keys)
+    if (fixed_lines.find("  " + k.name + ":") == std::string::npos)
+      s += key_line(e.name, k, dof, params, ex);
   return s;
+}
+
+
+bool is_urdf_file(const std::string& robot) {
+  return robot.size() > 5 && robot.substr(robot.size() - 5) == ".urdf";
+}
+
+// A URDF arm: a cosine of 20 deg (at most 40 % of a joint's range) about the middle of each
+// joint's limits, at 1 rad/s, so the scenario stays inside the limits of any arm.
+void urdf_trajectory(const std::string& file, Examples& ex) {
+  const model::ChainDescription chain = model::load_urdf(file);
+  std::vector<double> offset, amplitude, omega;
+  for (const auto& j : chain.joints) {
+    const double mid = j.limited() ? 0.5 * (j.lower + j.upper) : 0.0;
+    const double amp = j.limited() ? std::min(20.0, 0.4 * (j.upper - j.lower) * 180.0 / M_PI) : 20.0;
+    offset.push_back(mid * 180.0 / M_PI);
+    amplitude.push_back(amp);
+    omega.push_back(1.0);
+  }
+  ex["cosine.offset"] = offset;
+  ex["cosine.amplitude"] = amplitude;
+  ex["cosine.omega"] = omega;
 }
 
 }  // namespace
 
 std::string init_scenario(const InitRequest& rq) {
-  const bool urdf = rq.robot.size() > 5 && rq.robot.substr(rq.robot.size() - 5) == ".urdf";
-  if (urdf)
-    throw InputError("--robot " + rq.robot,
-                     "this build has no URDF robot type; give a robot type (" +
-                         join(registry::robots().names()) + ")");
-  const auto& robot = registry::robots().find(rq.robot, "--robot");
+  const bool urdf = is_urdf_file(rq.robot);
+  const auto& robot = registry::robots().find(urdf ? "urdf" : rq.robot, "--robot");
   const auto& controller = registry::controllers().find(rq.controller, "--controller");
   const auto& trajectory = registry::trajectories().find("cosine", "trajectory.type");
-  registry::ParameterSet none;
-  const auto arm = registry::build_robot(robot.name, none);
+  Examples ex = examples();
+  registry::ParameterSet robot_params;
+  std::string robot_lines;
+  if (urdf) {
+    const std::string file = std::filesystem::absolute(rq.robot).lexically_normal().string();
+    robot_params.set("file", file);
+    robot_lines = fmt::format("  file: {}  # [-] relative to this file when not absolute\n", file);
+    urdf_trajectory(file, ex);
+  } else if (robot.name == "urdf") {
+    throw InputError("--robot urdf", "give the URDF file itself: armctl init --robot FILE.urdf");
+  }
+  const auto arm = registry::build_robot(robot.name, robot_params);
   const int n = arm->dof(), r = arm->num_params();
   std::string s = fmt::format(
       "# Written by `armctl init --robot {} --controller {}`. Runnable as it is:\n"
       "#   armctl run this.yaml --out runs/my-scenario\n"
       "# Every key is listed with its unit and meaning (armctl describe TYPE; docs/scenario.md);\n"
-      "# keys marked (default ...) may be left out. The values are the paper's case study (Section 6),\n"
-      "# started on the trajectory (zero initial error).\n"
+      "# keys marked (default ...) may be left out. The values are {}, started on the\n"
+      "# trajectory (zero initial error); they are a start for tuning, not a tuned design.\n"
       "name: my-scenario\n"
       "description: {} on the {} arm, started on the desired trajectory\n",
-      robot.name, controller.name, controller.name, robot.name);
-  s += section("robot", robot, n, r);
-  s += section("trajectory", trajectory, n, r);
-  s += section("controller", controller, n, r);
-  s += fmt::format("limits:\n  tau_max: {}        # [N m] torque bound of each joint (16)\n",
-                   list_text(n == 2 ? std::vector<double>{150, 35} : std::vector<double>{100}, n));
+      rq.robot, controller.name,
+      urdf ? "example gains of the paper's case study (Section 6)" : "the paper's case study (Section 6)",
+      controller.name, urdf ? std::filesystem::path(rq.robot).stem().string() : robot.name);
+  s += section("robot", robot, n, r, ex, robot_lines);
+  s += section("trajectory", trajectory, n, r, ex);
+  s += section("controller", controller, n, r, ex);
+  const Vec efforts = arm->effort_limits();
+  if (efforts.size() != n)
+    s += fmt::format("limits:\n  tau_max: {}        # [N m] torque bound of each joint (16)\n",
+                     list_text(n == 2 ? std::vector<double>{150, 35} : std::vector<double>{100}, n));
+  else
+    s += "# limits: tau_max defaults to the URDF's joint efforts (the resolved scenario says so)\n";
+  // cosine: qd(0) = offset + amplitude, so q(0) = qd(0) gives zero initial error.
+  std::vector<double> q0 = ex.at("cosine.offset");
+  const std::vector<double>& amp = ex.at("cosine.amplitude");
+  for (std::size_t i = 0; i < q0.size(); ++i) q0[i] += amp[std::min(i, amp.size() - 1)];
   s += fmt::format("initial:\n  q_deg: {}          # [deg] q(0); here = qd(0), zero initial error\n"
                    "  qdot: {}             # [rad/s] q'(0)\n",
-                   list_text(examples().at("cosine.offset"), n), list_text({}, n));  // cosine: qd(0) = offset
+                   list_text(q0, n), list_text({}, n));
   s += "simulation:\n"
        "  mode: continuous          # continuous | sampled (docs/simulation.md)\n"
        "  duration: 20              # [s]\n"

@@ -1,5 +1,6 @@
 // The C interface over rt::Controller: exceptions stop here and become error codes.
 #include "armctl/c_api.h"
+#include "armctl/io/yaml_reader.hpp"
 
 #include <new>
 #include <string>
@@ -67,13 +68,7 @@ armctl_error armctl_controller_create_from_string(const char* yaml, const char* 
   return create(
       [&] {
         const std::string name = label ? label : "<string>";
-        YAML::Node doc;
-        try {
-          doc = YAML::Load(yaml);
-        } catch (const YAML::Exception& e) {
-          throw armctl::InputError(name, std::string("not valid YAML: ") + e.what());
-        }
-        return armctl::io::build_scenario(doc, name);
+        return armctl::io::build_scenario(armctl::io::parse_yaml_text(yaml, name), name);
       },
       out);
 }

@@ -10,6 +10,7 @@
 
 #include "armctl/error.hpp"
 #include "armctl/io/scenario.hpp"
+#include "armctl/io/yaml_reader.hpp"
 #include "armctl/tuning/spec.hpp"
 #include "scenario_fixture.hpp"
 #include "test_support.hpp"
@@ -153,4 +154,40 @@ TEST(YamlStrict, FileSizeLimitNamesItsVariable) {  // a 50 MB file must be refus
   ::unsetenv("ARMCTL_LIMIT_MAX_INPUT_BYTES");
   EXPECT_NE(e.find("max_input_bytes = 1000"), std::string::npos) << e;
   EXPECT_NE(e.find("ARMCTL_LIMIT_MAX_INPUT_BYTES"), std::string::npos) << e;
+}
+
+// bug: yaml-cpp 0.7 loops forever, allocating, on a document whose first token is ','; the
+// libFuzzer run found ", 2]'..." (a 46-byte input that hung `armctl run` and `check`). Each
+// text here hung before the guard; now each is refused at once, naming the file.
+TEST(YamlStrict, LeadingCommaDocumentRefusedNotHung) {
+  for (const std::string text : {", 2]\n", "--- ,\n", "# comment\n  ,\n", "&a !t ,\n",
+                                 "a: 1\n...\n,\n", "%YAML 1.2\n---\n,\n", "!a,\n", "&a, b\n"}) {
+    try {
+      armctl::io::parse_yaml_text(text, "hostile.yaml");
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("hostile.yaml"), std::string::npos) << e.what();
+    }
+  }
+  // The same through --set, whose value is parsed as YAML too.
+  YAML::Node doc = YAML::Load("controller: {sigma: 1}");
+  EXPECT_THROW(armctl::io::apply_override(doc, "controller.sigma=, 2"), InputError);
+  // Not over-eager: commas inside a document are fine.
+  EXPECT_NO_THROW(armctl::io::parse_yaml_text("a: x, y\nb: [1, 2]\n", "ok.yaml"));
+}
+
+// bug: another input the fuzzer found on which yaml-cpp 0.7 loops (no leading comma: the guard
+// above does not see it). The parse runs first in a child process with a CPU limit; this input
+// must come back as InputError naming the file, within seconds, instead of hanging.
+TEST(YamlStrict, ParserLoopInChildRefusedNotHung) {
+  const std::string path = std::string(ARMCTL_SOURCE_DIR) + "/tests/hostile/scenarios/yaml-parser-loop.yaml";
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(text.empty());
+  try {
+    armctl::io::parse_yaml_text(text, "loop.yaml");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("loop.yaml"), std::string::npos) << e.what();
+  }
 }

@@ -1,5 +1,8 @@
 #include "armctl/io/yaml_reader.hpp"
 
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
@@ -184,8 +187,86 @@ YAML::Node load_yaml_file(const std::string& path) {
   return parse_yaml_text(text, path);
 }
 
+namespace {
+
+// The first content of a document after its anchors and tags ("&a !t value"), or "" if the
+// line holds none of it.
+std::string after_properties(std::string rest) {
+  const auto strip = [](std::string& x) {
+    const auto b = x.find_first_not_of(" \t");
+    x = b == std::string::npos ? "" : x.substr(b);
+  };
+  strip(rest);
+  while (!rest.empty() && (rest[0] == '&' || rest[0] == '!')) {
+    const auto end = rest.find_first_of(" \t,");  // yaml-cpp ends an anchor or tag at a comma
+    rest = end == std::string::npos ? "" : rest.substr(end);
+    strip(rest);
+  }
+  return rest;
+}
+
+}  // namespace
+
+void refuse_parser_hangs(const std::string& text, const std::string& where) {
+  bool at_start = true;  // before the first content of a document
+  std::size_t line_no = 0, pos = 0;
+  while (pos <= text.size()) {
+    const auto nl = text.find('\n', pos);
+    std::string line = text.substr(pos, nl == std::string::npos ? std::string::npos : nl - pos);
+    pos = nl == std::string::npos ? text.size() + 1 : nl + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const bool marker = line.rfind("---", 0) == 0 && (line.size() == 3 || line[3] == ' ' || line[3] == '\t');
+    if (marker || line.rfind("...", 0) == 0) {
+      at_start = true;
+      if (!marker) continue;
+      line = line.substr(3);
+    }
+    if (!at_start) continue;
+    const std::string rest = after_properties(line);
+    if (rest.empty() || rest[0] == '#' || (rest[0] == '%' && line[0] == '%')) continue;
+    if (rest[0] == ',')
+      throw InputError(where, fmt::format("not valid YAML (line {}): a document cannot start with ','",
+                                          line_no));
+    at_start = false;
+  }
+}
+
+namespace {
+
+// yaml-cpp 0.7 also loops on other malformed text (the fuzzer finds more): the text is parsed
+// first in a child process limited to 2 s of CPU (and 2 GiB of memory outside sanitizer builds,
+// whose shadow memory needs more); only text that parses there is parsed in this process.
+void parse_in_child_first(const std::string& text, const std::string& where) {
+  const pid_t pid = fork();
+  if (pid < 0) return;  // no child: parse directly
+  if (pid == 0) {
+    const rlimit cpu{2, 2};
+    setrlimit(RLIMIT_CPU, &cpu);
+#if !defined(__SANITIZE_ADDRESS__) && !(defined(__has_feature) && __has_feature(address_sanitizer))
+    const rlimit mem{2UL << 30, 2UL << 30};
+    setrlimit(RLIMIT_AS, &mem);
+#endif
+    try {
+      (void)YAML::LoadAll(text);
+    } catch (...) {
+    }
+    _exit(0);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFSIGNALED(status))
+    throw InputError(where, "not valid YAML: the parser did not finish within 2 s of CPU time and "
+                            "2 GiB (yaml-cpp loops on some malformed text)");
+}
+
+}  // namespace
+
 YAML::Node parse_yaml_text(const std::string& text, const std::string& path) {
   enforce_limit(kMaxInputBytes, static_cast<double>(text.size()), path);
+  refuse_parser_hangs(text, path);
+  parse_in_child_first(text, path);
   std::vector<YAML::Node> docs;
   try {
     docs = YAML::LoadAll(text);
@@ -312,6 +393,8 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
   for (const auto& k : keys)
     if (k.empty()) throw InputError("--set " + assignment, "empty key in path '" + path + "'");
   YAML::Node value;
+  refuse_parser_hangs(text, "--set " + path);
+  parse_in_child_first(text, "--set " + path);
   try {
     value = YAML::Load(text);
   } catch (const YAML::Exception& e) {

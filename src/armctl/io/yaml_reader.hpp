@@ -86,6 +86,9 @@ class YamlReader {
 YAML::Node load_yaml_file(const std::string& path);
 // The same checks on YAML text already read (`path` names it in errors).
 YAML::Node parse_yaml_text(const std::string& text, const std::string& path);
+// yaml-cpp 0.7 loops forever (allocating) on a document whose first token is ',' (e.g. the text
+// ", 2]"): InputError for such text, to be called before any yaml-cpp parse of untrusted text.
+void refuse_parser_hangs(const std::string& text, const std::string& where);
 // The same checks on an already parsed tree (`label` names it in errors).
 void check_yaml_tree(const YAML::Node& root, const std::string& label);
 

@@ -46,6 +46,185 @@ std::string design_text(const Design& d) {
   return s;
 }
 
+// The progress line and the best-so-far figures it shows (the optimiser serialises the callback).
+class Progress {
+ public:
+  Progress(const OptimizerOptions& oo, const TuneOptions& opt) : oo_(oo), opt_(opt) {}
+
+  void trial(const Score& s, double f, long done) {
+    if (f < best_f_) {
+      best_f_ = f;
+      best_violation_ = s.status == "ok" ? s.violation : std::numeric_limits<double>::infinity();
+      best_settle_ = s.feasible ? s.settling_time : std::numeric_limits<double>::infinity();
+    }
+    if (!opt_.progress) return;
+    const double now = elapsed();
+    if (opt_.tty) {
+      if (now - last_print_ >= 0.2) {
+        *opt_.progress << "\r\033[K" << line(done) << std::flush;
+        last_print_ = now;
+      }
+    } else if (now - last_print_ >= 30.0) {
+      *opt_.progress << line(done) << "\n" << std::flush;
+      last_print_ = now;
+    }
+  }
+
+  void finish(const OptimizerResult& res) {
+    if (!opt_.progress) return;
+    if (opt_.tty) *opt_.progress << "\r\033[K";
+    *opt_.progress << line(static_cast<long>(res.trials.size())) << " (" << to_string(res.stop) << ")\n";
+  }
+
+ private:
+  double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start_).count();
+  }
+  std::string line(long done) const {
+    const std::string evals = oo_.max_evals > 0 ? fmt::format("{}/{}", done, oo_.max_evals) : fmt::format("{}", done);
+    const std::string viol = std::isfinite(best_violation_) ? fmt::format("{:.3e}", best_violation_) : "-";
+    const double left = oo_.budget_s > 0 ? oo_.budget_s - elapsed() : std::nan("");
+    return fmt::format("tune: {} evals | best violation {} | best settling {} | {} elapsed{}", evals,
+                       viol, settle_text(best_settle_), clock_text(elapsed()),
+                       oo_.budget_s > 0 ? ", " + clock_text(std::max(0.0, left)) + " left" : "");
+  }
+
+  const OptimizerOptions& oo_;
+  const TuneOptions& opt_;
+  double best_f_ = std::numeric_limits<double>::infinity(), best_violation_ = best_f_, best_settle_ = best_f_;
+  const std::chrono::steady_clock::time_point t_start_ = std::chrono::steady_clock::now();
+  double last_print_ = -1e9;
+};
+
+// Every trial's design and result, by id (filled from the optimiser's parallel evaluations).
+struct Records {
+  std::mutex mu;
+  std::map<long, Record> by_id;
+};
+
+// The search itself: every trial evaluated on every plant, progress shown as it goes.
+OptimizerResult search(const TuningSpec& spec, const Evaluator& ev, const OptimizerOptions& oo,
+                       const TuneOptions& opt, Records& records) {
+  Progress progress(oo, opt);
+  const Objective objective = [&](const std::vector<double>& u, long id) {
+    Record r{design_at(spec, u), {}};
+    r.result = ev.evaluate(r.design);
+    const double f = r.result.worst.f;
+    std::lock_guard<std::mutex> lock(records.mu);
+    records.by_id.emplace(id, std::move(r));
+    return f;
+  };
+  const TrialCallback on_trial = [&](const Trial& t, long done) {
+    const Score* s = nullptr;
+    {
+      std::lock_guard<std::mutex> lock(records.mu);
+      s = &records.by_id.at(t.id).result.worst;
+    }
+    progress.trial(*s, t.f, done);
+  };
+  const OptimizerResult res = minimise(spec.dim, baseline_point(spec), objective, oo, on_trial);
+  progress.finish(res);
+  return res;
+}
+
+// tuned.yaml: the scenario with the best design written in, headed by where it came from.
+void write_tuned_yaml(const std::string& path, const io::Scenario& sc, const TuningSpec& spec,
+                      const OptimizerOptions& oo, const OptimizerResult& res, const Record& best_rec) {
+  YAML::Emitter em;
+  em << apply_design(sc.source, spec, best_rec.design);
+  const Score& bs = best_rec.result.worst;
+  const std::string head = fmt::format(
+      "# Tuned by armctl tune from {} (seed {}, {} trials, best trial {}).\n"
+      "# Tuning verdict for this design: {}; violation {:.6g}.\n",
+      sc.file, oo.seed, res.trials.size(), res.trials[res.best].id,
+      bs.feasible ? "inside the envelope" : "outside the envelope", bs.violation);
+  io::write_file_atomically(path, [&](std::ostream& out) { out << head << em.c_str() << "\n"; });
+}
+
+// One line: did the rerun of tuned.yaml stay inside the envelope, and if not, why.
+std::string verdict_text(const Evaluator& ev, const TrialResult& check, const std::string& tuned_path) {
+  const Score& w = check.worst;
+  const std::string plant_note =
+      ev.plants().size() > 1 ? fmt::format(" (worst of {} plants: {})", ev.plants().size(),
+                                           ev.plants()[check.worst_plant].label)
+                             : "";
+  if (w.feasible)
+    return fmt::format("feasible: rerun of {} stays inside the envelope{}; settling {}, max |e|/bound {:.3g}",
+                       tuned_path, plant_note, settle_text(w.settling_time), w.max_error_ratio);
+  if (w.status != "ok")
+    return fmt::format("best infeasible: rerun of {} {}{}: {}", tuned_path, w.status, plant_note, w.message);
+  return fmt::format(
+      "best infeasible: rerun of {} leaves the envelope{}; remaining violation {:.4g} "
+      "(envelope {:.4g} rad s, saturation {:.4g} s, constraints {:.4g})",
+      tuned_path, plant_note, w.violation, w.violation_envelope, w.violation_saturation,
+      w.violation_constraints);
+}
+
+// The human summary: the best trial, the rerun's summary and the per-joint envelope figures.
+std::string summary_text(const OptimizerResult& res, const Record& best_rec, const io::Scenario& again,
+                         const io::RunResult& run, const Score& w, bool reproduced) {
+  const Trial& best = res.trials[res.best];
+  std::string s = fmt::format("best trial {} of {} ({}, {:.1f} s wall): {}\n", best.id, res.trials.size(),
+                              to_string(res.stop), res.wall_s, design_text(best_rec.design));
+  s += app::human_summary(again, run);
+  for (std::size_t i = 0; i < w.joints.size(); ++i)
+    s += fmt::format("  joint {}: max |e| in envelope window {:.4e} rad, settling {}, peak |tau| {:.2f} / {:g} N m\n",
+                     i + 1, w.joints[i].metrics.max_abs_e_after,
+                     settle_text(w.joints[i].metrics.settling_time.value_or(
+                         std::numeric_limits<double>::infinity())),
+                     w.joints[i].metrics.peak_tau, again.tau_max(i));
+  if (!reproduced)
+    s += fmt::format("  note: the rerun scored f = {:.6g}, the trial f = {:.6g}\n", w.f,
+                     best_rec.result.worst.f);
+  return s;
+}
+
+io::Json free_json(const TuningSpec& spec) {
+  io::Json freej = io::Json::array();
+  for (const auto& p : spec.free)
+    freej.push_back({{"name", p.name},
+                     {"mode", enum_name(FreeParam::kModeNames, p.mode)},
+                     {"min", p.lo},
+                     {"max", p.hi},
+                     {"log", std::vector<bool>(p.log.begin(), p.log.end())},
+                     {"offset", p.offset}});
+  return freej;
+}
+
+io::Json plants_json(const Evaluator& ev) {
+  io::Json plants = io::Json::array();
+  for (const auto& p : ev.plants()) {
+    io::Json pj = {{"label", p.label}};
+    if (!p.params.empty()) {
+      pj["seed"] = p.seed;
+      for (const auto& [name, v] : p.params) pj["params"][name] = v;
+    }
+    plants.push_back(pj);
+  }
+  return plants;
+}
+
+io::Json trials_json(const OptimizerResult& res, const Records& records, std::uint64_t seed) {
+  io::Json trials = io::Json::array();
+  for (const auto& t : res.trials) {
+    const Record& r = records.by_id.at(t.id);
+    io::Json tj = {{"id", t.id}, {"stage", t.stage}, {"round", t.round}};
+    if (t.start >= 0) tj["start"] = t.start;
+    tj["seed"] = seed;
+    tj["u"] = t.u;
+    tj["params"] = design_json(r.design);
+    tj["f"] = t.f;
+    tj["violation"] = r.result.worst.violation;
+    tj["feasible"] = r.result.worst.feasible;
+    tj["worst_plant"] = r.result.worst_plant;
+    if (r.result.f_per_plant.size() > 1) tj["f_per_plant"] = r.result.f_per_plant;
+    tj["metrics"] = score_json(r.result.worst);
+    tj["wall_s"] = r.result.wall_s;
+    trials.push_back(tj);
+  }
+  return trials;
+}
+
 }  // namespace
 
 TuneOutcome tune(const io::Scenario& sc, const TuningSpec& spec, const TuneOptions& opt) {
@@ -55,63 +234,8 @@ TuneOutcome tune(const io::Scenario& sc, const TuningSpec& spec, const TuneOptio
   io::ensure_directory(opt.out_dir);
   const io::DirLock dir_lock(opt.out_dir);  // a second writer is refused while this one searches
 
-  std::mutex mu;
-  std::map<long, Record> records;
-  // Progress state (the optimiser serialises the callback).
-  double best_f = std::numeric_limits<double>::infinity(), best_violation = best_f, best_settle = best_f;
-  const auto t_start = std::chrono::steady_clock::now();
-  double last_print = -1e9;
-  const auto elapsed = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  };
-  const auto progress_line = [&](long done) {
-    const std::string evals = oo.max_evals > 0 ? fmt::format("{}/{}", done, oo.max_evals) : fmt::format("{}", done);
-    const std::string viol = std::isfinite(best_violation) ? fmt::format("{:.3e}", best_violation) : "-";
-    const double left = oo.budget_s > 0 ? oo.budget_s - elapsed() : std::nan("");
-    return fmt::format("tune: {} evals | best violation {} | best settling {} | {} elapsed{}", evals,
-                       viol, settle_text(best_settle), clock_text(elapsed()),
-                       oo.budget_s > 0 ? ", " + clock_text(std::max(0.0, left)) + " left" : "");
-  };
-
-  const Objective objective = [&](const std::vector<double>& u, long id) {
-    Record r{design_at(spec, u), {}};
-    r.result = ev.evaluate(r.design);
-    const double f = r.result.worst.f;
-    std::lock_guard<std::mutex> lock(mu);
-    records.emplace(id, std::move(r));
-    return f;
-  };
-  const TrialCallback on_trial = [&](const Trial& t, long done) {
-    const Score* s = nullptr;
-    {
-      std::lock_guard<std::mutex> lock(mu);
-      s = &records.at(t.id).result.worst;
-    }
-    if (t.f < best_f) {
-      best_f = t.f;
-      best_violation = s->status == "ok" ? s->violation : std::numeric_limits<double>::infinity();
-      best_settle = s->feasible ? s->settling_time : std::numeric_limits<double>::infinity();
-    }
-    if (!opt.progress) return;
-    const double now = elapsed();
-    if (opt.tty) {
-      if (now - last_print >= 0.2) {
-        *opt.progress << "\r\033[K" << progress_line(done) << std::flush;
-        last_print = now;
-      }
-    } else if (now - last_print >= 30.0) {
-      *opt.progress << progress_line(done) << "\n" << std::flush;
-      last_print = now;
-    }
-  };
-
-  const OptimizerResult res = minimise(spec.dim, baseline_point(spec), objective, oo, on_trial);
-  if (opt.progress) {
-    if (opt.tty) *opt.progress << "\r\033[K";
-    *opt.progress << progress_line(static_cast<long>(res.trials.size())) << " (" << to_string(res.stop)
-                  << ")\n";
-  }
-
+  Records records;
+  const OptimizerResult res = search(spec, ev, oo, opt, records);
   if (res.trials.empty())
     throw InputError(opt.out_dir, "no trial finished within the budget (--budget-s or tuning.optimizer.budget_s); "
                                   "give it more time");
@@ -119,19 +243,9 @@ TuneOutcome tune(const io::Scenario& sc, const TuningSpec& spec, const TuneOptio
   // unit: manifest.json is marked incomplete first and written last.
   io::begin_outputs(opt.out_dir);
   const Trial& best = res.trials[res.best];
-  const Record& best_rec = records.at(best.id);
+  const Record& best_rec = records.by_id.at(best.id);
   const std::string tuned_path = opt.out_dir + "/tuned.yaml";
-  {
-    YAML::Emitter em;
-    em << apply_design(sc.source, spec, best_rec.design);
-    const Score& bs = best_rec.result.worst;
-    std::string head = fmt::format(
-        "# Tuned by armctl tune from {} (seed {}, {} trials, best trial {}).\n"
-        "# Tuning verdict for this design: {}; violation {:.6g}.\n",
-        sc.file, oo.seed, res.trials.size(), best.id, bs.feasible ? "inside the envelope" : "outside the envelope",
-        bs.violation);
-    io::write_file_atomically(tuned_path, [&](std::ostream& out) { out << head << em.c_str() << "\n"; });
-  }
+  write_tuned_yaml(tuned_path, sc, spec, oo, res, best_rec);
 
   // Verification: reload tuned.yaml and rerun it from scratch on every plant.
   const io::Scenario again = io::load_scenario(tuned_path);
@@ -145,37 +259,9 @@ TuneOutcome tune(const io::Scenario& sc, const TuningSpec& spec, const TuneOptio
   out.wall_s = res.wall_s;
   out.stop = res.stop;
   out.feasible = check.worst.feasible;
-  const Score& w = check.worst;
-  const std::string plant_note =
-      ev.plants().size() > 1 ? fmt::format(" (worst of {} plants: {})", ev.plants().size(),
-                                           ev.plants()[check.worst_plant].label)
-                             : "";
-  if (w.feasible)
-    out.verdict = fmt::format("feasible: rerun of {} stays inside the envelope{}; settling {}, max |e|/bound {:.3g}",
-                              tuned_path, plant_note, settle_text(w.settling_time), w.max_error_ratio);
-  else if (w.status != "ok")
-    out.verdict = fmt::format("best infeasible: rerun of {} {}{}: {}", tuned_path, w.status, plant_note, w.message);
-  else
-    out.verdict = fmt::format(
-        "best infeasible: rerun of {} leaves the envelope{}; remaining violation {:.4g} "
-        "(envelope {:.4g} rad s, saturation {:.4g} s, constraints {:.4g})",
-        tuned_path, plant_note, w.violation, w.violation_envelope, w.violation_saturation,
-        w.violation_constraints);
+  out.verdict = verdict_text(ev, check, tuned_path);
+  out.summary = summary_text(res, best_rec, again, run, check.worst, reproduced);
 
-  out.summary = fmt::format("best trial {} of {} ({}, {:.1f} s wall): {}\n", best.id, res.trials.size(),
-                            to_string(res.stop), res.wall_s, design_text(best_rec.design));
-  out.summary += app::human_summary(again, run);
-  for (std::size_t i = 0; i < w.joints.size(); ++i)
-    out.summary += fmt::format("  joint {}: max |e| in envelope window {:.4e} rad, settling {}, peak |tau| {:.2f} / {:g} N m\n",
-                               i + 1, w.joints[i].metrics.max_abs_e_after,
-                               settle_text(w.joints[i].metrics.settling_time.value_or(
-                                   std::numeric_limits<double>::infinity())),
-                               w.joints[i].metrics.peak_tau, again.tau_max(i));
-  if (!reproduced)
-    out.summary += fmt::format("  note: the rerun scored f = {:.6g}, the trial f = {:.6g}\n", w.f,
-                               best_rec.result.worst.f);
-
-  // tune.json
   io::Json j = io::Json::object();
   j["tool"] = "armctl tune";
   j["version"] = kVersion;
@@ -189,43 +275,9 @@ TuneOutcome tune(const io::Scenario& sc, const TuningSpec& spec, const TuneOptio
   j["wall_s"] = res.wall_s;
   j["evaluations"] = res.trials.size();
   j["tuning"] = spec.resolved;
-  io::Json freej = io::Json::array();
-  for (const auto& p : spec.free)
-    freej.push_back({{"name", p.name},
-                     {"mode", enum_name(FreeParam::kModeNames, p.mode)},
-                     {"min", p.lo},
-                     {"max", p.hi},
-                     {"log", std::vector<bool>(p.log.begin(), p.log.end())},
-                     {"offset", p.offset}});
-  j["free"] = freej;
-  io::Json plants = io::Json::array();
-  for (const auto& p : ev.plants()) {
-    io::Json pj = {{"label", p.label}};
-    if (!p.params.empty()) {
-      pj["seed"] = p.seed;
-      for (const auto& [name, v] : p.params) pj["params"][name] = v;
-    }
-    plants.push_back(pj);
-  }
-  j["plants"] = plants;
-  io::Json trials = io::Json::array();
-  for (const auto& t : res.trials) {
-    const Record& r = records.at(t.id);
-    io::Json tj = {{"id", t.id}, {"stage", t.stage}, {"round", t.round}};
-    if (t.start >= 0) tj["start"] = t.start;
-    tj["seed"] = oo.seed;
-    tj["u"] = t.u;
-    tj["params"] = design_json(r.design);
-    tj["f"] = t.f;
-    tj["violation"] = r.result.worst.violation;
-    tj["feasible"] = r.result.worst.feasible;
-    tj["worst_plant"] = r.result.worst_plant;
-    if (r.result.f_per_plant.size() > 1) tj["f_per_plant"] = r.result.f_per_plant;
-    tj["metrics"] = score_json(r.result.worst);
-    tj["wall_s"] = r.result.wall_s;
-    trials.push_back(tj);
-  }
-  j["trials"] = trials;
+  j["free"] = free_json(spec);
+  j["plants"] = plants_json(ev);
+  j["trials"] = trials_json(res, records, oo.seed);
   j["best"] = {{"id", best.id}, {"params", design_json(best_rec.design)}, {"f", best.f}};
   j["verification"] = {{"scenario", tuned_path},
                        {"reproduced_trial", reproduced},

@@ -462,6 +462,21 @@ void run_sampled(const Plant& plant, const control::Controller& c,
   st.rhs_evals = pd->rhs_evals;
 }
 
+// Runs `run` into `log`, timing it into st.wall_s; a divergence ends the log with its status and
+// message (the rows up to it are kept).
+template <class Run>
+void timed_run(Log& log, RunStats& st, Run run) {
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    run();
+  } catch (const Diverged& d) {
+    log.status = Status::diverged;
+    log.t_failure = d.t;
+    log.message = fmt::format("diverged at t = {:.6g} s: {}", d.t, d.why);
+  }
+  st.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 // The log's channels: the controller's, then the plant's external torque when there is a plant.
 std::vector<control::Channel> log_channels(const Plant& plant, const control::Controller& c) {
   auto channels = c.channels();
@@ -475,16 +490,8 @@ Log run_logged(const Plant& plant, const control::Controller& c, const trajector
   RunStats local;
   RunStats& st = stats ? *stats : local;
   st = {};
-  const auto start = std::chrono::steady_clock::now();
   Log log(plant.dof(), log_channels(plant, c));
-  try {
-    run_sampled(plant, c, desired, x0, o, so, log, st);
-  } catch (const Diverged& d) {
-    log.status = Status::diverged;
-    log.t_failure = d.t;
-    log.message = fmt::format("diverged at t = {:.6g} s: {}", d.t, d.why);
-  }
-  st.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  timed_run(log, st, [&] { run_sampled(plant, c, desired, x0, o, so, log, st); });
   return log;
 }
 
@@ -503,16 +510,8 @@ Log simulate(const model::Manipulator& plant, const control::Controller& control
   RunStats local;
   RunStats& st = stats ? *stats : local;
   st = {};
-  const auto start = std::chrono::steady_clock::now();
   Log log(plant.dof(), controller.channels());
-  try {
-    run_continuous(plant, controller, desired, x0, options, log, st);
-  } catch (const Diverged& d) {
-    log.status = Status::diverged;
-    log.t_failure = d.t;
-    log.message = fmt::format("diverged at t = {:.6g} s: {}", d.t, d.why);
-  }
-  st.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  timed_run(log, st, [&] { run_continuous(plant, controller, desired, x0, options, log, st); });
   return log;
 }
 

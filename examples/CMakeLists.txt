@@ -22,7 +22,14 @@ target_link_libraries(c_controller PRIVATE armctl::armctl m)
 target_compile_definitions(c_controller PRIVATE ARMCTL_EXAMPLE_SCENARIOS="${armctl_SCENARIOS_DIR}")
 set_target_properties(c_controller PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
 
+# A URDF arm (the Franka Panda) from C++ without a scenario file: model, regressor check, and
+# the paper's controller against a plant with a payload the model does not know.
+add_executable(urdf_arm urdf_arm.cpp)
+target_link_libraries(urdf_arm PRIVATE armctl::armctl)
+target_compile_definitions(urdf_arm PRIVATE ARMCTL_EXAMPLE_MODELS="${armctl_MODELS_DIR}")
+
 enable_testing()
 add_test(NAME simulate_paper COMMAND simulate_paper)
 add_test(NAME rt_loop COMMAND rt_loop)
 add_test(NAME c_controller COMMAND c_controller)
+add_test(NAME urdf_arm COMMAND urdf_arm)

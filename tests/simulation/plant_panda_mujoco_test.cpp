@@ -20,6 +20,7 @@
 #include <string>
 
 #include "armctl/app/run.hpp"
+#include "armctl/model/payload.hpp"
 #include "armctl/simulation/plant.hpp"
 #include "armctl/simulation/plant_mujoco.hpp"
 #include "scenario_fixture.hpp"
@@ -46,38 +47,46 @@ std::string heavier_link4() {
 }
 
 struct OpenLoop {
-  double q = 0, qdot = 0, travel = 0;  // max |dq|, max |dqdot|, max |q - q0| of our plant
+  double q = 0, qdot = 0, travel = 0;  // max |dq|, max |dqdot|, max |q - q0| of plant b
 };
 
-// The same torque profile on MuJoCo (`file`) and on our plant, 0.5 s at 1 kHz, RK4 at 0.1 ms with the
-// torque held over each period: gravity at q0 (so the arm does not simply fall) plus a sine per
-// joint of M_ii(q0) times 2 rad/s^2, so every joint, heavy or light, moves. The arm drifts away
-// from q0, where the held gravity torque no longer balances it, and falls ever faster: 0.43 rad
-// after 0.5 s, 2.4 rad after 0.7 s, when the two runs part chaotically; so the horizon is 0.5 s.
-OpenLoop open_loop(const std::string& file) {
-  const auto sc = io::load_scenario(fixture::scenario_path("panda-paper-tuned.yaml"));
-  const simulation::MujocoPlant mj(file, sc.robot->joint_names(), 1e-4, 10, {}, "test");
-  const simulation::ArmctlPlant ours(sc.robot, 10);
-  auto a = mj.make_data(), b = ours.make_data();
+io::Scenario panda() { return io::load_scenario(fixture::scenario_path("panda-paper-tuned.yaml")); }
+
+// The same torque profile on plants a and b, 0.5 s at 1 kHz, both RK4 at 0.1 ms with the torque
+// held over each period: gravity at q0 (so the arm does not simply fall) plus a sine per joint of
+// M_ii(q0) times 2 rad/s^2, so every joint, heavy or light, moves. The arm drifts away from q0,
+// where the held gravity torque no longer balances it, and falls ever faster: 0.43 rad after
+// 0.5 s, 2.4 rad after 0.7 s, when the two runs part chaotically; so the horizon is 0.5 s.
+OpenLoop open_loop(const simulation::Plant& pa, const simulation::Plant& pb) {
+  const auto sc = panda();
+  auto a = pa.make_data(), b = pb.make_data();
   const Vec q0 = sc.initial.q, v0 = Vec::Zero(7);
   auto arm_data = sc.robot->make_data();
   Vec g0(7), tau(7);
   Mat M0(7, 7);
   sc.robot->G(q0, *arm_data, g0);
   sc.robot->M(q0, *arm_data, M0);
-  mj.reset(0, q0, v0, *a);
-  ours.reset(0, q0, v0, *b);
+  pa.reset(0, q0, v0, *a);
+  pb.reset(0, q0, v0, *b);
   OpenLoop r;
   for (int k = 0; k < 500; ++k) {
     const double t = k * 1e-3;
     for (int i = 0; i < 7; ++i) tau(i) = g0(i) + 2.0 * M0(i, i) * std::sin((2.0 + 0.7 * i) * t + i);
-    if (!mj.step(t, 1e-3, tau, *a).empty() || !ours.step(t, 1e-3, tau, *b).empty())
+    if (!pa.step(t, 1e-3, tau, *a).empty() || !pb.step(t, 1e-3, tau, *b).empty())
       throw std::runtime_error("a plant failed");
     r.q = std::max(r.q, (a->q - b->q).cwiseAbs().maxCoeff());
     r.qdot = std::max(r.qdot, (a->qdot - b->qdot).cwiseAbs().maxCoeff());
     r.travel = std::max(r.travel, (b->q - q0).cwiseAbs().maxCoeff());
   }
   return r;
+}
+
+// MuJoCo on `file` against our plant on the Panda, with the same effects.
+OpenLoop open_loop(const std::string& file, const simulation::PlantEffects& fx = {}) {
+  const auto sc = panda();
+  const simulation::MujocoPlant mj(file, sc.robot->joint_names(), 1e-4, 10, fx, "test");
+  const simulation::ArmctlPlant ours(sc.robot, 10, fx);
+  return open_loop(mj, ours);
 }
 
 // Catches a frame, sign or unit error between the engines (an axis, an rpy convention, an inertia
@@ -175,6 +184,87 @@ TEST(MujocoPanda, ImportedModelHasNoContactsNoFrictionAndTheRunStaysInsideTheLim
   mj_deleteModel(m);
   std::cout << "Panda on MuJoCo, 20 s: closest approach to a joint limit " << margin << " rad\n";
   EXPECT_GT(margin, 0.0);
+}
+
+// plant.friction on the MuJoCo plant (passive force through mjcb_passive at every RK4 stage's
+// qvel) against the same law in our plant (at every RK4 stage of odeint's runge_kutta4). Catches
+// friction missing, with the wrong sign, on the wrong joint, evaluated at a stale velocity, or
+// leaking into a plant without friction. Tolerance as the open loop above (the same ~1e-6
+// relative dynamics difference); friction itself moves the arm by ~1e-2 rad (asserted), and a
+// 10 % different viscous coefficient on the MuJoCo side is seen (asserted).
+TEST(MujocoPanda, FrictionAgreesWithArmctl) {
+  simulation::PlantEffects fx;
+  fx.friction.viscous = Vec::Constant(7, 2.0);
+  fx.friction.coulomb = Vec::Constant(7, 0.5);
+  fx.friction.coulomb_velocity = 0.05;
+  const OpenLoop r = open_loop(kUrdf, fx);
+  std::cout << "Panda open loop with friction, MuJoCo vs armctl plant: max |dq| = " << r.q
+            << " rad, max |dqdot| = " << r.qdot << " rad/s\n";
+  EXPECT_LT(r.q, 1e-6);
+  EXPECT_LT(r.qdot, 1e-5);
+  const auto sc = panda();
+  const simulation::MujocoPlant with(kUrdf, sc.robot->joint_names(), 1e-4, 10, fx, "test");
+  const simulation::MujocoPlant without(kUrdf, sc.robot->joint_names(), 1e-4, 10, {}, "test");
+  const double effect = open_loop(with, without).q;
+  simulation::PlantEffects other = fx;
+  other.friction.viscous(3) *= 1.1;
+  const simulation::MujocoPlant off(kUrdf, sc.robot->joint_names(), 1e-4, 10, other, "test");
+  const simulation::ArmctlPlant ours(sc.robot, 10, fx);
+  const double wrong = open_loop(off, ours).q;
+  std::cout << "  friction's own effect " << effect << " rad; joint 4 viscous 10 % off: " << wrong << " rad\n";
+  EXPECT_GT(effect, 1e-3);
+  EXPECT_GT(wrong, 1e-5);
+}
+
+// A payload off the axis of link 7 (mass, com and inertia in link 7's URDF frame).
+model::Payload tool() {
+  model::Payload p;
+  p.mass = 1.5;
+  p.com = Eigen::Vector3d(0.03, -0.02, 0.12);
+  p.inertia = Eigen::Vector3d(0.004, 0.003, 0.002).asDiagonal();
+  return p;
+}
+
+// panda.urdf with the tool as its own link fixed to link 7 (MuJoCo fuses it into link 7 with its
+// own code): the model file with the payload merged, written independently of merge_payload().
+std::string panda_with_tool() {
+  std::string x = test::slurp(kUrdf);
+  const std::string link =
+      "  <link name=\"tool\">\n    <inertial>\n      <origin xyz=\"0.03 -0.02 0.12\" rpy=\"0 0 0\"/>\n"
+      "      <mass value=\"1.5\"/>\n      <inertia ixx=\"0.004\" ixy=\"0\" ixz=\"0\" iyy=\"0.003\" "
+      "iyz=\"0\" izz=\"0.002\"/>\n    </inertial>\n  </link>\n  <joint name=\"tool_joint\" "
+      "type=\"fixed\">\n    <parent link=\"panda_link7\"/>\n    <child link=\"tool\"/>\n  </joint>\n";
+  x.insert(x.rfind("</robot>"), link);
+  const fs::path dir = test::scratch_dir("panda-tool");
+  fs::create_directories(dir);
+  std::ofstream(dir / "panda.urdf") << x;
+  return (dir / "panda.urdf").string();
+}
+
+// plant.payload on the MuJoCo plant. At t = 0 it must equal MuJoCo on the URDF with the tool as a
+// fixed link (catches a wrong parallel-axis shift, com or inertia in the wrong frame, a reflected
+// principal frame, body_subtreemass left stale, the wrong body): both are MuJoCo, differing only in
+// how the merged inertia was formed, so the difference is the principal-axis round-trip (the
+// 1e-6 relative of the file header) times the sensitivity: 1e-6 rad. Attached at 0.25 s it must
+// equal our plant switching to robot.with_payload() at 0.25 s (catches the switch at the wrong
+// time, or the two engines reading the payload's frame differently), to the open-loop tolerance.
+TEST(MujocoPanda, PayloadEqualsTheMergedModelFileAndOurPlant) {
+  const auto sc = panda();
+  const auto names = sc.robot->joint_names();
+  const simulation::MujocoPlant carried(kUrdf, names, 1e-4, 10, {}, "test", tool(), 0.0);
+  const simulation::MujocoPlant merged(panda_with_tool(), names, 1e-4, 10, {}, "test");
+  const simulation::MujocoPlant bare(kUrdf, names, 1e-4, 10, {}, "test");
+  const OpenLoop file = open_loop(carried, merged);
+  const double effect = open_loop(carried, bare).q;
+  const simulation::MujocoPlant later(kUrdf, names, 1e-4, 10, {}, "test", tool(), 0.25);
+  const simulation::ArmctlPlant ours(sc.robot, 10, {}, sc.robot->with_payload(tool()), 0.25);
+  const OpenLoop engines = open_loop(later, ours);
+  std::cout << "Panda payload: MuJoCo plant vs merged file max |dq| = " << file.q
+            << " rad; attached at 0.25 s, MuJoCo vs armctl plant " << engines.q
+            << " rad; the payload's own effect " << effect << " rad\n";
+  EXPECT_LT(file.q, 1e-6);
+  EXPECT_LT(engines.q, 1e-6);
+  EXPECT_GT(effect, 1e-3);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -96,15 +97,13 @@ std::shared_ptr<const simulation::Plant> read_plant(YamlReader& r, Scenario& sc)
   else r.skip("torque_rate_max");
   if (auto f = r.optional_child("friction")) fx.friction = read_friction(*f, n);
   if (auto d = r.optional_child("disturbance")) fx.disturbance = read_disturbance(*d, n);
-  std::shared_ptr<const model::Manipulator> loaded;
+  std::shared_ptr<const model::Manipulator> loaded;  // also checks the payload against the robot
+  std::optional<model::Payload> payload;
   double t_attach = 0.0;
   if (auto p = r.optional_child("payload")) {
-    const model::Payload payload = read_payload(*p, n, t_attach);
-    if (engine == "mujoco")
-      p->fail("", "engine mujoco: put the payload's body in the model file (a payload switched on "
-                  "mid-run is available with engine armctl)");
+    payload = read_payload(*p, n, t_attach);
     try {
-      loaded = sc.robot->with_payload(payload);
+      loaded = sc.robot->with_payload(*payload);
     } catch (const InputError& e) {
       p->fail("", e.what());
     }
@@ -120,11 +119,9 @@ std::shared_ptr<const simulation::Plant> read_plant(YamlReader& r, Scenario& sc)
   sc.resolved["plant"]["model"] = file;
   const int substeps = read_substeps(r, sc, 10);
   r.finish();
-  if (fx.friction.viscous.size() || fx.friction.coulomb.size())
-    r.fail("friction", "engine mujoco: friction is the model file's own (joint damping, frictionloss)");
   return std::make_shared<simulation::MujocoPlant>(file, sc.robot->joint_names(),
                                                    1.0 / sc.simulation.rate_hz / substeps, substeps, fx,
-                                                   r.where("model"));
+                                                   r.where("model"), payload, t_attach);
 }
 
 }  // namespace armctl::io

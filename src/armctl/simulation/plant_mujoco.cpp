@@ -5,6 +5,9 @@
 #include <filesystem>
 #include <mutex>
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -25,11 +28,65 @@ void install_warning_hook() {
 
 struct MujocoData final : PlantData {
   mjData* d = nullptr;
-  const mjModel* m = nullptr;
-  Vec dist;
+  const mjModel* m = nullptr;       // the nominal model
+  const mjModel* loaded = nullptr;  // with the payload merged (null: no payload)
+  Vec dist, qvel, friction;         // friction: scratch of the passive callback
   int warnings_seen = 0;
   ~MujocoData() override { mj_deleteData(d); }
 };
+
+// Unmodelled friction enters through MuJoCo's one global passive-force hook, which mj_step calls
+// at every RK4 stage with that stage's qvel. The hook reads what the plant stepping on this thread
+// put here (null outside MujocoPlant::step, so other MuJoCo users see no friction).
+struct FrictionContext {
+  const Friction* friction = nullptr;
+  const std::vector<int>* dof_adr = nullptr;
+  MujocoData* data = nullptr;
+  double t = 0.0;  // the substep's start, as ArmctlPlant evaluates it
+};
+thread_local FrictionContext friction_context;
+void add_friction(const mjModel*, mjData* d) {
+  const FrictionContext& c = friction_context;
+  if (!c.friction || c.data->d != d) return;
+  const auto& adr = *c.dof_adr;
+  const int n = static_cast<int>(adr.size());
+  for (int i = 0; i < n; ++i) c.data->qvel(i) = d->qvel[adr[i]];
+  c.data->friction.setZero();
+  c.friction->evaluate(c.t, c.data->qvel, c.data->friction);
+  for (int i = 0; i < n; ++i) d->qfrc_passive[adr[i]] += c.data->friction(i);
+}
+void install_passive_hook() {
+  static std::once_flag once;
+  std::call_once(once, [] { mjcb_passive = add_friction; });
+}
+
+// Merges a rigid payload (mass, com and inertia about its com in the body frame) into body b's
+// mass, com (body_ipos) and principal inertia (body_inertia, body_iquat), then lets MuJoCo
+// recompute the constants that depend on them (body_subtreemass and the rest: mj_setConst, on a
+// scratch mjData since it overwrites the state).
+void merge_payload(mjModel* m, int b, const model::Payload& p) {
+  const double m0 = m->body_mass[b], mass = m0 + p.mass;
+  const Eigen::Vector3d c0(m->body_ipos + 3 * b), c = (m0 * c0 + p.mass * p.com) / mass;
+  const mjtNum* q = m->body_iquat + 4 * b;
+  const Eigen::Matrix3d R0 = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
+  const Eigen::Vector3d d0(m->body_inertia + 3 * b);
+  auto shift = [](double mass, const Eigen::Vector3d& r) {  // parallel axis: m (|r|^2 1 - r r^T)
+    return Eigen::Matrix3d(mass * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose()));
+  };
+  const Eigen::Matrix3d I = R0 * d0.asDiagonal() * R0.transpose() + shift(m0, c0 - c) + p.inertia +
+                            shift(p.mass, p.com - c);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
+  Eigen::Matrix3d R = eig.eigenvectors();
+  if (R.determinant() < 0) R.col(2) = -R.col(2);  // a rotation, not a reflection
+  const Eigen::Quaterniond qn(R);
+  m->body_mass[b] = mass;
+  for (int k = 0; k < 3; ++k) m->body_ipos[3 * b + k] = c(k), m->body_inertia[3 * b + k] = eig.eigenvalues()(k);
+  m->body_iquat[4 * b] = qn.w(), m->body_iquat[4 * b + 1] = qn.x();
+  m->body_iquat[4 * b + 2] = qn.y(), m->body_iquat[4 * b + 3] = qn.z();
+  mjData* scratch = mj_makeData(m);
+  mj_setConst(m, scratch);
+  mj_deleteData(scratch);
+}
 
 int warning_count(const mjData* d) {
   int total = 0;
@@ -42,19 +99,29 @@ int warning_count(const mjData* d) {
 void MujocoPlant::ModelDeleter::operator()(mjModel_* m) const { mj_deleteModel(m); }
 
 MujocoPlant::MujocoPlant(const std::string& file, const std::vector<std::string>& joint_names,
-                         double timestep, int substeps, PlantEffects effects, const std::string& where)
-    : Plant(std::move(effects)), names_(joint_names), substeps_(substeps) {
+                         double timestep, int substeps, PlantEffects effects, const std::string& where,
+                         std::optional<model::Payload> payload, double t_attach)
+    : Plant(std::move(effects)), t_attach_(t_attach), names_(joint_names), substeps_(substeps) {
   install_warning_hook();
+  install_passive_hook();
   if (!std::filesystem::is_regular_file(file))
     throw InputError(where, fmt::format("model file '{}' not found", file));
-  if (!effects_.friction.empty())
-    throw InputError(where, "engine mujoco: friction is the model file's own (joint damping, "
-                            "frictionloss); remove plant.friction");
   char error[1000] = "";
   model_.reset(mj_loadXML(file.c_str(), nullptr, error, sizeof(error)));
   if (!model_)
     throw InputError(where, fmt::format("MuJoCo cannot load '{}': {}", file, error));
-  mjModel* m = model_.get();
+  check_joints(file, where);
+  model_->opt.timestep = timestep;
+  model_->opt.integrator = mjINT_RK4;
+  if (payload) {
+    const int link = payload->link < 0 ? dof() - 1 : payload->link;
+    loaded_.reset(mj_copyModel(nullptr, model_.get()));
+    merge_payload(loaded_.get(), loaded_->jnt_bodyid[link], *payload);
+  }
+}
+
+void MujocoPlant::check_joints(const std::string& file, const std::string& where) {
+  const mjModel* m = model_.get();
   const int n = dof();
   if (m->njnt != n || m->nv != n)
     throw InputError(where, fmt::format("'{}' has {} joints ({} dof); the robot has {} joints ({})",
@@ -72,8 +139,6 @@ MujocoPlant::MujocoPlant(const std::string& file, const std::vector<std::string>
     qpos_adr_.push_back(m->jnt_qposadr[i]);
     dof_adr_.push_back(m->jnt_dofadr[i]);
   }
-  m->opt.timestep = timestep;
-  m->opt.integrator = mjINT_RK4;
 }
 
 MujocoPlant::~MujocoPlant() = default;
@@ -81,8 +146,9 @@ MujocoPlant::~MujocoPlant() = default;
 std::unique_ptr<PlantData> MujocoPlant::make_data() const {
   auto d = std::make_unique<MujocoData>();
   d->m = model_.get();
+  d->loaded = loaded_.get();
   d->d = mj_makeData(d->m);
-  d->q = d->qdot = d->tau_ext = d->dist = Vec::Zero(dof());
+  d->q = d->qdot = d->tau_ext = d->dist = d->qvel = d->friction = Vec::Zero(dof());
   return d;
 }
 
@@ -99,25 +165,31 @@ void MujocoPlant::reset(double t0, const Vec& q, const Vec& qdot, PlantData& bas
   d.q = q;
   d.qdot = qdot;
   effects_.disturbance.evaluate(t0, d.tau_ext);
+  effects_.friction.evaluate(t0, d.qdot, d.tau_ext);
 }
 
 std::string MujocoPlant::step(double t, double h, const Vec& tau, PlantData& base) const {
   auto& d = static_cast<MujocoData&>(base);
   const int n = dof();
   const double dt = h / substeps_;
+  const bool friction = !effects_.friction.empty();
   for (int j = 0; j < substeps_; ++j) {
-    effects_.disturbance.evaluate(t + j * dt, d.dist);
+    const double ts = t + j * dt;
+    effects_.disturbance.evaluate(ts, d.dist);
     for (int i = 0; i < n; ++i) d.d->qfrc_applied[dof_adr_[i]] = tau(i) + d.dist(i);
-    mj_step(d.m, d.d);
+    if (friction) friction_context = {&effects_.friction, &dof_adr_, &d, ts};
+    mj_step(d.loaded && ts >= t_attach_ ? d.loaded : d.m, d.d);
+    friction_context = {};
     d.rhs_evals += 4;  // RK4: four evaluations of the dynamics per step
     if (warning_count(d.d) != d.warnings_seen)
       return "MuJoCo: " + (last_warning.empty() ? std::string("warning") : last_warning);
   }
   for (int i = 0; i < n; ++i) {
     d.q(i) = d.d->qpos[qpos_adr_[i]];
-    d.qdot(i) = d.d->qvel[dof_adr_[i]];
+    d.qdot(i) = d.d->qvel[dof_adr_[i]];  // MuJoCo's own joint velocity (the log's qdot)
   }
   effects_.disturbance.evaluate(t + h, d.tau_ext);
+  effects_.friction.evaluate(t + h, d.qdot, d.tau_ext);
   return {};
 }
 

@@ -2,12 +2,17 @@
 /// @file
 /// MuJoCo 2.2 as the plant: any model MuJoCo loads (MJCF, or URDF through its URDF reader).
 /// The mjModel is what the plant is (loaded once, integrator set to RK4 at the plant's timestep,
-/// then never changed); an mjData per run is what it holds. Torque enters as qfrc_applied (motor
-/// torque plus the disturbance, held over each substep); the controller reads qpos only.
+/// then never changed; with a payload, a second mjModel with the payload merged into its link);
+/// an mjData per run is what it holds. Torque enters as qfrc_applied (motor torque plus the
+/// disturbance, held over each substep); the unmodelled friction enters as passive force through
+/// mjcb_passive, evaluated at every RK4 stage's qvel (the law of ArmctlPlant); the controller reads
+/// qpos only; PlantData::qdot is MuJoCo's qvel.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "armctl/model/payload.hpp"
 #include "armctl/simulation/plant.hpp"
 
 struct mjModel_;
@@ -19,10 +24,13 @@ class MujocoPlant final : public Plant {
   /// Loads `file`, checks that its joints are one-dof joints named `joint_names` in this order,
   /// and sets RK4 at `timestep`, `substeps` steps per control period. Throws InputError with
   /// `where` (the scenario file and key) on a missing file, a model that does not compile, or a
-  /// joint mismatch; the effects may not contain friction (the model file holds the plant's own
-  /// damping and frictionloss).
+  /// joint mismatch. `payload` (com and inertia in the frame of the body of joint `link`, which
+  /// for a URDF is the URDF link's frame) is merged into that body from the first substep
+  /// starting at or after `t_attach` on. Friction in `effects` is added to the model file's own
+  /// (joint damping, frictionloss).
   MujocoPlant(const std::string& file, const std::vector<std::string>& joint_names, double timestep,
-              int substeps, PlantEffects effects, const std::string& where);
+              int substeps, PlantEffects effects, const std::string& where,
+              std::optional<model::Payload> payload = std::nullopt, double t_attach = 0.0);
   ~MujocoPlant() override;
   std::string engine() const override { return "mujoco"; }
   int dof() const override { return static_cast<int>(names_.size()); }
@@ -36,7 +44,9 @@ class MujocoPlant final : public Plant {
   struct ModelDeleter {
     void operator()(mjModel_* m) const;
   };
-  std::unique_ptr<mjModel_, ModelDeleter> model_;
+  void check_joints(const std::string& file, const std::string& where);
+  std::unique_ptr<mjModel_, ModelDeleter> model_, loaded_;
+  double t_attach_ = 0.0;
   std::vector<std::string> names_;
   std::vector<int> qpos_adr_, dof_adr_;
   int substeps_;

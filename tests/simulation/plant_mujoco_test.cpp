@@ -76,6 +76,34 @@ TEST(MujocoPlant, ClosedLoopAgreesWithArmctl) {
   std::cout << "closed loop, MuJoCo vs armctl plant: max |dq| = " << worst << " rad\n";
 }
 
+// plant.payload and plant.friction read for engine mujoco (the mismatch scenarios, 20 s, payload
+// or friction from t = 8 s) against the same scenarios on our plant at the same 0.1 ms step.
+// Catches the reader dropping or refusing either for MuJoCo, and the 2-link MJCF's body frame
+// differing from two_link_planar's link frame (com along x, Iyy in plane). The closed loop is
+// stable and both plants evaluate the same numbers up to round-off (the 2-link MJCF's inertia is
+// diagonal, so no principal-axis round trip): 1e-8 rad as above (measured: 2.6e-14 rad), while the
+// payload or friction itself moves q by 1e-4 rad or more (asserted).
+TEST(MujocoPlant, PayloadAndFrictionScenariosAgreeWithArmctl) {
+  for (const char* name : {"mismatch-payload.yaml", "mismatch-friction.yaml"}) {
+    const auto mj = io::load_scenario(fixture::scenario_path(name),
+                                      {"plant.engine=mujoco", "plant.model=../models/two_link_planar.xml"});
+    const auto ours = io::load_scenario(fixture::scenario_path(name), {"plant.timestep=0.0001"});
+    const auto nominal = io::load_scenario(fixture::scenario_path("paper-tuned-mujoco.yaml"));
+    const auto a = app::run_scenario(mj), b = app::run_scenario(ours), c = app::run_scenario(nominal);
+    ASSERT_EQ(a.log.status, simulation::Status::ok) << a.log.message;
+    ASSERT_EQ(a.log.rows(), b.log.rows());
+    double worst = 0, effect = 0;
+    for (std::size_t r = 0; r < a.log.rows(); ++r)
+      for (int i = 0; i < 2; ++i) {
+        worst = std::max(worst, std::abs(a.log.at(r, a.log.col_q(i)) - b.log.at(r, b.log.col_q(i))));
+        effect = std::max(effect, std::abs(a.log.at(r, a.log.col_q(i)) - c.log.at(r, c.log.col_q(i))));
+      }
+    std::cout << name << " on MuJoCo vs armctl plant: max |dq| = " << worst << " rad; the effect " << effect << " rad\n";
+    EXPECT_LT(worst, 1e-8) << name;
+    EXPECT_GT(effect, 1e-4) << name;
+  }
+}
+
 // A scenario file next to a model file, run through the CLI; returns the CLI's result.
 struct BadRun {
   test::CliResult result;

@@ -1,6 +1,7 @@
 // A 20 s run at 1 kHz, 10 plant substeps per control period, with MuJoCo 2.2 as the plant against
-// our own dynamics (the same design, paper-tuned-sampled.yaml, the paper's 2-link arm). Report
-// the medians and their ratio: --benchmark_repetitions=5 --benchmark_report_aggregates_only=true.
+// our own dynamics: the same design on the paper's 2-link arm (paper-tuned-sampled.yaml) and on the
+// Franka Panda (panda-paper-tuned.yaml). Report the medians and their ratio:
+// --benchmark_repetitions=5 --benchmark_report_aggregates_only=true.
 #include <benchmark/benchmark.h>
 
 #include "armctl/app/run.hpp"
@@ -24,5 +25,13 @@ void run(benchmark::State& state, const char* file, std::vector<std::string> set
 BENCHMARK_CAPTURE(run, two_link_mujoco_plant_10_substeps, "paper-tuned-mujoco.yaml", {})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(run, two_link_armctl_plant_10_substeps, "paper-tuned-sampled.yaml",
+                  {"simulation.substeps=10"})
+    ->Unit(benchmark::kMillisecond);
+
+// The Franka Panda (7 joints): panda-paper-tuned-mujoco.yaml (panda.urdf through MuJoCo's URDF
+// importer) against panda-paper-tuned.yaml on our dynamics at the same 10 substeps.
+BENCHMARK_CAPTURE(run, panda_mujoco_plant_10_substeps, "panda-paper-tuned-mujoco.yaml", {})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(run, panda_armctl_plant_10_substeps, "panda-paper-tuned.yaml",
                   {"simulation.substeps=10"})
     ->Unit(benchmark::kMillisecond);

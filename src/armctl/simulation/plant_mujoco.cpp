@@ -70,8 +70,8 @@ void merge_payload(mjModel* m, int b, const model::Payload& p) {
   const mjtNum* q = m->body_iquat + 4 * b;
   const Eigen::Matrix3d R0 = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
   const Eigen::Vector3d d0(m->body_inertia + 3 * b);
-  auto shift = [](double mass, const Eigen::Vector3d& r) {  // parallel axis: m (|r|^2 1 - r r^T)
-    return Eigen::Matrix3d(mass * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose()));
+  auto shift = [](double mk, const Eigen::Vector3d& r) {  // parallel axis: m (|r|^2 1 - r r^T)
+    return Eigen::Matrix3d(mk * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose()));
   };
   const Eigen::Matrix3d I = R0 * d0.asDiagonal() * R0.transpose() + shift(m0, c0 - c) + p.inertia +
                             shift(p.mass, p.com - c);

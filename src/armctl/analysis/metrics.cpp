@@ -102,6 +102,18 @@ Json to_json(const JointMetrics& j) {
           {"saturated_fraction", j.saturated_fraction}};
 }
 
+JointMetrics joint_metrics_from_json(const Json& j) {
+  JointMetrics m;
+  m.max_abs_e_after = json_number(j, "max_abs_e_after");
+  const double ts = json_number(j, "settling_time", INFINITY);
+  if (std::isfinite(ts)) m.settling_time = ts;
+  m.rms_e_after = json_number(j, "rms_e_after");
+  m.peak_tau = json_number(j, "peak_tau");
+  m.peak_tau_cmd = json_number(j, "peak_tau_cmd");
+  m.saturated_fraction = json_number(j, "saturated_fraction");
+  return m;
+}
+
 Json to_json(const Metrics& m, const std::vector<std::string>& names) {
   Json j = Json::object();
   Json joints = Json::array();

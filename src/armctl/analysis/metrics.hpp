@@ -52,6 +52,8 @@ Metrics compute_metrics(const simulation::Log& log, const MetricsOptions& option
 // JSON: {max_abs_e_after, settling_time (null: never), rms_e_after, peak_tau, peak_tau_cmd,
 // saturated_fraction}.
 Json to_json(const JointMetrics& j);
+// Its inverse (a tune journal read back); std::invalid_argument naming a missing or mistyped key.
+JointMetrics joint_metrics_from_json(const Json& j);
 // {joints, within_band_after, settled_before, t_end, theta_hat_final, theta_names, param_error};
 // theta_names only when `param_names` matches theta_hat_final in size.
 Json to_json(const Metrics& m, const std::vector<std::string>& param_names = {});

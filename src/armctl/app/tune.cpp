@@ -38,6 +38,7 @@ std::string command_line(const TuneRequest& a, const std::string& out_dir) {
   if (a.seed >= 0) c += " --seed " + std::to_string(a.seed);
   if (a.robust >= 0) c += " --robust " + std::to_string(a.robust);
   for (const auto& s : a.overrides) c += " --set " + s;
+  if (a.resume) c += " --resume";
   return c;
 }
 
@@ -53,6 +54,7 @@ TuneFileOutcome tune_file(const TuneRequest& a) {
   opt.progress = a.progress;
   opt.tty = a.tty;
   opt.interrupt = a.interrupt;
+  opt.resume = a.resume;
   return {tuning::tune(sc, spec, opt), opt.out_dir};
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // `armctl tune`: read a scenario with a tuning section, apply the command line's budget, seed,
 // threads and robustness to the spec, and tune (tuning/tuner.hpp): OUT/tuned.yaml, OUT/tune.json,
-// OUT/verify/.
+// OUT/verify/, and the journal OUT/trials.jsonl as trials finish (--resume continues from it).
 #include <atomic>
 #include <ostream>
 #include <string>
@@ -22,6 +22,7 @@ struct TuneRequest {
   std::ostream* progress = nullptr;     // progress lines; null: silent
   bool tty = false;                     // redraw one progress line
   const std::atomic<bool>* interrupt = nullptr;  // set: finish running trials, write the best
+  bool resume = false;                  // continue the search journaled in out_dir/trials.jsonl
 };
 
 struct TuneFileOutcome {

@@ -1,5 +1,5 @@
 // armctl tune SCENARIO.yaml --out DIR [--budget-s S] [--evals N] [--seed K] [--threads T]
-//                            [--robust N] [--set key.path=value ...]
+//                            [--robust N] [--set key.path=value ...] [--resume]
 #include <unistd.h>
 
 #include <atomic>
@@ -27,7 +27,7 @@ struct TuneArgs {
   double budget_s = -1;
   long evals = -1, seed = -1;
   int threads = 0, robust = -1;
-  bool quiet = false;
+  bool quiet = false, resume = false;
 };
 
 Registration reg{"tune", "Tune controller parameters to meet an error envelope; writes tuned.yaml and tune.json",
@@ -47,13 +47,18 @@ Registration reg{"tune", "Tune controller parameters to meet an error envelope; 
       ->check(CLI::NonNegativeNumber);
   add_set_option(sub, a->set, "tuning.envelope.points=[[5,0.002]]");
   sub.add_flag("--quiet", a->quiet, "no progress line");
+  sub.add_flag("--resume", a->resume,
+               "continue the search journaled in OUT/trials.jsonl (same scenario, --set and --seed; "
+               "a larger --evals or --budget-s extends it)");
   set_examples(sub, {"armctl tune scenarios/paper-tune.yaml --out runs/tune --budget-s 600",
+                     "armctl tune scenarios/paper-tune.yaml --out runs/tune --resume   # after a kill",
                      "armctl plot runs/tune    # the tuning view"});
   return Action([a] {
     app::TuneRequest rq{a->scenario, a->set, a->out, a->budget_s, a->evals, a->seed, a->threads,
                         a->robust};
     if (!a->quiet) rq.progress = &std::cerr;
     rq.tty = isatty(STDERR_FILENO) != 0;
+    rq.resume = a->resume;
     g_interrupted = false;
     rq.interrupt = &g_interrupted;
     auto previous = std::signal(SIGINT, on_sigint);
@@ -69,6 +74,10 @@ Registration reg{"tune", "Tune controller parameters to meet an error envelope; 
     std::signal(SIGINT, previous);
     std::signal(SIGTERM, previous_term);
     const std::string& out = r.out_dir;
+    if (r.outcome.evaluations == 0) {  // interrupted before the first trial finished
+      std::cerr << "armctl tune: " << r.outcome.summary;
+      return kExitCheckFailed;
+    }
     std::cout << r.outcome.summary << "  wrote " << out << "/tuned.yaml, " << out << "/tune.json, "
               << out << "/verify/\n"
               << "verdict: " << r.outcome.verdict << "\n";

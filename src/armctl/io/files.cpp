@@ -187,6 +187,67 @@ std::optional<std::string> unsafe_name_reason(const std::string& name) {
   return std::nullopt;
 }
 
+AppendFile::AppendFile(const std::string& path, std::optional<std::uint64_t> keep_bytes) {
+  fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+  if (fd_ < 0)
+    throw InputError(path, std::string("cannot open for appending: ") +
+                               (errno == ELOOP ? "a symbolic link (not followed)" : std::strerror(errno)));
+  struct stat st {};
+  if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd_);
+    fd_ = -1;
+    throw InputError(path, "not a regular file; not appended to");
+  }
+  if (keep_bytes && static_cast<std::uint64_t>(st.st_size) > *keep_bytes &&
+      ::ftruncate(fd_, static_cast<off_t>(*keep_bytes)) != 0) {
+    const int e = errno;
+    ::close(fd_);
+    fd_ = -1;
+    throw InputError(path, std::string("cannot cut the incomplete last line: ") + std::strerror(e));
+  }
+}
+
+AppendFile::~AppendFile() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+AppendFile& AppendFile::operator=(AppendFile&& o) noexcept {
+  if (this != &o) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = o.fd_;
+    o.fd_ = -1;
+  }
+  return *this;
+}
+
+int AppendFile::append(const std::string& text) noexcept {
+  if (fd_ < 0) return EBADF;
+  const char* p = text.data();
+  std::size_t left = text.size();
+  while (left > 0) {
+    const ssize_t w = ::write(fd_, p, left);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return w < 0 ? errno : ENOSPC;
+    p += w;
+    left -= static_cast<std::size_t>(w);
+  }
+  return 0;
+}
+
+int open_regular_for_reading(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0)
+    throw InputError(path, errno == ENOENT ? std::string("missing")
+                           : errno == ELOOP ? std::string("a symbolic link (not followed)")
+                                            : std::string("cannot open: ") + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw InputError(path, "not a regular file");
+  }
+  return fd;
+}
+
 DirLock::DirLock(const std::string& dir) {
   const std::string path = (fs::path(dir) / ".armctl.lock").string();
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);

@@ -4,6 +4,7 @@
 // O_NOFOLLOW), and renamed into place only when complete: a reader never sees a half-written file
 // under its final name, a planted link never redirects a write, and a device, FIFO or directory
 // under the final name is refused, never replaced.
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <ostream>
@@ -24,6 +25,30 @@ void ensure_directory(const std::string& dir);
 // Why `name` cannot become a path component (a run or figure name), or nullopt when it can:
 // 1..max_name_length characters of [A-Za-z0-9._+-], not starting with '.' or '-'.
 std::optional<std::string> unsafe_name_reason(const std::string& name);
+
+// A file written a line at a time as a long job goes (a tune journal): opened without following
+// a symbolic link (O_APPEND | O_NOFOLLOW), refused unless a regular file, optionally cut to
+// `keep_bytes` first (a line left incomplete by a killed writer). Each append() is one write() of
+// the whole text, so a writer killed at any instant leaves every earlier line whole.
+class AppendFile {
+ public:
+  AppendFile() = default;
+  AppendFile(const std::string& path, std::optional<std::uint64_t> keep_bytes);
+  ~AppendFile();
+  AppendFile(AppendFile&& o) noexcept : fd_(o.fd_) { o.fd_ = -1; }
+  AppendFile& operator=(AppendFile&& o) noexcept;
+  AppendFile(const AppendFile&) = delete;
+  AppendFile& operator=(const AppendFile&) = delete;
+  // Writes all of `text` (retrying short writes); 0, or the errno of the failure.
+  int append(const std::string& text) noexcept;
+
+ private:
+  int fd_ = -1;
+};
+
+// Opens `path` for reading without following a symbolic link and without blocking (O_NOFOLLOW |
+// O_NONBLOCK); InputError unless it is a regular file. Returns the descriptor (the caller closes).
+int open_regular_for_reading(const std::string& path);
 
 // An exclusive, advisory lock on an output directory (DIR/.armctl.lock, flock): a second writer
 // gets an InputError while the first holds it. Released when destroyed (or the process ends).

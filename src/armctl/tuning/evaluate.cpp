@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
@@ -153,6 +154,35 @@ io::Json score_json(const Score& s) {
   j["joints"] = joints;
   j["f"] = s.f;
   return j;
+}
+
+Score score_from_json(const io::Json& j) {
+  if (!j.is_object() || !j.contains("status") || !j["status"].is_string() || !j.contains("feasible") ||
+      !j["feasible"].is_boolean() || !j.contains("joints") || !j["joints"].is_array())
+    throw std::invalid_argument("expected an object with status, feasible and joints");
+  Score s;
+  s.status = j["status"].get<std::string>();
+  if (j.contains("message")) {
+    if (!j["message"].is_string()) throw std::invalid_argument("key 'message': expected a string");
+    s.message = j["message"].get<std::string>();
+  }
+  s.feasible = j["feasible"].get<bool>();
+  s.violation = json_number(j, "violation");
+  s.violation_envelope = json_number(j, "violation_envelope");
+  s.violation_saturation = json_number(j, "violation_saturation");
+  s.violation_constraints = json_number(j, "violation_constraints");
+  s.settling_time = json_number(j, "settling_time", INFINITY);
+  s.max_error_ratio = json_number(j, "max_error_ratio");
+  s.rms_error_ratio = json_number(j, "rms_error_ratio");
+  s.peak_torque_ratio = json_number(j, "peak_torque_ratio");
+  for (const auto& jj : j["joints"]) {
+    JointScore js;
+    js.metrics = analysis::joint_metrics_from_json(jj);
+    js.max_excess = json_number(jj, "max_excess");
+    s.joints.push_back(js);
+  }
+  s.f = json_number(j, "f");
+  return s;
 }
 
 namespace {

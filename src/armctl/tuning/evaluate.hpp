@@ -47,6 +47,9 @@ struct Score {
 Score score_run(const io::Scenario& sc, const io::RunResult& run, const TuningSpec& spec,
                 double constraint_violation);
 io::Json score_json(const Score& s);
+// Its inverse, for a trial read back from the journal (tuning/journal.hpp): score_json of the
+// result is the JSON read. std::invalid_argument naming a missing or mistyped key.
+Score score_from_json(const io::Json& j);
 
 struct Plant {
   std::string label;                              // "nominal" or "variation 3"

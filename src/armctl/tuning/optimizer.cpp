@@ -232,7 +232,6 @@ class Search {
     if (o_.stop && o_.stop->load()) res_.stop = StopReason::interrupted;
     else if (timed_out_) res_.stop = StopReason::budget;
     else res_.stop = StopReason::evals;
-    if (res_.trials.empty()) throw std::runtime_error("minimise: stopped before the first trial");
     return std::move(res_);
   }
 

@@ -56,7 +56,7 @@ inline constexpr EnumTable<StopReason, 3> kStopReasonNames{
 inline const char* to_string(StopReason r) { return enum_name(kStopReasonNames, r); }
 
 struct OptimizerResult {
-  std::vector<Trial> trials;   // sorted by id
+  std::vector<Trial> trials;   // sorted by id; empty when stopped before the first trial finished
   std::size_t best = 0;        // index into trials: lowest f, ties to the lowest id
   StopReason stop = StopReason::evals;
   double wall_s = 0.0;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <optional>
 
 #include <fmt/format.h>
 #include <tbb/task_arena.h>
@@ -13,6 +14,7 @@
 #include "armctl/io/files.hpp"
 #include "armctl/io/scenario.hpp"
 #include "armctl/app/run.hpp"
+#include "armctl/tuning/journal.hpp"
 #include "armctl/version.hpp"
 
 namespace armctl::tuning {
@@ -21,6 +23,7 @@ namespace {
 struct Record {
   Design design;
   TrialResult result;
+  bool replayed = false;  // answered from the journal, not simulated
 };
 
 std::string clock_text(double s) {
@@ -104,25 +107,98 @@ struct Records {
   std::map<long, Record> by_id;
 };
 
-// The search itself: every trial evaluated on every plant, progress shown as it goes.
+// The journal of this search: the results an earlier, interrupted search of the same problem
+// recorded (by unit-box point; the objective's answers there, so the optimiser takes the same
+// path), and the writer of this search's own trials.
+struct Journal {
+  std::string path;
+  std::map<std::vector<double>, TrialResult> done;
+  bool resumed = false;
+  long journal_trials = 0;
+  double spent_s = 0;  // wall time of the earlier searches
+  std::vector<std::string> notes;
+  std::optional<JournalWriter> writer;
+  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+
+  double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  void note(const TuneOptions& opt, const std::string& text) {
+    notes.push_back(text);
+    if (opt.progress) *opt.progress << "note: " << text << "\n" << std::flush;
+  }
+};
+
+// A fresh search: a new journal holding only its header.
+void start_journal(Journal& j, const io::Scenario& sc, const TuningSpec& spec, const TuneOptions& opt) {
+  std::error_code ec;
+  if (std::filesystem::exists(std::filesystem::symlink_status(j.path, ec)))
+    j.note(opt, j.path + " replaced by a new journal (--resume continues the search it recorded)");
+  io::begin_outputs(opt.out_dir);  // the directory's old outputs no longer match its journal
+  j.writer.emplace(j.path, journal_header(sc, spec, journal_key(sc, spec)));
+}
+
+// --resume: the journal's trials, if it was written for this problem; the time it already used
+// comes off the time budget.
+void resume_journal(Journal& j, const io::Scenario& sc, const TuningSpec& spec, const TuneOptions& opt,
+                    OptimizerOptions& oo) {
+  std::error_code ec;
+  if (!std::filesystem::exists(std::filesystem::symlink_status(j.path, ec)))
+    throw InputError(j.path, "missing: nothing to resume (run without --resume to start a search)");
+  JournalContents c = read_journal(j.path);
+  const std::string diff = key_difference(c.header["key"], journal_key(sc, spec));
+  if (!diff.empty())
+    throw InputError(j.path, "written for another tuning problem: " + diff +
+                                 "; resume with the scenario, --set and --seed that wrote it, or start "
+                                 "afresh without --resume");
+  if (c.header.value("git_revision", "") != kGitRevision || c.header.value("version", "") != kVersion)
+    j.note(opt, fmt::format("{} was written by armctl {} ({}), this is {} ({}): its trials keep the "
+                            "results that build computed", j.path, c.header.value("version", "?"),
+                            c.header.value("git_revision", "?"), kVersion, kGitRevision));
+  if (!c.dropped.empty()) j.note(opt, c.dropped);
+  if (oo.budget_s > 0) {
+    if (c.spent_s >= oo.budget_s)
+      throw InputError(j.path, fmt::format("its searches already used {:.1f} s of the time budget of {:g} s "
+                                           "(--budget-s or tuning.optimizer.budget_s): give a larger budget to continue",
+                                           c.spent_s, oo.budget_s));
+    oo.budget_s -= c.spent_s;
+  }
+  j.resumed = true;
+  j.journal_trials = static_cast<long>(c.trials.size());
+  j.spent_s = c.spent_s;
+  for (auto& t : c.trials) j.done.emplace(std::move(t.trial.u), std::move(t.result));
+  io::begin_outputs(opt.out_dir);
+  const io::Json line = {{"resume", {{"segment", c.segments}, {"journal_trials", j.journal_trials},
+                                     {"spent_s", c.spent_s}, {"evals", oo.max_evals},
+                                     {"budget_s", spec.optimizer.budget_s}}}};
+  j.writer.emplace(j.path, c.valid_bytes, line);
+}
+
+// The search itself: every trial evaluated on every plant (or answered from the journal),
+// appended to the journal as it finishes, progress shown as it goes.
 OptimizerResult search(const TuningSpec& spec, const Evaluator& ev, const OptimizerOptions& oo,
-                       const TuneOptions& opt, Records& records) {
+                       const TuneOptions& opt, Records& records, Journal& journal) {
   Progress progress(oo, opt);
   const Objective objective = [&](const std::vector<double>& u, long id) {
     Record r{design_at(spec, u), {}};
-    r.result = ev.evaluate(r.design);
+    const auto hit = journal.done.find(u);
+    r.replayed = hit != journal.done.end();
+    r.result = r.replayed ? hit->second : ev.evaluate(r.design);
     const double f = r.result.worst.f;
     std::lock_guard<std::mutex> lock(records.mu);
     records.by_id.emplace(id, std::move(r));
     return f;
   };
+  // Serialised by the optimiser: one journal line at a time, in order of completion.
   const TrialCallback on_trial = [&](const Trial& t, long done) {
-    const Score* s = nullptr;
+    const Record* r = nullptr;
     {
       std::lock_guard<std::mutex> lock(records.mu);
-      s = &records.by_id.at(t.id).result.worst;
+      r = &records.by_id.at(t.id);
     }
-    progress.trial(*s, t.f, done);
+    if (!r->replayed)
+      journal.writer->append(journal_line(t, design_json(r->design), r->result, journal.elapsed()));
+    progress.trial(r->result.worst, t.f, done);
   };
   const OptimizerResult res = minimise(spec.dim, baseline_point(spec), objective, oo, on_trial);
   progress.finish(res);
@@ -229,6 +305,18 @@ io::Json trials_json(const OptimizerResult& res, const Records& records, std::ui
   return trials;
 }
 
+// tune.json's record of the journal.
+io::Json journal_json(const Journal& j, long replayed) {
+  io::Json o = {{"file", kJournalFile}, {"resumed", j.resumed}};
+  if (j.resumed) {
+    o["journal_trials"] = j.journal_trials;
+    o["replayed"] = replayed;
+    o["spent_s"] = j.spent_s;
+  }
+  if (!j.writer->error().empty()) o["write_error"] = j.writer->error();
+  return o;
+}
+
 }  // namespace
 
 TuneOutcome tune(const io::Scenario& sc, const TuningSpec& spec, const TuneOptions& opt) {
@@ -238,14 +326,31 @@ TuneOutcome tune(const io::Scenario& sc, const TuningSpec& spec, const TuneOptio
   io::ensure_directory(opt.out_dir);
   const io::DirLock dir_lock(opt.out_dir);  // a second writer is refused while this one searches
 
+  Journal journal;
+  journal.path = opt.out_dir + "/" + kJournalFile;
+  if (opt.resume) resume_journal(journal, sc, spec, opt, oo);
+  else start_journal(journal, sc, spec, opt);
+  journal.t0 = std::chrono::steady_clock::now();
   Records records;
-  const OptimizerResult res = search(spec, ev, oo, opt, records);
-  if (res.trials.empty())
-    throw InputError(opt.out_dir, "no trial finished within the budget (--budget-s or tuning.optimizer.budget_s); "
-                                  "give it more time");
-  // The best design, written out as a plain scenario. tuned.yaml, verify/ and tune.json are one
-  // unit: manifest.json is marked incomplete first and written last.
-  io::begin_outputs(opt.out_dir);
+  const OptimizerResult res = search(spec, ev, oo, opt, records, journal);
+  if (!journal.writer->error().empty())
+    journal.note(opt, fmt::format("{}: {}; later trials are in tune.json only, and a --resume from it "
+                                  "simulates them again", journal.path, journal.writer->error()));
+  if (res.trials.empty()) {
+    if (res.stop != StopReason::interrupted)
+      throw InputError(opt.out_dir, "no trial finished within the budget (--budget-s or tuning.optimizer.budget_s); "
+                                    "give it more time");
+    TuneOutcome out;
+    out.stop = res.stop;
+    out.verdict = "interrupted before the first trial finished";
+    out.summary = "interrupted before the first trial finished: nothing written but " + journal.path + "\n";
+    return out;
+  }
+  long replayed = 0;
+  for (const auto& t : res.trials) replayed += records.by_id.at(t.id).replayed ? 1 : 0;
+  // The best design, written out as a plain scenario. tuned.yaml, verify/, tune.json and the
+  // journal are one unit: manifest.json was marked incomplete before the journal changed and is
+  // written last.
   const Trial& best = res.trials[res.best];
   const Record& best_rec = records.by_id.at(best.id);
   const std::string tuned_path = opt.out_dir + "/tuned.yaml";
@@ -260,11 +365,16 @@ TuneOutcome tune(const io::Scenario& sc, const TuningSpec& spec, const TuneOptio
 
   TuneOutcome out;
   out.evaluations = static_cast<long>(res.trials.size());
+  out.replayed = replayed;
   out.wall_s = res.wall_s;
   out.stop = res.stop;
   out.feasible = check.worst.feasible;
   out.verdict = verdict_text(ev, check, tuned_path);
   out.summary = summary_text(res, best_rec, again, run, check.worst, reproduced);
+  if (journal.resumed)
+    out.summary += fmt::format("  resumed: {} trials answered from {} ({} recorded, {:.1f} s spent before)\n",
+                               replayed, journal.path, journal.journal_trials, journal.spent_s);
+  for (const auto& n : journal.notes) out.summary += "  note: " + n + "\n";
 
   io::Json j = io::Json::object();
   j["tool"] = "armctl tune";
@@ -274,13 +384,14 @@ TuneOutcome tune(const io::Scenario& sc, const TuningSpec& spec, const TuneOptio
   j["command"] = opt.command;
   j["seed"] = oo.seed;
   j["threads"] = oo.threads > 0 ? oo.threads : tbb::this_task_arena::max_concurrency();
-  j["budget"] = {{"evals", oo.max_evals}, {"budget_s", oo.budget_s}};
+  j["budget"] = {{"evals", oo.max_evals}, {"budget_s", spec.optimizer.budget_s}};
   j["stop_reason"] = to_string(res.stop);
   j["wall_s"] = res.wall_s;
   j["evaluations"] = res.trials.size();
   j["tuning"] = spec.resolved;
   j["free"] = free_json(spec);
   j["plants"] = plants_json(ev);
+  j["journal"] = journal_json(journal, replayed);
   j["trials"] = trials_json(res, records, oo.seed);
   j["best"] = {{"id", best.id}, {"params", design_json(best_rec.design)}, {"f", best.f}};
   j["verification"] = {{"scenario", tuned_path},
@@ -293,7 +404,7 @@ TuneOutcome tune(const io::Scenario& sc, const TuningSpec& spec, const TuneOptio
   j["verdict"] = out.verdict;
   out.json = j;
   io::write_file_atomically(opt.out_dir + "/tune.json", [&](std::ostream& o) { o << j.dump(1) << '\n'; });
-  io::write_manifest(opt.out_dir, {"tuned.yaml", "tune.json"});
+  io::write_manifest(opt.out_dir, {"tuned.yaml", "tune.json", kJournalFile});
   return out;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // `armctl tune`: search the free controller parameters for a design inside the envelope, write
 // DIR/tuned.yaml and DIR/tune.json, and verify the result by reloading tuned.yaml and rerunning
-// it from scratch. Never reports "feasible" unless that rerun is inside the envelope.
+// it from scratch. Never reports "feasible" unless that rerun is inside the envelope. Every
+// finished trial is appended to DIR/trials.jsonl as it finishes (tuning/journal.hpp).
 #include <atomic>
 #include <ostream>
 #include <string>
@@ -18,13 +19,17 @@ struct TuneOptions {
   std::ostream* progress = nullptr;  // progress and verdict lines (stderr); null: silent
   bool tty = false;              // redraw one progress line; else sparse lines
   const std::atomic<bool>* interrupt = nullptr;
+  // Continue the search recorded in out_dir/trials.jsonl (tuning/journal.hpp): its trials are
+  // replayed, not simulated; a journal of another tuning problem is an InputError naming what differs.
+  bool resume = false;
 };
 
 struct TuneOutcome {
   bool feasible = false;         // from the rerun of tuned.yaml
   std::string verdict;           // one line
   std::string summary;           // a few lines for the terminal
-  long evaluations = 0;
+  long evaluations = 0;           // 0: interrupted before the first trial finished (nothing written)
+  long replayed = 0;              // trials answered from the journal (--resume)
   double wall_s = 0;
   StopReason stop = StopReason::evals;
   io::Json json;                 // what tune.json holds

@@ -3,12 +3,18 @@
 // gains (the search's baseline, saturated and chaotic from q(0) = (-90, 30) deg) and the committed
 // tuned design (scenarios/paper-tuned.yaml), in continuous (dopri5) and sampled (1 kHz ZOH) mode.
 // Search: 32 trials of the real search (global + local stages) on 1 and 2 threads.
+// Journal: the same trials with each one's line of the trials journal built and appended
+// (BM_TrialJournaled), and that line alone (BM_JournalAppend).
+#include <filesystem>
 #include <fstream>
+
+#include <unistd.h>
 
 #include <benchmark/benchmark.h>
 
 #include "armctl/io/scenario.hpp"
 #include "armctl/tuning/evaluate.hpp"
+#include "armctl/tuning/journal.hpp"
 #include "armctl/tuning/spec.hpp"
 
 using namespace armctl;
@@ -50,6 +56,60 @@ void BM_Trial(benchmark::State& state) {
   state.SetLabel(std::string(sampled ? "sampled" : "continuous") + (tuned ? "/tuned" : "/printed"));
 }
 BENCHMARK(BM_Trial)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A journal in the temporary directory, removed when done.
+struct ScratchJournal {
+  std::string path = (std::filesystem::temp_directory_path() /
+                      ("armctl-bench-journal-" + std::to_string(::getpid()) + ".jsonl")).string();
+  tuning::JournalWriter writer;
+  ScratchJournal(const io::Scenario& sc, const tuning::TuningSpec& spec)
+      : writer(path, tuning::journal_header(sc, spec, tuning::journal_key(sc, spec))) {}
+  ~ScratchJournal() { std::filesystem::remove(path); }
+};
+
+// What tune's callback does per trial besides the trial: its line, built and written.
+void journal_trial(ScratchJournal& j, const tuning::TuningSpec& spec, const std::vector<double>& u,
+                   const tuning::TrialResult& r, long id) {
+  tuning::Trial t;
+  t.id = id;
+  t.u = u;
+  t.f = r.worst.f;
+  t.stage = "global";
+  io::Json params = io::Json::object();
+  for (const auto& [name, v] : tuning::design_at(spec, u).values) params[name] = v;
+  j.writer.append(tuning::journal_line(t, params, r, 1.0));
+}
+
+void BM_TrialJournaled(benchmark::State& state) {
+  const bool sampled = state.range(0), tuned = state.range(1);
+  const io::Scenario sc = problem(sampled, tuned);
+  const tuning::TuningSpec spec = tuning::read_tuning_spec(sc);
+  const tuning::Evaluator ev(sc, spec);
+  const std::vector<double> u = tuning::baseline_point(spec);
+  const tuning::Design d = tuning::design_at(spec, u);
+  ScratchJournal j(sc, spec);
+  long id = 0;
+  for (auto _ : state) {
+    auto r = ev.evaluate(d);
+    journal_trial(j, spec, u, r, id++);
+    benchmark::DoNotOptimize(r.worst.f);
+  }
+  if (!j.writer.error().empty()) state.SkipWithError(j.writer.error().c_str());
+  state.SetLabel(std::string(sampled ? "sampled" : "continuous") + (tuned ? "/tuned" : "/printed"));
+}
+BENCHMARK(BM_TrialJournaled)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_JournalAppend(benchmark::State& state) {
+  const io::Scenario sc = problem(false, false);
+  const tuning::TuningSpec spec = tuning::read_tuning_spec(sc);
+  const std::vector<double> u = tuning::baseline_point(spec);
+  const tuning::TrialResult r = tuning::Evaluator(sc, spec).evaluate(tuning::design_at(spec, u));
+  ScratchJournal j(sc, spec);
+  long id = 0;
+  for (auto _ : state) journal_trial(j, spec, u, r, id++);
+  if (!j.writer.error().empty()) state.SkipWithError(j.writer.error().c_str());
+}
+BENCHMARK(BM_JournalAppend)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 void BM_Search(benchmark::State& state) {
   const bool sampled = state.range(0);

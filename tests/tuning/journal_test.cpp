@@ -3,6 +3,7 @@
 // again, and a journal of another problem, a cut last line and a corrupt line are handled as
 // documented (docs/tuning.md, "The journal").
 #include <algorithm>
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -247,4 +248,26 @@ TEST(TuneJournal, TheTimeAlreadySpentComesOffATimeBudget) {
   const auto again = tuning::read_journal((dir / tuning::kJournalFile).string());
   EXPECT_EQ(again.segments, 2);
   EXPECT_GT(again.spent_s, c.spent_s);
+}
+
+// A stop flag already set when the search starts (a signal during the scenario's loading): no
+// trial, nothing written but the journal's header, and no exception. Catches the optimiser's
+// "stopped before the first trial" error, which reached the command line as exit 4 (a bug).
+TEST(TuneJournal, AnInterruptBeforeTheFirstTrialLeavesOnlyTheJournal) {
+  const fs::path dir = test::scratch_dir("journal-early");
+  const Problem p(8);
+  std::atomic<bool> stop{true};
+  tuning::TuneOptions opt;
+  opt.out_dir = dir.string();
+  opt.interrupt = &stop;
+  const auto r = tuning::tune(p.sc, p.spec, opt);
+  EXPECT_EQ(r.evaluations, 0);
+  EXPECT_EQ(r.stop, tuning::StopReason::interrupted);
+  EXPECT_FALSE(fs::exists(dir / "tune.json"));
+  EXPECT_FALSE(fs::exists(dir / "tuned.yaml"));
+  const auto c = tuning::read_journal((dir / tuning::kJournalFile).string());
+  EXPECT_TRUE(c.trials.empty());
+  EXPECT_EQ(c.header["dim"], 1);
+  stop = false;
+  EXPECT_EQ(tune(Problem(8), dir, true).evaluations, 8);  // and it resumes from there
 }

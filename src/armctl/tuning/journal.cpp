@@ -17,6 +17,14 @@
 
 namespace armctl::tuning {
 
+namespace {
+
+// One line of JSON text; bytes that are not UTF-8 (a string from an input) become U+FFFD rather
+// than an exception.
+std::string line_text(const io::Json& j) { return j.dump(-1, ' ', false, io::Json::error_handler_t::replace); }
+
+}  // namespace
+
 io::Json journal_key(const io::Scenario& sc, const TuningSpec& spec) {
   io::Json tuning = spec.resolved;
   if (tuning.contains("optimizer") && tuning["optimizer"].is_object()) {
@@ -26,12 +34,12 @@ io::Json journal_key(const io::Scenario& sc, const TuningSpec& spec) {
   io::Json arm = io::Json::object();
   for (const auto& p : sc.robot->physical_parameters()) arm[p.name] = p.value;
   const io::Json key = {{"scenario", sc.resolved}, {"tuning", tuning}, {"arm", arm}};
-  return io::Json::parse(key.dump());  // integers and doubles typed as they read back
+  return io::Json::parse(line_text(key));  // integers and doubles typed as they read back
 }
 
 std::string journal_hash(const io::Json& key) {
   std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : key.dump()) h = (h ^ c) * 1099511628211ULL;
+  for (unsigned char c : line_text(key)) h = (h ^ c) * 1099511628211ULL;
   return fmt::format("{:016x}", h);
 }
 
@@ -69,7 +77,7 @@ std::string key_name(const std::string& pointer) {
 }
 
 std::string short_text(const io::Json& v) {
-  std::string s = v.dump();
+  std::string s = line_text(v);
   return s.size() > 80 ? s.substr(0, 77) + "..." : s;
 }
 
@@ -257,7 +265,7 @@ JournalContents read_journal(const std::string& path) {
 }
 
 JournalWriter::JournalWriter(const std::string& path, const io::Json& header) : path_(path) {
-  io::write_file_atomically(path, [&](std::ostream& o) { o << header.dump() << '\n'; });
+  io::write_file_atomically(path, [&](std::ostream& o) { o << line_text(header) << '\n'; });
   file_ = io::AppendFile(path, std::nullopt);
 }
 
@@ -270,7 +278,7 @@ JournalWriter::JournalWriter(const std::string& path, std::uint64_t valid_bytes,
 void JournalWriter::append(const io::Json& line) noexcept {
   if (!error_.empty()) return;  // one gap, not a journal with holes in the middle
   try {
-    const int err = file_.append(line.dump(-1, ' ', false, io::Json::error_handler_t::replace) + '\n');
+    const int err = file_.append(line_text(line) + '\n');
     if (err) error_ = std::string("write failed: ") + std::strerror(err);
   } catch (const std::exception& e) {
     error_ = e.what();

@@ -317,6 +317,18 @@ io::Json journal_json(const Journal& j, long replayed) {
   return o;
 }
 
+// No trial finished: a time budget too short (bad input), or a signal before the first one ended.
+TuneOutcome nothing_finished(const OptimizerResult& res, const Journal& journal, const TuneOptions& opt) {
+  if (res.stop != StopReason::interrupted)
+    throw InputError(opt.out_dir, "no trial finished within the budget (--budget-s or tuning.optimizer.budget_s); "
+                                  "give it more time");
+  TuneOutcome out;
+  out.stop = res.stop;
+  out.verdict = "interrupted before the first trial finished";
+  out.summary = "interrupted before the first trial finished: nothing written but " + journal.path + "\n";
+  return out;
+}
+
 }  // namespace
 
 TuneOutcome tune(const io::Scenario& sc, const TuningSpec& spec, const TuneOptions& opt) {
@@ -336,16 +348,7 @@ TuneOutcome tune(const io::Scenario& sc, const TuningSpec& spec, const TuneOptio
   if (!journal.writer->error().empty())
     journal.note(opt, fmt::format("{}: {}; later trials are in tune.json only, and a --resume from it "
                                   "simulates them again", journal.path, journal.writer->error()));
-  if (res.trials.empty()) {
-    if (res.stop != StopReason::interrupted)
-      throw InputError(opt.out_dir, "no trial finished within the budget (--budget-s or tuning.optimizer.budget_s); "
-                                    "give it more time");
-    TuneOutcome out;
-    out.stop = res.stop;
-    out.verdict = "interrupted before the first trial finished";
-    out.summary = "interrupted before the first trial finished: nothing written but " + journal.path + "\n";
-    return out;
-  }
+  if (res.trials.empty()) return nothing_finished(res, journal, opt);
   long replayed = 0;
   for (const auto& t : res.trials) replayed += records.by_id.at(t.id).replayed ? 1 : 0;
   // The best design, written out as a plain scenario. tuned.yaml, verify/, tune.json and the

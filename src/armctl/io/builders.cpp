@@ -67,6 +67,9 @@ registry::ParameterSet::Value read_key(YamlReader& r, const registry::KeySpec& k
                       k.required ? std::nullopt : std::optional<std::string>(k.default_choice));
     case Kind::box: return read_box(r, k, k.entries(dof, params));
     case Kind::text: return read_text(r, k);
+    case Kind::rows:
+      return r.rows(k.name, k.entries(dof, params), k.max_rows, sign_of(k.sign), k.degrees,
+                    registry::size_meaning(k.size));
     case Kind::list: break;
   }
   return read_list(r, k, k.entries(dof, params));
@@ -112,11 +115,20 @@ std::shared_ptr<const model::Manipulator> build_robot(YamlReader& r) {
   }
 }
 
-std::shared_ptr<const trajectory::Trajectory> build_trajectory(YamlReader& r, int n) {
+std::shared_ptr<const trajectory::Trajectory> build_trajectory(YamlReader& r, int n,
+                                                               const model::Manipulator::PositionLimits* limits) {
   const auto& type = read_type(r, registry::trajectories());
   const auto p = read_parameters(r, type.keys, n, 0);
   r.finish();
-  return type.build(p, n);
+  try {
+    auto trajectory = type.build(p, n);
+    if (limits) trajectory->check_position_limits(limits->lower, limits->upper);
+    return trajectory;
+  } catch (const InputError& e) {  // a factory's cross-key check or a limit: name the file too
+    if (!names_a_key(e.where(), type.keys)) throw;
+    const std::string what = e.what();
+    r.fail(e.where(), what.substr(std::min(what.size(), e.where().size() + 2)));
+  }
 }
 
 std::shared_ptr<const control::Controller> build_controller(YamlReader& c,

@@ -13,7 +13,9 @@ namespace armctl::io {
 using registry::ControllerContext;
 
 std::shared_ptr<const model::Manipulator> build_robot(YamlReader& section);
-std::shared_ptr<const trajectory::Trajectory> build_trajectory(YamlReader& section, int dof);
+// With `limits` (the robot's), qd is checked to stay inside them (Trajectory::check_position_limits).
+std::shared_ptr<const trajectory::Trajectory> build_trajectory(
+    YamlReader& section, int dof, const model::Manipulator::PositionLimits* limits = nullptr);
 // `type` and `parameters` (optional) receive what the controller was built from.
 std::shared_ptr<const control::Controller> build_controller(YamlReader& section,
                                                             const ControllerContext& ctx,

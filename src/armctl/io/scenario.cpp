@@ -145,7 +145,8 @@ Scenario build_scenario(const YAML::Node& doc_in, const std::string& label) {
   auto robot = root.child("robot");
   sc.robot = build_robot(robot);
   auto traj = root.child("trajectory");
-  sc.trajectory = build_trajectory(traj, sc.robot->dof());
+  const model::Manipulator::PositionLimits position_limits = sc.robot->position_limits();
+  sc.trajectory = build_trajectory(traj, sc.robot->dof(), &position_limits);
   auto limits = root.section("limits");  // may be absent when the robot states its efforts
   read_limits(limits, sc);
   auto ctrl = root.child("controller");

@@ -364,6 +364,41 @@ Eigen::VectorXd YamlReader::list(const std::string& key, int size, const Eigen::
   return fallback;
 }
 
+Eigen::MatrixXd YamlReader::rows(const std::string& key, int size, int max_rows, Sign sign,
+                                 bool allow_deg, const std::string& per) {
+  mark(key);
+  const std::string deg = key + "_deg";
+  if (allow_deg) mark(deg);
+  const bool plain = has(key), in_deg = allow_deg && has(deg);
+  if (plain && in_deg) fail(key, "given both as '" + key + "' and '" + deg + "'; keep one");
+  if (!plain && !in_deg)
+    fail(key, allow_deg ? "missing (give '" + key + "' in rad or '" + deg + "' in degrees)"
+                        : "missing required list of lists");
+  const std::string k = plain ? key : deg;
+  const YAML::Node n = node_[k];
+  const std::string example = "[[1, 2], [3, 4]]";
+  if (!n.IsSequence() || n.size() == 0) fail(k, "expected a list of lists of numbers, e.g. " + example);
+  if (n.size() > static_cast<std::size_t>(max_rows))
+    fail(k, fmt::format("expected at most {} lists, got {}", max_rows, n.size()));
+  const int count = static_cast<int>(n.size());
+  Eigen::MatrixXd m(count, std::max(size, 0));
+  std::vector<std::vector<double>> resolved;
+  for (int r = 0; r < count; ++r) {
+    const std::string at = fmt::format("{}[{}]", k, r);
+    const YAML::Node row = n[r];
+    if (!row.IsSequence())
+      fail(at, "expected a list of " + std::to_string(size) + " numbers, e.g. " + example);
+    if (static_cast<int>(row.size()) != size)
+      fail(at, "expected " + std::to_string(size) + " entries, got " + std::to_string(row.size()) + per);
+    for (int i = 0; i < size; ++i) m(r, i) = scalar(row[i], fmt::format("{}[{}]", at, i), sign);
+    if (in_deg) m.row(r) *= M_PI / 180.0;
+    resolved.emplace_back();
+    for (int i = 0; i < size; ++i) resolved.back().push_back(m(r, i));
+  }
+  resolved_[key] = resolved;
+  return m;
+}
+
 void YamlReader::skip(const std::string& key) { mark(key); }
 
 void YamlReader::finish(const std::vector<std::string>& also_known) const {

@@ -64,6 +64,10 @@ class YamlReader {
                        bool allow_deg = false, const std::string& per = "");
   Eigen::VectorXd list(const std::string& key, int size, const Eigen::VectorXd& fallback,
                        Sign sign = Sign::any, bool allow_deg = false, const std::string& per = "");
+  // A list of 1 to `max_rows` lists of exactly `size` numbers each (one row per inner list), e.g.
+  // waypoints; `allow_deg` and `per` as for list(), the count checked before anything is read.
+  Eigen::MatrixXd rows(const std::string& key, int size, int max_rows, Sign sign = Sign::any,
+                       bool allow_deg = false, const std::string& per = "");
   // Marks a key as read without interpreting it (a section another command parses).
   void skip(const std::string& key);
 

@@ -20,6 +20,7 @@ Registry<TrajectoryType>& trajectories() {
     Registry<TrajectoryType> x("trajectory type");
     x.add(types::cosine());
     x.add(types::quintic());
+    x.add(types::waypoints());
     return x;
   }();
   return r;
@@ -84,8 +85,11 @@ std::string describe_keys(const std::vector<KeySpec>& keys) {
     std::string unit = k.unit.empty() ? "" : " " + k.unit;
     if (k.kind == Kind::choice) unit = " one of " + join(k.choices, "|");
     if (k.kind == Kind::box) unit = " none | {theta_min, theta_max, layer}";
+    const std::string size = k.kind == Kind::rows ? fmt::format(" [up to {} lists{}]", k.max_rows,
+                                                                k.size == Size::per_joint ? ", one entry per joint each" : "")
+                                                  : size_text(k);
     s += fmt::format("    {}{}{}{}  (default: {}){}\n", k.name, k.degrees ? " (or " + k.name + "_deg)" : "",
-                     size_text(k), unit, k.default_text(), k.meaning.empty() ? "" : ": " + k.meaning);
+                     size, unit, k.default_text(), k.meaning.empty() ? "" : ": " + k.meaning);
   }
   return s;
 }

@@ -8,6 +8,7 @@ RobotType two_link_planar();
 RobotType urdf();
 TrajectoryType cosine();
 TrajectoryType quintic();
+TrajectoryType waypoints();
 ControllerType bounded_adaptive_ofb();
 ControllerType dcal_ofb();
 ControllerType slotine_li();

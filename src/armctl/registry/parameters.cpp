@@ -39,7 +39,8 @@ std::string KeySpec::default_text() const {
     case Kind::choice: return default_choice;
     case Kind::text: return default_choice.empty() ? "none" : default_choice;
     case Kind::flag: return default_flag ? "true" : "false";
-    case Kind::box: return "none";
+    case Kind::box:
+    case Kind::rows: return "none";
     case Kind::number: return fmt::format("{:g}", default_value.at(0));
     case Kind::list: {
       if (default_value.empty()) return size == Size::any ? "none" : "zeros";
@@ -65,6 +66,13 @@ KeySpec list(std::string name, Size size, Sign sign, std::string unit, std::stri
   KeySpec k = number(std::move(name), sign, std::move(unit), std::move(meaning));
   k.kind = Kind::list;
   k.size = size;
+  return k;
+}
+
+KeySpec rows(std::string name, Size size, int max_rows, Sign sign, std::string unit, std::string meaning) {
+  KeySpec k = list(std::move(name), size, sign, std::move(unit), std::move(meaning));
+  k.kind = Kind::rows;
+  k.max_rows = max_rows;
   return k;
 }
 
@@ -150,6 +158,9 @@ const std::string& ParameterSet::text(const std::string& name) const {
 }
 bool ParameterSet::flag(const std::string& name) const { return std::get<bool>(values_.at(name)); }
 const Box& ParameterSet::box(const std::string& name) const { return std::get<Box>(values_.at(name)); }
+const Eigen::MatrixXd& ParameterSet::rows(const std::string& name) const {
+  return std::get<Eigen::MatrixXd>(values_.at(name));
+}
 
 namespace {
 
@@ -180,6 +191,7 @@ ParameterSet::Value default_of(const KeySpec& k, int size) {
     case Kind::text: return k.default_choice;
     case Kind::flag: return k.default_flag;
     case Kind::box: return Box{};
+    case Kind::rows: return Eigen::MatrixXd(0, std::max(size, 0));
     case Kind::number: return k.default_value.at(0);
     case Kind::list: break;
   }
@@ -201,6 +213,17 @@ void check_value(const KeySpec& k, const ParameterSet::Value& v, int size, const
                                    "; expected one of: " + join(k.choices));
         break;
       }
+      case Kind::rows: {
+        const auto& x = std::get<Eigen::MatrixXd>(v);
+        if (x.rows() < 1 || x.rows() > k.max_rows)
+          throw InputError(at, fmt::format("expected 1 to {} lists, got {}", k.max_rows, x.rows()));
+        if (size >= 0 && x.cols() != size)
+          throw InputError(at + "[0]", fmt::format("expected {} entries, got {}{}", size, x.cols(),
+                                                   size_meaning(k.size)));
+        for (int r = 0; r < x.rows(); ++r)
+          for (int i = 0; i < x.cols(); ++i) check_sign(x(r, i), k.sign, fmt::format("{}[{}][{}]", at, r, i));
+        break;
+      }
       case Kind::list: {
         const auto& x = std::get<Eigen::VectorXd>(v);
         if (size >= 0 && x.size() != size)
@@ -213,6 +236,7 @@ void check_value(const KeySpec& k, const ParameterSet::Value& v, int size, const
   } catch (const std::bad_variant_access&) {
     throw InputError(at, "wrong kind of value (expected a " +
                              std::string(k.kind == Kind::list     ? "list of numbers"
+                                         : k.kind == Kind::rows   ? "list of lists of numbers"
                                          : k.kind == Kind::number ? "number"
                                          : k.kind == Kind::flag   ? "flag"
                                          : k.kind == Kind::box    ? "box"

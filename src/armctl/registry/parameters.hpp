@@ -12,7 +12,9 @@
 
 namespace armctl::registry {
 
-enum class Kind { number, list, choice, flag, box, text };  // text: any word, e.g. a file name
+// text: any word, e.g. a file name; rows: a list of lists of `size` entries each (e.g. waypoints,
+// one entry per joint each), at most `max_rows` of them.
+enum class Kind { number, list, choice, flag, box, text, rows };
 // Entries of a list; `any`: a list of any length (empty by default) that its builder checks, e.g.
 // a robot key per joint when the joint count comes from the robot's own file.
 enum class Size { scalar, per_joint, per_parameter, fixed, any };
@@ -23,6 +25,7 @@ struct KeySpec {
   Kind kind = Kind::number;
   Size size = Size::scalar;
   int fixed = 0;                             // entries when size == fixed
+  int max_rows = 0;                          // kind == rows: the most lists accepted
   Sign sign = Sign::any;
   bool degrees = false;                      // `name_deg` (degrees) may stand for `name` (rad)
   bool required = true;                      // else the default below is used
@@ -43,6 +46,8 @@ std::string size_meaning(Size size);
 // Key spec builders, for compact entries.
 KeySpec number(std::string name, Sign sign, std::string unit, std::string meaning);
 KeySpec list(std::string name, Size size, Sign sign, std::string unit, std::string meaning);
+// A required list of 1 to max_rows lists, each of `size` entries.
+KeySpec rows(std::string name, Size size, int max_rows, Sign sign, std::string unit, std::string meaning);
 KeySpec choice(std::string name, std::vector<std::string> choices, std::string meaning);
 KeySpec flag(std::string name, bool fallback, std::string meaning);
 // A free word; `fallback` empty and `required` false: the empty word stands for "not given".
@@ -66,12 +71,13 @@ struct Box {
 
 class ParameterSet {
  public:
-  using Value = std::variant<double, Eigen::VectorXd, std::string, bool, Box>;
+  using Value = std::variant<double, Eigen::VectorXd, std::string, bool, Box, Eigen::MatrixXd>;
   ParameterSet& set(const std::string& name, Value v);
   bool has(const std::string& name) const { return values_.count(name) > 0; }
   // Throw std::out_of_range (absent) or std::bad_variant_access (another kind).
   double number(const std::string& name) const;
   const Eigen::VectorXd& list(const std::string& name) const;
+  const Eigen::MatrixXd& rows(const std::string& name) const;  // one row per inner list
   const std::string& text(const std::string& name) const;
   bool flag(const std::string& name) const;
   const Box& box(const std::string& name) const;

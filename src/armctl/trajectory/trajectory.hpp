@@ -31,6 +31,10 @@ class Trajectory {
   virtual int continuity() const = 0;
   /// continuity() of a C-infinity trajectory.
   static constexpr int kSmooth = 1000;
+  /// Throws InputError (naming the trajectory's key) when qd leaves the arm's position limits
+  /// [lower, upper] on a joint whose range is under a full turn (Manipulator::position_limits).
+  /// The default checks nothing.
+  virtual void check_position_limits(const Vec& /*lower*/, const Vec& /*upper*/) const {}
 
   /// evaluate() by value, for set-up and tests.
   Desired at(double t) const {

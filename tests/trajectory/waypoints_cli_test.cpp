@@ -38,7 +38,7 @@ const std::string kRow = "[0,-0.8,0,-2.4,0,1.6,0.8]";  // inside the Panda's lim
 }  // namespace
 
 TEST(WaypointsCli, NonIncreasingTimes) {
-  expect_refused("--set 'trajectory.times=[0,2,2,6,8]'", "times[2]", "strictly increasing");
+  expect_refused("--set 'trajectory.times=[0,3,3,7,11,13]'", "times[2]", "strictly increasing");
 }
 
 TEST(WaypointsCli, TimesOfTheWrongLength) {
@@ -66,7 +66,7 @@ TEST(WaypointsCli, TooManyWaypoints) {
 }
 
 TEST(WaypointsCli, ANegativeStartAndASingleWaypoint) {
-  expect_refused("--set 'trajectory.times=[-1,2,4,6,8]'", "times[0]", "non-negative");
+  expect_refused("--set 'trajectory.times=[-1,3,5,7,11,13]'", "times[0]", "non-negative");
   expect_refused("--set 'trajectory.waypoints=[" + kRow + "]' --set 'trajectory.times=[0]'", "waypoints",
                  "at least 2");
 }

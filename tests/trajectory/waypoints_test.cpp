@@ -92,8 +92,9 @@ TEST(Waypoints, DerivativesUpToJerkAreContinuousAtEveryWaypoint) {
     // The stated knot conditions: acceleration and jerk zero, the heuristic's velocity.
     const Desired d = w.at(tk);
     EXPECT_LT(d.qddot.norm() + d.qdddot.norm(), 1e-12) << "waypoint " << k;
-    if (k > 0 && k < 5)
+    if (k > 0 && k < 5) {
       EXPECT_LT((l.qdot - w.waypoint_velocities().row(k).transpose()).norm(), 1e-7 * scale[1]);
+    }
   }
   EXPECT_GT(sup_abs(w, 3), 1e-2);  // the jerk is not trivially zero (the test could not fail then)
 }

@@ -2,7 +2,7 @@
 # (tuned there on a cosine trajectory) on a pick-and-place-like path through 6 waypoints: from the
 # cosine's start to above a pick point, down, up, across to above a place point, down, then held
 # (trajectory type waypoints: C^3 septic segments, at rest at both ends, no overshoot between
-# waypoints). Peak joint speed 0.46 rad/s (the URDF allows 2.175-2.61 rad/s); every waypoint is
+# waypoints). Peak joint speed 0.43 rad/s (the URDF allows 2.175-2.61 rad/s); every waypoint is
 # inside the URDF's joint limits, which the reader checks. Same loop as the tuned scenario (1 kHz
 # sampled, 16-bit encoder, torque clipped at the URDF efforts, 5 deg off at t = 0).
 # Results: docs/reproduction.md, "Arms". Run with:

@@ -1,4 +1,5 @@
 #include "armctl/app/figures.hpp"
+#include "armctl/app/figures_script.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -30,7 +31,7 @@ FigureFormat parse_figure_format(const std::string& name) {
   throw InputError("--format", "expected png, svg or pdf, got '" + name + "'");
 }
 
-namespace {
+namespace figures_detail {
 
 // Colour-blind-safe palette (Okabe-Ito) for joints / runs, styles 1-8; 20 = desired, 21 = bounds,
 // 22 = marker. `alpha` (hex "00".."ff", transparency) makes the run colours see-through.
@@ -49,11 +50,6 @@ set style line 23 lc rgb '#a8a8a8' lw 1
 
 std::string ls(int k) { return std::to_string(k % 8 + 1); }  // k from 0
 
-struct Script {
-  std::string id, caption, paper_ref, body;
-  int rows = 1, cols = 1, panels = 0;
-  int height = 0, width = 0;  // px; 0: from rows (row_height each) and FigureOptions::width
-};
 
 std::string terminal(const FigureOptions& o, const Script& s) {
   const int h = s.height ? s.height : std::max(800, s.rows * o.row_height + 100);
@@ -85,9 +81,12 @@ std::string preamble(const Script& s, const FigureOptions& o, const std::string&
       "# {}: {}{}\n"
       "# Made by armctl {} ({}) from {}.\n"
       "# Restyle freely, then re-run from this directory:  gnuplot {}.gp   (writes {})\n"
-      "# Another run, another name:  gnuplot -e \"logfile='../other/log.csv'; outfile='x.{}'\" {}.gp\n",
-      s.id, s.caption, s.paper_ref.empty() ? "" : " (paper " + s.paper_ref + ")", kVersion,
-      kGitRevision, io::gnuplot_text(source), s.id, img, extension(o.format), s.id);
+      "# {}\n",
+      s.id, io::gnuplot_text(s.caption), s.paper_ref.empty() ? "" : " (paper " + s.paper_ref + ")", kVersion,
+      kGitRevision, io::gnuplot_text(source), s.id, img,
+      s.hint.empty() ? fmt::format("Another run, another name:  gnuplot -e \"logfile='../other/log.csv'; "
+                                   "outfile='x.{}'\" {}.gp", extension(o.format), s.id)
+                     : io::gnuplot_text(s.hint));
   out += data_vars;
   out += fmt::format("if (!exists(\"outfile\")) outfile = {}\n", gnuplot_quote(img));
   out += fmt::format("if (!exists(\"every_n\")) every_n = {}  # plot every n-th row\n", o.every);
@@ -244,17 +243,9 @@ Script velocity_script(const RunData& r) {
 // one legend above the panels (every panel draws the same roles in the same styles), and an
 // optional narrow zoom column on the right. Panels are placed by screen margins, not by
 // `multiplot layout`, so the main and zoom columns can differ in width.
-constexpr int kHeadPx = 80;  // multiplot title and the shared legend
-constexpr int kFootPx = 55;  // bottom tic labels and the t label
 
-struct Stack {
-  int rows = 1;
-  bool zoom = false;
-  int panel_px = 170;
-  int height() const { return kHeadPx + rows * panel_px + kFootPx; }
-};
 
-Stack stack_of(int rows, const FigureOptions& o, bool zoom = false) { return {rows, zoom, o.panel_height}; }
+Stack stack_of(int rows, const FigureOptions& o, bool zoom) { return {rows, zoom, o.panel_height}; }
 
 // A panel placed by its edges (screen fractions); tic labels and t label on the bottom row only.
 std::string margins_at(double l, double r, double t, double b) {
@@ -267,7 +258,7 @@ std::string time_axis(bool bottom) {
 }
 
 // Margins (and x tics) for the panel in row `row`, column 0 (main) or 1 (zoom).
-std::string panel_at(const Stack& st, int row, int col = 0) {
+std::string panel_at(const Stack& st, int row, int col) {
   const double H = st.height();
   const double top = 1 - kHeadPx / H, bottom = kFootPx / H, h = (top - bottom) / st.rows;
   const double l = col == 0 ? 0.09 : 0.77, r = col == 0 ? (st.zoom ? 0.73 : 0.98) : 0.98;
@@ -282,7 +273,6 @@ std::string stack_begin(const Stack& st, const std::string& title) {
       "set style textbox opaque noborder\n",
       gnuplot_quote(title), 1 - 52.0 / st.height());
 }
-constexpr const char* kKeyOff = "unset key\n";
 
 // A joint's label inside the top-left corner of its panel.
 std::string panel_label(const std::string& text) {
@@ -779,7 +769,9 @@ std::string compare_vars(const std::vector<RunData>& runs, const std::string& ou
   return vars;
 }
 
-}  // namespace
+}  // namespace figures_detail
+
+using namespace figures_detail;
 
 std::vector<Figure> plot_run(const RunData& run, const std::string& out_dir, const FigureOptions& o) {
   if (o.render) find_gnuplot();  // fail before writing anything

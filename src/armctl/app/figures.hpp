@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "armctl/io/run_dir.hpp"
+#include "armctl/json.hpp"
 #include "armctl/names.hpp"
 
 namespace armctl::app {
@@ -55,5 +56,40 @@ std::vector<Figure> plot_run(const RunData& run, const std::string& out_dir,
 // Several runs of the same arm overlaid; InputError if their joint counts differ.
 std::vector<Figure> plot_compare(const std::vector<RunData>& runs, const std::string& out_dir,
                                  const FigureOptions& options = {});
+
+// ---- The tuning view: `armctl plot TUNEDIR` (TUNEDIR from `armctl tune`) ----
+//   tune_envelope    : per joint |e_i| of the baseline (TUNEDIR/baseline/) and the best design
+//                      (TUNEDIR/verify/, the rerun of tuned.yaml) with the envelope b(t)
+//   tune_convergence : objective f and violation V per trial and of the best so far (from
+//                      tune.json, via out_dir/trials.csv), the free parameters at a range bound
+
+enum class PlotDirKind { run, tune };
+// DIR/tune.json: a tune directory; else DIR/log.csv: a run directory; else InputError naming both.
+PlotDirKind plot_dir_kind(const std::string& dir);
+
+// A free coordinate of the best trial within the tolerance of its range's min or max, measured in
+// the coordinates the search used (the unit box: log scale where the range is searched on one).
+inline constexpr double kBoundTolerance = 0.01;  // 1 % of the searched range
+struct BoundHit {
+  std::string name;     // "Kp[2]", "sigma", "Gamma (multiplier)" (scale mode)
+  double value = 0;     // the coordinate's value (an entry, the shared value or the multiplier)
+  double bound = 0;     // the range's min or max it is near
+  bool at_max = false;
+  double distance = 0;  // from the bound, as a fraction of the searched range
+  bool log = false;     // the range is searched on a log scale
+};
+io::Json read_tune_json(const std::string& path);  // InputError (exit 2) if missing or not JSON
+// From tune.json's free ranges and the best trial's unit-box point u; InputError naming the key.
+std::vector<BoundHit> bounds_reached(const io::Json& tune, const std::string& file,
+                                     double tolerance = kBoundTolerance);
+std::string bound_text(const BoundHit& hit);  // "Kp[2] = 398 at its max 400 (0.2 % of the log range from it)"
+
+struct TuneView {
+  std::vector<Figure> figures;
+  std::vector<BoundHit> at_bounds;
+  std::string violation_unit;      // "rad s", or the sum's terms when saturation/constraints count
+  std::vector<std::string> notes;  // what could not be drawn and why
+};
+TuneView plot_tune(const std::string& tune_dir, const std::string& out_dir, const FigureOptions& options = {});
 
 }  // namespace armctl::app

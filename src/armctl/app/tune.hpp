@@ -1,7 +1,7 @@
 #pragma once
 // `armctl tune`: read a scenario with a tuning section, apply the command line's budget, seed,
 // threads and robustness to the spec, and tune (tuning/tuner.hpp): OUT/tuned.yaml, OUT/tune.json,
-// OUT/verify/.
+// OUT/verify/ (the rerun of tuned.yaml), OUT/baseline/ (the scenario's own design).
 #include <atomic>
 #include <ostream>
 #include <string>

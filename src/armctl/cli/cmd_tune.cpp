@@ -70,7 +70,8 @@ Registration reg{"tune", "Tune controller parameters to meet an error envelope; 
     std::signal(SIGTERM, previous_term);
     const std::string& out = r.out_dir;
     std::cout << r.outcome.summary << "  wrote " << out << "/tuned.yaml, " << out << "/tune.json, "
-              << out << "/verify/\n"
+              << out << "/verify/" << (r.outcome.json.contains("baseline_run") ? ", " + out + "/baseline/" : "")
+              << "\n"
               << "verdict: " << r.outcome.verdict << "\n";
     return r.outcome.feasible ? kExitOk : kExitCheckFailed;
   });

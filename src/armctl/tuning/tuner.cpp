@@ -1,5 +1,6 @@
 #include "armctl/tuning/tuner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -229,6 +230,27 @@ io::Json trials_json(const OptimizerResult& res, const Records& records, std::ui
   return trials;
 }
 
+// DIR/baseline/: the run of the baseline trial (the scenario's own design, clamped into the ranges),
+// so the tuning view (`armctl plot DIR`) shows what the search started from beside verify/ without
+// simulating again, and without the source scenario (which may have changed since). "" when written,
+// else why not (no baseline trial, or it could not be run).
+std::string write_baseline_run(const std::string& dir, const io::Scenario& sc, const TuningSpec& spec,
+                               const Evaluator& ev, const OptimizerResult& res, const Records& records) {
+  const auto t = std::find_if(res.trials.begin(), res.trials.end(),
+                              [](const Trial& x) { return x.stage == "baseline"; });
+  if (t == res.trials.end()) return "no baseline trial finished";
+  try {
+    const io::Scenario base = with_design(sc, spec, records.by_id.at(t->id).design);
+    io::RunResult run;
+    const TrialResult r = ev.evaluate_scenario(base, &run);
+    if (run.log.rows() == 0) return "the baseline run " + r.worst.status + ": " + r.worst.message;
+    io::write_run_dir(dir, base, run);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 }  // namespace
 
 TuneOutcome tune(const io::Scenario& sc, const TuningSpec& spec, const TuneOptions& opt) {
@@ -257,6 +279,7 @@ TuneOutcome tune(const io::Scenario& sc, const TuningSpec& spec, const TuneOptio
   const TrialResult check = ev.evaluate_scenario(again, &run);
   io::write_run_dir(opt.out_dir + "/verify", again, run);
   const bool reproduced = check.worst.f == best_rec.result.worst.f;
+  const std::string no_baseline = write_baseline_run(opt.out_dir + "/baseline", sc, spec, ev, res, records);
 
   TuneOutcome out;
   out.evaluations = static_cast<long>(res.trials.size());
@@ -289,6 +312,8 @@ TuneOutcome tune(const io::Scenario& sc, const TuningSpec& spec, const TuneOptio
                        {"f_per_plant", check.f_per_plant},
                        {"score", score_json(check.worst)},
                        {"run", io::summary_json(again, run)["metrics"]}};
+  if (no_baseline.empty()) j["baseline_run"] = "baseline";  // the run directory, relative to DIR
+  else j["baseline_run_error"] = no_baseline;
   j["feasible"] = out.feasible;
   j["verdict"] = out.verdict;
   out.json = j;

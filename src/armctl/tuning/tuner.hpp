@@ -1,7 +1,8 @@
 #pragma once
 // `armctl tune`: search the free controller parameters for a design inside the envelope, write
 // DIR/tuned.yaml and DIR/tune.json, and verify the result by reloading tuned.yaml and rerunning
-// it from scratch. Never reports "feasible" unless that rerun is inside the envelope.
+// it from scratch (DIR/verify/); DIR/baseline/ holds the run of the scenario's own design.
+// Never reports "feasible" unless that rerun is inside the envelope.
 #include <atomic>
 #include <ostream>
 #include <string>

@@ -193,7 +193,11 @@ TEST(Figures, RunFiguresHaveTheExpectedPanelsAndArePngFiles) {
     const std::string gp = slurp(f.script);
     EXPECT_EQ(count_plot_commands(gp), want.at(f.id).first);
     EXPECT_EQ(layout(gp), want.at(f.id).second);
-    EXPECT_NE(gp.find("logfile = '../log.csv'"), std::string::npos) << "the script reads the CSV itself";
+    // The script reads its own data file (the log's rows and columns it draws), and says how to
+    // read the whole log instead. Bug caught: a figure still reading all of log.csv per curve.
+    EXPECT_NE(gp.find("logfile = '" + f.id + ".csv'"), std::string::npos) << "the script reads its data file";
+    EXPECT_NE(gp.find("logfile='../log.csv'"), std::string::npos);
+    EXPECT_TRUE(fs::exists(run / "figures" / (f.id + ".csv")));
     const std::string png = slurp(f.image);
     EXPECT_GT(png.size(), 1000u);
     EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
@@ -296,4 +300,17 @@ TEST(Figures, CompareRejectsDifferentArms) {
 TEST(Figures, GnuplotQuoting) {
   EXPECT_EQ(io::gnuplot_quote("it's"), "'it''s'");
   EXPECT_THROW(app::parse_figure_format("jpg"), InputError);
+}
+
+// Drafts (--every N) thin log.csv itself: every N-th logged row, as documented. Bug caught: the
+// thinning applied to the extremum-keeping data file, so `--every` no longer meant logged rows.
+TEST(Figures, DraftsReadTheLogItself) {
+  const fs::path run = short_run("every");
+  app::FigureOptions o;
+  o.render = false;
+  o.every = 2;
+  app::plot_run(io::load_run_dir(run.string()), (run / "figures").string(), o);
+  EXPECT_NE(slurp(run / "figures/errors.gp").find("logfile = '../log.csv'"), std::string::npos);
+  EXPECT_NE(slurp(run / "figures/errors.gp").find("every_n = 2"), std::string::npos);
+  EXPECT_FALSE(fs::exists(run / "figures/errors.csv"));
 }

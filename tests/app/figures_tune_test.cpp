@@ -80,8 +80,8 @@ TEST(TuneView, TinyTunePlots) {
   EXPECT_TRUE(is_png(d / "figures" / "tune_convergence.png"));
   EXPECT_NE(r.output.find("violation V in rad s"), std::string::npos) << r.output;
   const std::string env = slurp(d / "figures" / "tune_envelope.gp");
-  EXPECT_NE(env.find("baseline_log = '../baseline/log.csv'"), std::string::npos);
-  EXPECT_NE(env.find("best_log = '../verify/log.csv'"), std::string::npos);
+  EXPECT_NE(env.find("baseline_log = 'baseline.csv'  # from ../baseline/log.csv"), std::string::npos) << env;
+  EXPECT_NE(env.find("best_log = 'best.csv'  # from ../verify/log.csv"), std::string::npos);
   // The envelope's points as written by tune (the last bound held to the end of the run).
   EXPECT_NE(env.find("0.5,0.05\n1.5,0.01\n"), std::string::npos) << env;
 

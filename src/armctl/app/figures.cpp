@@ -1,7 +1,12 @@
 #include "armctl/app/figures.hpp"
+#include "armctl/app/figures_data.hpp"
 #include "armctl/app/figures_script.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <future>
+#include <thread>
 #include <filesystem>
 #include <fstream>
 #include <cmath>
@@ -121,6 +126,13 @@ std::string channel_caption(const std::string& name) {
 
 const std::string L = "logfile";
 
+// The true error rate qd_dot_i - qdot_i (i from 0) as a series whose extrema the data file keeps.
+std::function<double(std::size_t)> error_rate(const RunData& r, int i) {
+  return [log = &r.log, a = r.log.col_qd_dot(i), b = r.log.col_qdot(i)](std::size_t k) {
+    return log->at(k, a) - log->at(k, b);
+  };
+}
+
 // Fig. 4: positions against desired, one panel per joint, degrees.
 Script positions_script(const RunData& r) {
   const int n = r.log.dof();
@@ -226,6 +238,7 @@ Script velocity_script(const RunData& r) {
            "", "", n, 1, 0};
   s.body = multiplot(s, "Velocity estimation, run " + r.label);
   for (int i = 1; i <= n; ++i) {
+    s.series.push_back(error_rate(r, i - 1));
     const std::string scale = fmt_num(vs.scale(i - 1));
     s.body += fmt::format(
         "set title 'Joint {0}'\nset ylabel 'rad/s'\n"
@@ -377,6 +390,7 @@ Script torques_stack(const RunData& r, const FigureOptions& o) {
                            chatter_rows(r.log.rows()));
   Script s = stack_script("torques", caption, "Figs. 6-7", st);
   s.cols = zoom ? 2 : 1;
+  if (zoom) s.keep_all.emplace_back(zoom->t0, zoom->t1);  // the zoom panel draws every row
   if (zoom)
     s.body += fmt::format("if (!exists(\"zoom_t0\")) zoom_t0 = {}\nif (!exists(\"zoom_t1\")) zoom_t1 = {}\n",
                           fmt_num(zoom->t0), fmt_num(zoom->t1));
@@ -417,6 +431,7 @@ Script velocity_stack(const RunData& r, const FigureOptions& o) {
                           "", st);
   s.body = stack_begin(st, "Velocity estimation, run " + r.label);
   for (int i = 1; i <= n; ++i) {
+    s.series.push_back(error_rate(r, i - 1));
     const std::string scale = fmt_num(vs.scale(i - 1));
     s.body += panel_at(st, i - 1) + panel_label(fmt::format("joint {}: surrogate = {} * {}{}", i, scale, vs.channel, i)) +
               fmt::format("set ylabel 'rad/s'\n"
@@ -513,6 +528,15 @@ Script params_stack(const RunData& r, const control::Channel& ch, const FigureOp
     norm += (k > 1 ? "+" : "") + (truth ? fmt::format("({}-({}))**2", c, fmt_num(r.theta_true[k - 1])) : c + "**2");
     if (truth) ref_value += r.theta_true[k - 1] * r.theta_true[k - 1];
   }
+  s.series.push_back([&r, &ch, truth](std::size_t row) {  // the norm drawn in the first panel
+    const int c = r.log.col_channel(ch.name);
+    double sum = 0;
+    for (int k = 0; k < ch.size; ++k) {
+      const double d = r.log.at(row, c + k) - (truth ? r.theta_true[k] : 0.0);
+      sum += d * d;
+    }
+    return std::sqrt(sum);
+  });
   s.body = stack_begin(st, fmt::format("Parameter estimates ({} parameters), run {}", ch.size, r.label));
   s.body += panel_at(st, 0) + panel_label(truth ? "||theta - theta_hat||" : "||theta_hat||") +
             fmt::format("set ylabel '{}'\nplot {} using 't':(sqrt({})) with lines ls 1 title '{}'",
@@ -578,6 +602,65 @@ bool image_complete(const std::string& path, FigureFormat f) {
   return false;
 }
 
+// Draws a written script's image: to a fresh temporary file (random name, created without
+// following links), checked to be complete (a full disk truncates it), then moved into place.
+void draw(const Script& s, const Figure& f, const std::string& out_dir, const FigureOptions& o,
+          const std::string& source) {
+  const std::string tmp_path = io::create_temporary(f.image);
+  const std::string tmp = fs::path(tmp_path).filename().string();
+  try {
+    try {
+      run_gnuplot(s.id + ".gp", out_dir, {"outfile=" + gnuplot_quote(tmp)});
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::runtime_error& e) {  // gnuplot refused the data (e.g. nothing to draw)
+      throw InputError(source, std::string("cannot be drawn: ") + e.what());
+    }
+    if (!image_complete(tmp_path, o.format))
+      throw InputError(f.image, "gnuplot wrote no complete image (disk full?)");
+  } catch (...) {
+    ::unlink(tmp_path.c_str());
+    throw;
+  }
+  io::move_into_place(tmp_path, f.image);
+}
+
+// Draws the figures with up to `jobs` gnuplot processes at once (each figure is its own program);
+// progress and the first error are reported in the figures' order.
+void draw_all(const std::vector<Script>& scripts, const std::vector<Figure>& figs, const std::string& out_dir,
+              const FigureOptions& o, const std::string& source) {
+  const std::size_t n = scripts.size();
+  const int jobs = std::max(1, std::min<int>(o.jobs > 0 ? o.jobs : std::min(2u, std::max(1u, std::thread::hardware_concurrency())),
+                                             static_cast<int>(n)));
+  std::vector<std::promise<void>> done(n);
+  std::vector<std::future<void>> results;
+  for (auto& d : done) results.push_back(d.get_future());
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::vector<std::jthread> workers;  // joined before the promises go (declared after them)
+  for (int w = 0; w < jobs; ++w)
+    workers.emplace_back([&] {
+      // Figures are taken in order, so one not drawn after an error comes after the failed one.
+      for (std::size_t i; (i = next++) < n;) {
+        if (stop) {
+          done[i].set_exception(std::make_exception_ptr(std::runtime_error("not drawn")));
+          continue;
+        }
+        try {
+          draw(scripts[i], figs[i], out_dir, o, source);
+          done[i].set_value();
+        } catch (...) {
+          stop = true;
+          done[i].set_exception(std::current_exception());
+        }
+      }
+    });
+  for (std::size_t i = 0; i < n; ++i) {
+    results[i].get();  // the first error in the figures' order
+    if (o.progress) o.progress(figs[i]);
+  }
+}
+
 std::vector<Figure> render(const std::vector<Script>& scripts, const std::string& out_dir,
                            const FigureOptions& o, const std::string& source,
                            const std::string& data_vars) {
@@ -592,33 +675,27 @@ std::vector<Figure> render(const std::vector<Script>& scripts, const std::string
       for (auto pos = body.find(from); pos != std::string::npos; pos = body.find(from, pos + to.size()))
         body.replace(pos, from.size(), to);
     }
-    const std::string text = preamble(s, o, source, data_vars) + body;
+    const std::string text = preamble(s, o, source, s.data_vars.empty() ? data_vars : s.data_vars) + body;
     write_file_atomically(f.script, [&](std::ostream& os) { os << text; });
-    if (o.render) {
-      // Draw to a fresh temporary file (random name, created without following links), check
-      // the image is complete (a full disk truncates it), then move it into place.
-      const std::string tmp_path = io::create_temporary(f.image);
-      const std::string tmp = fs::path(tmp_path).filename().string();
-      try {
-        try {
-          run_gnuplot(s.id + ".gp", out_dir, {"outfile=" + gnuplot_quote(tmp)});
-        } catch (const InputError&) {
-          throw;
-        } catch (const std::runtime_error& e) {  // gnuplot refused the data (e.g. nothing to draw)
-          throw InputError(source, std::string("cannot be drawn: ") + e.what());
-        }
-        if (!image_complete(tmp_path, o.format))
-          throw InputError(f.image, "gnuplot wrote no complete image (disk full?)");
-      } catch (...) {
-        ::unlink(tmp_path.c_str());
-        throw;
-      }
-      io::move_into_place(tmp_path, f.image);
-    }
     figs.push_back(f);
-    if (o.progress) o.progress(f);
   }
+  if (o.render) draw_all(scripts, figs, out_dir, o, source);
+  else if (o.progress)
+    for (const auto& f : figs) o.progress(f);
   return figs;
+}
+
+void attach_data(std::vector<Script>& scripts, const RunData& run, const std::string& out_dir, const FigureOptions& o) {
+  if (o.every > 1) return;
+  for (auto& s : scripts) {
+    Decimation d{o.width, columns_named(run.log, s.body), s.series, s.keep_all};
+    const std::string file = s.id + ".csv";
+    write_figure_data((fs::path(out_dir) / file).string(), run.log, d.columns, decimate_rows(run.log, d));
+    s.data_vars = fmt::format("if (!exists(\"logfile\")) logfile = {}  # the rows of {} that keep every extremum "
+                              "per pixel column; the whole log: logfile='{}'\n",
+                              gnuplot_quote(file), io::gnuplot_text(run.log_path),
+                              io::gnuplot_text(rel(run.log_path, out_dir)));
+  }
 }
 
 // Band, settle_after and bounds of overlaid runs: from the first run that has them.
@@ -752,7 +829,25 @@ Script compare_grid_script(const std::vector<RunData>& runs, const CompareMarks&
 }
 
 // The gnuplot arrays logs[k], names[k] (labels: scenario names, made unique); `source` lists the logs.
-std::string compare_vars(const std::vector<RunData>& runs, const std::string& out_dir, std::string& source) {
+// Each run's data once for both compare figures (unless drafts thin log.csv): out_dir/run<k>.csv
+// with t, e_i and tau_i, the rows that keep every extremum per pixel column. Returns the files.
+std::vector<std::string> compare_data(const std::vector<RunData>& runs, const std::string& out_dir,
+                                      const FigureOptions& o) {
+  std::vector<std::string> files;
+  if (o.every > 1) return files;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const auto& log = runs[k].log;
+    Decimation d{o.width, {}, {}, {}};
+    for (int i = 0; i < log.dof(); ++i) d.columns.push_back(log.col_e(i));
+    for (int i = 0; i < log.dof(); ++i) d.columns.push_back(log.col_tau(i));
+    files.push_back(fmt::format("run{}.csv", k + 1));
+    write_figure_data((fs::path(out_dir) / files.back()).string(), log, d.columns, decimate_rows(log, d));
+  }
+  return files;
+}
+
+std::string compare_vars(const std::vector<RunData>& runs, const std::string& out_dir, std::string& source,
+                         const std::vector<std::string>& data) {
   std::vector<std::string> labels;
   for (const auto& r : runs) {
     std::string l = r.label;
@@ -762,8 +857,9 @@ std::string compare_vars(const std::vector<RunData>& runs, const std::string& ou
   const int K = static_cast<int>(runs.size());
   std::string vars = fmt::format("array logs[{}]\narray names[{}]\n", K, K);
   for (int k = 0; k < K; ++k) {
-    vars += fmt::format("logs[{}] = {}; names[{}] = {}\n", k + 1, gnuplot_quote(rel(runs[k].log_path, out_dir)),
-                        k + 1, gnuplot_quote(labels[k]));
+    vars += fmt::format("logs[{}] = {}; names[{}] = {}\n", k + 1,
+                        gnuplot_quote(data.empty() ? rel(runs[k].log_path, out_dir) : data[k]), k + 1,
+                        gnuplot_quote(labels[k]));
     source += (k ? ", " : "") + runs[k].log_path;
   }
   return vars;
@@ -778,7 +874,9 @@ std::vector<Figure> plot_run(const RunData& run, const std::string& out_dir, con
   ensure_directory(out_dir);
   const std::string vars =
       fmt::format("if (!exists(\"logfile\")) logfile = {}\n", gnuplot_quote(rel(run.log_path, out_dir)));
-  return render(run_scripts(run, o), out_dir, o, run.log_path, vars);
+  std::vector<Script> scripts = run_scripts(run, o);
+  attach_data(scripts, run, out_dir, o);
+  return render(scripts, out_dir, o, run.log_path, vars);
 }
 
 std::vector<Figure> plot_compare(const std::vector<RunData>& runs, const std::string& out_dir,
@@ -792,7 +890,7 @@ std::vector<Figure> plot_compare(const std::vector<RunData>& runs, const std::st
   if (o.render) find_gnuplot();
   ensure_directory(out_dir);
   std::string source;
-  const std::string vars = compare_vars(runs, out_dir, source);
+  const std::string vars = compare_vars(runs, out_dir, source, compare_data(runs, out_dir, o));
   const CompareMarks marks = compare_marks(runs);
   if (static_cast<int>(runs.size()) > o.overlay_max)
     return render({compare_grid_script(runs, marks, o, true), compare_grid_script(runs, marks, o, false)}, out_dir, o,

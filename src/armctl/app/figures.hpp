@@ -38,7 +38,9 @@ struct FigureOptions {
   int overlay_max = 3;     // compare: up to this many runs overlaid, more as small multiples
   int font_size = 12;
   bool render = true;      // false: write the .gp scripts only
-  int every = 1;           // plot every k-th row (faster; drops peaks of chattering signals)
+  int every = 1;           // plot every k-th row of log.csv (faster; drops peaks of chattering signals);
+                           // 1: each figure reads its own data file, the rows keeping every extremum
+  int jobs = 0;            // gnuplot processes at once; 0: 2, or 1 on a single core
   std::function<void(const Figure&)> progress;  // called after each figure is written
 };
 

@@ -2,7 +2,10 @@
 // The pieces the figure builders share (app/figures.cpp: runs and comparisons; app/figures_tune.cpp:
 // the tuning view): a figure's gnuplot script before its preamble, the small-multiples layout
 // (one panel per row, one shared time axis, one legend above), and rendering scripts to images.
+#include <cstddef>
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "armctl/app/figures.hpp"
@@ -14,6 +17,11 @@ struct Script {
   int rows = 1, cols = 1, panels = 0;
   int height = 0, width = 0;  // px; 0: from rows (row_height each) and FigureOptions::width
   std::string hint = {};      // preamble's line on reusing the script; "" : the run figures' logfile hint
+  std::string data_vars = {};  // this figure's data variables; "": render()'s common ones
+  // For the figure's data file (app/figures_data.hpp): derived values whose extrema must survive
+  // (e.g. qd_dot - qdot), and time windows kept row by row (a zoom panel).
+  std::vector<std::function<double(std::size_t)>> series = {};
+  std::vector<std::pair<double, double>> keep_all = {};
 };
 
 std::string fmt_num(double x);                       // %.10g: numbers written into scripts
@@ -39,6 +47,11 @@ std::string panel_at(const Stack& st, int row, int col = 0);
 std::string stack_begin(const Stack& st, const std::string& title);
 std::string panel_label(const std::string& text);  // a label in the panel's top-left corner
 Script stack_script(std::string id, std::string caption, std::string ref, const Stack& st);
+
+// Each script's data written once beside it (out_dir/<id>.csv: the columns it names, the rows that
+// keep every extremum per pixel column; app/figures_data.hpp) and its `logfile` pointed there.
+// Not with o.every > 1 (drafts thin log.csv itself).
+void attach_data(std::vector<Script>& scripts, const RunData& run, const std::string& out_dir, const FigureOptions& o);
 
 // Writes each script (preamble: header, `data_vars`, terminal, styles) to out_dir/<id>.gp and,
 // when options.render, runs gnuplot on it into out_dir/<id>.<format> (atomically). `source`

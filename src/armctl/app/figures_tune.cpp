@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "armctl/app/figures.hpp"
+#include "armctl/app/figures_data.hpp"
 #include "armctl/app/figures_script.hpp"
 #include "armctl/error.hpp"
 #include "armctl/io/files.hpp"
@@ -315,9 +316,20 @@ TuneView plot_tune(const std::string& tune_dir, const std::string& out_dir, cons
     throw InputError(baseline->log_path, "has a different number of joints than " + best.log_path);
   if (o.render) io::find_gnuplot();  // fail before writing anything
   io::ensure_directory(out_dir);
-  std::string vars = fmt::format("if (!exists(\"best_log\")) best_log = {}\n", gnuplot_quote(rel(best.log_path, out_dir)));
+  // Each run's errors once (out_dir/best.csv, baseline.csv: the rows keeping every extremum per
+  // pixel column, app/figures_data.hpp), unless drafts thin log.csv itself.
+  const auto data = [&](const RunData& r, const std::string& name) {
+    if (o.every > 1) return rel(r.log_path, out_dir);
+    Decimation d{o.width, {}, {}, {}};
+    for (int i = 0; i < r.log.dof(); ++i) d.columns.push_back(r.log.col_e(i));
+    write_figure_data((fs::path(out_dir) / name).string(), r.log, d.columns, decimate_rows(r.log, d));
+    return name;
+  };
+  std::string vars = fmt::format("if (!exists(\"best_log\")) best_log = {}  # from {}\n", gnuplot_quote(data(best, "best.csv")),
+                                 io::gnuplot_text(rel(best.log_path, out_dir)));
   if (baseline)
-    vars += fmt::format("if (!exists(\"baseline_log\")) baseline_log = {}\n", gnuplot_quote(rel(baseline->log_path, out_dir)));
+    vars += fmt::format("if (!exists(\"baseline_log\")) baseline_log = {}  # from {}\n",
+                        gnuplot_quote(data(*baseline, "baseline.csv")), io::gnuplot_text(rel(baseline->log_path, out_dir)));
   write_trials_csv((fs::path(out_dir) / "trials.csv").string(), rows);
   v.figures = render({envelope_script(best, baseline ? &*baseline : nullptr, env, o),
                       convergence_script(rows, v.violation_unit, v.at_bounds, o)},

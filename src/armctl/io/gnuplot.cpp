@@ -1,5 +1,6 @@
 #include "armctl/io/gnuplot.hpp"
 
+#include <atomic>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -79,7 +80,9 @@ void run_gnuplot(const std::string& script, const std::string& workdir,
   // gnuplot's stderr goes to a file in workdir, read back for the error message.
   // File actions run in order, after the chdir: every path must be absolute.
   const fs::path dir = fs::absolute(workdir);
-  const fs::path err_path = dir / (".gnuplot-" + std::to_string(::getpid()) + ".err");
+  static std::atomic<unsigned> count{0};  // several gnuplots may run at once in one directory
+  const fs::path err_path =
+      dir / (".gnuplot-" + std::to_string(::getpid()) + "-" + std::to_string(count++) + ".err");
   ::unlink(err_path.c_str());  // opened with O_EXCL | O_NOFOLLOW below: never through a planted link
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);

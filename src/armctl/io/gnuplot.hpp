@@ -10,7 +10,7 @@ namespace armctl::io {
 std::string find_gnuplot();
 
 // Runs `gnuplot -e DEFINE... SCRIPT` with working directory `workdir` (script is relative to it).
-// std::runtime_error with gnuplot's stderr when gnuplot fails.
+// std::runtime_error with gnuplot's stderr when gnuplot fails. Safe to call from several threads.
 void run_gnuplot(const std::string& script, const std::string& workdir,
                  const std::vector<std::string>& defines = {});
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <exception>
 #include <future>
 #include <thread>
 #include <filesystem>
@@ -602,63 +603,72 @@ bool image_complete(const std::string& path, FigureFormat f) {
   return false;
 }
 
-// Draws a written script's image: to a fresh temporary file (random name, created without
-// following links), checked to be complete (a full disk truncates it), then moved into place.
-void draw(const Script& s, const Figure& f, const std::string& out_dir, const FigureOptions& o,
-          const std::string& source) {
-  const std::string tmp_path = io::create_temporary(f.image);
-  const std::string tmp = fs::path(tmp_path).filename().string();
+// Draws figures [b, e) in one gnuplot process (a process start per figure was most of the cost of
+// small figures): each to a fresh temporary file (random name, created without following links),
+// checked to be complete (a full disk truncates it), then moved into place.
+void draw_group(const std::vector<Script>& scripts, const std::vector<Figure>& figs, std::size_t b, std::size_t e,
+                const std::string& out_dir, const FigureOptions& o, const std::string& source) {
+  std::vector<std::string> tmps;
   try {
+    std::vector<io::GnuplotJob> jobs;
+    for (std::size_t i = b; i < e; ++i) {
+      tmps.push_back(io::create_temporary(figs[i].image));
+      jobs.push_back({scripts[i].id + ".gp", {"outfile=" + gnuplot_quote(fs::path(tmps.back()).filename().string())}});
+    }
     try {
-      run_gnuplot(s.id + ".gp", out_dir, {"outfile=" + gnuplot_quote(tmp)});
+      io::run_gnuplot_batch(jobs, out_dir);
     } catch (const InputError&) {
       throw;
-    } catch (const std::runtime_error& e) {  // gnuplot refused the data (e.g. nothing to draw)
-      throw InputError(source, std::string("cannot be drawn: ") + e.what());
+    } catch (const std::runtime_error& err) {  // gnuplot refused the data (e.g. nothing to draw)
+      throw InputError(source, std::string("cannot be drawn: ") + err.what());
     }
-    if (!image_complete(tmp_path, o.format))
-      throw InputError(f.image, "gnuplot wrote no complete image (disk full?)");
+    for (std::size_t k = 0; k < tmps.size(); ++k)
+      if (!image_complete(tmps[k], o.format))
+        throw InputError(figs[b + k].image, "gnuplot wrote no complete image (disk full?)");
   } catch (...) {
-    ::unlink(tmp_path.c_str());
+    for (const auto& t : tmps) ::unlink(t.c_str());
     throw;
   }
-  io::move_into_place(tmp_path, f.image);
+  for (std::size_t k = 0; k < tmps.size(); ++k) io::move_into_place(tmps[k], figs[b + k].image);
 }
 
-// Draws the figures with up to `jobs` gnuplot processes at once (each figure is its own program);
+// Draws the figures in up to `jobs` gnuplot processes at once, each a consecutive share of them;
 // progress and the first error are reported in the figures' order.
 void draw_all(const std::vector<Script>& scripts, const std::vector<Figure>& figs, const std::string& out_dir,
               const FigureOptions& o, const std::string& source) {
   const std::size_t n = scripts.size();
-  const int jobs = std::max(1, std::min<int>(o.jobs > 0 ? o.jobs : std::min(2u, std::max(1u, std::thread::hardware_concurrency())),
-                                             static_cast<int>(n)));
-  std::vector<std::promise<void>> done(n);
+  if (n == 0) return;
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t jobs = std::clamp<std::size_t>(o.jobs > 0 ? o.jobs : std::min(2u, cores), 1, n);
+  std::vector<std::size_t> start;
+  for (std::size_t g = 0; g <= jobs; ++g) start.push_back(g * n / jobs);
+  std::vector<std::promise<void>> done(jobs);
   std::vector<std::future<void>> results;
   for (auto& d : done) results.push_back(d.get_future());
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
-  std::vector<std::jthread> workers;  // joined before the promises go (declared after them)
-  for (int w = 0; w < jobs; ++w)
-    workers.emplace_back([&] {
-      // Figures are taken in order, so one not drawn after an error comes after the failed one.
-      for (std::size_t i; (i = next++) < n;) {
-        if (stop) {
-          done[i].set_exception(std::make_exception_ptr(std::runtime_error("not drawn")));
-          continue;
-        }
+  std::exception_ptr error;
+  {
+    std::vector<std::jthread> workers;  // joined at the end of this block, before `done` goes
+    for (std::size_t g = 0; g < jobs; ++g)
+      workers.emplace_back([&, g] {
         try {
-          draw(scripts[i], figs[i], out_dir, o, source);
-          done[i].set_value();
+          draw_group(scripts, figs, start[g], start[g + 1], out_dir, o, source);
+          done[g].set_value();
         } catch (...) {
-          stop = true;
-          done[i].set_exception(std::current_exception());
+          done[g].set_exception(std::current_exception());
         }
+      });
+    for (std::size_t g = 0; g < jobs && !error; ++g) {  // as each share is drawn, in order
+      try {
+        results[g].get();
+      } catch (...) {
+        error = std::current_exception();
+        break;
       }
-    });
-  for (std::size_t i = 0; i < n; ++i) {
-    results[i].get();  // the first error in the figures' order
-    if (o.progress) o.progress(figs[i]);
+      if (o.progress)
+        for (std::size_t i = start[g]; i < start[g + 1]; ++i) o.progress(figs[i]);
+    }
   }
+  if (error) std::rethrow_exception(error);
 }
 
 std::vector<Figure> render(const std::vector<Script>& scripts, const std::string& out_dir,

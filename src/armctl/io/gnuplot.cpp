@@ -66,13 +66,26 @@ std::string gnuplot_quote(const std::string& text) {
 
 void run_gnuplot(const std::string& script, const std::string& workdir,
                  const std::vector<std::string>& defines) {
+  run_gnuplot_batch({{script, defines}}, workdir);
+}
+
+void run_gnuplot_batch(const std::vector<GnuplotJob>& jobs, const std::string& workdir) {
   const std::string exe = find_gnuplot();
   std::vector<std::string> args{exe};
-  for (const auto& d : defines) {
-    args.push_back("-e");
-    args.push_back(d);
+  std::string script;  // the scripts, for the error message
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    if (k > 0) {  // the next script starts from gnuplot's defaults, as in a process of its own
+      args.push_back("-e");
+      args.push_back("reset session");
+    }
+    for (const auto& d : jobs[k].defines) {
+      args.push_back("-e");
+      args.push_back(d);
+    }
+    args.push_back(jobs[k].script);
+    script += (k ? "," : "") + jobs[k].script;
   }
-  args.push_back(script);
+  if (jobs.size() > 1) script = "{" + script + "}";
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

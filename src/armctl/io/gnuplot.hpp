@@ -14,6 +14,15 @@ std::string find_gnuplot();
 void run_gnuplot(const std::string& script, const std::string& workdir,
                  const std::vector<std::string>& defines = {});
 
+// Several scripts in one gnuplot process (each after `reset session`, so it starts from gnuplot's
+// defaults as in a process of its own), in order; saves a process start per figure. Stops at the
+// first script that fails: std::runtime_error with gnuplot's stderr (naming the script and line).
+struct GnuplotJob {
+  std::string script;
+  std::vector<std::string> defines;
+};
+void run_gnuplot_batch(const std::vector<GnuplotJob>& jobs, const std::string& workdir);
+
 // `text` as a single-quoted gnuplot string literal ('' escapes a quote, control characters such as
 // a line break become '?'): user text can never end the literal and run as a command.
 std::string gnuplot_quote(const std::string& text);

@@ -1,6 +1,13 @@
 #include "armctl/app/figures.hpp"
+#include "armctl/app/figures_data.hpp"
+#include "armctl/app/figures_script.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <future>
+#include <thread>
 #include <filesystem>
 #include <fstream>
 #include <cmath>
@@ -30,7 +37,7 @@ FigureFormat parse_figure_format(const std::string& name) {
   throw InputError("--format", "expected png, svg or pdf, got '" + name + "'");
 }
 
-namespace {
+namespace figures_detail {
 
 // Colour-blind-safe palette (Okabe-Ito) for joints / runs, styles 1-8; 20 = desired, 21 = bounds,
 // 22 = marker. `alpha` (hex "00".."ff", transparency) makes the run colours see-through.
@@ -49,11 +56,6 @@ set style line 23 lc rgb '#a8a8a8' lw 1
 
 std::string ls(int k) { return std::to_string(k % 8 + 1); }  // k from 0
 
-struct Script {
-  std::string id, caption, paper_ref, body;
-  int rows = 1, cols = 1, panels = 0;
-  int height = 0, width = 0;  // px; 0: from rows (row_height each) and FigureOptions::width
-};
 
 std::string terminal(const FigureOptions& o, const Script& s) {
   const int h = s.height ? s.height : std::max(800, s.rows * o.row_height + 100);
@@ -85,9 +87,12 @@ std::string preamble(const Script& s, const FigureOptions& o, const std::string&
       "# {}: {}{}\n"
       "# Made by armctl {} ({}) from {}.\n"
       "# Restyle freely, then re-run from this directory:  gnuplot {}.gp   (writes {})\n"
-      "# Another run, another name:  gnuplot -e \"logfile='../other/log.csv'; outfile='x.{}'\" {}.gp\n",
-      s.id, s.caption, s.paper_ref.empty() ? "" : " (paper " + s.paper_ref + ")", kVersion,
-      kGitRevision, io::gnuplot_text(source), s.id, img, extension(o.format), s.id);
+      "# {}\n",
+      s.id, io::gnuplot_text(s.caption), s.paper_ref.empty() ? "" : " (paper " + s.paper_ref + ")", kVersion,
+      kGitRevision, io::gnuplot_text(source), s.id, img,
+      s.hint.empty() ? fmt::format("Another run, another name:  gnuplot -e \"logfile='../other/log.csv'; "
+                                   "outfile='x.{}'\" {}.gp", extension(o.format), s.id)
+                     : io::gnuplot_text(s.hint));
   out += data_vars;
   out += fmt::format("if (!exists(\"outfile\")) outfile = {}\n", gnuplot_quote(img));
   out += fmt::format("if (!exists(\"every_n\")) every_n = {}  # plot every n-th row\n", o.every);
@@ -121,6 +126,13 @@ std::string channel_caption(const std::string& name) {
 }
 
 const std::string L = "logfile";
+
+// The true error rate qd_dot_i - qdot_i (i from 0) as a series whose extrema the data file keeps.
+std::function<double(std::size_t)> error_rate(const RunData& r, int i) {
+  return [log = &r.log, a = r.log.col_qd_dot(i), b = r.log.col_qdot(i)](std::size_t k) {
+    return log->at(k, a) - log->at(k, b);
+  };
+}
 
 // Fig. 4: positions against desired, one panel per joint, degrees.
 Script positions_script(const RunData& r) {
@@ -227,6 +239,7 @@ Script velocity_script(const RunData& r) {
            "", "", n, 1, 0};
   s.body = multiplot(s, "Velocity estimation, run " + r.label);
   for (int i = 1; i <= n; ++i) {
+    s.series.push_back(error_rate(r, i - 1));
     const std::string scale = fmt_num(vs.scale(i - 1));
     s.body += fmt::format(
         "set title 'Joint {0}'\nset ylabel 'rad/s'\n"
@@ -244,17 +257,9 @@ Script velocity_script(const RunData& r) {
 // one legend above the panels (every panel draws the same roles in the same styles), and an
 // optional narrow zoom column on the right. Panels are placed by screen margins, not by
 // `multiplot layout`, so the main and zoom columns can differ in width.
-constexpr int kHeadPx = 80;  // multiplot title and the shared legend
-constexpr int kFootPx = 55;  // bottom tic labels and the t label
 
-struct Stack {
-  int rows = 1;
-  bool zoom = false;
-  int panel_px = 170;
-  int height() const { return kHeadPx + rows * panel_px + kFootPx; }
-};
 
-Stack stack_of(int rows, const FigureOptions& o, bool zoom = false) { return {rows, zoom, o.panel_height}; }
+Stack stack_of(int rows, const FigureOptions& o, bool zoom) { return {rows, zoom, o.panel_height}; }
 
 // A panel placed by its edges (screen fractions); tic labels and t label on the bottom row only.
 std::string margins_at(double l, double r, double t, double b) {
@@ -267,7 +272,7 @@ std::string time_axis(bool bottom) {
 }
 
 // Margins (and x tics) for the panel in row `row`, column 0 (main) or 1 (zoom).
-std::string panel_at(const Stack& st, int row, int col = 0) {
+std::string panel_at(const Stack& st, int row, int col) {
   const double H = st.height();
   const double top = 1 - kHeadPx / H, bottom = kFootPx / H, h = (top - bottom) / st.rows;
   const double l = col == 0 ? 0.09 : 0.77, r = col == 0 ? (st.zoom ? 0.73 : 0.98) : 0.98;
@@ -282,7 +287,6 @@ std::string stack_begin(const Stack& st, const std::string& title) {
       "set style textbox opaque noborder\n",
       gnuplot_quote(title), 1 - 52.0 / st.height());
 }
-constexpr const char* kKeyOff = "unset key\n";
 
 // A joint's label inside the top-left corner of its panel.
 std::string panel_label(const std::string& text) {
@@ -387,6 +391,7 @@ Script torques_stack(const RunData& r, const FigureOptions& o) {
                            chatter_rows(r.log.rows()));
   Script s = stack_script("torques", caption, "Figs. 6-7", st);
   s.cols = zoom ? 2 : 1;
+  if (zoom) s.keep_all.emplace_back(zoom->t0, zoom->t1);  // the zoom panel draws every row
   if (zoom)
     s.body += fmt::format("if (!exists(\"zoom_t0\")) zoom_t0 = {}\nif (!exists(\"zoom_t1\")) zoom_t1 = {}\n",
                           fmt_num(zoom->t0), fmt_num(zoom->t1));
@@ -427,6 +432,7 @@ Script velocity_stack(const RunData& r, const FigureOptions& o) {
                           "", st);
   s.body = stack_begin(st, "Velocity estimation, run " + r.label);
   for (int i = 1; i <= n; ++i) {
+    s.series.push_back(error_rate(r, i - 1));
     const std::string scale = fmt_num(vs.scale(i - 1));
     s.body += panel_at(st, i - 1) + panel_label(fmt::format("joint {}: surrogate = {} * {}{}", i, scale, vs.channel, i)) +
               fmt::format("set ylabel 'rad/s'\n"
@@ -523,6 +529,15 @@ Script params_stack(const RunData& r, const control::Channel& ch, const FigureOp
     norm += (k > 1 ? "+" : "") + (truth ? fmt::format("({}-({}))**2", c, fmt_num(r.theta_true[k - 1])) : c + "**2");
     if (truth) ref_value += r.theta_true[k - 1] * r.theta_true[k - 1];
   }
+  s.series.push_back([&r, &ch, truth](std::size_t row) {  // the norm drawn in the first panel
+    const int c = r.log.col_channel(ch.name);
+    double sum = 0;
+    for (int k = 0; k < ch.size; ++k) {
+      const double d = r.log.at(row, c + k) - (truth ? r.theta_true[k] : 0.0);
+      sum += d * d;
+    }
+    return std::sqrt(sum);
+  });
   s.body = stack_begin(st, fmt::format("Parameter estimates ({} parameters), run {}", ch.size, r.label));
   s.body += panel_at(st, 0) + panel_label(truth ? "||theta - theta_hat||" : "||theta_hat||") +
             fmt::format("set ylabel '{}'\nplot {} using 't':(sqrt({})) with lines ls 1 title '{}'",
@@ -588,6 +603,74 @@ bool image_complete(const std::string& path, FigureFormat f) {
   return false;
 }
 
+// Draws figures [b, e) in one gnuplot process (a process start per figure was most of the cost of
+// small figures): each to a fresh temporary file (random name, created without following links),
+// checked to be complete (a full disk truncates it), then moved into place.
+void draw_group(const std::vector<Script>& scripts, const std::vector<Figure>& figs, std::size_t b, std::size_t e,
+                const std::string& out_dir, const FigureOptions& o, const std::string& source) {
+  std::vector<std::string> tmps;
+  try {
+    std::vector<io::GnuplotJob> jobs;
+    for (std::size_t i = b; i < e; ++i) {
+      tmps.push_back(io::create_temporary(figs[i].image));
+      jobs.push_back({scripts[i].id + ".gp", {"outfile=" + gnuplot_quote(fs::path(tmps.back()).filename().string())}});
+    }
+    try {
+      io::run_gnuplot_batch(jobs, out_dir);
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::runtime_error& err) {  // gnuplot refused the data (e.g. nothing to draw)
+      throw InputError(source, std::string("cannot be drawn: ") + err.what());
+    }
+    for (std::size_t k = 0; k < tmps.size(); ++k)
+      if (!image_complete(tmps[k], o.format))
+        throw InputError(figs[b + k].image, "gnuplot wrote no complete image (disk full?)");
+  } catch (...) {
+    for (const auto& t : tmps) ::unlink(t.c_str());
+    throw;
+  }
+  for (std::size_t k = 0; k < tmps.size(); ++k) io::move_into_place(tmps[k], figs[b + k].image);
+}
+
+// Draws the figures in up to `jobs` gnuplot processes at once, each a consecutive share of them;
+// progress and the first error are reported in the figures' order.
+void draw_all(const std::vector<Script>& scripts, const std::vector<Figure>& figs, const std::string& out_dir,
+              const FigureOptions& o, const std::string& source) {
+  const std::size_t n = scripts.size();
+  if (n == 0) return;
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t jobs = std::clamp<std::size_t>(o.jobs > 0 ? o.jobs : std::min(2u, cores), 1, n);
+  std::vector<std::size_t> start;
+  for (std::size_t g = 0; g <= jobs; ++g) start.push_back(g * n / jobs);
+  std::vector<std::promise<void>> done(jobs);
+  std::vector<std::future<void>> results;
+  for (auto& d : done) results.push_back(d.get_future());
+  std::exception_ptr error;
+  {
+    std::vector<std::jthread> workers;  // joined at the end of this block, before `done` goes
+    for (std::size_t g = 0; g < jobs; ++g)
+      workers.emplace_back([&, g] {
+        try {
+          draw_group(scripts, figs, start[g], start[g + 1], out_dir, o, source);
+          done[g].set_value();
+        } catch (...) {
+          done[g].set_exception(std::current_exception());
+        }
+      });
+    for (std::size_t g = 0; g < jobs && !error; ++g) {  // as each share is drawn, in order
+      try {
+        results[g].get();
+      } catch (...) {
+        error = std::current_exception();
+        break;
+      }
+      if (o.progress)
+        for (std::size_t i = start[g]; i < start[g + 1]; ++i) o.progress(figs[i]);
+    }
+  }
+  if (error) std::rethrow_exception(error);
+}
+
 std::vector<Figure> render(const std::vector<Script>& scripts, const std::string& out_dir,
                            const FigureOptions& o, const std::string& source,
                            const std::string& data_vars) {
@@ -602,33 +685,27 @@ std::vector<Figure> render(const std::vector<Script>& scripts, const std::string
       for (auto pos = body.find(from); pos != std::string::npos; pos = body.find(from, pos + to.size()))
         body.replace(pos, from.size(), to);
     }
-    const std::string text = preamble(s, o, source, data_vars) + body;
+    const std::string text = preamble(s, o, source, s.data_vars.empty() ? data_vars : s.data_vars) + body;
     write_file_atomically(f.script, [&](std::ostream& os) { os << text; });
-    if (o.render) {
-      // Draw to a fresh temporary file (random name, created without following links), check
-      // the image is complete (a full disk truncates it), then move it into place.
-      const std::string tmp_path = io::create_temporary(f.image);
-      const std::string tmp = fs::path(tmp_path).filename().string();
-      try {
-        try {
-          run_gnuplot(s.id + ".gp", out_dir, {"outfile=" + gnuplot_quote(tmp)});
-        } catch (const InputError&) {
-          throw;
-        } catch (const std::runtime_error& e) {  // gnuplot refused the data (e.g. nothing to draw)
-          throw InputError(source, std::string("cannot be drawn: ") + e.what());
-        }
-        if (!image_complete(tmp_path, o.format))
-          throw InputError(f.image, "gnuplot wrote no complete image (disk full?)");
-      } catch (...) {
-        ::unlink(tmp_path.c_str());
-        throw;
-      }
-      io::move_into_place(tmp_path, f.image);
-    }
     figs.push_back(f);
-    if (o.progress) o.progress(f);
   }
+  if (o.render) draw_all(scripts, figs, out_dir, o, source);
+  else if (o.progress)
+    for (const auto& f : figs) o.progress(f);
   return figs;
+}
+
+void attach_data(std::vector<Script>& scripts, const RunData& run, const std::string& out_dir, const FigureOptions& o) {
+  if (o.every > 1) return;
+  for (auto& s : scripts) {
+    Decimation d{o.width, columns_named(run.log, s.body), s.series, s.keep_all};
+    const std::string file = s.id + ".csv";
+    write_figure_data((fs::path(out_dir) / file).string(), run.log, d.columns, decimate_rows(run.log, d));
+    s.data_vars = fmt::format("if (!exists(\"logfile\")) logfile = {}  # the rows of {} that keep every extremum "
+                              "per pixel column; the whole log: logfile='{}'\n",
+                              gnuplot_quote(file), io::gnuplot_text(run.log_path),
+                              io::gnuplot_text(rel(run.log_path, out_dir)));
+  }
 }
 
 // Band, settle_after and bounds of overlaid runs: from the first run that has them.
@@ -762,7 +839,25 @@ Script compare_grid_script(const std::vector<RunData>& runs, const CompareMarks&
 }
 
 // The gnuplot arrays logs[k], names[k] (labels: scenario names, made unique); `source` lists the logs.
-std::string compare_vars(const std::vector<RunData>& runs, const std::string& out_dir, std::string& source) {
+// Each run's data once for both compare figures (unless drafts thin log.csv): out_dir/run<k>.csv
+// with t, e_i and tau_i, the rows that keep every extremum per pixel column. Returns the files.
+std::vector<std::string> compare_data(const std::vector<RunData>& runs, const std::string& out_dir,
+                                      const FigureOptions& o) {
+  std::vector<std::string> files;
+  if (o.every > 1) return files;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const auto& log = runs[k].log;
+    Decimation d{o.width, {}, {}, {}};
+    for (int i = 0; i < log.dof(); ++i) d.columns.push_back(log.col_e(i));
+    for (int i = 0; i < log.dof(); ++i) d.columns.push_back(log.col_tau(i));
+    files.push_back(fmt::format("run{}.csv", k + 1));
+    write_figure_data((fs::path(out_dir) / files.back()).string(), log, d.columns, decimate_rows(log, d));
+  }
+  return files;
+}
+
+std::string compare_vars(const std::vector<RunData>& runs, const std::string& out_dir, std::string& source,
+                         const std::vector<std::string>& data) {
   std::vector<std::string> labels;
   for (const auto& r : runs) {
     std::string l = r.label;
@@ -772,21 +867,26 @@ std::string compare_vars(const std::vector<RunData>& runs, const std::string& ou
   const int K = static_cast<int>(runs.size());
   std::string vars = fmt::format("array logs[{}]\narray names[{}]\n", K, K);
   for (int k = 0; k < K; ++k) {
-    vars += fmt::format("logs[{}] = {}; names[{}] = {}\n", k + 1, gnuplot_quote(rel(runs[k].log_path, out_dir)),
-                        k + 1, gnuplot_quote(labels[k]));
+    vars += fmt::format("logs[{}] = {}; names[{}] = {}\n", k + 1,
+                        gnuplot_quote(data.empty() ? rel(runs[k].log_path, out_dir) : data[k]), k + 1,
+                        gnuplot_quote(labels[k]));
     source += (k ? ", " : "") + runs[k].log_path;
   }
   return vars;
 }
 
-}  // namespace
+}  // namespace figures_detail
+
+using namespace figures_detail;
 
 std::vector<Figure> plot_run(const RunData& run, const std::string& out_dir, const FigureOptions& o) {
   if (o.render) find_gnuplot();  // fail before writing anything
   ensure_directory(out_dir);
   const std::string vars =
       fmt::format("if (!exists(\"logfile\")) logfile = {}\n", gnuplot_quote(rel(run.log_path, out_dir)));
-  return render(run_scripts(run, o), out_dir, o, run.log_path, vars);
+  std::vector<Script> scripts = run_scripts(run, o);
+  attach_data(scripts, run, out_dir, o);
+  return render(scripts, out_dir, o, run.log_path, vars);
 }
 
 std::vector<Figure> plot_compare(const std::vector<RunData>& runs, const std::string& out_dir,
@@ -800,7 +900,7 @@ std::vector<Figure> plot_compare(const std::vector<RunData>& runs, const std::st
   if (o.render) find_gnuplot();
   ensure_directory(out_dir);
   std::string source;
-  const std::string vars = compare_vars(runs, out_dir, source);
+  const std::string vars = compare_vars(runs, out_dir, source, compare_data(runs, out_dir, o));
   const CompareMarks marks = compare_marks(runs);
   if (static_cast<int>(runs.size()) > o.overlay_max)
     return render({compare_grid_script(runs, marks, o, true), compare_grid_script(runs, marks, o, false)}, out_dir, o,

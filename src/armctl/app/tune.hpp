@@ -1,7 +1,8 @@
 #pragma once
 // `armctl tune`: read a scenario with a tuning section, apply the command line's budget, seed,
 // threads and robustness to the spec, and tune (tuning/tuner.hpp): OUT/tuned.yaml, OUT/tune.json,
-// OUT/verify/, and the journal OUT/trials.jsonl as trials finish (--resume continues from it).
+// OUT/verify/ (the rerun of tuned.yaml), OUT/baseline/ (the scenario's own design), and the
+// journal OUT/trials.jsonl as trials finish (--resume continues from it).
 #include <atomic>
 #include <ostream>
 #include <string>

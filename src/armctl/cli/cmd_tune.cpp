@@ -79,7 +79,8 @@ Registration reg{"tune", "Tune controller parameters to meet an error envelope; 
       return kExitCheckFailed;
     }
     std::cout << r.outcome.summary << "  wrote " << out << "/tuned.yaml, " << out << "/tune.json, "
-              << out << "/verify/\n"
+              << out << "/verify/" << (r.outcome.json.contains("baseline_run") ? ", " + out + "/baseline/" : "")
+              << "\n"
               << "verdict: " << r.outcome.verdict << "\n";
     return r.outcome.feasible ? kExitOk : kExitCheckFailed;
   });

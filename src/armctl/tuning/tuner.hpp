@@ -1,8 +1,9 @@
 #pragma once
 // `armctl tune`: search the free controller parameters for a design inside the envelope, write
 // DIR/tuned.yaml and DIR/tune.json, and verify the result by reloading tuned.yaml and rerunning
-// it from scratch. Never reports "feasible" unless that rerun is inside the envelope. Every
-// finished trial is appended to DIR/trials.jsonl as it finishes (tuning/journal.hpp).
+// it from scratch (DIR/verify/); DIR/baseline/ holds the run of the scenario's own design.
+// Never reports "feasible" unless that rerun is inside the envelope. Every finished trial is
+// appended to DIR/trials.jsonl as it finishes (tuning/journal.hpp).
 #include <atomic>
 #include <ostream>
 #include <string>

@@ -292,10 +292,14 @@ TEST(TuneInput, BadTuningSectionsExitWithCode2) {
 
 TEST(Tune, CtrlCStopsCleanlyAndWritesTheBestSoFar) {
   const std::string dir = tmp_dir("sigint");
-  // A budget it cannot finish (the 20 s cap turns a missing handler into a failure, not a hang);
-  // SIGINT after 1 s must end it with the usual outputs.
+  // A budget it cannot finish (the 60 s cap turns a missing handler into a failure, not a hang);
+  // SIGINT once the journal holds a finished trial (header + one line; a fixed sleep raced a slow
+  // first trial in the sanitizer build) must end it with the usual outputs.
+  const std::string wait_for_trial = "i=0; while [ $i -lt 1200 ] && [ $(cat " + dir +
+                                     "/trials.jsonl 2>/dev/null | wc -l) -lt 2 ]; do sleep 0.05; i=$((i+1)); done; ";
   const std::string cmd = "sh -c '" + std::string(ARMCTL_BINARY) + " tune " + kSmall + " --out " + dir +
-                          " --evals 1000000 --budget-s 20 --threads 2 & pid=$!; sleep 1; kill -INT $pid; wait $pid; echo rc=$?'";
+                          " --evals 1000000 --budget-s 60 --threads 2 & pid=$!; " + wait_for_trial +
+                          "kill -INT $pid; wait $pid; echo rc=$?'";
   FILE* p = popen((cmd + " 2>&1").c_str(), "r");
   std::string out;
   char buf[4096];

@@ -328,8 +328,8 @@ std::string YamlReader::text(const std::string& key, std::optional<std::string> 
   return v;
 }
 
-Eigen::VectorXd YamlReader::list(const std::string& key, int size, Sign sign, bool allow_deg,
-                                 const std::string& per) {
+std::pair<std::string, bool> YamlReader::angle_key(const std::string& key, bool allow_deg,
+                                                   const std::string& what) {
   mark(key);
   const std::string deg = key + "_deg";
   if (allow_deg) mark(deg);
@@ -337,8 +337,13 @@ Eigen::VectorXd YamlReader::list(const std::string& key, int size, Sign sign, bo
   if (plain && in_deg) fail(key, "given both as '" + key + "' and '" + deg + "'; keep one");
   if (!plain && !in_deg)
     fail(key, allow_deg ? "missing (give '" + key + "' in rad or '" + deg + "' in degrees)"
-                        : "missing required list");
-  const std::string k = plain ? key : deg;
+                        : "missing required " + what);
+  return {plain ? key : deg, in_deg};
+}
+
+Eigen::VectorXd YamlReader::list(const std::string& key, int size, Sign sign, bool allow_deg,
+                                 const std::string& per) {
+  const auto [k, in_deg] = angle_key(key, allow_deg, "list");
   const YAML::Node n = node_[k];
   if (!n.IsSequence())
     fail(k, size < 0 ? std::string("expected a list of numbers, e.g. [1, 2]")
@@ -366,15 +371,7 @@ Eigen::VectorXd YamlReader::list(const std::string& key, int size, const Eigen::
 
 Eigen::MatrixXd YamlReader::rows(const std::string& key, int size, int max_rows, Sign sign,
                                  bool allow_deg, const std::string& per) {
-  mark(key);
-  const std::string deg = key + "_deg";
-  if (allow_deg) mark(deg);
-  const bool plain = has(key), in_deg = allow_deg && has(deg);
-  if (plain && in_deg) fail(key, "given both as '" + key + "' and '" + deg + "'; keep one");
-  if (!plain && !in_deg)
-    fail(key, allow_deg ? "missing (give '" + key + "' in rad or '" + deg + "' in degrees)"
-                        : "missing required list of lists");
-  const std::string k = plain ? key : deg;
+  const auto [k, in_deg] = angle_key(key, allow_deg, "list of lists");
   const YAML::Node n = node_[k];
   const std::string example = "[[1, 2], [3, 4]]";
   if (!n.IsSequence() || n.size() == 0) fail(k, "expected a list of lists of numbers, e.g. " + example);

@@ -5,6 +5,7 @@
 #include <optional>
 #include <set>
 #include <type_traits>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -79,6 +80,9 @@ class YamlReader {
  private:
   double scalar(const YAML::Node& n, const std::string& key, Sign sign) const;
   void mark(const std::string& key) { read_.insert(key); }
+  // The key a list of angles is given under: `key` (rad) or `key_deg` (degrees, when allowed),
+  // exactly one of them; second: whether it is in degrees. `what` names the missing list.
+  std::pair<std::string, bool> angle_key(const std::string& key, bool allow_deg, const std::string& what);
 
   YAML::Node node_;
   std::string file_, path_;

@@ -23,23 +23,9 @@ io::Scenario scenario(const std::string& rel) {
 const char* const kOfb = "bench/panda/panda-ofb-sampled.yaml";
 const char* const kPd = "bench/panda/panda-pd-gravity-sampled.yaml";
 
-// One update at a time advancing like the 1 kHz loop (t by 1 ms, q near the trajectory).
-void Update(benchmark::State& state, const char* file) {
-  const auto sc = scenario(file);
-  const auto& c = *sc.controller;
-  auto d = c.make_data();
-  c.reset(0.0, sc.initial.q, d);
-  Vec q = sc.initial.q;
-  long k = 0;
-  for (auto _ : state) {
-    ++k;
-    q(0) += 1e-7;
-    benchmark::DoNotOptimize(c.update(static_cast<double>(k) * 1e-3, q, d).data());
-  }
-}
-
-// The logged signals after an update at the same instant (what the sampled loop does per row).
-void UpdateAndSignals(benchmark::State& state, const char* file) {
+// One update at a time advancing like the 1 kHz loop (t by 1 ms, q near the trajectory); with
+// `with_signals`, also the logged signals at the same instant (what the sampled loop does per row).
+void UpdateLoop(benchmark::State& state, const char* file, bool with_signals) {
   const auto sc = scenario(file);
   const auto& c = *sc.controller;
   auto d = c.make_data();
@@ -52,10 +38,13 @@ void UpdateAndSignals(benchmark::State& state, const char* file) {
     q(0) += 1e-7;
     const double t = static_cast<double>(k) * 1e-3;
     benchmark::DoNotOptimize(c.update(t, q, d).data());
+    if (!with_signals) continue;
     c.signals(t, q, d.s, *d.model_data, sig);
     benchmark::DoNotOptimize(sig.data());
   }
 }
+void Update(benchmark::State& state, const char* file) { UpdateLoop(state, file, false); }
+void UpdateAndSignals(benchmark::State& state, const char* file) { UpdateLoop(state, file, true); }
 
 // The simulation alone (simulator::simulate: controller, RK4 plant, the in-memory log).
 void Simulate(benchmark::State& state, const char* file) {

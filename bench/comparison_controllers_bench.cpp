@@ -53,13 +53,14 @@ void BM_DcalOFB(benchmark::State& st) {
 }
 void BM_SlotineLi(benchmark::State& st) {
   Setup S;
-  run(st, control::SlotineLi(S.arm, S.qd, {Vec::Constant(2, 5), Vec::Constant(2, 40), S.gamma, S.th0},
-                             S.tau_max));
+  run(st, control::SlotineLi(
+              S.arm, S.qd, {Vec::Constant(2, 5), Vec::Constant(2, 40), S.gamma, S.th0}, S.tau_max));
 }
 void BM_PdGravity(benchmark::State& st) {
   Setup S;
-  run(st, control::PdGravity(S.arm, S.qd, {Vec::Constant(2, 100), Vec::Constant(2, 20),
-                                          Vec::Constant(2, 100)}, S.tau_max));
+  run(st, control::PdGravity(S.arm, S.qd,
+                             {Vec::Constant(2, 100), Vec::Constant(2, 20), Vec::Constant(2, 100)},
+                             S.tau_max));
 }
 BENCHMARK(BM_BoundedAdaptiveOFB);
 BENCHMARK(BM_DcalOFB);

@@ -153,7 +153,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "floor_run: 2-joint arm (and a 7-state controller for continuous) only\n");
     return 2;
   }
-  if (mode == "sampled") sampled(sc, argv[2]);
-  else continuous<7>(sc, argv[2]);
+  if (mode == "sampled")
+    sampled(sc, argv[2]);
+  else
+    continuous<7>(sc, argv[2]);
   return 0;
 }

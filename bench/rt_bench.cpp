@@ -3,9 +3,9 @@
 // the paper scenario, the reference for the Python bindings (bench/python_bench.py).
 #include <benchmark/benchmark.h>
 
-#include "armctl/c_api.h"
 #include "armctl/app/check.hpp"
 #include "armctl/app/run.hpp"
+#include "armctl/c_api.h"
 #include "armctl/io/scenario.hpp"
 #include "armctl/rt/controller.hpp"
 

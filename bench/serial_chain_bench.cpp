@@ -21,7 +21,9 @@ std::shared_ptr<const model::Manipulator> arm_of(int which) {
   return urdf_arm(which == 1 ? "two_link_planar.urdf" : "panda.urdf");
 }
 
-const char* label(int which) { return which == 0 ? "two_link_closed_form" : which == 1 ? "two_link_urdf" : "panda_urdf"; }
+const char* label(int which) {
+  return which == 0 ? "two_link_closed_form" : which == 1 ? "two_link_urdf" : "panda_urdf";
+}
 
 void YAndYDot(benchmark::State& state) {
   const auto arm = arm_of(static_cast<int>(state.range(0)));

@@ -24,13 +24,14 @@ void run(benchmark::State& state, const char* file, std::vector<std::string> set
 
 BENCHMARK_CAPTURE(run, paper_sampled_1kHz, "paper.yaml", {"simulation.mode=sampled"})
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(run, zero_error_sampled_1kHz, "paper-zero-error.yaml", {"simulation.mode=sampled"})
+BENCHMARK_CAPTURE(run, zero_error_sampled_1kHz, "paper-zero-error.yaml",
+                  {"simulation.mode=sampled"})
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(run, paper_dopri5_rtol1e-8, "paper.yaml", {})->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(run, zero_error_dopri5_rtol1e-8, "paper-zero-error.yaml", {})
+BENCHMARK_CAPTURE(run, paper_dopri5_rtol1e - 8, "paper.yaml", {})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(run, zero_error_dopri5_rtol1e - 8, "paper-zero-error.yaml", {})
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(run, paper_cvode_rtol1e-8, "paper.yaml", {"simulation.integrator=cvode_bdf"})
+BENCHMARK_CAPTURE(run, paper_cvode_rtol1e - 8, "paper.yaml", {"simulation.integrator=cvode_bdf"})
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(run, zero_error_cvode_rtol1e-8, "paper-zero-error.yaml",
+BENCHMARK_CAPTURE(run, zero_error_cvode_rtol1e - 8, "paper-zero-error.yaml",
                   {"simulation.integrator=cvode_bdf"})
     ->Unit(benchmark::kMillisecond);

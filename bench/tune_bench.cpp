@@ -51,8 +51,8 @@ void BM_Trial(benchmark::State& state) {
     auto r = ev.evaluate(d);
     benchmark::DoNotOptimize(r.worst.f);
   }
-  state.counters["trials_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                      benchmark::Counter::kIsRate);
+  state.counters["trials_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.SetLabel(std::string(sampled ? "sampled" : "continuous") + (tuned ? "/tuned" : "/printed"));
 }
 BENCHMARK(BM_Trial)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -60,7 +60,8 @@ BENCHMARK(BM_Trial)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond
 // A journal in the temporary directory, removed when done.
 struct ScratchJournal {
   std::string path = (std::filesystem::temp_directory_path() /
-                      ("armctl-bench-journal-" + std::to_string(::getpid()) + ".jsonl")).string();
+                      ("armctl-bench-journal-" + std::to_string(::getpid()) + ".jsonl"))
+                         .string();
   tuning::JournalWriter writer;
   ScratchJournal(const io::Scenario& sc, const tuning::TuningSpec& spec)
       : writer(path, tuning::journal_header(sc, spec, tuning::journal_key(sc, spec))) {}
@@ -97,7 +98,10 @@ void BM_TrialJournaled(benchmark::State& state) {
   if (!j.writer.error().empty()) state.SkipWithError(j.writer.error().c_str());
   state.SetLabel(std::string(sampled ? "sampled" : "continuous") + (tuned ? "/tuned" : "/printed"));
 }
-BENCHMARK(BM_TrialJournaled)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TrialJournaled)
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_JournalAppend(benchmark::State& state) {
   const io::Scenario sc = problem(false, false);
@@ -124,12 +128,21 @@ void BM_Search(benchmark::State& state) {
   for (auto _ : state) {
     const auto r = tuning::minimise(
         spec.dim, tuning::baseline_point(spec),
-        [&](const std::vector<double>& u, long) { return ev.evaluate(tuning::design_at(spec, u)).worst.f; }, o);
+        [&](const std::vector<double>& u, long) {
+          return ev.evaluate(tuning::design_at(spec, u)).worst.f;
+        },
+        o);
     trials += static_cast<long>(r.trials.size());
   }
-  state.counters["trials_per_s"] = benchmark::Counter(static_cast<double>(trials), benchmark::Counter::kIsRate);
-  state.SetLabel(std::string(sampled ? "sampled" : "continuous") + "/" + std::to_string(threads) + " threads");
+  state.counters["trials_per_s"] =
+      benchmark::Counter(static_cast<double>(trials), benchmark::Counter::kIsRate);
+  state.SetLabel(std::string(sampled ? "sampled" : "continuous") + "/" + std::to_string(threads) +
+                 " threads");
 }
-BENCHMARK(BM_Search)->ArgsProduct({{0, 1}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Search)
+    ->ArgsProduct({{0, 1}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 }  // namespace

@@ -1,6 +1,6 @@
 /* The real-time controller through the C interface: a 1 kHz loop (simulated time) against a
- * crude plant (a double integrator with inertia 10 kg m^2 per joint), to show the calls and the status bits.
- *   c_controller [SCENARIO.yaml]                                                              */
+ * crude plant (a double integrator with inertia 10 kg m^2 per joint), to show the calls and the
+ * status bits. c_controller [SCENARIO.yaml] */
 #include <math.h>
 #include <stdio.h>
 
@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   const int n = armctl_controller_dof(c);
   if (n > 7) return 1;
   double q[7] = {0}, qdot[7] = {0}, tau[7] = {0}, sig[256];
-  q[0] = -1.5707963267948966;  /* rad */
+  q[0] = -1.5707963267948966; /* rad */
   q[1] = -1.5707963267948966;
   printf("armctl %s (C API): %d joints, gains admissible: %s\n", armctl_version(), n,
          armctl_controller_admissible(c) == 1 ? "yes" : "no");
@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
     saturated += (s & ARMCTL_STATUS_SATURATED) != 0;
     held += (s & (ARMCTL_STATUS_HELD_NONFINITE_INPUT | ARMCTL_STATUS_HELD_NONFINITE_OUTPUT |
                   ARMCTL_STATUS_HELD_TIME | ARMCTL_STATUS_HELD_NOT_RESET)) != 0;
-    for (int i = 0; i < n; ++i) {  /* semi-implicit Euler of q'' = tau / 10 */
+    for (int i = 0; i < n; ++i) { /* semi-implicit Euler of q'' = tau / 10 */
       qdot[i] += 1e-3 * tau[i] / 10.0;
       q[i] += 1e-3 * qdot[i];
     }

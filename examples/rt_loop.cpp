@@ -35,7 +35,8 @@ void sleep_until(double t) {
 }
 
 // The plant: one classical RK4 step of q'' = forward_dynamics(q, q', tau) over h.
-void plant_step(const armctl::model::Manipulator& arm, Vec& q, Vec& qdot, const Vec& tau, double h) {
+void plant_step(const armctl::model::Manipulator& arm, Vec& q, Vec& qdot, const Vec& tau,
+                double h) {
   auto acc = [&](const Vec& x, const Vec& v) { return arm.forward_dynamics(x, v, tau); };
   const Vec k1v = acc(q, qdot), k1x = qdot;
   const Vec k2v = acc(q + 0.5 * h * k1x, qdot + 0.5 * h * k1v), k2x = qdot + 0.5 * h * k1v;
@@ -48,16 +49,19 @@ void plant_step(const armctl::model::Manipulator& arm, Vec& q, Vec& qdot, const 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string path = argc > 1 ? argv[1] : ARMCTL_EXAMPLE_SCENARIOS "/paper-tuned-sampled.yaml";
+  const std::string path =
+      argc > 1 ? argv[1] : ARMCTL_EXAMPLE_SCENARIOS "/paper-tuned-sampled.yaml";
   const double seconds = argc > 2 ? std::atof(argv[2]) : 8.0;
   const double period = 1e-3;
   try {
-    const armctl::io::Scenario sc = armctl::io::load_scenario(path);  // set-up: may allocate, throws
+    const armctl::io::Scenario sc =
+        armctl::io::load_scenario(path);  // set-up: may allocate, throws
     armctl::rt::Options options;
     options.nominal_period = period;
     auto controller = armctl::rt::Controller::from_scenario(sc, options);
     if (controller.admissibility() && !controller.admissibility()->all_pass())
-      std::printf("note: the gains fail an admissibility condition (armctl check %s)\n", path.c_str());
+      std::printf("note: the gains fail an admissibility condition (armctl check %s)\n",
+                  path.c_str());
 
     Vec q = sc.initial.q, qdot = sc.initial.qdot, tau(controller.dof());
     std::vector<double> step_us;
@@ -73,7 +77,8 @@ int main(int argc, char** argv) {
       if (k > 0) plant_step(*sc.robot, q, qdot, tau, t - t_prev);  // the robot moved meanwhile
       const auto t0 = std::chrono::steady_clock::now();
       const armctl::rt::Status s = controller.step(t, q, tau);  // update(): noexcept, no allocation
-      step_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+      step_us.push_back(
+          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
       late += (s.flags & armctl::rt::kLatePeriod) != 0;
       saturated += (s.flags & armctl::rt::kSaturated) != 0;
       held += s.held();
@@ -83,11 +88,13 @@ int main(int argc, char** argv) {
       sleep_until(start + static_cast<double>(k + 1) * period);
     }
     std::sort(step_us.begin(), step_us.end());
-    std::printf("%zu samples in %.2f s: step median %.2f us, max %.2f us; late periods %ld, "
-                "saturated %ld, held %ld\n",
-                step_us.size(), seconds, step_us[step_us.size() / 2], step_us.back(), late,
-                saturated, held);
-    std::printf("max |e| over the last second (%.0f s to %.0f s): %.3g rad; theta_hat(T) =", seconds - 1, seconds, max_e_last_s);
+    std::printf(
+        "%zu samples in %.2f s: step median %.2f us, max %.2f us; late periods %ld, "
+        "saturated %ld, held %ld\n",
+        step_us.size(), seconds, step_us[step_us.size() / 2], step_us.back(), late, saturated,
+        held);
+    std::printf("max |e| over the last second (%.0f s to %.0f s): %.3g rad; theta_hat(T) =",
+                seconds - 1, seconds, max_e_last_s);
     for (double v : controller.theta_hat()) std::printf(" %.4g", v);
     std::printf("\n");
     return held == 0 && std::isfinite(max_e_last_s) ? 0 : 1;

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include <armctl/error.hpp>
 #include <armctl/app/run.hpp>
+#include <armctl/error.hpp>
 #include <armctl/io/scenario.hpp>
 #include <armctl/version.hpp>
 
@@ -20,10 +20,11 @@ int main(int argc, char** argv) {
                 run.log.rows(), armctl::simulation::to_string(run.log.status));
     for (std::size_t i = 0; i < run.metrics.joints.size(); ++i) {
       const auto& j = run.metrics.joints[i];
-      std::printf("joint %zu: max|e| after %.1f s = %.4g rad, rms = %.4g rad, peak tau = %.4g N m, "
-                  "saturated %.1f %%\n",
-                  i + 1, sc.metrics.settle_after, j.max_abs_e_after, j.rms_e_after, j.peak_tau,
-                  100.0 * j.saturated_fraction);
+      std::printf(
+          "joint %zu: max|e| after %.1f s = %.4g rad, rms = %.4g rad, peak tau = %.4g N m, "
+          "saturated %.1f %%\n",
+          i + 1, sc.metrics.settle_after, j.max_abs_e_after, j.rms_e_after, j.peak_tau,
+          100.0 * j.saturated_fraction);
     }
     std::printf("within %.3g rad after %.1f s: %s\n", sc.metrics.settle_band,
                 sc.metrics.settle_after, run.metrics.within_band_after ? "yes" : "no");

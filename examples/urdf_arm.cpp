@@ -3,7 +3,8 @@
 // a 1 kHz loop against a plant that carries a payload the model does not know.
 //   urdf_arm [ARM.urdf] [seconds] [payload_kg]
 // Defaults: the installed models/panda.urdf, 20 s, 1 kg at the flange. The gains are those of
-// scenarios/panda-paper-tuned.yaml (tuned for the Panda by `armctl tune`); another arm needs its own.
+// scenarios/panda-paper-tuned.yaml (tuned for the Panda by `armctl tune`); another arm needs its
+// own.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -32,8 +33,11 @@ Vec deg(std::initializer_list<double> values) {
 
 // The arm is linear in its parameters: Y(q, q', q'') theta must equal its inverse dynamics.
 double regressor_residual(const armctl::model::Manipulator& arm, const Vec& q) {
-  const Vec qdot = Vec::LinSpaced(arm.dof(), 0.5, -0.5), qddot = Vec::LinSpaced(arm.dof(), -1.0, 2.0);
-  return (arm.Y(q, qdot, qddot) * arm.theta() - arm.inverse_dynamics(q, qdot, qddot)).cwiseAbs().maxCoeff();
+  const Vec qdot = Vec::LinSpaced(arm.dof(), 0.5, -0.5),
+            qddot = Vec::LinSpaced(arm.dof(), -1.0, 2.0);
+  return (arm.Y(q, qdot, qddot) * arm.theta() - arm.inverse_dynamics(q, qdot, qddot))
+      .cwiseAbs()
+      .maxCoeff();
 }
 
 // The paper's controller's gains for the Panda (scenarios/panda-paper-tuned.yaml).
@@ -51,8 +55,8 @@ armctl::control::BoundedAdaptiveOFBGains panda_gains(int r) {
 }
 
 // One classical RK4 step of the plant q'' = forward_dynamics(q, q', tau) over h.
-void plant_step(const armctl::model::Manipulator& plant, armctl::model::ManipulatorData& d,
-                Vec& q, Vec& qdot, const Vec& tau, double h) {
+void plant_step(const armctl::model::Manipulator& plant, armctl::model::ManipulatorData& d, Vec& q,
+                Vec& qdot, const Vec& tau, double h) {
   Vec k1v, k2v, k3v, k4v;
   plant.forward_dynamics(q, qdot, tau, d, k1v);
   const Vec k1x = qdot;
@@ -84,7 +88,8 @@ int main(int argc, char** argv) {
       return armctl::kExitBadInput;
     }
     const Vec q0 = deg({-10, -55, -10, -145, -10, 80, 35});
-    std::printf("max |Y theta - inverse dynamics| at q0 = %.2g N m\n", regressor_residual(*model, q0));
+    std::printf("max |Y theta - inverse dynamics| at q0 = %.2g N m\n",
+                regressor_residual(*model, q0));
 
     // The plant: the same arm with a payload at the tip link that the model does not know.
     armctl::model::Payload payload;
@@ -102,8 +107,9 @@ int main(int argc, char** argv) {
     auto controller = armctl::rt::Controller::bounded_adaptive_ofb(
         model, panda_gains(r), model->effort_limits(), desired, options);
     if (controller.admissibility())
-      std::printf("admissibility (16)-(19) of these gains: %s\n",
-                  controller.admissibility()->all_pass() ? "all pass" : "not all pass (armctl check)");
+      std::printf(
+          "admissibility (16)-(19) of these gains: %s\n",
+          controller.admissibility()->all_pass() ? "all pass" : "not all pass (armctl check)");
 
     // The loop in simulated time: measure q, step the controller, move the plant.
     auto plant_data = plant->make_data();
@@ -117,12 +123,15 @@ int main(int argc, char** argv) {
       const armctl::rt::Status s = controller.step(t, q, tau);  // noexcept, no allocation
       saturated += (s.flags & armctl::rt::kSaturated) != 0;
       held += s.held();
-      if (t >= 6.0) max_e_after_6s = std::max(max_e_after_6s, (desired->at(t).q - q).cwiseAbs().maxCoeff());
+      if (t >= 6.0)
+        max_e_after_6s = std::max(max_e_after_6s, (desired->at(t).q - q).cwiseAbs().maxCoeff());
       plant_step(*plant, *plant_data, q, qdot, tau, options.nominal_period);
     }
-    std::printf("%.0f s at 1 kHz with %.2g kg unknown payload: max |e| after 6 s = %.3g rad, "
-                "saturated in %.1f %% of samples, held %ld\n",
-                seconds, payload_kg, max_e_after_6s, 100.0 * static_cast<double>(saturated) / static_cast<double>(samples + 1), held);
+    std::printf(
+        "%.0f s at 1 kHz with %.2g kg unknown payload: max |e| after 6 s = %.3g rad, "
+        "saturated in %.1f %% of samples, held %ld\n",
+        seconds, payload_kg, max_e_after_6s,
+        100.0 * static_cast<double>(saturated) / static_cast<double>(samples + 1), held);
     return held == 0 && std::isfinite(max_e_after_6s) ? 0 : 1;
   } catch (const armctl::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

@@ -17,7 +17,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (std::size_t r = 0; r < log.rows(); ++r) sum += log.t(r);
     for (const auto& c : log.columns()) sum += static_cast<double>(c.size());
     (void)sum;
-  } catch (const armctl::InputError&) {
-  }
+  } catch (const armctl::InputError&) {}
   return 0;
 }

@@ -30,7 +30,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     armctl::io::apply_override(doc, override_text);
     armctl::io::check_yaml_tree(doc, "fuzz.yaml");
     r.finish({"controller", "name"});
-  } catch (const armctl::InputError&) {
-  }
+  } catch (const armctl::InputError&) {}
   return 0;
 }

@@ -11,10 +11,10 @@
 #include <mutex>
 #include <thread>
 
-#include "armctl/error.hpp"
 #include "armctl/app/check.hpp"
 #include "armctl/app/run.hpp"
 #include "armctl/app/tune.hpp"
+#include "armctl/error.hpp"
 #include "armctl/io/scenario.hpp"
 #include "armctl/rt/controller.hpp"
 #include "armctl/version.hpp"
@@ -52,7 +52,8 @@ py::dict result_fields(const io::Scenario& sc, const io::RunResult& run) {
   d["tau"] = block(log, log.col_tau(0), n);
   d["tau_cmd"] = block(log, log.col_tau_cmd(0), n);
   py::dict signals;
-  for (const auto& c : log.channels()) signals[c.name.c_str()] = block(log, log.col_channel(c.name), c.size);
+  for (const auto& c : log.channels())
+    signals[c.name.c_str()] = block(log, log.col_channel(c.name), c.size);
   d["signals"] = signals;
   d["qdot"] = block(log, log.col_qdot(0), n);  // simulate() always logs the velocity blocks
   d["qd_dot"] = block(log, log.col_qd_dot(0), n);
@@ -87,7 +88,11 @@ void run_interruptible(std::atomic<bool>& stop, Work work) {
   std::condition_variable cv;
   bool done = false, interrupted = false;
   std::thread worker([&] {
-    try { work(); } catch (...) { error = std::current_exception(); }
+    try {
+      work();
+    } catch (...) {
+      error = std::current_exception();
+    }
     std::lock_guard<std::mutex> lock(m);
     done = true;
     cv.notify_one();
@@ -159,59 +164,94 @@ and sets .status (bit flags, see STATUS_* constants).)doc")
              rt::Options o;
              o.nominal_period = nominal_period;
              o.compute_signals = signals;
-             return rt::Controller::from_scenario(sc, o, streamed ? rt::Reference::streamed : rt::Reference::scenario);
+             return rt::Controller::from_scenario(
+                 sc, o, streamed ? rt::Reference::streamed : rt::Reference::scenario);
            }),
            py::arg("scenario"), py::arg("streamed") = false, py::arg("nominal_period") = 0.0,
            py::arg("compute_signals") = true)
-      .def("reset", [](rt::Controller& c, double t0, const Array& q0) {
-             return c.reset(t0, to_vec(q0, c.dof(), "q0")).flags;
-           }, py::arg("t0"), py::arg("q0"),
-           "Start at time t0 (s) from the measured positions q0 (rad). Returns the status flags (0: ok).")
-      .def("step", [](rt::Controller& c, double t, const Array& q, std::optional<py::tuple> desired) {
-             Vec tau(c.dof());
-             const Vec qv = to_vec(q, c.dof(), "q");
-             if (!desired) {
-               c.step(t, qv, tau);
-             } else {
-               if (desired->size() != 4) throw py::value_error("desired: expected (qd, qd', qd'', qd''')");
-               trajectory::Desired d;
-               d.q = to_vec((*desired)[0].cast<Array>(), c.dof(), "desired[0]");
-               d.qdot = to_vec((*desired)[1].cast<Array>(), c.dof(), "desired[1]");
-               d.qddot = to_vec((*desired)[2].cast<Array>(), c.dof(), "desired[2]");
-               d.qdddot = to_vec((*desired)[3].cast<Array>(), c.dof(), "desired[3]");
-               c.step(t, qv, d, tau);
-             }
-             return to_array(tau.data(), tau.size());
-           }, py::arg("t"), py::arg("q"), py::arg("desired") = py::none(),
-           "One sample at time t (s, increasing) with measured positions q (rad); returns the applied\n"
-           "torque (N m). Never raises: a rejected sample holds the previous torque and sets .status.")
+      .def(
+          "reset",
+          [](rt::Controller& c, double t0, const Array& q0) {
+            return c.reset(t0, to_vec(q0, c.dof(), "q0")).flags;
+          },
+          py::arg("t0"), py::arg("q0"),
+          "Start at time t0 (s) from the measured positions q0 (rad). Returns the status flags (0: "
+          "ok).")
+      .def(
+          "step",
+          [](rt::Controller& c, double t, const Array& q, std::optional<py::tuple> desired) {
+            Vec tau(c.dof());
+            const Vec qv = to_vec(q, c.dof(), "q");
+            if (!desired) {
+              c.step(t, qv, tau);
+            } else {
+              if (desired->size() != 4)
+                throw py::value_error("desired: expected (qd, qd', qd'', qd''')");
+              trajectory::Desired d;
+              d.q = to_vec((*desired)[0].cast<Array>(), c.dof(), "desired[0]");
+              d.qdot = to_vec((*desired)[1].cast<Array>(), c.dof(), "desired[1]");
+              d.qddot = to_vec((*desired)[2].cast<Array>(), c.dof(), "desired[2]");
+              d.qdddot = to_vec((*desired)[3].cast<Array>(), c.dof(), "desired[3]");
+              c.step(t, qv, d, tau);
+            }
+            return to_array(tau.data(), tau.size());
+          },
+          py::arg("t"), py::arg("q"), py::arg("desired") = py::none(),
+          "One sample at time t (s, increasing) with measured positions q (rad); returns the "
+          "applied\n"
+          "torque (N m). Never raises: a rejected sample holds the previous torque and sets "
+          ".status.")
       .def_property_readonly("dof", &rt::Controller::dof, "Number of joints.")
-      .def_property_readonly("status", [](const rt::Controller& c) { return c.status().flags; },
-                             "Status flags of the last reset/step (0: ok; STATUS_* bits).")
-      .def_property_readonly("held", [](const rt::Controller& c) { return c.status().held(); },
-                             "True if the last step was rejected and the previous torque held.")
-      .def_property_readonly("saturated_joints", [](const rt::Controller& c) {
-             std::vector<bool> s(c.dof());
-             for (int i = 0; i < c.dof(); ++i) s[i] = c.status().joint_saturated(i);
-             return s;
-           }, "Per joint: was the command saturated at the last step.")
-      .def_property_readonly("tau_cmd", [](const rt::Controller& c) { return to_array(c.tau_cmd().data(), c.dof()); },
-                             "Commanded torque before saturation at the last accepted step (N m).")
-      .def_property_readonly("theta_hat", [](const rt::Controller& c) { auto s = c.theta_hat(); return to_array(s.data(), s.size()); },
-                             "Parameter estimate theta_hat (13) at the last accepted step.")
-      .def_property_readonly("vartheta", [](const rt::Controller& c) { auto s = c.vartheta(); return to_array(s.data(), s.size()); },
-                             "Filter output vartheta (12) at the last accepted step.")
-      .def_property_readonly("signals", [](const rt::Controller& c) { return to_array(c.signals().data(), c.signals().size()); },
-                             "All logged signals at the last accepted step (layout: channels).")
-      .def_property_readonly("channels", [](const rt::Controller& c) {
-             std::vector<std::pair<std::string, int>> out;
-             for (const auto& ch : c.channels()) out.emplace_back(ch.name, ch.size);
-             return out;
-           }, "(name, size) of each signal block.")
-      .def_property_readonly("admissible", [](const rt::Controller& c) -> std::optional<bool> {
-             if (!c.admissibility()) return std::nullopt;
-             return c.admissibility()->all_pass();
-           }, "Whether the gains meet every admissibility condition (16)-(19); None if not evaluated.");
+      .def_property_readonly(
+          "status", [](const rt::Controller& c) { return c.status().flags; },
+          "Status flags of the last reset/step (0: ok; STATUS_* bits).")
+      .def_property_readonly(
+          "held", [](const rt::Controller& c) { return c.status().held(); },
+          "True if the last step was rejected and the previous torque held.")
+      .def_property_readonly(
+          "saturated_joints",
+          [](const rt::Controller& c) {
+            std::vector<bool> s(c.dof());
+            for (int i = 0; i < c.dof(); ++i) s[i] = c.status().joint_saturated(i);
+            return s;
+          },
+          "Per joint: was the command saturated at the last step.")
+      .def_property_readonly(
+          "tau_cmd", [](const rt::Controller& c) { return to_array(c.tau_cmd().data(), c.dof()); },
+          "Commanded torque before saturation at the last accepted step (N m).")
+      .def_property_readonly(
+          "theta_hat",
+          [](const rt::Controller& c) {
+            auto s = c.theta_hat();
+            return to_array(s.data(), s.size());
+          },
+          "Parameter estimate theta_hat (13) at the last accepted step.")
+      .def_property_readonly(
+          "vartheta",
+          [](const rt::Controller& c) {
+            auto s = c.vartheta();
+            return to_array(s.data(), s.size());
+          },
+          "Filter output vartheta (12) at the last accepted step.")
+      .def_property_readonly(
+          "signals",
+          [](const rt::Controller& c) { return to_array(c.signals().data(), c.signals().size()); },
+          "All logged signals at the last accepted step (layout: channels).")
+      .def_property_readonly(
+          "channels",
+          [](const rt::Controller& c) {
+            std::vector<std::pair<std::string, int>> out;
+            for (const auto& ch : c.channels()) out.emplace_back(ch.name, ch.size);
+            return out;
+          },
+          "(name, size) of each signal block.")
+      .def_property_readonly(
+          "admissible",
+          [](const rt::Controller& c) -> std::optional<bool> {
+            if (!c.admissibility()) return std::nullopt;
+            return c.admissibility()->all_pass();
+          },
+          "Whether the gains meet every admissibility condition (16)-(19); None if not evaluated.");
   m.attr("STATUS_SATURATED") = static_cast<unsigned>(rt::kSaturated);
   m.attr("STATUS_HELD_NONFINITE_INPUT") = static_cast<unsigned>(rt::kHeldNonFiniteInput);
   m.attr("STATUS_HELD_NONFINITE_OUTPUT") = static_cast<unsigned>(rt::kHeldNonFiniteOutput);
@@ -222,16 +262,22 @@ and sets .status (bit flags, see STATUS_* constants).)doc")
 }
 
 void bind_scenario(py::module_& m) {
-  py::class_<io::Scenario, std::shared_ptr<io::Scenario>>(m, "Scenario", py::dynamic_attr(),
+  py::class_<io::Scenario, std::shared_ptr<io::Scenario>>(
+      m, "Scenario", py::dynamic_attr(),
       "A validated scenario: robot, trajectory, controller, limits, initial state, simulation.")
       .def_readonly("name", &io::Scenario::name, "The scenario's name.")
       .def_readonly("file", &io::Scenario::file, "The file it was read from.")
-      .def_property_readonly("dof", [](const io::Scenario& s) { return s.robot->dof(); }, "Number of joints.")
-      .def_property_readonly("controller_type", [](const io::Scenario& s) { return s.controller->type(); },
-                             "The controller's type, e.g. bounded_adaptive_ofb.")
-      .def_property_readonly("resolved", [](const io::Scenario& s) { return to_python(s.resolved); },
-                             "Every key with the value used (defaults filled in, angles in rad), as a dict.")
-      .def("__repr__", [](const io::Scenario& s) { return "<armctl.Scenario '" + s.name + "' from " + s.file + ">"; });
+      .def_property_readonly(
+          "dof", [](const io::Scenario& s) { return s.robot->dof(); }, "Number of joints.")
+      .def_property_readonly(
+          "controller_type", [](const io::Scenario& s) { return s.controller->type(); },
+          "The controller's type, e.g. bounded_adaptive_ofb.")
+      .def_property_readonly(
+          "resolved", [](const io::Scenario& s) { return to_python(s.resolved); },
+          "Every key with the value used (defaults filled in, angles in rad), as a dict.")
+      .def("__repr__", [](const io::Scenario& s) {
+        return "<armctl.Scenario '" + s.name + "' from " + s.file + ">";
+      });
 }
 
 }  // namespace
@@ -241,36 +287,49 @@ PYBIND11_MODULE(_core, m) {
   m.attr("__version__") = kVersion;
   auto& input_error = py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
   input_error.attr("__doc__") =
-      "Bad user input (a scenario file, an override): the message names the file and the key path,\n"
-      "e.g. 'scenarios/paper.yaml: controller.Kp: expected 2 entries, got 3 (one per joint)'. A ValueError.";
-  auto& numerical = py::register_exception<NumericalFailure>(m, "NumericalFailure", PyExc_RuntimeError);
-  numerical.attr("__doc__") = "A numerical failure (NaN, divergence, integrator giving up). A RuntimeError.";
+      "Bad user input (a scenario file, an override): the message names the file and the key "
+      "path,\n"
+      "e.g. 'scenarios/paper.yaml: controller.Kp: expected 2 entries, got 3 (one per joint)'. A "
+      "ValueError.";
+  auto& numerical =
+      py::register_exception<NumericalFailure>(m, "NumericalFailure", PyExc_RuntimeError);
+  numerical.attr("__doc__") =
+      "A numerical failure (NaN, divergence, integrator giving up). A RuntimeError.";
   bind_scenario(m);
   bind_controller(m);
-  m.def("load_scenario", [](const std::string& path, const std::vector<std::string>& overrides) {
-          return std::make_shared<io::Scenario>(io::load_scenario(path, overrides));
-        }, py::arg("path"), py::arg("overrides") = std::vector<std::string>{},
-        "Read and validate a scenario (see armctl.load_scenario).");
-  m.def("_run", [](const io::Scenario& sc) {
-          io::RunResult run;
-          {
-            py::gil_scoped_release release;
-            run = app::run_scenario(sc);
-          }
-          return result_fields(sc, run);
-        }, py::arg("scenario"));
-  m.def("_check", [](const io::Scenario& sc) {
-          analysis::AdmissibilityReport r;
-          {
-            py::gil_scoped_release release;
-            r = app::check_scenario(sc);
-          }
-          py::dict d = to_python(analysis::to_json(r));
-          d["all_pass"] = r.all_pass();
-          d["table"] = analysis::format_report(r);
-          return d;
-        }, py::arg("scenario"));
-  m.def("_tune", &tune, py::arg("path"), py::arg("overrides"), py::arg("budget_s") = py::none(), py::arg("evals") = py::none(),
-        py::arg("seed") = py::none(), py::arg("robust") = py::none(), py::arg("out") = py::none(),
-        py::arg("threads") = 0);
+  m.def(
+      "load_scenario",
+      [](const std::string& path, const std::vector<std::string>& overrides) {
+        return std::make_shared<io::Scenario>(io::load_scenario(path, overrides));
+      },
+      py::arg("path"), py::arg("overrides") = std::vector<std::string>{},
+      "Read and validate a scenario (see armctl.load_scenario).");
+  m.def(
+      "_run",
+      [](const io::Scenario& sc) {
+        io::RunResult run;
+        {
+          py::gil_scoped_release release;
+          run = app::run_scenario(sc);
+        }
+        return result_fields(sc, run);
+      },
+      py::arg("scenario"));
+  m.def(
+      "_check",
+      [](const io::Scenario& sc) {
+        analysis::AdmissibilityReport r;
+        {
+          py::gil_scoped_release release;
+          r = app::check_scenario(sc);
+        }
+        py::dict d = to_python(analysis::to_json(r));
+        d["all_pass"] = r.all_pass();
+        d["table"] = analysis::format_report(r);
+        return d;
+      },
+      py::arg("scenario"));
+  m.def("_tune", &tune, py::arg("path"), py::arg("overrides"), py::arg("budget_s") = py::none(),
+        py::arg("evals") = py::none(), py::arg("seed") = py::none(), py::arg("robust") = py::none(),
+        py::arg("out") = py::none(), py::arg("threads") = 0);
 }

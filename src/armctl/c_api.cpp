@@ -49,12 +49,14 @@ extern "C" {
 armctl_error armctl_controller_create_from_file(const char* path, const char* const* overrides,
                                                 size_t n_overrides, armctl_controller** out) {
   if (path == nullptr) return fail(ARMCTL_ERROR_ARGUMENT, "path is NULL");
-  if (n_overrides > 0 && overrides == nullptr) return fail(ARMCTL_ERROR_ARGUMENT, "overrides is NULL");
+  if (n_overrides > 0 && overrides == nullptr)
+    return fail(ARMCTL_ERROR_ARGUMENT, "overrides is NULL");
   return create(
       [&] {
         std::vector<std::string> set;
         for (size_t i = 0; i < n_overrides; ++i) {
-          if (overrides[i] == nullptr) throw armctl::InputError("", "override " + std::to_string(i) + " is NULL");
+          if (overrides[i] == nullptr)
+            throw armctl::InputError("", "override " + std::to_string(i) + " is NULL");
           set.emplace_back(overrides[i]);
         }
         return armctl::io::load_scenario(path, set);
@@ -110,11 +112,19 @@ const char* armctl_version(void) { return armctl::kVersion; }
 }  // extern "C"
 
 // The C status bits are the rt flags, one for one.
-static_assert(static_cast<std::uint32_t>(ARMCTL_STATUS_SATURATED) == static_cast<std::uint32_t>(armctl::rt::kSaturated));
-static_assert(static_cast<std::uint32_t>(ARMCTL_STATUS_HELD_NONFINITE_INPUT) == static_cast<std::uint32_t>(armctl::rt::kHeldNonFiniteInput));
-static_assert(static_cast<std::uint32_t>(ARMCTL_STATUS_HELD_NONFINITE_OUTPUT) == static_cast<std::uint32_t>(armctl::rt::kHeldNonFiniteOutput));
-static_assert(static_cast<std::uint32_t>(ARMCTL_STATUS_HELD_TIME) == static_cast<std::uint32_t>(armctl::rt::kHeldTimeNotIncreasing));
-static_assert(static_cast<std::uint32_t>(ARMCTL_STATUS_HELD_NOT_RESET) == static_cast<std::uint32_t>(armctl::rt::kHeldNotReset));
-static_assert(static_cast<std::uint32_t>(ARMCTL_STATUS_HELD_ARGUMENT) == static_cast<std::uint32_t>(armctl::rt::kHeldBadArgument));
-static_assert(static_cast<std::uint32_t>(ARMCTL_STATUS_HELD_INTERNAL) == static_cast<std::uint32_t>(armctl::rt::kHeldInternalError));
-static_assert(static_cast<std::uint32_t>(ARMCTL_STATUS_LATE_PERIOD) == static_cast<std::uint32_t>(armctl::rt::kLatePeriod));
+static_assert(static_cast<std::uint32_t>(ARMCTL_STATUS_SATURATED) ==
+              static_cast<std::uint32_t>(armctl::rt::kSaturated));
+static_assert(static_cast<std::uint32_t>(ARMCTL_STATUS_HELD_NONFINITE_INPUT) ==
+              static_cast<std::uint32_t>(armctl::rt::kHeldNonFiniteInput));
+static_assert(static_cast<std::uint32_t>(ARMCTL_STATUS_HELD_NONFINITE_OUTPUT) ==
+              static_cast<std::uint32_t>(armctl::rt::kHeldNonFiniteOutput));
+static_assert(static_cast<std::uint32_t>(ARMCTL_STATUS_HELD_TIME) ==
+              static_cast<std::uint32_t>(armctl::rt::kHeldTimeNotIncreasing));
+static_assert(static_cast<std::uint32_t>(ARMCTL_STATUS_HELD_NOT_RESET) ==
+              static_cast<std::uint32_t>(armctl::rt::kHeldNotReset));
+static_assert(static_cast<std::uint32_t>(ARMCTL_STATUS_HELD_ARGUMENT) ==
+              static_cast<std::uint32_t>(armctl::rt::kHeldBadArgument));
+static_assert(static_cast<std::uint32_t>(ARMCTL_STATUS_HELD_INTERNAL) ==
+              static_cast<std::uint32_t>(armctl::rt::kHeldInternalError));
+static_assert(static_cast<std::uint32_t>(ARMCTL_STATUS_LATE_PERIOD) ==
+              static_cast<std::uint32_t>(armctl::rt::kLatePeriod));

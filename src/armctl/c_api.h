@@ -38,14 +38,14 @@ typedef enum armctl_error {
 
 /** Status bits of armctl_controller_reset() and armctl_controller_step(); 0 means ok. */
 enum {
-  ARMCTL_STATUS_SATURATED = 1u << 0,       /**< a joint's command exceeded its torque limit */
+  ARMCTL_STATUS_SATURATED = 1u << 0,             /**< a joint's command exceeded its torque limit */
   ARMCTL_STATUS_HELD_NONFINITE_INPUT = 1u << 1,  /**< NaN/Inf input: previous torque held */
   ARMCTL_STATUS_HELD_NONFINITE_OUTPUT = 1u << 2, /**< the law gave NaN/Inf: previous torque held */
-  ARMCTL_STATUS_HELD_TIME = 1u << 3,       /**< time did not increase: previous torque held */
-  ARMCTL_STATUS_HELD_NOT_RESET = 1u << 4,  /**< step before a successful reset: zero torque */
-  ARMCTL_STATUS_HELD_ARGUMENT = 1u << 5,   /**< a null pointer: previous torque held */
-  ARMCTL_STATUS_HELD_INTERNAL = 1u << 6,   /**< an internal error: previous torque held */
-  ARMCTL_STATUS_LATE_PERIOD = 1u << 7      /**< measured period above the late threshold */
+  ARMCTL_STATUS_HELD_TIME = 1u << 3,             /**< time did not increase: previous torque held */
+  ARMCTL_STATUS_HELD_NOT_RESET = 1u << 4,        /**< step before a successful reset: zero torque */
+  ARMCTL_STATUS_HELD_ARGUMENT = 1u << 5,         /**< a null pointer: previous torque held */
+  ARMCTL_STATUS_HELD_INTERNAL = 1u << 6,         /**< an internal error: previous torque held */
+  ARMCTL_STATUS_LATE_PERIOD = 1u << 7            /**< measured period above the late threshold */
 };
 
 /** An opaque real-time controller. */

@@ -6,10 +6,12 @@
 
 namespace armctl {
 
-inline constexpr int kMaxDof = 7;      ///< most joints an arm may have
-inline constexpr int kMaxParams = 96;  ///< most parameters of a linear parameterisation (Property 2)
-inline constexpr int kMaxControllerState = 4 * kMaxDof + 2 * kMaxParams;  ///< largest controller state
-inline constexpr int kMaxSignals = 2 * kMaxParams + 4 * kMaxDof;          ///< most logged signals
+inline constexpr int kMaxDof = 7;  ///< most joints an arm may have
+inline constexpr int kMaxParams =
+    96;  ///< most parameters of a linear parameterisation (Property 2)
+inline constexpr int kMaxControllerState =
+    4 * kMaxDof + 2 * kMaxParams;                                 ///< largest controller state
+inline constexpr int kMaxSignals = 2 * kMaxParams + 4 * kMaxDof;  ///< most logged signals
 
 /// A vector of run-time size up to MaxRows, stored inline (no heap).
 template <int MaxRows>
@@ -20,7 +22,8 @@ using ParamVec = CappedVec<kMaxParams>;           ///< theta, theta_hat
 using StateVec = CappedVec<kMaxControllerState>;  ///< a controller's internal state
 using SignalVec = CappedVec<kMaxSignals>;         ///< a controller's logged signals
 /// Joint-space matrix (M, Vm).
-using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxDof, kMaxDof>;
+using Mat =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxDof, kMaxDof>;
 /// Regressor Y (n x r), Property 2.
 using Regressor =
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxDof, kMaxParams>;

@@ -32,7 +32,8 @@ class OneGain final : public control::Controller {
                      control::AdmissibilityResult& out) const override {
     // k above lambda_max(M): uses a model constant computed by analysis.
     out.conditions.push_back(control::make_condition("k_above_lambda_max_M", "(test)", std::nullopt,
-                                                     k_, ">", ctx.lambda_max_M, "k > lambda_max(M)"));
+                                                     k_, ">", ctx.lambda_max_M,
+                                                     "k > lambda_max(M)"));
     out.derived["k"] = k_;
     out.notes.push_back("one_gain note");
     return true;

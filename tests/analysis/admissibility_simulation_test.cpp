@@ -1,7 +1,7 @@
 // Condition (18) against simulation: scenarios that satisfy (18), with the premises of the bound
 // (17) (theta_max >= |theta|, e(0) = e'(0) = 0), never command a torque above tau_max.
-// Randomised (fixed seed) over trajectories, gains, Gamma and theta_hat(0); tau_max is set 5 % above
-// the (18) bound. (19) is not imposed: scenarios satisfying it need gains of ~1e5 (see
+// Randomised (fixed seed) over trajectories, gains, Gamma and theta_hat(0); tau_max is set 5 %
+// above the (18) bound. (19) is not imposed: scenarios satisfying it need gains of ~1e5 (see
 // scenarios/admissible-example.yaml) and are too stiff for a fast test; so this also tests whether
 // the (17) bound on ||theta_hat(t)|| holds outside (19) on these runs.
 // Catches: a (18) bound that forgets kv + kp, uses the wrong row or norm of Yd, under-estimates
@@ -19,10 +19,13 @@ using namespace armctl;
 
 namespace {
 
-double u(std::mt19937& rng, double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); }
+double u(std::mt19937& rng, double a, double b) {
+  return std::uniform_real_distribution<double>(a, b)(rng);
+}
 
 YAML::Node random_scenario(std::mt19937& rng, const std::vector<double>& tau_max) {
-  YAML::Node doc = YAML::LoadFile(std::string(ARMCTL_SOURCE_DIR) + "/scenarios/paper-zero-error.yaml");
+  YAML::Node doc =
+      YAML::LoadFile(std::string(ARMCTL_SOURCE_DIR) + "/scenarios/paper-zero-error.yaml");
   const double theta[5] = {5.0 / 12 + 1.25, 2.5, 2.5 + 5 + 10.0 / 12, 10, 2.5};  // Table I arm
   std::vector<double> off = {u(rng, -1.5, 1.5), u(rng, -1.5, 1.5)};
   YAML::Node t(YAML::NodeType::Map);
@@ -64,7 +67,8 @@ TEST(AdmissibilitySimulation, Condition18MeansNoSaturation) {
   int checked = 0;
   for (int k = 0; k < 10; ++k) {
     std::mt19937 rng_copy = rng;
-    // The (18) bound does not depend on tau_max: read it with a huge limit, then set tau_max above it.
+    // The (18) bound does not depend on tau_max: read it with a huge limit, then set tau_max above
+    // it.
     const io::Scenario probe = io::build_scenario(random_scenario(rng, {1e6, 1e6}), "probe");
     const auto pr = app::check_scenario(probe);
     std::vector<double> tau_max;
@@ -87,14 +91,16 @@ TEST(AdmissibilitySimulation, Condition18MeansNoSaturation) {
     double peak_ratio = 0, peak_theta = 0;
     for (std::size_t row = 0; row < run.log.rows(); ++row) {
       for (int i = 0; i < 2; ++i)
-        peak_ratio = std::max(peak_ratio, std::abs(run.log.at(row, run.log.col_tau_cmd(i))) / tau_max[i]);
+        peak_ratio =
+            std::max(peak_ratio, std::abs(run.log.at(row, run.log.col_tau_cmd(i))) / tau_max[i]);
       double s = 0;
       for (int p = 0; p < 5; ++p) s += std::pow(run.log.at(row, th_col + p), 2);
       peak_theta = std::max(peak_theta, std::sqrt(s));
     }
     EXPECT_LE(peak_ratio, 1.0) << "run " << k << ": |tau_cmd| / tau_max";
     EXPECT_LE(peak_theta, theta_hat_M) << "run " << k << ": ||theta_hat(t)|| vs (17)";
-    RecordProperty("run" + std::to_string(k), std::to_string(peak_ratio) + " " + std::to_string(peak_theta / theta_hat_M));
+    RecordProperty("run" + std::to_string(k),
+                   std::to_string(peak_ratio) + " " + std::to_string(peak_theta / theta_hat_M));
     ++checked;
     rng = rng_copy;
   }

@@ -1,4 +1,5 @@
-// armctl check: conditions (16)-(19) on built scenarios and the printed one, JSON format, exit codes.
+// armctl check: conditions (16)-(19) on built scenarios and the printed one, JSON format, exit
+// codes.
 #include <sys/wait.h>
 
 #include <cmath>
@@ -23,7 +24,8 @@ const std::string kPaper = kSrc + "/scenarios/paper.yaml";
 const std::string kAdmissible = kSrc + "/scenarios/admissible-example.yaml";
 
 int run_cli(const std::string& args) {
-  const int status = std::system((std::string(ARMCTL_BINARY) + " " + args + " >/dev/null 2>&1").c_str());
+  const int status =
+      std::system((std::string(ARMCTL_BINARY) + " " + args + " >/dev/null 2>&1").c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
@@ -39,7 +41,8 @@ Json read_json(const std::string& path) {
   return Json::parse(in);
 }
 
-const analysis::Condition* find(const analysis::AdmissibilityReport& r, const std::string& name, int joint = 0) {
+const analysis::Condition* find(const analysis::AdmissibilityReport& r, const std::string& name,
+                                int joint = 0) {
   for (const auto& c : r.conditions)
     if (c.name == name && (joint == 0 || (c.joint && *c.joint == joint))) return &c;
   return nullptr;
@@ -49,8 +52,9 @@ const analysis::Condition* find(const analysis::AdmissibilityReport& r, const st
 
 TEST(Admissibility, ConstantsDoNotDependOnTheTrajectory) {
   const auto a = app::check_scenario(io::load_scenario(kPaper));
-  const auto b = app::check_scenario(io::load_scenario(
-      kPaper, {"trajectory.amplitude_deg=[10, 70]", "trajectory.omega=[0.3, 2.0]", "trajectory.offset_deg=[20, -5]"}));
+  const auto b = app::check_scenario(
+      io::load_scenario(kPaper, {"trajectory.amplitude_deg=[10, 70]", "trajectory.omega=[0.3, 2.0]",
+                                 "trajectory.offset_deg=[20, -5]"}));
   EXPECT_NE(a.trajectory.qd_dot_max, b.trajectory.qd_dot_max);  // the change took effect
   const auto& x = a.constants;
   const auto& y = b.constants;
@@ -80,7 +84,8 @@ TEST(Admissibility, PrintedScenarioFailsTorqueCondition18) {
   EXPECT_DOUBLE_EQ(find(r, "torque_gains", 1)->required, 150.0);
   EXPECT_DOUBLE_EQ(find(r, "torque_gains", 2)->required, 35.0);
   EXPECT_TRUE(find(r, "gravity", 1)->pass);
-  EXPECT_FALSE(find(r, "zero_initial_error")->pass);  // q(0) = (-90, 30) deg, qd(0) = (-90, -90) deg
+  EXPECT_FALSE(
+      find(r, "zero_initial_error")->pass);  // q(0) = (-90, 30) deg, qd(0) = (-90, -90) deg
   EXPECT_FALSE(r.all_pass());
   // Started on the trajectory, the premise of (17) holds.
   const auto z = app::check_scenario(io::load_scenario(kSrc + "/scenarios/paper-zero-error.yaml"));
@@ -94,10 +99,13 @@ TEST(Admissibility, BuiltScenarioPassesEveryCondition) {
   EXPECT_TRUE(r.all_pass());
   EXPECT_TRUE(r.controller_conditions);
   // Taking xi outside (xi_min, xi_max) must fail (19), on either side.
-  EXPECT_FALSE(app::check_scenario(io::load_scenario(kAdmissible, {"controller.xi=0.001"})).all_pass());
-  EXPECT_FALSE(app::check_scenario(io::load_scenario(kAdmissible, {"controller.xi=0.01"})).all_pass());
+  EXPECT_FALSE(
+      app::check_scenario(io::load_scenario(kAdmissible, {"controller.xi=0.001"})).all_pass());
+  EXPECT_FALSE(
+      app::check_scenario(io::load_scenario(kAdmissible, {"controller.xi=0.01"})).all_pass());
   // Lower tau_max below the (18) bound: only (18) fails.
-  const auto low = app::check_scenario(io::load_scenario(kAdmissible, {"limits.tau_max=[600100, 700000]"}));
+  const auto low =
+      app::check_scenario(io::load_scenario(kAdmissible, {"limits.tau_max=[600100, 700000]"}));
   EXPECT_FALSE(find(low, "torque_bound", 1)->pass);
   EXPECT_TRUE(find(low, "torque_bound", 2)->pass);
   EXPECT_TRUE(find(low, "torque_gains", 1)->pass);
@@ -145,13 +153,15 @@ TEST(CheckCli, ExitCodesAndJson) {
   const Json p = read_json(dir + "/paper-check.json");
   for (const char* k : {"lambda_min_M", "lambda_max_M", "kM", "kC1", "kC2", "kG", "k1", "k2"})
     EXPECT_TRUE(p["constants"][k].is_number()) << k;
-  for (const char* k : {"qd_dot_max", "qd_ddot_max", "qd_dddot_max"}) EXPECT_TRUE(p["trajectory"][k].is_number()) << k;
-  for (const char* k : {"delta", "alpha", "c1", "gamma1", "gamma2", "gamma3", "gamma4", "gamma5", "gamma6", "xi1",
-                        "xi2", "xi3", "xi4", "xi5", "xi6"})
+  for (const char* k : {"qd_dot_max", "qd_ddot_max", "qd_dddot_max"})
+    EXPECT_TRUE(p["trajectory"][k].is_number()) << k;
+  for (const char* k : {"delta", "alpha", "c1", "gamma1", "gamma2", "gamma3", "gamma4", "gamma5",
+                        "gamma6", "xi1", "xi2", "xi3", "xi4", "xi5", "xi6"})
     EXPECT_TRUE(p["derived"].contains(k)) << k;
   bool saw18 = false;
   for (const auto& c : p["conditions"]) {
-    for (const char* k : {"name", "equation", "joint", "value", "required", "margin", "pass", "note"})
+    for (const char* k :
+         {"name", "equation", "joint", "value", "required", "margin", "pass", "note"})
       EXPECT_TRUE(c.contains(k)) << k;
     if (c["name"] == "torque_bound") {
       saw18 = true;
@@ -167,12 +177,14 @@ TEST(CheckCli, BadInputExits2) {
   EXPECT_EQ(run_cli("check " + kSrc + "/scenarios/does-not-exist.yaml"), 2);
   EXPECT_EQ(run_cli("check " + kPaper + " --d -1"), 2);
   EXPECT_EQ(run_cli("check " + kPaper + " --set controller.Kpp=[1,1]"), 2);
-  EXPECT_EQ(run_cli("check " + kPaper + " --set limits.theta_max=[1,2]"), 2);  // needs r = 5 entries
+  EXPECT_EQ(run_cli("check " + kPaper + " --set limits.theta_max=[1,2]"),
+            2);  // needs r = 5 entries
   EXPECT_EQ(run_cli("check"), 2);
 }
 
-// Property 4 / (9): ||res(e, e')|| <= c1 ||e'|| + gamma1 ||tanh(sigma e)|| for all e, e' along qd, with
-// the constants check derives. Catches a wrong delta, alpha or c1 (e.g. ||qd'|| where ||qd''|| belongs).
+// Property 4 / (9): ||res(e, e')|| <= c1 ||e'|| + gamma1 ||tanh(sigma e)|| for all e, e' along qd,
+// with the constants check derives. Catches a wrong delta, alpha or c1 (e.g. ||qd'|| where ||qd''||
+// belongs).
 TEST(Admissibility, ResidualBound9HoldsOnSamples) {
   for (const char* sigma : {"0.3", "3", "6620"}) {
     const io::Scenario sc = io::load_scenario(kPaper, {std::string("controller.sigma=") + sigma});
@@ -190,8 +202,8 @@ TEST(Admissibility, ResidualBound9HoldsOnSamples) {
       e << ue(rng) * std::min(1.0, scale), ue(rng) * std::min(1.0, scale);
       ed << uv(rng) * scale, uv(rng) * scale;
       const Vec q = d.q - e, qdot = d.qdot - ed;
-      const Vec res = (arm.M(d.q) - arm.M(q)) * d.qddot + (arm.Vm(d.q, d.qdot) - arm.Vm(q, qdot)) * d.qdot +
-                      arm.G(d.q) - arm.G(q);
+      const Vec res = (arm.M(d.q) - arm.M(q)) * d.qddot +
+                      (arm.Vm(d.q, d.qdot) - arm.Vm(q, qdot)) * d.qdot + arm.G(d.q) - arm.G(q);
       const double bound = c1 * ed.norm() + gamma1 * tanh_of(s * e).norm();
       worst = std::max(worst, res.norm() / bound);
     }
@@ -205,9 +217,10 @@ TEST(Admissibility, ResidualBound9HoldsOnSamples) {
 TEST(RunCli, WarnsWhenAConditionFailsButRuns) {
   const std::string dir = ::testing::TempDir();
   const std::string err = dir + "/run-warn.txt";
-  const int status = std::system((std::string(ARMCTL_BINARY) + " run " + kPaper +
-                                  " --set simulation.duration=0.2 --quiet --out " + dir + "/run-paper 2> " + err)
-                                     .c_str());
+  const int status =
+      std::system((std::string(ARMCTL_BINARY) + " run " + kPaper +
+                   " --set simulation.duration=0.2 --quiet --out " + dir + "/run-paper 2> " + err)
+                      .c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0);
   const std::string text = read_text(err);
@@ -216,9 +229,10 @@ TEST(RunCli, WarnsWhenAConditionFailsButRuns) {
   std::ifstream summary(dir + "/run-paper/summary.json");
   EXPECT_TRUE(summary.good());
 
-  const int ok = std::system((std::string(ARMCTL_BINARY) + " run " + kAdmissible +
-                              " --set simulation.duration=0.01 --quiet --out " + dir + "/run-adm 2> " + err)
-                                 .c_str());
+  const int ok =
+      std::system((std::string(ARMCTL_BINARY) + " run " + kAdmissible +
+                   " --set simulation.duration=0.01 --quiet --out " + dir + "/run-adm 2> " + err)
+                      .c_str());
   ASSERT_TRUE(WIFEXITED(ok));
   EXPECT_EQ(WEXITSTATUS(ok), 0);
   EXPECT_EQ(read_text(err).find("warning"), std::string::npos) << read_text(err);

@@ -24,19 +24,18 @@ TEST(CompareMismatch, NamesTheSection) {
   struct Case {
     std::string set, section;
   };
-  for (const auto& c : {Case{"initial.q_deg=[-90,-90]", "initial"},
-                        Case{"robot.m=[10,6]", "robot"},
-                        Case{"trajectory.omega=[1,1]", "trajectory"},
-                        Case{"limits.tau_max=[160,35]", "limits"},
-                        Case{"simulation.settle_band=0.01", "simulation"},
-                        Case{"simulation.duration=10", "simulation"}}) {
+  for (const auto& c :
+       {Case{"initial.q_deg=[-90,-90]", "initial"}, Case{"robot.m=[10,6]", "robot"},
+        Case{"trajectory.omega=[1,1]", "trajectory"}, Case{"limits.tau_max=[160,35]", "limits"},
+        Case{"simulation.settle_band=0.01", "simulation"},
+        Case{"simulation.duration=10", "simulation"}}) {
     const auto m = analysis::find_mismatch(paper, resolved("compare-dcal.yaml", {c.set}));
     ASSERT_TRUE(m) << c.set;
     EXPECT_EQ(m->section, c.section) << c.set;
   }
   // Settings that may differ: solver, mode, tolerances, the controller itself.
-  for (const char* s : {"simulation.integrator=cvode_bdf", "simulation.rtol=1e-6",
-                        "simulation.mode=sampled"})
+  for (const char* s :
+       {"simulation.integrator=cvode_bdf", "simulation.rtol=1e-6", "simulation.mode=sampled"})
     EXPECT_FALSE(analysis::find_mismatch(paper, resolved("compare-dcal.yaml", {s}))) << s;
   // Degrees and radians resolve to the same value.
   EXPECT_FALSE(analysis::find_mismatch(

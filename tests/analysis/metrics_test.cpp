@@ -73,7 +73,7 @@ TEST(Metrics, SettlingTimeEdgesAndSlowestJoint) {
     log.append(t, q, qd, tau, tau, SignalVec(0), Vec(), Vec());
   }
   EXPECT_DOUBLE_EQ(*analysis::settling_time(log, 0, 1e-3), 0.5 + 0.4);
-  EXPECT_FALSE(analysis::settling_time(log, 1, 1e-3));      // outside at the last instant
+  EXPECT_FALSE(analysis::settling_time(log, 1, 1e-3));            // outside at the last instant
   EXPECT_DOUBLE_EQ(*analysis::settling_time(log, 0, 0.02), 0.5);  // inside from the start
   std::vector<analysis::JointMetrics> js(2);
   js[0].settling_time = 1.0;

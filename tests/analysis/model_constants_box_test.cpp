@@ -5,8 +5,8 @@
 #include <cmath>
 #include <string>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include "armctl/analysis/model_constants.hpp"
 #include "armctl/model/serial_chain.hpp"
@@ -25,9 +25,16 @@ void expect_rel(double got, double want, double rel, const std::string& what) {
   EXPECT_NEAR(got, want, rel * std::abs(want)) << what;
 }
 
-std::vector<std::pair<std::string, const analysis::Estimate*>> all(const analysis::ModelConstants& c) {
-  return {{"lambda_min_M", &c.lambda_min_M}, {"lambda_max_M", &c.lambda_max_M}, {"kM", &c.kM},
-          {"kC1", &c.kC1}, {"kC2", &c.kC2}, {"kG", &c.kG}, {"k1", &c.k1}, {"k2", &c.k2}};
+std::vector<std::pair<std::string, const analysis::Estimate*>> all(
+    const analysis::ModelConstants& c) {
+  return {{"lambda_min_M", &c.lambda_min_M},
+          {"lambda_max_M", &c.lambda_max_M},
+          {"kM", &c.kM},
+          {"kC1", &c.kC1},
+          {"kC2", &c.kC2},
+          {"kG", &c.kG},
+          {"k1", &c.k1},
+          {"k2", &c.k2}};
 }
 
 // The sampling as the method text names it, e.g. "grid 48^2" or "8192 Sobol points".
@@ -53,15 +60,18 @@ TEST(ModelConstantsBox, UrdfTwoLinkEqualsTwoLinkPlanar) {
     EXPECT_EQ(L.lower(i), -M_PI);
     EXPECT_EQ(L.upper(i), M_PI);
   }
-  const analysis::ModelConstants a = analysis::model_constants(urdf), b = analysis::model_constants(planar);
+  const analysis::ModelConstants a = analysis::model_constants(urdf),
+                                 b = analysis::model_constants(planar);
   const auto ea = all(a), eb = all(b);
   for (std::size_t i = 0; i < ea.size(); ++i) {
     expect_rel(ea[i].second->value, eb[i].second->value, 1e-7, ea[i].first);
     EXPECT_EQ(ea[i].second->sampling, "grid") << ea[i].first;
     EXPECT_NE(ea[i].second->method.find("on the torus"), std::string::npos) << ea[i].second->method;
   }
-  const Vec sa = analysis::gravity_component_sup(urdf), sb = analysis::gravity_component_sup(planar);
-  for (int i = 0; i < 2; ++i) expect_rel(sa(i), sb(i), 1e-7, "sup|G_i| joint " + std::to_string(i + 1));
+  const Vec sa = analysis::gravity_component_sup(urdf),
+            sb = analysis::gravity_component_sup(planar);
+  for (int i = 0; i < 2; ++i)
+    expect_rel(sa(i), sb(i), 1e-7, "sup|G_i| joint " + std::to_string(i + 1));
 }
 
 namespace {
@@ -152,7 +162,9 @@ class LimitedPendulums final : public model::Manipulator {
   void M(const Vec&, model::ManipulatorData&, Mat& m) const override {
     m = Eigen::Vector3d(J[0], J[1], J[2]).asDiagonal();
   }
-  void Vm(const Vec&, const Vec&, model::ManipulatorData&, Mat& v) const override { v = Mat::Zero(3, 3); }
+  void Vm(const Vec&, const Vec&, model::ManipulatorData&, Mat& v) const override {
+    v = Mat::Zero(3, 3);
+  }
   void G(const Vec& q, model::ManipulatorData&, Vec& g) const override {
     g.resize(3);
     for (int i = 0; i < 3; ++i) g(i) = P[i] * std::cos(q(i));
@@ -204,7 +216,8 @@ TEST(ModelConstantsBox, SobolHonoursTheBox) {
   EXPECT_GT(c.kG.samples, 0);
   EXPECT_EQ(c.kG.grid_per_axis, 0);
   EXPECT_NE(c.kG.method.find(std::to_string(c.kG.samples) + " Sobol points in the joint-limit box"),
-            std::string::npos) << c.kG.method;
+            std::string::npos)
+      << c.kG.method;
 }
 
 // Catches: a swapped lower/upper marking (the kind says on which side the true value can lie), a
@@ -215,17 +228,19 @@ TEST(ModelConstantsBox, EstimatesAreMarkedAndOnTheirSide) {
   const BruteForce bf = brute_force();
   const analysis::ModelConstants c = analysis::model_constants(arm);
   for (const auto& [name, e] : all(c)) {
-    EXPECT_EQ(e->kind, name == "lambda_min_M" ? "upper estimate of an infimum" : "lower estimate of a supremum")
+    EXPECT_EQ(e->kind, name == "lambda_min_M" ? "upper estimate of an infimum"
+                                              : "lower estimate of a supremum")
         << name;
     EXPECT_GT(e->samples, 0) << name;
     EXPECT_GT(e->refined_starts, 0) << name;
     EXPECT_NE(e->method.find(fmt_samples(*e, 2)), std::string::npos) << e->method;
-    EXPECT_NE(e->method.find("from the best " + std::to_string(e->refined_starts)), std::string::npos)
+    EXPECT_NE(e->method.find("from the best " + std::to_string(e->refined_starts)),
+              std::string::npos)
         << e->method;
   }
   // On their side of the true extremum, which lies within the brute force's ~1e-7 miss (above):
-  // lambda(M) depends on cos q2 only, so its extremes are at the q2 limits, on the brute-force grid.
-  // Round-off of M and its eigenvalues: 1e-12 relative.
+  // lambda(M) depends on cos q2 only, so its extremes are at the q2 limits, on the brute-force
+  // grid. Round-off of M and its eigenvalues: 1e-12 relative.
   EXPECT_LE(c.k1.value, bf.normG * (1 + 1e-6));
   EXPECT_LE(c.lambda_max_M.value, bf.lmax * (1 + 1e-12));
   EXPECT_GE(c.lambda_min_M.value, bf.lmin * (1 - 1e-12));

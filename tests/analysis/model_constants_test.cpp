@@ -15,7 +15,8 @@ namespace {
 // Not the paper's numbers, so that no coincidence of Table I hides a mistake.
 model::TwoLinkParams odd_arm() {
   model::TwoLinkParams p;
-  p.m1 = 7.0, p.m2 = 3.0, p.l1 = 0.8, p.lc1 = 0.35, p.lc2 = 0.45, p.I1 = 0.4, p.I2 = 0.15, p.g = 9.81;
+  p.m1 = 7.0, p.m2 = 3.0, p.l1 = 0.8, p.lc1 = 0.35, p.lc2 = 0.45, p.I1 = 0.4, p.I2 = 0.15,
+  p.g = 9.81;
   return p;
 }
 
@@ -75,9 +76,11 @@ TEST(ModelConstants, TwoLinkClosedForms) {
     // so the sup is at a vertex: sin q1 = sin(q1+q2) = 1, matrix g [[th4+th5, th5], [th5, th5]].
     {
       const double a = th(3) + th(4), b = th(4), d = th(4);
-      expect_rel(c.kG.value, g * (0.5 * (a + d) + std::sqrt(0.25 * (a - d) * (a - d) + b * b)), kRel, "kG");
+      expect_rel(c.kG.value, g * (0.5 * (a + d) + std::sqrt(0.25 * (a - d) * (a - d) + b * b)),
+                 kRel, "kG");
     }
-    // d/dq (M z) = [0, -theta2 sin q2 [[2,1],[1,0]] z]: kM = theta2 ||[[2,1],[1,0]]|| = theta2 (1 + sqrt 2).
+    // d/dq (M z) = [0, -theta2 sin q2 [[2,1],[1,0]] z]: kM = theta2 ||[[2,1],[1,0]]|| = theta2 (1 +
+    // sqrt 2).
     expect_rel(c.kM.value, th(1) * (1.0 + std::sqrt(2.0)), kRel, "kM");
     // Vm(q,x) = -theta2 sin q2 N(x): kC1 = theta2 nu; d/dq2 swaps sin for cos, so kC2 = kC1.
     expect_rel(c.kC1.value, th(1) * nu(), kRel, "kC1");
@@ -103,10 +106,11 @@ TEST(ModelConstants, GravityComponentSup) {
 TEST(ModelConstants, RefinementRecoversOffGridMaximum) {
   const model::TwoLinkPlanar arm;
   analysis::ConstantsOptions o;
-  o.q_budget = 16;     // 4 x 4 grid on the torus: q2 = pi/2 is on it, the best z direction is not
+  o.q_budget = 16;  // 4 x 4 grid on the torus: q2 = pi/2 is on it, the best z direction is not
   o.angle_points = 2;
   const analysis::ModelConstants c = analysis::model_constants(arm, o);
-  expect_rel(c.kM.value, arm.theta()(1) * (1.0 + std::sqrt(2.0)), kRel, "kM, coarse grid + refinement");
+  expect_rel(c.kM.value, arm.theta()(1) * (1.0 + std::sqrt(2.0)), kRel,
+             "kM, coarse grid + refinement");
 }
 
 namespace {
@@ -142,7 +146,9 @@ class ArmPlusPendulum final : public model::Manipulator {
              Regressor& y) const override {
     y = Regressor::Zero(3, 5);
   }
-  double potential_energy(const Vec& q) const override { return arm_.potential_energy(q.head(2)) + P * std::sin(q(2)); }
+  double potential_energy(const Vec& q) const override {
+    return arm_.potential_energy(q.head(2)) + P * std::sin(q(2));
+  }
   const model::TwoLinkPlanar& planar() const { return arm_; }
 
  private:

@@ -15,8 +15,8 @@ namespace {
 namespace fs = std::filesystem;
 
 struct CacheDir {
-  std::string path = (fs::temp_directory_path() /
-                      ("armctl-cache-test-" + std::to_string(::getpid()))).string();
+  std::string path =
+      (fs::temp_directory_path() / ("armctl-cache-test-" + std::to_string(::getpid()))).string();
   CacheDir() { fs::remove_all(path); }
   ~CacheDir() { fs::remove_all(path); }
   std::vector<fs::path> entries() const {
@@ -27,7 +27,9 @@ struct CacheDir {
   }
 };
 
-std::string report_text(const analysis::AdmissibilityReport& r) { return analysis::to_json(r).dump(); }
+std::string report_text(const analysis::AdmissibilityReport& r) {
+  return analysis::to_json(r).dump();
+}
 
 // Catches a lossy round trip through the entry (e.g. decimal text with too few digits, a field
 // not stored): a hit must give byte for byte the report a fresh computation gives.
@@ -35,7 +37,8 @@ TEST(CheckCache, MissAndHitGiveTheFreshReport) {
   CacheDir dir;
   const io::Scenario sc = io::load_scenario(fixture::scenario_path("paper-zero-error.yaml"));
   const std::string fresh = report_text(app::check_scenario(sc));
-  EXPECT_EQ(report_text(app::check_scenario_cached(sc, dir.path)), fresh);  // miss: computes, stores
+  EXPECT_EQ(report_text(app::check_scenario_cached(sc, dir.path)),
+            fresh);  // miss: computes, stores
   ASSERT_EQ(dir.entries().size(), 1u);
   EXPECT_EQ(report_text(app::check_scenario_cached(sc, dir.path)), fresh);  // hit
 }
@@ -47,7 +50,8 @@ TEST(CheckCache, ChangedArmGetsItsOwnEntry) {
   const io::Scenario a = fixture::build_with(doc, {});
   const io::Scenario b = fixture::build_with(doc, {"robot.m=[12, 5]"});
   app::check_scenario_cached(a, dir.path);
-  EXPECT_EQ(report_text(app::check_scenario_cached(b, dir.path)), report_text(app::check_scenario(b)));
+  EXPECT_EQ(report_text(app::check_scenario_cached(b, dir.path)),
+            report_text(app::check_scenario(b)));
   EXPECT_EQ(dir.entries().size(), 2u);
 }
 

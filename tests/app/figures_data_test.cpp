@@ -31,7 +31,8 @@ simulation::Log chattering_log() {
     for (int i = 0; i < 2; ++i) {
       row[log.col_q(i)] = std::sin(t + i);
       row[log.col_qd(i)] = std::sin(t + i) + 1e-3 * u(rng);
-      row[log.col_e(i)] = 1e-3 * std::sin(37 * t + i) + (k == 12345 + i ? 5.0 : 0.0);  // a one-row peak
+      row[log.col_e(i)] =
+          1e-3 * std::sin(37 * t + i) + (k == 12345 + i ? 5.0 : 0.0);  // a one-row peak
       row[log.col_tau(i)] = 30 * u(rng);
       row[log.col_tau_cmd(i)] = 100 * u(rng) - (k == 777 ? 1e4 : 0.0);
     }
@@ -60,21 +61,27 @@ TEST(FigureData, KeepsEveryExtremumPerBucketAndTheEnds) {
   EXPECT_TRUE(std::is_sorted(rows.begin(), rows.end()));
   EXPECT_LT(rows.size(), log.rows());  // 16 rows per bucket, at most 5 per column kept
   for (int c : d.columns) {
-    double lo = INFINITY, hi = -INFINITY, klo = INFINITY, khi = -INFINITY, small = INFINITY, ksmall = INFINITY;
-    for (std::size_t r = 0; r < log.rows(); ++r) lo = std::min(lo, log.at(r, c)), hi = std::max(hi, log.at(r, c)),
-                                                small = std::min(small, std::abs(log.at(r, c)));
-    for (std::size_t r : rows) klo = std::min(klo, log.at(r, c)), khi = std::max(khi, log.at(r, c)),
-                               ksmall = std::min(ksmall, std::abs(log.at(r, c)));
+    double lo = INFINITY, hi = -INFINITY, klo = INFINITY, khi = -INFINITY, small = INFINITY,
+           ksmall = INFINITY;
+    for (std::size_t r = 0; r < log.rows(); ++r)
+      lo = std::min(lo, log.at(r, c)), hi = std::max(hi, log.at(r, c)),
+      small = std::min(small, std::abs(log.at(r, c)));
+    for (std::size_t r : rows)
+      klo = std::min(klo, log.at(r, c)), khi = std::max(khi, log.at(r, c)),
+      ksmall = std::min(ksmall, std::abs(log.at(r, c)));
     EXPECT_EQ(klo, lo) << log.columns()[c];  // exact: the same samples
     EXPECT_EQ(khi, hi) << log.columns()[c];
     EXPECT_EQ(ksmall, small) << log.columns()[c];
   }
   // Per bucket (the bucket rule of the header, recomputed here): the same max and min.
   const double t0 = log.t(0), span = log.t(log.rows() - 1) - t0;
-  const auto bucket = [&](std::size_t r) { return std::min(1199, static_cast<int>((log.t(r) - t0) / span * 1200)); };
+  const auto bucket = [&](std::size_t r) {
+    return std::min(1199, static_cast<int>((log.t(r) - t0) / span * 1200));
+  };
   const int c = log.col_tau(0);
   std::vector<double> full(1200, -INFINITY), kept(1200, -INFINITY);
-  for (std::size_t r = 0; r < log.rows(); ++r) full[bucket(r)] = std::max(full[bucket(r)], log.at(r, c));
+  for (std::size_t r = 0; r < log.rows(); ++r)
+    full[bucket(r)] = std::max(full[bucket(r)], log.at(r, c));
   for (std::size_t r : rows) kept[bucket(r)] = std::max(kept[bucket(r)], log.at(r, c));
   EXPECT_EQ(full, kept);
 }
@@ -123,6 +130,8 @@ TEST(FigureData, FileReadsBackExactly) {
   }
   EXPECT_FALSE(std::getline(in, line));
   // The columns a script names, in log order, t excluded; titles that are not columns ignored.
-  EXPECT_EQ(app::columns_named(log, "plot f using 't':(abs(column('e2'))) title 'e (x)', f using 't':'q1' title 'q1'"),
-            (std::vector<int>{log.col_q(0), log.col_e(1)}));
+  EXPECT_EQ(
+      app::columns_named(
+          log, "plot f using 't':(abs(column('e2'))) title 'e (x)', f using 't':'q1' title 'q1'"),
+      (std::vector<int>{log.col_q(0), log.col_e(1)}));
 }

@@ -12,12 +12,11 @@
 
 #include <fmt/format.h>
 
-
 #include "../support/test_support.hpp"
-#include "armctl/error.hpp"
 #include "armctl/app/figures.hpp"
-#include "armctl/io/gnuplot.hpp"
 #include "armctl/app/run.hpp"
+#include "armctl/error.hpp"
+#include "armctl/io/gnuplot.hpp"
 #include "armctl/io/scenario.hpp"
 
 namespace fs = std::filesystem;
@@ -42,15 +41,15 @@ std::string layout(const std::string& gp) {
   return std::regex_search(gp, m, re) ? m[1].str() + "," + m[2].str() : "";
 }
 
-
 std::string fmt_duration(double d) { return fmt::format("simulation.duration={}", d); }
 
 // A short run of the paper's arm (0.3 s, 31 rows) in a fresh directory.
 fs::path short_run(const std::string& name) {
   const fs::path dir = armctl::test::scratch_dir("figures-test-" + name);
   fs::remove_all(dir);
-  const io::Scenario sc = io::load_scenario(std::string(ARMCTL_SOURCE_DIR) + "/scenarios/paper.yaml",
-                                            {"simulation.duration=0.3", "simulation.log_dt=0.01"});
+  const io::Scenario sc =
+      io::load_scenario(std::string(ARMCTL_SOURCE_DIR) + "/scenarios/paper.yaml",
+                        {"simulation.duration=0.3", "simulation.log_dt=0.01"});
   io::write_run_dir(dir.string(), sc, app::run_scenario(sc));
   return dir;
 }
@@ -62,11 +61,12 @@ fs::path panda_run(const std::string& name, const std::string& controller, doubl
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path yaml = dir / "scenario.yaml";
-  EXPECT_EQ(shell(std::string(ARMCTL_BINARY) + " init --robot " + ARMCTL_SOURCE_DIR + "/models/panda.urdf --controller " +
-                  controller + " > " + yaml.string()),
+  EXPECT_EQ(shell(std::string(ARMCTL_BINARY) + " init --robot " + ARMCTL_SOURCE_DIR +
+                  "/models/panda.urdf --controller " + controller + " > " + yaml.string()),
             0);
   const io::Scenario sc = io::load_scenario(
-      yaml.string(), {fmt_duration(duration), "simulation.log_dt=0.01", "simulation.integrator=cvode_bdf"});
+      yaml.string(),
+      {fmt_duration(duration), "simulation.log_dt=0.01", "simulation.integrator=cvode_bdf"});
   io::write_run_dir((dir / "run").string(), sc, app::run_scenario(sc));
   return dir / "run";
 }
@@ -105,7 +105,8 @@ TEST(Figures, SevenJointRunHasOnePanelPerJointAndOneTimeAxis) {
   for (int i = 1; i <= 7; ++i) EXPECT_EQ(count(err, fmt::format(">|e{}| [rad]<", i)), 1) << i;
   const std::string tq = slurp(by_id["torques"]->script);
   EXPECT_NE(tq.find("bounds +-tau_max"), std::string::npos);
-  EXPECT_NE(tq.find("set yrange [-1.25*87:1.25*87]"), std::string::npos) << "the URDF's effort of joint 1";
+  EXPECT_NE(tq.find("set yrange [-1.25*87:1.25*87]"), std::string::npos)
+      << "the URDF's effort of joint 1";
 }
 
 // 43 parameters: ||theta - theta_hat|| plus the six largest |theta_i| (recomputed here from
@@ -123,13 +124,15 @@ TEST(Figures, ManyParametersShowTheErrorNormAndTheLargest) {
   EXPECT_NE(gp.find("||theta - theta_hat||"), std::string::npos);
   std::vector<int> order(43);
   for (int k = 0; k < 43; ++k) order[k] = k;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return std::abs(data.theta_true[a]) > std::abs(data.theta_true[b]); });
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return std::abs(data.theta_true[a]) > std::abs(data.theta_true[b]);
+  });
   for (int j = 0; j < 6; ++j)
-    EXPECT_NE(gp.find(fmt::format("using 't':'theta_hat{}'", order[j] + 1)), std::string::npos) << j;
+    EXPECT_NE(gp.find(fmt::format("using 't':'theta_hat{}'", order[j] + 1)), std::string::npos)
+        << j;
   EXPECT_EQ(gp.find(fmt::format("using 't':'theta_hat{}'", order[6] + 1)), std::string::npos);
   // Units from the names: masses [kg], first moments [kg m], inertias [kg m^2].
-  EXPECT_GE(count(gp, "set ylabel '[kg") , 6) << gp;
+  EXPECT_GE(count(gp, "set ylabel '[kg"), 6) << gp;
 }
 
 // A torque that switches sign at every logged row between t = 0.5 and 0.7 s gets a zoom column
@@ -152,7 +155,8 @@ TEST(Figures, ChatteringTorqueGetsAZoomWhereItChatters) {
   const std::string gp = slurp(dir / "figures/torques.gp");
   EXPECT_EQ(count_plot_commands(gp), 6) << "3 joints, each with its zoom panel";
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(gp, m, std::regex("zoom_t0 = ([0-9.e-]+)\n.*zoom_t1 = ([0-9.e-]+)")));
+  ASSERT_TRUE(
+      std::regex_search(gp, m, std::regex("zoom_t0 = ([0-9.e-]+)\n.*zoom_t1 = ([0-9.e-]+)")));
   const double t0 = std::stod(m[1]), t1 = std::stod(m[2]);
   EXPECT_GE(t0, 0.5 - 1e-9);  // the 100-row window lies inside the switching stretch
   EXPECT_LE(t1, 0.7 + 1e-9);
@@ -161,7 +165,8 @@ TEST(Figures, ChatteringTorqueGetsAZoomWhereItChatters) {
 // Four runs are a joints x runs grid, not four overlaid lines per panel.
 TEST(Figures, CompareMoreThanThreeRunsIsAGrid) {
   std::vector<io::RunData> runs;
-  for (const char* k : {"g1", "g2", "g3", "g4"}) runs.push_back(io::load_run_dir(short_run(std::string("grid-") + k).string()));
+  for (const char* k : {"g1", "g2", "g3", "g4"})
+    runs.push_back(io::load_run_dir(short_run(std::string("grid-") + k).string()));
   const fs::path out = armctl::test::scratch_dir("figures-test-grid-out");
   fs::remove_all(out);
   app::FigureOptions scripts_only;
@@ -171,7 +176,8 @@ TEST(Figures, CompareMoreThanThreeRunsIsAGrid) {
     const std::string gp = slurp(out / (std::string(id) + ".gp"));
     EXPECT_EQ(count_plot_commands(gp), 8) << id << ": 2 joints x 4 runs";
     EXPECT_EQ(gp.find("for [k=1:|logs|]"), std::string::npos) << id << ": no overlay";
-    for (int k = 1; k <= 4; ++k) EXPECT_NE(gp.find(fmt::format("set title names[{}]", k)), std::string::npos);
+    for (int k = 1; k <= 4; ++k)
+      EXPECT_NE(gp.find(fmt::format("set title names[{}]", k)), std::string::npos);
   }
   runs.pop_back();  // three: still overlaid
   app::plot_compare(runs, out.string(), scripts_only);
@@ -195,7 +201,8 @@ TEST(Figures, RunFiguresHaveTheExpectedPanelsAndArePngFiles) {
     EXPECT_EQ(layout(gp), want.at(f.id).second);
     // The script reads its own data file (the log's rows and columns it draws), and says how to
     // read the whole log instead. Bug caught: a figure still reading all of log.csv per curve.
-    EXPECT_NE(gp.find("logfile = '" + f.id + ".csv'"), std::string::npos) << "the script reads its data file";
+    EXPECT_NE(gp.find("logfile = '" + f.id + ".csv'"), std::string::npos)
+        << "the script reads its data file";
     EXPECT_NE(gp.find("logfile='../log.csv'"), std::string::npos);
     EXPECT_TRUE(fs::exists(run / "figures" / (f.id + ".csv")));
     const std::string png = slurp(f.image);
@@ -220,18 +227,21 @@ TEST(Figures, KeptScriptRerunsStandalone) {
 TEST(Figures, RelativeRunAndOutputDirectories) {
   const fs::path run = short_run("relative");
   ASSERT_EQ(shell("cd " + run.parent_path().string() + " && " + ARMCTL_BINARY + " plot " +
-                  run.filename().string() + " --out " + run.filename().string() + "/rel-figs > /dev/null"),
+                  run.filename().string() + " --out " + run.filename().string() +
+                  "/rel-figs > /dev/null"),
             0);
   EXPECT_GT(fs::file_size(run / "rel-figs/positions.png"), 1000u);
 }
 
 TEST(Figures, SvgAndPdf) {
   const fs::path run = short_run("svg");
-  ASSERT_EQ(shell(std::string(ARMCTL_BINARY) + " plot " + run.string() + " --format svg > /dev/null"), 0);
+  ASSERT_EQ(
+      shell(std::string(ARMCTL_BINARY) + " plot " + run.string() + " --format svg > /dev/null"), 0);
   const std::string svg = slurp(run / "figures/errors.svg");
   EXPECT_NE(svg.find("<svg"), std::string::npos);
   EXPECT_NE(slurp(run / "figures/errors.gp").find("set terminal svg"), std::string::npos);
-  ASSERT_EQ(shell(std::string(ARMCTL_BINARY) + " plot " + run.string() + " --format pdf > /dev/null"), 0);
+  ASSERT_EQ(
+      shell(std::string(ARMCTL_BINARY) + " plot " + run.string() + " --format pdf > /dev/null"), 0);
   EXPECT_EQ(slurp(run / "figures/positions.pdf").substr(0, 5), "%PDF-");
 }
 
@@ -261,7 +271,8 @@ TEST(Figures, LogWithMissingColumnIsExitCode2) {
     std::stringstream ss(line);
     std::string c;
     while (std::getline(ss, c, ',')) cells.push_back(c);
-    cells.erase(cells.begin() + 10);  // t, q1, q2, qd1, qd2, e1, e2, tau1, tau2, tau_cmd1, [tau_cmd2]
+    cells.erase(cells.begin() +
+                10);  // t, q1, q2, qd1, qd2, e1, e2, tau1, tau2, tau_cmd1, [tau_cmd2]
     for (std::size_t i = 0; i < cells.size(); ++i) kept << (i ? "," : "") << cells[i];
     kept << "\n";
   }
@@ -293,7 +304,7 @@ TEST(Figures, CompareRejectsDifferentArms) {
   fs::create_directories(b);
   std::ofstream(b / "log.csv") << "t,q1,qd1,e1,tau1,tau_cmd1\n0,0,0,0,0,0\n0.1,0,0,0,0,0\n";
   EXPECT_THROW(app::plot_compare({io::load_run_dir(a.string()), io::load_run_dir(b.string())},
-                                (b / "out").string(), {.render = false}),
+                                 (b / "out").string(), {.render = false}),
                InputError);
 }
 

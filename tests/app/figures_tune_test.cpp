@@ -31,10 +31,14 @@ const fs::path& tiny_tune() {
   static const fs::path dir = [] {
     const fs::path d = armctl::test::scratch_dir("tune-view");
     fs::remove_all(d);
-    const auto r = run_armctl("tune " + std::string(ARMCTL_SOURCE_DIR) + "/scenarios/paper-tune.yaml --evals 10 "
-                              "--threads 1 --quiet --out " + sq(d.string()) +
-                              " --set simulation.duration=1.5 --set 'tuning.envelope.points=[[0.5,0.05],[1.5,0.01]]'");
-    EXPECT_TRUE(r.code == 0 || r.code == 1) << r.output;  // 1: no feasible design, still a tune directory
+    const auto r = run_armctl(
+        "tune " + std::string(ARMCTL_SOURCE_DIR) +
+        "/scenarios/paper-tune.yaml --evals 10 "
+        "--threads 1 --quiet --out " +
+        sq(d.string()) +
+        " --set simulation.duration=1.5 --set 'tuning.envelope.points=[[0.5,0.05],[1.5,0.01]]'");
+    EXPECT_TRUE(r.code == 0 || r.code == 1)
+        << r.output;  // 1: no feasible design, still a tune directory
     return d;
   }();
   return dir;
@@ -80,7 +84,9 @@ TEST(TuneView, TinyTunePlots) {
   EXPECT_TRUE(is_png(d / "figures" / "tune_convergence.png"));
   EXPECT_NE(r.output.find("violation V in rad s"), std::string::npos) << r.output;
   const std::string env = slurp(d / "figures" / "tune_envelope.gp");
-  EXPECT_NE(env.find("baseline_log = 'baseline.csv'  # from ../baseline/log.csv"), std::string::npos) << env;
+  EXPECT_NE(env.find("baseline_log = 'baseline.csv'  # from ../baseline/log.csv"),
+            std::string::npos)
+      << env;
   EXPECT_NE(env.find("best_log = 'best.csv'  # from ../verify/log.csv"), std::string::npos);
   // The envelope's points as written by tune (the last bound held to the end of the run).
   EXPECT_NE(env.find("0.5,0.05\n1.5,0.01\n"), std::string::npos) << env;
@@ -113,7 +119,8 @@ TEST(TuneView, BoundsAreThoseOfTheBestTrialWithinTheTolerance) {
   EXPECT_EQ(hits[0].name, "Kp[1]");
   EXPECT_TRUE(hits[0].at_max);
   EXPECT_DOUBLE_EQ(hits[0].bound, 2000);
-  // Log coordinate 0.995 of [10, 2000]: 10 * 200^0.995 (2 % below the max, but 0.5 % of the log range).
+  // Log coordinate 0.995 of [10, 2000]: 10 * 200^0.995 (2 % below the max, but 0.5 % of the log
+  // range).
   EXPECT_NEAR(hits[0].value, 10 * std::pow(200.0, 0.995), 1e-9 * 2000);
   EXPECT_NEAR(hits[0].distance, 0.005, 1e-12);
   EXPECT_EQ(hits[1].name, "sigma");
@@ -127,7 +134,8 @@ TEST(TuneView, BoundsAreThoseOfTheBestTrialWithinTheTolerance) {
   ASSERT_EQ(loose.size(), 4u);
   EXPECT_EQ(loose[2].name, "Gamma (multiplier)");
   EXPECT_NEAR(loose[2].value, 0.01 * std::pow(1e4, 0.02), 1e-12);
-  EXPECT_NE(app::bound_text(hits[0]).find("at its max 2000"), std::string::npos) << app::bound_text(hits[0]);
+  EXPECT_NE(app::bound_text(hits[0]).find("at its max 2000"), std::string::npos)
+      << app::bound_text(hits[0]);
 
   io::Json broken = constructed_tune();
   broken["best"]["id"] = 9;
@@ -145,8 +153,10 @@ TEST(TuneView, BoundsArePrintedAndDrawn) {
   fs::remove(d / "manifest.json");  // edited by hand: nothing to check it against
   const auto r = run_armctl("plot " + sq(d.string()) + " --scripts-only");
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("at a bound: Kp[1] = 2000 at its max 2000"), std::string::npos) << r.output;
-  EXPECT_NE(slurp(d / "figures" / "tune_convergence.gp").find("'  Kp[1] = 2000 at its max 2000"), std::string::npos);
+  EXPECT_NE(r.output.find("at a bound: Kp[1] = 2000 at its max 2000"), std::string::npos)
+      << r.output;
+  EXPECT_NE(slurp(d / "figures" / "tune_convergence.gp").find("'  Kp[1] = 2000 at its max 2000"),
+            std::string::npos);
 }
 
 // Bug caught: a directory without log.csv or tune.json half-plotted, or an error that does not say
@@ -174,8 +184,9 @@ TEST(TuneView, NeitherRunNorTuneDirectoryIsExit2WithNothingWritten) {
 TEST(TuneView, CommandInAParameterNameNeverRuns) {
   const fs::path d = copy_tune("tune-view-inject");
   const fs::path marker = d / "PWNED";
-  const std::string payload = "x'\nsystem \"touch " + marker.string() + "\"\nprint system(\"touch " +
-                              marker.string() + "\")\n`touch " + marker.string() + "`\r#'";
+  const std::string payload = "x'\nsystem \"touch " + marker.string() +
+                              "\"\nprint system(\"touch " + marker.string() + "\")\n`touch " +
+                              marker.string() + "`\r#'";
   io::Json tune = io::Json::parse(slurp(d / "tune.json"));
   tune["free"][0]["name"] = payload;
   for (auto& t : tune["trials"])

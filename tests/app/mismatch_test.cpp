@@ -32,8 +32,9 @@ double bump(double t) {
 // Catches: the change time not taken from the plant section, windows off by a row, the
 // re-convergence measured from the wrong end or against the wrong band.
 TEST(Mismatch, MeasuresBeforePeakAndReconvergenceOfAKnownLog) {
-  const auto sc = fixture::build_with(fixture::paper_doc("paper-tuned-sampled.yaml"),
-                                      {"plant.disturbance={type: step, amplitude: [1, 1], t_start: 8}"});
+  const auto sc =
+      fixture::build_with(fixture::paper_doc("paper-tuned-sampled.yaml"),
+                          {"plant.disturbance={type: step, amplitude: [1, 1], t_start: 8}"});
   ASSERT_EQ(app::change_time(sc), 8.0);
   const auto m = app::measure_mismatch(sc, synthetic(bump));
   ASSERT_TRUE(m);

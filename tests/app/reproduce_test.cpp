@@ -8,10 +8,9 @@
 #include <set>
 #include <sstream>
 
-
 #include "../support/test_support.hpp"
-#include "armctl/error.hpp"
 #include "armctl/app/claims.hpp"
+#include "armctl/error.hpp"
 
 namespace fs = std::filesystem;
 using namespace armctl;
@@ -50,7 +49,6 @@ std::vector<std::vector<std::string>> claim_rows(const std::string& report) {
   return rows;
 }
 
-
 const std::string kScenarios = std::string(ARMCTL_SOURCE_DIR) + "/scenarios";
 
 }  // namespace
@@ -59,8 +57,8 @@ TEST(Reproduce, QuickReportHasOneRowPerClaimEachWithAVerdict) {
   const fs::path out = armctl::test::scratch_dir("reproduce-test");
   fs::remove_all(out);
   fs::create_directories(out);
-  ASSERT_EQ(shell(std::string(ARMCTL_BINARY) + " reproduce --quick --quiet --scenarios " + kScenarios +
-                  " --out " + out.string() + " > " + (out / "stdout.txt").string()),
+  ASSERT_EQ(shell(std::string(ARMCTL_BINARY) + " reproduce --quick --quiet --scenarios " +
+                  kScenarios + " --out " + out.string() + " > " + (out / "stdout.txt").string()),
             0);
   const std::string report = slurp(out / "report.md");
   const auto rows = claim_rows(report);
@@ -85,7 +83,8 @@ TEST(Reproduce, QuickReportHasOneRowPerClaimEachWithAVerdict) {
       EXPECT_NE(v.find("(quick)"), std::string::npos) << id << ": quick verdicts say so";
     }
   }
-  for (const char* id : {"C1", "C1z", "C2", "C2z", "C3", "C3b", "C4", "C5", "C6", "C6z"}) EXPECT_TRUE(ids.count(id)) << id;
+  for (const char* id : {"C1", "C1z", "C2", "C2z", "C3", "C3b", "C4", "C5", "C6", "C6z"})
+    EXPECT_TRUE(ids.count(id)) << id;
   // The printed gains: kv + kp = 250 exceeds both bounds (150, 35), so (18) fails outright
   // (whatever armctl check computes for the sup ||Yd|| ||theta_hat||_M term, which only adds).
   for (const auto& r : rows) {
@@ -110,7 +109,8 @@ TEST(Reproduce, QuickReportHasOneRowPerClaimEachWithAVerdict) {
   for (const auto& c : expected) claim_ids += (claim_ids.empty() ? "" : ",") + c.id;
   const std::string check = "/usr/bin/python3 " + std::string(ARMCTL_SOURCE_DIR) +
                             "/scripts/check-report-html.py " + (out / "report.html").string() +
-                            " --claims " + claim_ids + " --screenshot " + (out / "report.png").string();
+                            " --claims " + claim_ids + " --screenshot " +
+                            (out / "report.png").string();
   EXPECT_EQ(shell(check + " > " + (out / "html-check.txt").string() + " 2>&1"), 0)
       << slurp(out / "html-check.txt");
   // The paper's figure numbers: the comparison controller's estimates are Fig. 10, its errors
@@ -132,10 +132,11 @@ TEST(Reproduce, MissingRequiredScenarioIsExitCode2) {
   fs::create_directories(dir / "scenarios");
   fs::copy_file(kScenarios + "/paper.yaml", dir / "scenarios/paper.yaml");
   const fs::path err = dir / "stderr.txt";
-  EXPECT_EQ(shell(std::string(ARMCTL_BINARY) + " reproduce --quick --no-figures --quiet --scenarios " +
-                  (dir / "scenarios").string() + " --out " + (dir / "out").string() + " > /dev/null 2> " +
-                  err.string()),
-            2);
+  EXPECT_EQ(
+      shell(std::string(ARMCTL_BINARY) + " reproduce --quick --no-figures --quiet --scenarios " +
+            (dir / "scenarios").string() + " --out " + (dir / "out").string() + " > /dev/null 2> " +
+            err.string()),
+      2);
   EXPECT_NE(slurp(err).find("paper-zero-error.yaml"), std::string::npos) << slurp(err);
 }
 
@@ -156,10 +157,12 @@ TEST(Reproduce, OptionalScenariosAreJudgedWhenPresent) {
   // A stand-in comparison run (the paper's controller with a small sigma) and a controller type
   // this build does not know.
   derived("paper-zero-error.yaml", "compare-dcal.yaml", "sigma: 6620", "sigma: 100");
-  derived("paper.yaml", "compare-slotine-li.yaml", "type: bounded_adaptive_ofb", "type: no_such_controller");
-  ASSERT_EQ(shell(std::string(ARMCTL_BINARY) + " reproduce --quick --no-figures --quiet --scenarios " +
-                  (dir / "scenarios").string() + " --out " + (dir / "out").string() + " > /dev/null"),
-            0);
+  derived("paper.yaml", "compare-slotine-li.yaml", "type: bounded_adaptive_ofb",
+          "type: no_such_controller");
+  ASSERT_EQ(
+      shell(std::string(ARMCTL_BINARY) + " reproduce --quick --no-figures --quiet --scenarios " +
+            (dir / "scenarios").string() + " --out " + (dir / "out").string() + " > /dev/null"),
+      0);
   const std::string report = slurp(dir / "out/report.md");
   bool c4 = false, c4s = false;
   for (const auto& r : claim_rows(report)) {
@@ -188,14 +191,17 @@ fs::path arm_standins(const fs::path& dir) {
   fs::create_directories(dir);
   for (const char* arm : {"panda", "puma560"})
     for (const char* key : {"paper", "dcal", "slotine-li", "pd-gravity"}) {
-      const std::string controller = std::string(key) == "paper" ? "bounded_adaptive_ofb" : "pd_gravity";
+      const std::string controller =
+          std::string(key) == "paper" ? "bounded_adaptive_ofb" : "pd_gravity";
       const fs::path file = dir / (std::string(arm) + "-" + key + "-tuned.yaml");
-      EXPECT_EQ(shell(std::string(ARMCTL_BINARY) + " init --robot " + ARMCTL_SOURCE_DIR + "/models/" + arm +
-                      ".urdf --controller " + controller + " > " + file.string()),
-                0);
+      EXPECT_EQ(
+          shell(std::string(ARMCTL_BINARY) + " init --robot " + ARMCTL_SOURCE_DIR + "/models/" +
+                arm + ".urdf --controller " + controller + " > " + file.string()),
+          0);
       std::string text = slurp(file);
-      for (const auto& [from, to] : {std::pair<std::string, std::string>{"integrator: dopri5", "integrator: cvode_bdf"},
-                                     {"duration: 20 ", "duration: 7 "}})
+      for (const auto& [from, to] :
+           {std::pair<std::string, std::string>{"integrator: dopri5", "integrator: cvode_bdf"},
+            {"duration: 20 ", "duration: 7 "}})
         text.replace(text.find(from), from.size(), to);
       std::ofstream(file) << text;
     }
@@ -215,10 +221,11 @@ TEST(Reproduce, ArmsAddTheirClaimRowsAndFigures) {
     fs::copy_file(kScenarios + "/" + f, dir / "scenarios" / f);
   const fs::path arms = arm_standins(dir / "arms");
   const fs::path out = dir / "out";
-  ASSERT_EQ(shell(std::string(ARMCTL_BINARY) + " reproduce --quick --quiet --arms --arms-scenarios " + arms.string() +
-                  " --scenarios " + (dir / "scenarios").string() + " --out " + out.string() + " > " +
-                  (dir / "stdout.txt").string() + " 2>&1"),
-            0)
+  ASSERT_EQ(
+      shell(std::string(ARMCTL_BINARY) + " reproduce --quick --quiet --arms --arms-scenarios " +
+            arms.string() + " --scenarios " + (dir / "scenarios").string() + " --out " +
+            out.string() + " > " + (dir / "stdout.txt").string() + " 2>&1"),
+      0)
       << slurp(dir / "stdout.txt");
   const std::string report = slurp(out / "report.md");
   std::map<std::string, std::vector<std::string>> rows;
@@ -241,11 +248,13 @@ TEST(Reproduce, ArmsAddTheirClaimRowsAndFigures) {
   const auto& c1 = rows["C1-panda-pd-gravity-tuned"];
   EXPECT_EQ(std::count(c1[4].begin(), c1[4].end(), '/'), 6) << c1[4];
   EXPECT_NE(report.find("## Arms from URDF"), std::string::npos);
-  const std::string check = "/usr/bin/python3 " + std::string(ARMCTL_SOURCE_DIR) + "/scripts/check-report-html.py " +
-                            (out / "report.html").string() + " --claims " + ids +
-                            " --sections run-compare-panda,run-compare-puma560,run-panda-paper-tuned,"
-                            "run-puma560-pd-gravity-tuned";
-  EXPECT_EQ(shell(check + " > " + (dir / "html-check.txt").string() + " 2>&1"), 0) << slurp(dir / "html-check.txt");
+  const std::string check =
+      "/usr/bin/python3 " + std::string(ARMCTL_SOURCE_DIR) + "/scripts/check-report-html.py " +
+      (out / "report.html").string() + " --claims " + ids +
+      " --sections run-compare-panda,run-compare-puma560,run-panda-paper-tuned,"
+      "run-puma560-pd-gravity-tuned";
+  EXPECT_EQ(shell(check + " > " + (dir / "html-check.txt").string() + " 2>&1"), 0)
+      << slurp(dir / "html-check.txt");
 }
 
 // A missing arm file stops `reproduce --arms` before anything is written, naming the file.
@@ -257,9 +266,9 @@ TEST(Reproduce, ArmsMissingScenarioIsExitCode2BeforeAnyRun) {
   const fs::path arms = arm_standins(dir / "arms");
   fs::remove(arms / "puma560-slotine-li-tuned.yaml");
   const fs::path err = dir / "stderr.txt";
-  EXPECT_EQ(shell(std::string(ARMCTL_BINARY) + " reproduce --quick --quiet --arms-scenarios " + arms.string() +
-                  " --scenarios " + kScenarios + " --out " + (dir / "out").string() + " > /dev/null 2> " +
-                  err.string()),
+  EXPECT_EQ(shell(std::string(ARMCTL_BINARY) + " reproduce --quick --quiet --arms-scenarios " +
+                  arms.string() + " --scenarios " + kScenarios + " --out " +
+                  (dir / "out").string() + " > /dev/null 2> " + err.string()),
             2);
   EXPECT_NE(slurp(err).find("puma560-slotine-li-tuned.yaml"), std::string::npos) << slurp(err);
   EXPECT_FALSE(fs::exists(dir / "out" / "report.md"));

@@ -30,12 +30,14 @@ namespace {
 std::string mc_spec(const fs::path& dir, long samples, const std::string& extra = "") {
   fs::create_directories(dir);
   const fs::path p = dir / "spec.yaml";
-  std::ofstream(p) << "name: test-mc\nscenario: " << armctl::fixture::scenario_path("paper-tuned.yaml")
+  std::ofstream(p) << "name: test-mc\nscenario: "
+                   << armctl::fixture::scenario_path("paper-tuned.yaml")
                    << "\nmethod: monte_carlo\nsamples: " << samples << "\nseed: 7\n"
                    << "set: [simulation.duration=2, simulation.settle_after=1]\n"
                    << "parameters:\n"
                    << "  robot.m[1]: {distribution: uniform, low: 0.8, high: 1.2, relative: true}\n"
-                   << "  robot.I: {distribution: normal, mean: 1, std: 0.1, low: 0.8, high: 1.2, relative: true}\n"
+                   << "  robot.I: {distribution: normal, mean: 1, std: 0.1, low: 0.8, high: 1.2, "
+                      "relative: true}\n"
                    << "  initial.q_deg[1]: {distribution: uniform, low: 20, high: 40}\n"
                    << extra;
   return p.string();
@@ -83,8 +85,10 @@ const Reference& reference() {
 // when the sample count does), or an expansion that is not reproducible.
 TEST(SweepPlan, TaskValuesDependOnlyOnSeedAndIndex) {
   const auto root = armctl::test::scratch_dir("sweep-seeds");
-  const auto small = armctl::app::expand_sweep(armctl::app::read_sweep_spec(mc_spec(root / "a", 4)));
-  const auto large = armctl::app::expand_sweep(armctl::app::read_sweep_spec(mc_spec(root / "b", 9)));
+  const auto small =
+      armctl::app::expand_sweep(armctl::app::read_sweep_spec(mc_spec(root / "a", 4)));
+  const auto large =
+      armctl::app::expand_sweep(armctl::app::read_sweep_spec(mc_spec(root / "b", 9)));
   ASSERT_EQ(small.size(), 4u);
   ASSERT_EQ(large.size(), 9u);
   for (std::size_t i = 0; i < small.size(); ++i) {
@@ -95,7 +99,8 @@ TEST(SweepPlan, TaskValuesDependOnlyOnSeedAndIndex) {
   std::set<std::uint64_t> seeds;
   for (const auto& t : large) seeds.insert(t.seed);
   EXPECT_EQ(seeds.size(), large.size());  // distinct tasks get distinct seeds
-  // The relative mass stays inside +-20 % of the scenario's 5 kg; the truncated normal inside its bounds.
+  // The relative mass stays inside +-20 % of the scenario's 5 kg; the truncated normal inside its
+  // bounds.
   for (const auto& t : large) {
     EXPECT_GE(t.values[0], 4.0);
     EXPECT_LE(t.values[0], 6.0);
@@ -108,11 +113,13 @@ TEST(SweepPlan, TaskValuesDependOnlyOnSeedAndIndex) {
 TEST(SweepPlan, LatinHypercubeHitsEveryStratumOnce) {
   const auto root = armctl::test::scratch_dir("sweep-lhs");
   fs::create_directories(root);
-  std::ofstream(root / "spec.yaml") << "scenario: " << armctl::fixture::scenario_path("paper-tuned.yaml")
-                                    << "\nmethod: latin_hypercube\nsamples: 10\n"
-                                    << "parameters:\n  controller.sigma: {distribution: uniform, low: 1000, high: 2000}\n"
-                                    << "  controller.xi: {distribution: uniform, low: 0.001, high: 0.002}\n";
-  const auto tasks = armctl::app::expand_sweep(armctl::app::read_sweep_spec((root / "spec.yaml").string()));
+  std::ofstream(root / "spec.yaml")
+      << "scenario: " << armctl::fixture::scenario_path("paper-tuned.yaml")
+      << "\nmethod: latin_hypercube\nsamples: 10\n"
+      << "parameters:\n  controller.sigma: {distribution: uniform, low: 1000, high: 2000}\n"
+      << "  controller.xi: {distribution: uniform, low: 0.001, high: 0.002}\n";
+  const auto tasks =
+      armctl::app::expand_sweep(armctl::app::read_sweep_spec((root / "spec.yaml").string()));
   ASSERT_EQ(tasks.size(), 10u);
   for (int j = 0; j < 2; ++j) {
     const double lo = j == 0 ? 1000 : 0.001, width = j == 0 ? 1000 : 0.001;
@@ -126,24 +133,27 @@ TEST(SweepPlan, LatinHypercubeHitsEveryStratumOnce) {
 TEST(SweepPlan, GridIsRowMajorWithExactPoints) {
   const auto root = armctl::test::scratch_dir("sweep-grid");
   fs::create_directories(root);
-  std::ofstream(root / "spec.yaml") << "scenario: " << armctl::fixture::scenario_path("paper-tuned-sampled.yaml")
-                                    << "\nmethod: grid\nseed_sensor: false\nparameters:\n"
-                                    << "  simulation.rate_hz: {values: [1000, 2000]}\n"
-                                    << "  sensor.counts_per_rev: {low: 4096, high: 65536, count: 3, scale: log, integer: true}\n";
-  const auto tasks = armctl::app::expand_sweep(armctl::app::read_sweep_spec((root / "spec.yaml").string()));
+  std::ofstream(root / "spec.yaml")
+      << "scenario: " << armctl::fixture::scenario_path("paper-tuned-sampled.yaml")
+      << "\nmethod: grid\nseed_sensor: false\nparameters:\n"
+      << "  simulation.rate_hz: {values: [1000, 2000]}\n"
+      << "  sensor.counts_per_rev: {low: 4096, high: 65536, count: 3, scale: log, integer: true}\n";
+  const auto tasks =
+      armctl::app::expand_sweep(armctl::app::read_sweep_spec((root / "spec.yaml").string()));
   ASSERT_EQ(tasks.size(), 6u);
   const std::vector<std::vector<double>> expect = {{1000, 4096}, {1000, 16384}, {1000, 65536},
                                                    {2000, 4096}, {2000, 16384}, {2000, 65536}};
   for (std::size_t i = 0; i < 6; ++i) EXPECT_EQ(tasks[i].values, expect[i]) << i;
-  EXPECT_EQ(tasks[4].overrides, (std::vector<std::string>{"simulation.rate_hz=2000", "sensor.counts_per_rev=16384"}));
+  EXPECT_EQ(tasks[4].overrides,
+            (std::vector<std::string>{"simulation.rate_hz=2000", "sensor.counts_per_rev=16384"}));
 }
 
 // Hyndman-Fan type 7 by hand: h = p (n - 1). Bug caught: an off-by-one order statistic.
 TEST(SweepMerge, QuantilesInterpolateOrderStatistics) {
   const std::vector<double> v = {1, 2, 4, 8};
   EXPECT_DOUBLE_EQ(armctl::app::quantile_sorted(v, 0.0), 1);
-  EXPECT_DOUBLE_EQ(armctl::app::quantile_sorted(v, 0.5), 3);   // h = 1.5
-  EXPECT_DOUBLE_EQ(armctl::app::quantile_sorted(v, 0.95), 7.4); // h = 2.85: 4 + 0.85 * 4
+  EXPECT_DOUBLE_EQ(armctl::app::quantile_sorted(v, 0.5), 3);     // h = 1.5
+  EXPECT_DOUBLE_EQ(armctl::app::quantile_sorted(v, 0.95), 7.4);  // h = 2.85: 4 + 0.85 * 4
   EXPECT_DOUBLE_EQ(armctl::app::quantile_sorted(v, 1.0), 8);
   const double inf = std::numeric_limits<double>::infinity();
   EXPECT_EQ(armctl::app::quantile_sorted({1, inf}, 0.75), inf);  // "never settled" stays never
@@ -177,8 +187,8 @@ TEST(SweepRun, MpiRanksMergeToTheUnshardedTable) {
   const fs::path dir = root / "sweep";
   ASSERT_EQ(run_armctl("sweep plan " + mc_spec(root, 6) + " --out " + dir.string()).code, 0);
   const std::string as_root = ::geteuid() == 0 ? " --allow-run-as-root" : "";
-  const std::string cmd = std::string(ARMCTL_MPIEXEC) + as_root + " --oversubscribe -n 2 " + ARMCTL_BINARY +
-                          " sweep run " + dir.string() + " --mpi 2>&1";
+  const std::string cmd = std::string(ARMCTL_MPIEXEC) + as_root + " --oversubscribe -n 2 " +
+                          ARMCTL_BINARY + " sweep run " + dir.string() + " --mpi 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   char buf[4096];
@@ -198,7 +208,8 @@ TEST(SweepRun, ResumeAfterKillCompletesEveryTaskOnce) {
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    execl(ARMCTL_BINARY, ARMCTL_BINARY, "sweep", "run", dir.c_str(), "--threads", "1", "--quiet", nullptr);
+    execl(ARMCTL_BINARY, ARMCTL_BINARY, "sweep", "run", dir.c_str(), "--threads", "1", "--quiet",
+          nullptr);
     _exit(127);
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
@@ -212,7 +223,8 @@ TEST(SweepRun, ResumeAfterKillCompletesEveryTaskOnce) {
   ASSERT_LT(before, 12) << "the run finished before it could be killed; the test proves nothing";
   const auto r = run_armctl("sweep run " + dir.string() + " --threads 2");
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("ran " + std::to_string(12 - before) + " tasks"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("ran " + std::to_string(12 - before) + " tasks"), std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find(std::to_string(before) + " already done"), std::string::npos) << r.output;
   EXPECT_EQ(count_results(dir), 12);
   const auto again = run_armctl("sweep run " + dir.string());
@@ -232,10 +244,12 @@ TEST(SweepRun, DivergenceIsAResultAndTheRerunCommandReproducesATask) {
   const auto root = armctl::test::scratch_dir("sweep-diverge");
   const fs::path dir = root / "sweep";
   fs::create_directories(root);
-  std::ofstream(root / "spec.yaml") << "scenario: " << armctl::fixture::scenario_path("paper-tuned.yaml")
-                                    << "\nmethod: grid\nset: [simulation.duration=1, simulation.settle_after=0.5]\n"
-                                    << "parameters:\n  simulation.max_qdot: {values: [0.5, 100]}\n";
-  ASSERT_EQ(run_armctl("sweep plan " + (root / "spec.yaml").string() + " --out " + dir.string()).code, 0);
+  std::ofstream(root / "spec.yaml")
+      << "scenario: " << armctl::fixture::scenario_path("paper-tuned.yaml")
+      << "\nmethod: grid\nset: [simulation.duration=1, simulation.settle_after=0.5]\n"
+      << "parameters:\n  simulation.max_qdot: {values: [0.5, 100]}\n";
+  ASSERT_EQ(
+      run_armctl("sweep plan " + (root / "spec.yaml").string() + " --out " + dir.string()).code, 0);
   const auto r = run_armctl("sweep run " + dir.string());
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("ran 2 tasks (1 failed)"), std::string::npos) << r.output;
@@ -259,11 +273,13 @@ TEST(SweepRun, SeveralScenariosShareEachSample) {
   const auto root = armctl::test::scratch_dir("sweep-multi");
   const fs::path dir = root / "sweep";
   fs::create_directories(root);
-  std::ofstream(root / "spec.yaml") << "scenarios: [" << armctl::fixture::scenario_path("paper-tuned.yaml") << ", "
-                                    << armctl::fixture::scenario_path("compare-dcal.yaml") << "]\nsamples: 2\n"
-                                    << "set: [simulation.duration=1, simulation.settle_after=0.5]\n"
-                                    << "parameters:\n  robot.m[1]: {distribution: uniform, low: 4, high: 6}\n";
-  const auto tasks = armctl::app::expand_sweep(armctl::app::read_sweep_spec((root / "spec.yaml").string()));
+  std::ofstream(root / "spec.yaml")
+      << "scenarios: [" << armctl::fixture::scenario_path("paper-tuned.yaml") << ", "
+      << armctl::fixture::scenario_path("compare-dcal.yaml") << "]\nsamples: 2\n"
+      << "set: [simulation.duration=1, simulation.settle_after=0.5]\n"
+      << "parameters:\n  robot.m[1]: {distribution: uniform, low: 4, high: 6}\n";
+  const auto tasks =
+      armctl::app::expand_sweep(armctl::app::read_sweep_spec((root / "spec.yaml").string()));
   ASSERT_EQ(tasks.size(), 4u);
   for (long i = 0; i < 2; ++i) {
     EXPECT_EQ(tasks[i].scenario, 0);
@@ -271,7 +287,8 @@ TEST(SweepRun, SeveralScenariosShareEachSample) {
     EXPECT_EQ(tasks[i].values, tasks[i + 2].values);
     EXPECT_EQ(tasks[i].seed, tasks[i + 2].seed);
   }
-  ASSERT_EQ(run_armctl("sweep plan " + (root / "spec.yaml").string() + " --out " + dir.string()).code, 0);
+  ASSERT_EQ(
+      run_armctl("sweep plan " + (root / "spec.yaml").string() + " --out " + dir.string()).code, 0);
   ASSERT_EQ(run_armctl("sweep run " + dir.string() + " --quiet").code, 0);
   ASSERT_EQ(run_armctl("sweep merge " + dir.string()).code, 0);
   const auto r3 = nlohmann::json::parse(slurp(dir / "results/000003.json"));
@@ -294,29 +311,31 @@ struct BadSpec {
 // plan half-written before the error.
 TEST(SweepPlan, BadSpecsExitTwoNamingTheKeyAndWriteNothing) {
   const std::vector<BadSpec> cases = {
-      {"unknown-key", "  controller.Kpp: {distribution: uniform, low: 1, high: 2}\n", "samples: 3\n",
-       "controller.Kpp: unknown key (did you mean 'Kp'?)"},
+      {"unknown-key", "  controller.Kpp: {distribution: uniform, low: 1, high: 2}\n",
+       "samples: 3\n", "controller.Kpp: unknown key (did you mean 'Kp'?)"},
       {"bad-bounds", "  robot.m[1]: {distribution: uniform, low: 6, high: 4}\n", "samples: 3\n",
        "parameters.robot.m[1].high: must exceed low = 6"},
-      {"loguniform-zero", "  controller.sigma: {distribution: loguniform, low: 0, high: 4}\n", "samples: 3\n",
-       "parameters.controller.sigma.low: must be positive"},
+      {"loguniform-zero", "  controller.sigma: {distribution: loguniform, low: 0, high: 4}\n",
+       "samples: 3\n", "parameters.controller.sigma.low: must be positive"},
       {"no-distribution", "  controller.sigma: {low: 1, high: 4}\n", "samples: 3\n",
        "parameters.controller.sigma.distribution: missing"},
-      {"zero-samples", "  controller.sigma: {distribution: uniform, low: 1, high: 4}\n", "samples: 0\n",
-       "samples: expected an integer >= 1"},
-      {"breaks-scenario", "  robot.m[1]: {distribution: uniform, low: -2, high: -1}\n", "samples: 3\n",
-       "paper-tuned.yaml: robot.m[1]: expected a positive number"},
-      {"index-out-of-range", "  robot.m[2]: {distribution: uniform, low: 1, high: 2}\n", "samples: 3\n",
-       "parameters.robot.m[2]: index 2 is out of range"},
-      {"unknown-field", "  controller.sigma: {distribution: uniform, low: 1, high: 4, hihg: 3}\n", "samples: 3\n",
-       "parameters.controller.sigma.hihg: unknown key"},
+      {"zero-samples", "  controller.sigma: {distribution: uniform, low: 1, high: 4}\n",
+       "samples: 0\n", "samples: expected an integer >= 1"},
+      {"breaks-scenario", "  robot.m[1]: {distribution: uniform, low: -2, high: -1}\n",
+       "samples: 3\n", "paper-tuned.yaml: robot.m[1]: expected a positive number"},
+      {"index-out-of-range", "  robot.m[2]: {distribution: uniform, low: 1, high: 2}\n",
+       "samples: 3\n", "parameters.robot.m[2]: index 2 is out of range"},
+      {"unknown-field", "  controller.sigma: {distribution: uniform, low: 1, high: 4, hihg: 3}\n",
+       "samples: 3\n", "parameters.controller.sigma.hihg: unknown key"},
   };
   const auto root = armctl::test::scratch_dir("sweep-bad");
   fs::create_directories(root);
   for (const auto& c : cases) {
     const fs::path spec = root / (c.name + ".yaml"), out = root / (c.name + "-out");
-    std::ofstream(spec) << "scenario: " << armctl::fixture::scenario_path("paper-tuned.yaml") << "\n"
-                        << c.header << "parameters:\n" << c.parameters;
+    std::ofstream(spec) << "scenario: " << armctl::fixture::scenario_path("paper-tuned.yaml")
+                        << "\n"
+                        << c.header << "parameters:\n"
+                        << c.parameters;
     const auto r = run_armctl("sweep plan " + spec.string() + " --out " + out.string());
     EXPECT_EQ(r.code, 2) << c.name << ": " << r.output;
     EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.name << ": " << r.output;

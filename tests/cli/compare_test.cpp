@@ -23,14 +23,17 @@ Result run_armctl(const std::string& args, const fs::path& dir) {
   return {code, slurp(out)};
 }
 
-std::string scen(const std::string& f) { return std::string(ARMCTL_SOURCE_DIR) + "/scenarios/" + f; }
+std::string scen(const std::string& f) {
+  return std::string(ARMCTL_SOURCE_DIR) + "/scenarios/" + f;
+}
 
 }  // namespace
 
 TEST(CompareCli, RefusesDifferentInitialState) {
   const fs::path dir = scratch_dir("cmp-refuse");
   const auto r = run_armctl("compare " + scen("paper.yaml") + " " + scen("paper-zero-error.yaml") +
-                            " --out " + (dir / "out").string(), dir);
+                                " --out " + (dir / "out").string(),
+                            dir);
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("paper-zero-error.yaml"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("section 'initial' differs"), std::string::npos) << r.output;
@@ -45,7 +48,8 @@ TEST(CompareCli, RefusesDifferentRobot) {
   text.replace(text.find("m: [10, 5]"), 10, "m: [10, 6]");
   std::ofstream(dir / "heavy.yaml") << text;
   const auto r = run_armctl("compare " + scen("paper.yaml") + " " + (dir / "heavy.yaml").string() +
-                            " --out " + (dir / "out").string(), dir);
+                                " --out " + (dir / "out").string(),
+                            dir);
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("section 'robot' differs"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("robot.m"), std::string::npos) << r.output;
@@ -54,11 +58,12 @@ TEST(CompareCli, RefusesDifferentRobot) {
 TEST(CompareCli, WritesRunsAndTables) {
   const fs::path dir = scratch_dir("cmp-ok");
   // Short runs from zero initial error; --set applies to every scenario.
-  const auto r = run_armctl("compare " + scen("compare-dcal.yaml") + " " + scen("compare-slotine-li.yaml") +
-                            " " + scen("compare-pd-gravity.yaml") + " --out " + (dir / "out").string() +
-                            " --jobs 2 --quiet --set simulation.duration=1 --set simulation.settle_after=0.5"
-                            " --set 'initial.q_deg=[-90,-90]'",
-                        dir);
+  const auto r = run_armctl(
+      "compare " + scen("compare-dcal.yaml") + " " + scen("compare-slotine-li.yaml") + " " +
+          scen("compare-pd-gravity.yaml") + " --out " + (dir / "out").string() +
+          " --jobs 2 --quiet --set simulation.duration=1 --set simulation.settle_after=0.5"
+          " --set 'initial.q_deg=[-90,-90]'",
+      dir);
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* name : {"compare-dcal", "compare-slotine-li", "compare-pd-gravity"}) {
     EXPECT_TRUE(fs::exists(dir / "out" / name / "log.csv")) << name;
@@ -76,8 +81,9 @@ TEST(CompareCli, WritesRunsAndTables) {
 TEST(CompareCli, AllowDifferentRunsAnyway) {
   const fs::path dir = scratch_dir("cmp-allow");
   const auto r = run_armctl("compare " + scen("paper.yaml") + " " + scen("paper-zero-error.yaml") +
-                            " --allow-different --quiet --set simulation.duration=0.5 --out " +
-                            (dir / "out").string(), dir);
+                                " --allow-different --quiet --set simulation.duration=0.5 --out " +
+                                (dir / "out").string(),
+                            dir);
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("warning"), std::string::npos) << r.output;
   EXPECT_NE(slurp(dir / "out" / "compare.md").find("--allow-different"), std::string::npos);
@@ -85,5 +91,7 @@ TEST(CompareCli, AllowDifferentRunsAnyway) {
 
 TEST(CompareCli, NeedsTwoScenarios) {
   const fs::path dir = scratch_dir("cmp-one");
-  EXPECT_EQ(run_armctl("compare " + scen("paper.yaml") + " --out " + (dir / "out").string(), dir).code, 2);
+  EXPECT_EQ(
+      run_armctl("compare " + scen("paper.yaml") + " --out " + (dir / "out").string(), dir).code,
+      2);
 }

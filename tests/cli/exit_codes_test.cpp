@@ -19,7 +19,8 @@ const std::string kSmallTune = std::string(ARMCTL_SOURCE_DIR) + "/tests/tuning/s
 }  // namespace
 
 TEST(ExitCodes, DirectoryAsScenario) {  // bug: exit 4 ("bad file") and a yaml-cpp leak
-  const auto r = run_armctl("run " + std::string(ARMCTL_SOURCE_DIR) + "/scenarios --out /dev/null/x");
+  const auto r =
+      run_armctl("run " + std::string(ARMCTL_SOURCE_DIR) + "/scenarios --out /dev/null/x");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("directory"), std::string::npos) << r.output;
 }
@@ -29,8 +30,9 @@ TEST(ExitCodes, TraversalNameWritesNothing) {  // bug: name ../../x wrote runs/.
   fs::create_directories(cwd / "a" / "b");
   // From cwd/a/b, runs/../../x would be cwd/a/x; ../../../x would be cwd/x.
   for (const std::string name : {"../../x", "../../../x"}) {
-    const int code = armctl::test::shell("cd " + (cwd / "a" / "b").string() + " && " + ARMCTL_BINARY + " run " +
-                                         kPaper + " --set name=" + name + " --set simulation.duration=0.1 --quiet 2>/dev/null");
+    const int code = armctl::test::shell("cd " + (cwd / "a" / "b").string() + " && " +
+                                         ARMCTL_BINARY + " run " + kPaper + " --set name=" + name +
+                                         " --set simulation.duration=0.1 --quiet 2>/dev/null");
     EXPECT_EQ(code, 2) << name;
     EXPECT_FALSE(fs::exists(cwd / "a" / "x"));
     EXPECT_FALSE(fs::exists(cwd / "x"));
@@ -57,11 +59,15 @@ TEST(ExitCodes, StdoutWriteErrorIsNotSuccess) {  // bug: `> /dev/full` ended wit
   if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
   // A scenario that passes every check (exit 0 when its report can be written).
   const std::string ok = armctl::fixture::scenario_path("admissible-example.yaml");
-  ASSERT_EQ(armctl::test::shell(std::string(ARMCTL_BINARY) + " check " + ok + " > /dev/null 2>&1"), 0);
-  EXPECT_EQ(armctl::test::shell(std::string(ARMCTL_BINARY) + " check " + ok + " > /dev/full 2>/dev/null"), 2);
+  ASSERT_EQ(armctl::test::shell(std::string(ARMCTL_BINARY) + " check " + ok + " > /dev/null 2>&1"),
+            0);
+  EXPECT_EQ(
+      armctl::test::shell(std::string(ARMCTL_BINARY) + " check " + ok + " > /dev/full 2>/dev/null"),
+      2);
 }
 
-TEST(ExitCodes, SigtermKeepsTheTrialsOfTune) {  // bug: SIGTERM to tune lost every trial (Ctrl-C kept them)
+TEST(ExitCodes,
+     SigtermKeepsTheTrialsOfTune) {  // bug: SIGTERM to tune lost every trial (Ctrl-C kept them)
   const fs::path out = armctl::test::scratch_dir("exit-sigterm");
   const std::string cmd = "( " + std::string(ARMCTL_BINARY) + " tune " + kSmallTune +
                           " --evals 100000 --threads 1 --quiet --out " + out.string() +

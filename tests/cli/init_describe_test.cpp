@@ -53,7 +53,8 @@ TEST(CliInit, StartsOnTheTrajectoryInsideTheJointLimits) {
   for (const std::string& robot : {std::string("two_link_planar"), panda}) {
     const auto sc = armctl::io::load_scenario(init_file(dir, robot, "pd_gravity").string());
     const auto d0 = sc.trajectory->at(0.0);
-    for (int i = 0; i < sc.robot->dof(); ++i) EXPECT_NEAR(sc.initial.q(i), d0.q(i), 1e-9) << robot << " joint " << i + 1;
+    for (int i = 0; i < sc.robot->dof(); ++i)
+      EXPECT_NEAR(sc.initial.q(i), d0.q(i), 1e-9) << robot << " joint " << i + 1;
     if (robot != panda) continue;
     const auto chain = armctl::model::load_urdf(panda);
     for (double t = 0; t < 7.0; t += 0.01) {  // omega = 1 rad/s: one period
@@ -85,7 +86,8 @@ TEST(CliDescribe, ListsEveryKeyTheReaderAccepts) {
         std::string base = key;
         if (base.size() > 4 && base.substr(base.size() - 4) == "_deg") base.resize(base.size() - 4);
         EXPECT_NE(d.output.find("\n    " + base + " "), std::string::npos)
-            << "armctl describe " << type << " does not list '" << key << "':\n" << d.output;
+            << "armctl describe " << type << " does not list '" << key << "':\n"
+            << d.output;
       }
     }
   }
@@ -103,19 +105,23 @@ TEST(CliList, ShowsEveryRegisteredType) {
   ASSERT_EQ(r.code, 0) << r.output;
   for (const auto* reg : {&armctl::registry::controllers()})
     for (const auto& n : reg->names()) EXPECT_NE(r.output.find(n), std::string::npos) << n;
-  for (const auto& n : armctl::registry::robots().names()) EXPECT_NE(r.output.find(n), std::string::npos);
-  for (const auto& n : armctl::registry::trajectories().names()) EXPECT_NE(r.output.find(n), std::string::npos);
+  for (const auto& n : armctl::registry::robots().names())
+    EXPECT_NE(r.output.find(n), std::string::npos);
+  for (const auto& n : armctl::registry::trajectories().names())
+    EXPECT_NE(r.output.find(n), std::string::npos);
   EXPECT_NE(r.output.find("gains_below_tau_max"), std::string::npos) << r.output;
 }
 
 // Each subcommand's --help shows examples and the exit codes; a mistyped flag is bad input (2)
 // with the nearest flag suggested; compare's usage names its files, not CLI11's `(2x)`.
 TEST(CliHelp, ExamplesExitCodesAndFlagHints) {
-  for (const char* sub : {"run", "check", "compare", "tune", "plot", "reproduce", "init", "list", "describe"}) {
+  for (const char* sub :
+       {"run", "check", "compare", "tune", "plot", "reproduce", "init", "list", "describe"}) {
     const auto r = run_armctl(std::string(sub) + " --help");
     EXPECT_EQ(r.code, 0) << sub;
     EXPECT_NE(r.output.find("Examples:"), std::string::npos) << sub << ":\n" << r.output;
-    EXPECT_NE(r.output.find("Exit codes: 0 ok, 1 a check failed, 2 bad input"), std::string::npos) << sub;
+    EXPECT_NE(r.output.find("Exit codes: 0 ok, 1 a check failed, 2 bad input"), std::string::npos)
+        << sub;
   }
   EXPECT_EQ(run_armctl("compare --help").output.find("(2x)"), std::string::npos);
   const auto typo = run_armctl("plot some-dir --fromat svg");

@@ -26,12 +26,14 @@ nlohmann::json report(const std::string& args, const std::string& name) {
   return nlohmann::json::parse(in);
 }
 
-// The 2-link URDF through the scenario: M, G and tau at a state equal the closed-form arm's (catches
-// a report that evaluates another state or gravity, or a wrong relative path), and the gravity
-// bound is the closed form's g (theta4 + theta5), g theta5 (122.625, 24.525 N m) from below.
+// The 2-link URDF through the scenario: M, G and tau at a state equal the closed-form arm's
+// (catches a report that evaluates another state or gravity, or a wrong relative path), and the
+// gravity bound is the closed form's g (theta4 + theta5), g theta5 (122.625, 24.525 N m) from
+// below.
 TEST(CliModel, TwoLinkFromScenarioMatchesClosedForm) {
   const auto j = report(src("scenarios/urdf-two-link-pd-gravity.yaml") +
-                            " --q '[0.3, -0.2]' --qdot '[0.1, 0.2]' --qddot '[1, 2]'", "two");
+                            " --q '[0.3, -0.2]' --qdot '[0.1, 0.2]' --qddot '[1, 2]'",
+                        "two");
   EXPECT_EQ(j["parameters"]["full"], 20);
   EXPECT_EQ(j["parameters"]["base"], 6);
   EXPECT_EQ(j["parameters"]["base_inertial"], 6);
@@ -70,7 +72,8 @@ TEST(CliModel, BadInputExitsTwo) {
   fs::remove(out);
   auto r = run_armctl("model no/such.urdf --json " + out.string());
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("no/such.urdf: cannot open the URDF file"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("no/such.urdf: cannot open the URDF file"), std::string::npos)
+      << r.output;
   r = run_armctl("model " + src("models/panda.urdf") + " --q '[1, 2]' --json " + out.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("--q: expected 7 entries"), std::string::npos) << r.output;
@@ -93,7 +96,8 @@ TEST(CliModel, ScenarioArmatureIsReported) {
                      << "}\n";
     return p.string();
   };
-  const std::string with = scenario("with.yaml", ", armature: [0.784, 2.325, 0.577, 0.191, 0.171, 0.194]");
+  const std::string with =
+      scenario("with.yaml", ", armature: [0.784, 2.325, 0.577, 0.191, 0.171, 0.194]");
   const std::string without = scenario("without.yaml", "");
   const std::string state = " --q '[0.1, 0.2, 0.3, 0.4, 0.5, 0.6]'";
   const auto a = report(with + state, "with"), b = report(without + state, "without");
@@ -102,8 +106,8 @@ TEST(CliModel, ScenarioArmatureIsReported) {
   const double armature[6] = {0.784, 2.325, 0.577, 0.191, 0.171, 0.194};
   for (int i = 0; i < 6; ++i)
     for (int k = 0; k < 6; ++k)  // the same arithmetic plus one addition on the diagonal
-      EXPECT_NEAR(a["M"][i][k].get<double>() - b["M"][i][k].get<double>(), i == k ? armature[i] : 0.0,
-                  1e-12);
+      EXPECT_NEAR(a["M"][i][k].get<double>() - b["M"][i][k].get<double>(),
+                  i == k ? armature[i] : 0.0, 1e-12);
   std::ofstream(dir / "bad.yaml") << ", 2]";
   const auto r = run_armctl("model " + (dir / "bad.yaml").string());
   EXPECT_EQ(r.code, 2) << r.output;

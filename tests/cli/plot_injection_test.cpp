@@ -64,10 +64,11 @@ TEST(PlotInjection, NamesFromSummaryAndDirectoryNeverRun) {
   const fs::path b = make_run(root, "b'x`touch PWNED`");
   fs::remove(b / "summary.json");
   fs::remove(b / "manifest.json");
-  const auto r1 = run_armctl("plot " + sq(a.string()) + " --format svg --out " + sq((root / "figs").string()));
+  const auto r1 =
+      run_armctl("plot " + sq(a.string()) + " --format svg --out " + sq((root / "figs").string()));
   EXPECT_EQ(r1.code, 0) << r1.output;
-  const auto r2 = run_armctl("plot --compare " + sq(a.string()) + " " + sq(b.string()) + " --format svg --out " +
-                             sq((root / "figs-compare").string()));
+  const auto r2 = run_armctl("plot --compare " + sq(a.string()) + " " + sq(b.string()) +
+                             " --format svg --out " + sq((root / "figs-compare").string()));
   EXPECT_EQ(r2.code, 0) << r2.output;
   EXPECT_FALSE(any_marker(root)) << "a command in a name ran";
   for (const fs::path& out : {root / "figs", root / "figs-compare"})
@@ -75,7 +76,8 @@ TEST(PlotInjection, NamesFromSummaryAndDirectoryNeverRun) {
       if (e.path().extension() != ".gp") continue;
       const std::string gp = slurp(e.path());
       // No line of any script starts with the injected commands.
-      EXPECT_FALSE(std::regex_search(gp, std::regex("(^|\n)\\s*(system|print system|`)"))) << e.path();
+      EXPECT_FALSE(std::regex_search(gp, std::regex("(^|\n)\\s*(system|print system|`)")))
+          << e.path();
     }
   // Nothing written beside the output directories: root holds a, b, figs, figs-compare.
   int entries = 0;
@@ -93,7 +95,8 @@ TEST(PlotInjection, ChannelNamesFromTheLogHeaderRefused) {
     t.replace(t.find("vartheta1"), 9, bad);
     std::ofstream(run / "log.csv") << t;
     fs::remove(run / "manifest.json");
-    const auto r = run_armctl("plot " + run.string() + " --scripts-only --out " + (root / "figs").string());
+    const auto r =
+        run_armctl("plot " + run.string() + " --scripts-only --out " + (root / "figs").string());
     EXPECT_EQ(r.code, 2) << bad << ": " << r.output;
     EXPECT_NE(r.output.find("log.csv: header"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(root / "escape.gp"));

@@ -27,7 +27,7 @@ fs::path fresh_dir(const std::string& name) {
 TEST(CliRun, WritesLogAndSummary) {
   const auto dir = fresh_dir("ok");
   const auto r = run_armctl("run " + armctl::fixture::scenario_path("paper-zero-error.yaml") +
-                        " --set simulation.duration=2 --out " + dir.string());
+                            " --set simulation.duration=2 --out " + dir.string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("max|e|"), std::string::npos);
   std::ifstream csv(dir / "log.csv");
@@ -43,7 +43,8 @@ TEST(CliRun, WritesLogAndSummary) {
   const auto j = nlohmann::json::parse(js);
   EXPECT_EQ(j["status"], "ok");
   EXPECT_EQ(j["scenario"]["controller"]["sigma"], 6620.0);
-  EXPECT_EQ(j["scenario"]["simulation"]["duration"], 2.0);  // the override is in the resolved scenario
+  EXPECT_EQ(j["scenario"]["simulation"]["duration"],
+            2.0);  // the override is in the resolved scenario
   EXPECT_TRUE(j.contains("git_revision"));
   EXPECT_EQ(j["metrics"]["joints"].size(), 2u);
   for (const auto& entry : fs::directory_iterator(dir))
@@ -53,9 +54,10 @@ TEST(CliRun, WritesLogAndSummary) {
 TEST(CliRun, BadInputExitsTwoWithOneClearMessage) {
   const auto dir = fresh_dir("bad");
   const auto r = run_armctl("run " + armctl::fixture::scenario_path("paper.yaml") +
-                        " --set controller.Kpp=[1,1] --out " + dir.string());
+                            " --set controller.Kpp=[1,1] --out " + dir.string());
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("paper.yaml: controller.Kpp: unknown key (did you mean 'Kp'?)"), std::string::npos)
+  EXPECT_NE(r.output.find("paper.yaml: controller.Kpp: unknown key (did you mean 'Kp'?)"),
+            std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(dir / "log.csv"));
   EXPECT_EQ(run_armctl("run /nonexistent.yaml").code, 2);
@@ -77,7 +79,7 @@ TEST(CliRun, BadInputExitsTwoWithOneClearMessage) {
 TEST(CliRun, DivergedRunExitsThreeAndKeepsTheLog) {
   const auto dir = fresh_dir("diverged");
   const auto r = run_armctl("run " + armctl::fixture::scenario_path("paper.yaml") +
-                        " --set simulation.max_qdot=0.5 --out " + dir.string());
+                            " --set simulation.max_qdot=0.5 --out " + dir.string());
   EXPECT_EQ(r.code, 3) << r.output;
   EXPECT_NE(r.output.find("diverged"), std::string::npos);
   std::ifstream js(dir / "summary.json");

@@ -9,17 +9,17 @@
 #include <thread>
 #include <vector>
 
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <nlohmann/json.hpp>
 
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 using armctl::test::run_armctl;
+using nlohmann::json;
 
 extern char** environ;
 
@@ -104,7 +104,8 @@ TEST(TuneSignals, SigtermWritesTheBestSoFarAndAWholeJournal) {
 // the same budget replays its trials and ends exactly where an uninterrupted run ends. Catches a
 // journal that is buffered (lost on SIGKILL) and a resume that does not continue the same search.
 TEST(TuneSignals, SigkillLeavesAJournalThatResumesToTheUninterruptedResult) {
-  const fs::path full = armctl::test::scratch_dir("tune-full"), cut = armctl::test::scratch_dir("tune-killed");
+  const fs::path full = armctl::test::scratch_dir("tune-full"),
+                 cut = armctl::test::scratch_dir("tune-killed");
   const std::string args = " --evals 48 --threads 2 --quiet";
   const auto whole = run_armctl("tune " + kSmall + " --out " + full.string() + args);
   ASSERT_TRUE(whole.code == 0 || whole.code == 1) << whole.output;
@@ -133,21 +134,29 @@ TEST(TuneSignals, SigkillLeavesAJournalThatResumesToTheUninterruptedResult) {
 // (and line, or what differs).
 TEST(TuneSignals, UnusableJournalsExitWithCode2) {
   const fs::path dir = armctl::test::scratch_dir("tune-refuse");
-  const std::string base = "tune " + kSmall + " --out " + dir.string() + " --quiet --evals 4 --threads 2";
+  const std::string base =
+      "tune " + kSmall + " --out " + dir.string() + " --quiet --evals 4 --threads 2";
   const auto none = run_armctl(base + " --resume");
   EXPECT_EQ(none.code, 2) << none.output;
-  EXPECT_NE(none.output.find("trials.jsonl: missing: nothing to resume"), std::string::npos) << none.output;
+  EXPECT_NE(none.output.find("trials.jsonl: missing: nothing to resume"), std::string::npos)
+      << none.output;
   ASSERT_EQ(run_armctl(base).code, 0);
   const auto other = run_armctl(base + " --resume --set 'tuning.envelope.points=[[1, 0.002]]'");
   EXPECT_EQ(other.code, 2) << other.output;
-  EXPECT_NE(other.output.find("trials.jsonl: written for another tuning problem: tuning.envelope.points"),
-            std::string::npos) << other.output;
+  EXPECT_NE(
+      other.output.find("trials.jsonl: written for another tuning problem: tuning.envelope.points"),
+      std::string::npos)
+      << other.output;
   auto lines = lines_of(dir / "trials.jsonl");
   lines[2] = "garbage";
-  std::ofstream(dir / "trials.jsonl") << lines[0] << "\n" << lines[1] << "\n" << lines[2] << "\n" << lines[3] << "\n";
+  std::ofstream(dir / "trials.jsonl") << lines[0] << "\n"
+                                      << lines[1] << "\n"
+                                      << lines[2] << "\n"
+                                      << lines[3] << "\n";
   const auto corrupt = run_armctl(base + " --resume");
   EXPECT_EQ(corrupt.code, 2) << corrupt.output;
-  EXPECT_NE(corrupt.output.find("trials.jsonl: line 3: not valid JSON"), std::string::npos) << corrupt.output;
+  EXPECT_NE(corrupt.output.find("trials.jsonl: line 3: not valid JSON"), std::string::npos)
+      << corrupt.output;
   // A link planted under the journal's name is not followed (docs/security.md): its target would
   // be read and cut, outside the output directory.
   const fs::path elsewhere = armctl::test::scratch_dir("tune-refuse-target");
@@ -156,6 +165,7 @@ TEST(TuneSignals, UnusableJournalsExitWithCode2) {
   const std::string before = armctl::test::slurp(elsewhere);
   const auto link = run_armctl(base + " --resume");
   EXPECT_EQ(link.code, 2) << link.output;
-  EXPECT_NE(link.output.find("trials.jsonl: a symbolic link (not followed)"), std::string::npos) << link.output;
+  EXPECT_NE(link.output.find("trials.jsonl: a symbolic link (not followed)"), std::string::npos)
+      << link.output;
   EXPECT_EQ(armctl::test::slurp(elsewhere), before);
 }

@@ -10,8 +10,8 @@
 #include <limits>
 #include <random>
 
-#include <boost/numeric/odeint.hpp>
 #include <gtest/gtest.h>
+#include <boost/numeric/odeint.hpp>
 
 #include "scenario_fixture.hpp"
 #include "update_law_forms.hpp"
@@ -39,8 +39,7 @@ const control::BoundedAdaptiveOFB& ofb(const io::Scenario& sc) {
 
 // x(0) = -B e(0) gives vartheta(0) = 0; z(0) gives theta_hat(0) = theta_hat0.
 TEST(BoundedAdaptiveOFB, InitialStateStartsFilterAndEstimateWhereThePaperDoes) {
-  const auto sc = fixture::build_with(fixture::paper_doc(),
-                                      {"controller.theta_hat0=[1,2,3,4,5]"});
+  const auto sc = fixture::build_with(fixture::paper_doc(), {"controller.theta_hat0=[1,2,3,4,5]"});
   const auto& c = ofb(sc);
   StateVec s;
   c.initial_state(0.0, sc.initial.q, s);
@@ -95,16 +94,18 @@ TEST(BoundedAdaptiveOFB, UpdateDoesNotAllocate) {
 // integrated alongside with the true velocity. Catches a sign or term error in z'.
 TEST(BoundedAdaptiveOFB, IntegratedUpdateLawMatchesDerivativeForm) {
   for (const char* law : {"closed_loop", "printed"}) {
-    const auto sc = fixture::build_with(
-        fixture::paper_doc(),
-        {"controller.sigma=40", "controller.Kp=[60,20]", std::string("controller.update_law=") + law,
-         "initial.q_deg=[-80,-95]"});
+    const auto sc =
+        fixture::build_with(fixture::paper_doc(), {"controller.sigma=40", "controller.Kp=[60,20]",
+                                                   std::string("controller.update_law=") + law,
+                                                   "initial.q_deg=[-80,-95]"});
     const auto f = test::update_law_forms(sc, ofb(sc), 4.0);
     const double scale = f.derivative_form.cwiseAbs().maxCoeff();
-    ASSERT_GT(scale, 0.1) << "adaptation must actually move theta_hat for this test to mean anything";
+    ASSERT_GT(scale, 0.1)
+        << "adaptation must actually move theta_hat for this test to mean anything";
     for (int i = 0; i < f.integrated.size(); ++i)
       // Both are integrals of the same quantity at tolerance 1e-11 over 4 s.
-      EXPECT_NEAR(f.integrated(i), f.derivative_form(i), 1e-6 * std::max(1.0, scale)) << law << " theta_hat" << i + 1;
+      EXPECT_NEAR(f.integrated(i), f.derivative_form(i), 1e-6 * std::max(1.0, scale))
+          << law << " theta_hat" << i + 1;
   }
 }
 
@@ -127,8 +128,8 @@ TEST(BoundedAdaptiveOFB, PrintedAndClosedLoopLawsDifferByTheVarthetaTerm) {
   const auto d = a.trajectory->at(t);
   const Vec e = d.q - a.initial.q;
   const Vec vartheta = s.head(2) + ofb(a).gains().B.cwiseProduct(e);
-  const ParamVec expected = -0.04 * (a.robot->Y(d.q, d.qdot, d.qddot).transpose() *
-                                     vartheta.array().tanh().matrix());
+  const ParamVec expected =
+      -0.04 * (a.robot->Y(d.q, d.qdot, d.qddot).transpose() * vartheta.array().tanh().matrix());
   EXPECT_LT(((sd_a - sd_b).segment(2, 5) - expected).norm(), 1e-12);
 }
 

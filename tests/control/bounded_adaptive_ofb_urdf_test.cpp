@@ -1,9 +1,9 @@
 // The paper's controller on arms read from a URDF (robot type `urdf`, n joints, base parameters):
 // the closed loop of a 3-joint arm from zero initial error, and the integrated velocity-free update
 // law (13) against its derivative form on the URDF arms.
-#include <boost/numeric/odeint.hpp>
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
+#include <boost/numeric/odeint.hpp>
 
 #include "armctl/app/run.hpp"
 #include "armctl/control/bounded_adaptive_ofb.hpp"
@@ -66,26 +66,31 @@ TEST(BoundedAdaptiveOfbUrdf, ThreeJointArmFromZeroErrorStaysInTheBand) {
   const int th = run.log.col_channel("theta_hat");
   ASSERT_GE(th, 0);
   double moved = 0;
-  for (int i = 0; i < 9; ++i) moved = std::max(moved, std::abs(run.log.at(run.log.rows() - 1, th + i)));
+  for (int i = 0; i < 9; ++i)
+    moved = std::max(moved, std::abs(run.log.at(run.log.rows() - 1, th + i)));
   EXPECT_GT(moved, 1e-4);
 }
 
 // On the URDF arms, theta_hat from the velocity-free form (13) (integrated by parts, using Yd')
 // equals the derivative form theta_hat' = Gamma Yd^T (e' + xi (...)) integrated with the true
-// velocity, as BoundedAdaptiveOFB.IntegratedUpdateLawMatchesDerivativeForm checks on the closed-form
-// arm. Catches a wrong Y_dot of the serial chain (the dual-number pass) or a wrong base-parameter
-// selection of Y_dot: the two integrals then drift apart by far more than the tolerance.
+// velocity, as BoundedAdaptiveOFB.IntegratedUpdateLawMatchesDerivativeForm checks on the
+// closed-form arm. Catches a wrong Y_dot of the serial chain (the dual-number pass) or a wrong
+// base-parameter selection of Y_dot: the two integrals then drift apart by far more than the
+// tolerance.
 TEST(BoundedAdaptiveOfbUrdf, IntegratedUpdateLawMatchesDerivativeForm) {
   for (const char* law : {"closed_loop", "printed"}) {
     // Off the trajectory (e(0) != 0), faster adaptation, a softer position term: theta_hat moves.
     const auto sc = fixture::build_with(
-        three_link_doc(), {"controller.sigma=40", "controller.Kp=[40,15,5]", std::string("controller.update_law=") + law,
+        three_link_doc(), {"controller.sigma=40", "controller.Kp=[40,15,5]",
+                           std::string("controller.update_law=") + law,
                            "controller.Gamma=[1,1,1,1,1,1,1,1,1]", "initial.q_deg=[-55,15,14]"});
     const auto f = test::update_law_forms(sc, ofb(sc), 3.0);
     const double scale = f.derivative_form.cwiseAbs().maxCoeff();
-    ASSERT_GT(scale, 0.1) << "adaptation must actually move theta_hat for this test to mean anything";
+    ASSERT_GT(scale, 0.1)
+        << "adaptation must actually move theta_hat for this test to mean anything";
     for (int i = 0; i < f.integrated.size(); ++i)
       // Both are integrals of the same quantity at tolerance 1e-11 over 3 s (as the 2-link test).
-      EXPECT_NEAR(f.integrated(i), f.derivative_form(i), 1e-6 * std::max(1.0, scale)) << law << " theta_hat" << i + 1;
+      EXPECT_NEAR(f.integrated(i), f.derivative_form(i), 1e-6 * std::max(1.0, scale))
+          << law << " theta_hat" << i + 1;
   }
 }

@@ -57,8 +57,8 @@ struct LoopEnd {
 // Integrates from (q0, qdot0) over [0, T]; samples |e| every 1e-3 s for t >= after.
 inline LoopEnd run_loop(const model::Manipulator& arm, const control::Controller& c,
                         const trajectory::Trajectory& desired, const Vec& q0, const Vec& qdot0,
-                        double T, double after, const ExtraState& extra = {},
-                        double rtol = 1e-10, double atol = 1e-12) {
+                        double T, double after, const ExtraState& extra = {}, double rtol = 1e-10,
+                        double atol = 1e-12) {
   namespace odeint = boost::numeric::odeint;
   const int n = arm.dof(), m = c.state_size(), x_size = extra.size;
   std::vector<double> x(2 * n + m + x_size, 0.0);
@@ -94,16 +94,18 @@ inline LoopEnd run_loop(const model::Manipulator& arm, const control::Controller
     }
   };
   LoopEnd end;
-  auto stepper = odeint::make_dense_output(atol, rtol, odeint::runge_kutta_dopri5<std::vector<double>>());
+  auto stepper =
+      odeint::make_dense_output(atol, rtol, odeint::runge_kutta_dopri5<std::vector<double>>());
   const long samples = std::lround(T / 1e-3);
   std::vector<double> times(samples + 1);
   for (long k = 0; k <= samples; ++k) times[k] = T * static_cast<double>(k) / samples;
-  odeint::integrate_times(stepper, rhs, x, times.begin(), times.end(), 1e-4,
-                          [&](const std::vector<double>& xs, double t) {
-                            if (t < after) return;
-                            const Vec e = desired.at(t).q - Eigen::Map<const Eigen::VectorXd>(xs.data(), n);
-                            end.max_abs_e_after = std::max(end.max_abs_e_after, e.cwiseAbs().maxCoeff());
-                          });
+  odeint::integrate_times(
+      stepper, rhs, x, times.begin(), times.end(), 1e-4,
+      [&](const std::vector<double>& xs, double t) {
+        if (t < after) return;
+        const Vec e = desired.at(t).q - Eigen::Map<const Eigen::VectorXd>(xs.data(), n);
+        end.max_abs_e_after = std::max(end.max_abs_e_after, e.cwiseAbs().maxCoeff());
+      });
   unpack(x, end.q, end.qdot, end.s);
   end.extra = Eigen::Map<const Eigen::VectorXd>(x.data() + 2 * n + m, x_size);
   return end;

@@ -44,8 +44,8 @@ TEST(ComparisonControllers, LawDoesNotAllocate) {
   const control::DcalOFB dcal(arm, qd, {Vec::Constant(2, 20), gamma, th0}, tau_max);
   const control::SlotineLi sl(arm, qd, {Vec::Constant(2, 5), Vec::Constant(2, 40), gamma, th0},
                               tau_max);
-  const control::PdGravity pd(arm, qd, {Vec::Constant(2, 100), Vec::Constant(2, 20),
-                                        Vec::Constant(2, 100)}, tau_max);
+  const control::PdGravity pd(
+      arm, qd, {Vec::Constant(2, 100), Vec::Constant(2, 20), Vec::Constant(2, 100)}, tau_max);
   // Sanity: the counter sees operator new and a dynamic Eigen vector.
   const long before = allocations.load();
   auto* probe = new int(3);

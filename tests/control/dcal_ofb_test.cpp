@@ -6,10 +6,10 @@
 #include "closed_loop_helper.hpp"
 
 using namespace armctl;
+using armctl::testing::deg;
 using armctl::testing::paper_arm;
 using armctl::testing::paper_tau_max;
 using armctl::testing::paper_trajectory;
-using armctl::testing::deg;
 using armctl::testing::run_loop;
 
 namespace {
@@ -58,10 +58,9 @@ TEST(DcalOFB, VelocityFreeUpdateEqualsDerivativeForm) {
   g.Gamma << 1.2, 3.36, 7.44, 19.33, 2.42;
   g.theta_hat0 = ParamVec::Zero(5);
   const control::DcalOFB c(arm, qd, g, paper_tau_max());
-  armctl::testing::ExtraState integral{5, [&](double t, const Vec& q, const Vec& qdot,
-                                              const StateVec& s, const Vec&, Eigen::VectorXd& d) {
-                                         d = c.theta_hat_dot(t, q, qdot, s);
-                                       }};
+  armctl::testing::ExtraState integral{
+      5, [&](double t, const Vec& q, const Vec& qdot, const StateVec& s, const Vec&,
+             Eigen::VectorXd& d) { d = c.theta_hat_dot(t, q, qdot, s); }};
   const Vec q0 = deg(-90, 30);
   const auto end = run_loop(*arm, c, *qd, q0, Vec::Zero(2), 5.0, 5.0, integral);
   const ParamVec velocity_free = c.theta_hat(5.0, end.q, end.s);
@@ -101,8 +100,9 @@ TEST(DcalOFB, FilterMatchesTustinDiscretisationOfTransferFunction) {
     for (std::size_t r = 1; r < log.rows(); ++r) {
       const double h = log.t(r) - log.t(r - 1), e = log.at(r, log.col_e(i));
       // (2/h (1 - z^-1) + a0 (1 + z^-1)) y = (b1 2/h (1 - z^-1) + b0 (1 + z^-1)) e
-      const double y = ((2 * b1 / h + b0) * e + (b0 - 2 * b1 / h) * e_prev - (a0 - 2 / h) * y_prev) /
-                       (2 / h + a0);
+      const double y =
+          ((2 * b1 / h + b0) * e + (b0 - 2 * b1 / h) * e_prev - (a0 - 2 / h) * y_prev) /
+          (2 / h + a0);
       worst = std::max(worst, std::abs(y - log.at(r, cf + i)));
       scale = std::max(scale, std::abs(y));
       y_prev = y, e_prev = e;

@@ -5,16 +5,17 @@
 #include "closed_loop_helper.hpp"
 
 using namespace armctl;
+using armctl::testing::deg;
 using armctl::testing::paper_arm;
 using armctl::testing::paper_tau_max;
 using armctl::testing::paper_trajectory;
-using armctl::testing::deg;
 using armctl::testing::run_loop;
 
 namespace {
 control::PdGravityGains gains(double kp, double kd, double b) {
   return {Vec::Constant(2, kp), Vec::Constant(2, kd), Vec::Constant(2, b)};
-}}  // namespace
+}
+}  // namespace
 
 // Regulation (qd constant): PD + exact G has no steady-state error; from 20 deg off it settles.
 // A missing or wrong-signed gravity term leaves an offset of ~|G|/Kp ~ 0.1 rad.
@@ -39,8 +40,9 @@ TEST(PdGravity, TracksPaperTrajectoryWithinInertialBound) {
   double sup_inertial = 0;
   for (double t = 0; t < 5.0; t += 1e-3) {
     const auto d = qd->at(t);
-    sup_inertial = std::max(sup_inertial,
-                            (arm->M(d.q) * d.qddot + arm->Vm(d.q, d.qdot) * d.qdot).cwiseAbs().maxCoeff());
+    sup_inertial =
+        std::max(sup_inertial,
+                 (arm->M(d.q) * d.qddot + arm->Vm(d.q, d.qdot) * d.qdot).cwiseAbs().maxCoeff());
   }
   double previous = 0;
   for (double kp : {2000.0, 8000.0}) {

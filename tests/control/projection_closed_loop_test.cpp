@@ -75,8 +75,9 @@ TEST(ProjectionClosedLoop, EstimateNeverLeavesTheBox) {
   for (const std::string f : {"paper-tuned.yaml", "compare-dcal.yaml", "compare-slotine-li.yaml"})
     for (const std::string mode : {"continuous", "sampled"}) {
       const fs::path dir = root / (f + "-" + mode);
-      const auto r = run_armctl("run " + armctl::fixture::scenario_path(f) + " --quiet --set simulation.duration=8 " +
-                                "--set simulation.mode=" + mode + " " + box_set(lo, kTheta) + " --out " + dir.string());
+      const auto r = run_armctl(
+          "run " + armctl::fixture::scenario_path(f) + " --quiet --set simulation.duration=8 " +
+          "--set simulation.mode=" + mode + " " + box_set(lo, kTheta) + " --out " + dir.string());
       ASSERT_TRUE(r.code == 0 || r.code == 3) << f << ": " << r.output;
       const ThetaLog t = theta_range(dir / "log.csv");
       ASSERT_TRUE(t.ok) << f;
@@ -96,9 +97,12 @@ TEST(ProjectionClosedLoop, EstimateNeverLeavesTheBox) {
 // logs must be identical byte for byte. paper-tuned-nosat never saturates (docs/reproduction.md).
 TEST(ProjectionClosedLoop, UntouchedBoxGivesTheUnprojectedRun) {
   const auto root = armctl::test::scratch_dir("projection-inactive");
-  for (const std::string f : {"paper-tuned-nosat.yaml", "compare-dcal.yaml", "compare-slotine-li.yaml"}) {
-    const std::string zero = f == "paper-tuned-nosat.yaml" ? "" : " --set 'initial.q_deg=[-90,-90]'";
-    const std::string base = "run " + armctl::fixture::scenario_path(f) + " --quiet --set simulation.duration=6" + zero;
+  for (const std::string f :
+       {"paper-tuned-nosat.yaml", "compare-dcal.yaml", "compare-slotine-li.yaml"}) {
+    const std::string zero =
+        f == "paper-tuned-nosat.yaml" ? "" : " --set 'initial.q_deg=[-90,-90]'";
+    const std::string base =
+        "run " + armctl::fixture::scenario_path(f) + " --quiet --set simulation.duration=6" + zero;
     const fs::path a = root / (f + "-none"), b = root / (f + "-box");
     ASSERT_EQ(run_armctl(base + " --out " + a.string()).code, 0) << f;
     const ThetaLog t = theta_range(a / "log.csv");
@@ -120,11 +124,14 @@ TEST(ProjectionClosedLoop, BadBoxIsBadInput) {
   auto r = run_armctl("run " + paper + " " + box_set({0, 0, 0, 0, 0}, {1, 1, 0, 1, 1}));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("controller.projection.theta_max: entry 3: 0 is not above theta_min = 0"),
-            std::string::npos) << r.output;
+            std::string::npos)
+      << r.output;
   r = run_armctl("run " + paper + " " + box_set({1, 1, 1, 1, 1}, {2, 2, 2, 2, 2}));
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("controller.theta_hat0: entry 1 = 0 is outside the projection box [1, 2]"),
-            std::string::npos) << r.output;
+  EXPECT_NE(
+      r.output.find("controller.theta_hat0: entry 1 = 0 is outside the projection box [1, 2]"),
+      std::string::npos)
+      << r.output;
   r = run_armctl("run " + paper + " --set 'controller.projection={theta_min: [0, 0]}'");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("controller.projection.theta_min"), std::string::npos) << r.output;

@@ -28,8 +28,8 @@ TEST(ParameterBox, StopsOnlyOutwardMotionOnAFace) {
   EXPECT_EQ(b.rate(0, 2.0, -3.0), -3.0);  // on the upper face, pushed in
   EXPECT_EQ(b.rate(0, -1.0, -3.0), 0.0);
   EXPECT_EQ(b.rate(0, -1.0, +3.0), 3.0);
-  EXPECT_EQ(b.rate(0, 0.5, +3.0), 3.0);   // inside: unchanged
-  EXPECT_EQ(b.rate(0, 2.5, +3.0), 0.0);   // beyond the face (a clamped estimate's raw value)
+  EXPECT_EQ(b.rate(0, 0.5, +3.0), 3.0);  // inside: unchanged
+  EXPECT_EQ(b.rate(0, 2.5, +3.0), 0.0);  // beyond the face (a clamped estimate's raw value)
   EXPECT_EQ(b.clamp(0, 2.5), 2.0);
   EXPECT_EQ(b.clamp(0, -7.0), -1.0);
   const ParameterBox none;
@@ -44,22 +44,22 @@ TEST(ParameterBox, StopsOnlyOutwardMotionOnAFace) {
 TEST(ParameterBox, NeverIncreasesTheLyapunovDerivative) {
   const int r = 5;
   for (const double layer : {0.0, 0.03}) {
-  const ParameterBox b = unit_box(r, layer);
-  std::mt19937_64 rng(42);
-  std::uniform_real_distribution<double> in_box(-1.0, 2.0), any(-10.0, 10.0), gain(0.01, 100.0);
-  std::bernoulli_distribution on_face(0.5);
-  for (int trial = 0; trial < 10000; ++trial) {
-    double sum = 0;
-    for (int j = 0; j < r; ++j) {
-      const double theta = in_box(rng), Gamma = gain(rng), tau = any(rng);
-      // On a face, inside the layer beyond it, or inside the box.
-      const double past = std::uniform_real_distribution<double>(0.0, layer)(rng);
-      const double x = on_face(rng) ? (tau > 0 ? 2.0 + past : -1.0 - past) : in_box(rng);
-      const double f = Gamma * tau;
-      sum += -(theta - x) / Gamma * (b.rate(j, x, f) - f);
+    const ParameterBox b = unit_box(r, layer);
+    std::mt19937_64 rng(42);
+    std::uniform_real_distribution<double> in_box(-1.0, 2.0), any(-10.0, 10.0), gain(0.01, 100.0);
+    std::bernoulli_distribution on_face(0.5);
+    for (int trial = 0; trial < 10000; ++trial) {
+      double sum = 0;
+      for (int j = 0; j < r; ++j) {
+        const double theta = in_box(rng), Gamma = gain(rng), tau = any(rng);
+        // On a face, inside the layer beyond it, or inside the box.
+        const double past = std::uniform_real_distribution<double>(0.0, layer)(rng);
+        const double x = on_face(rng) ? (tau > 0 ? 2.0 + past : -1.0 - past) : in_box(rng);
+        const double f = Gamma * tau;
+        sum += -(theta - x) / Gamma * (b.rate(j, x, f) - f);
+      }
+      ASSERT_LE(sum, 0.0) << "trial " << trial << " layer " << layer;
     }
-    ASSERT_LE(sum, 0.0) << "trial " << trial << " layer " << layer;
-  }
   }
 }
 
@@ -72,7 +72,7 @@ TEST(ParameterBox, SmoothFormIsContinuousAndStopsAtTheLayerEdge) {
   EXPECT_NEAR(b.rate(0, 2.05, 4.0), 2.0, 1e-12);       // half-way through the layer: half
   EXPECT_EQ(b.rate(0, 2.1, 4.0), 0.0);                 // the outer edge: stopped
   EXPECT_EQ(b.rate(0, 2.3, 4.0), 0.0);
-  EXPECT_EQ(b.rate(0, 2.05, -4.0), -4.0);              // inward: untouched
-  EXPECT_NEAR(b.rate(0, -1.05, -4.0), -2.0, 1e-12);    // the lower face alike
+  EXPECT_EQ(b.rate(0, 2.05, -4.0), -4.0);            // inward: untouched
+  EXPECT_NEAR(b.rate(0, -1.05, -4.0), -2.0, 1e-12);  // the lower face alike
   EXPECT_EQ(b.clamp(0, 2.05), 2.0);
 }

@@ -5,10 +5,10 @@
 #include "closed_loop_helper.hpp"
 
 using namespace armctl;
+using armctl::testing::deg;
 using armctl::testing::paper_arm;
 using armctl::testing::paper_tau_max;
 using armctl::testing::paper_trajectory;
-using armctl::testing::deg;
 using armctl::testing::run_loop;
 
 namespace {
@@ -55,9 +55,9 @@ TEST(SlotineLi, RecoversFromSmallOffsetWithKnownParameters) {
 }
 
 // Lyapunov identity of the adaptive loop while unsaturated:
-// V = 1/2 s^T M s + 1/2 theta_tilde^T Gamma^-1 theta_tilde satisfies V(T) + int_0^T s^T Kd s = V(0).
-// It needs the Christoffel Vm inside Y_sl and the update law's sign; a regressor with the wrong
-// Coriolis term or theta_hat' = -Gamma Y^T s breaks it at O(1).
+// V = 1/2 s^T M s + 1/2 theta_tilde^T Gamma^-1 theta_tilde satisfies V(T) + int_0^T s^T Kd s =
+// V(0). It needs the Christoffel Vm inside Y_sl and the update law's sign; a regressor with the
+// wrong Coriolis term or theta_hat' = -Gamma Y^T s breaks it at O(1).
 TEST(SlotineLi, LyapunovIdentityWithAdaptation) {
   const auto arm = paper_arm();
   const auto qd = paper_trajectory();
@@ -73,11 +73,11 @@ TEST(SlotineLi, LyapunovIdentityWithAdaptation) {
     const ParamVec tt = arm->theta() - th.head(5);
     return 0.5 * s.dot(arm->M(q) * s) + 0.5 * tt.dot(tt.cwiseQuotient(g.Gamma));
   };
-  armctl::testing::ExtraState dissipation{
-      1, [&](double t, const Vec& q, const Vec& qdot, const StateVec&, const Vec&, Eigen::VectorXd& d) {
-        const Vec s = s_of(t, q, qdot);
-        d(0) = s.dot(g.Kd.cwiseProduct(s));
-      }};
+  armctl::testing::ExtraState dissipation{1, [&](double t, const Vec& q, const Vec& qdot,
+                                                 const StateVec&, const Vec&, Eigen::VectorXd& d) {
+                                            const Vec s = s_of(t, q, qdot);
+                                            d(0) = s.dot(g.Kd.cwiseProduct(s));
+                                          }};
   const Vec q0 = qd->at(0).q + deg(10, -20);
   StateVec th0;
   c.initial_state(0, q0, th0);

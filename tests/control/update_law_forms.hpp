@@ -38,7 +38,8 @@ inline UpdateLawForms update_law_forms(const io::Scenario& sc, const control::Bo
     const Vec vartheta = s.head(n) + k.B.cwiseProduct(e);
     Vec drive = (k.sigma * e).array().tanh().matrix();
     if (k.update_law == control::UpdateLaw::closed_loop) drive -= vartheta.array().tanh().matrix();
-    const ParamVec th_dot = k.Gamma.cwiseProduct(arm.Y(d.q, d.qdot, d.qddot).transpose() * (e_dot + k.xi * drive));
+    const ParamVec th_dot =
+        k.Gamma.cwiseProduct(arm.Y(d.q, d.qdot, d.qddot).transpose() * (e_dot + k.xi * drive));
     dx.assign(x.size(), 0.0);
     for (int i = 0; i < n; ++i) dx[i] = qdot(i), dx[n + i] = qddot(i);
     for (int i = 0; i < m; ++i) dx[2 * n + i] = sdot(i);
@@ -50,8 +51,9 @@ inline UpdateLawForms update_law_forms(const io::Scenario& sc, const control::Bo
   for (int i = 0; i < n; ++i) x[i] = sc.initial.q(i);
   for (int i = 0; i < m; ++i) x[2 * n + i] = s0(i);
   for (int i = 0; i < r; ++i) x[2 * n + m + i] = k.theta_hat0(i);
-  odeint::integrate_adaptive(odeint::make_controlled(1e-11, 1e-11, odeint::runge_kutta_dopri5<State>()),
-                             rhs, x, 0.0, T, 1e-4);
+  odeint::integrate_adaptive(
+      odeint::make_controlled(1e-11, 1e-11, odeint::runge_kutta_dopri5<State>()), rhs, x, 0.0, T,
+      1e-4);
   const Vec q = Eigen::Map<const Eigen::VectorXd>(x.data(), n);
   const StateVec s = Eigen::Map<const Eigen::VectorXd>(x.data() + 2 * n, m);
   SignalVec sig;

@@ -44,7 +44,8 @@ TEST(Files, PlantedLinkAtTheOldTemporaryNameIsNotFollowed) {
   EXPECT_EQ(slurp(d / "out.txt"), "new");
 }
 
-TEST(Files, FifoAndDirectoryNotReplaced) {  // bug: --json onto a device node replaced it with a file
+TEST(Files,
+     FifoAndDirectoryNotReplaced) {  // bug: --json onto a device node replaced it with a file
   const auto d = fresh("fifo");
   const fs::path fifo = d / "pipe";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
@@ -86,7 +87,8 @@ TEST(Files, RunDirectoryIsOneUnit) {
   // bug: after a kill between the two renames (or two writers), log.csv and summary.json came
   // from different runs and plot read them together.
   const auto d = fresh("unit");
-  const auto sc = armctl::fixture::build_with(armctl::fixture::paper_doc(), {"simulation.duration=0.05"});
+  const auto sc =
+      armctl::fixture::build_with(armctl::fixture::paper_doc(), {"simulation.duration=0.05"});
   const auto run = armctl::app::run_scenario(sc);
   armctl::io::write_run_dir(d.string(), sc, run);
   EXPECT_NO_THROW(armctl::io::load_run_dir(d.string()));

@@ -1,8 +1,8 @@
 // log.csv's number writer (io::write_shortest) against std::to_chars, the writer it replaced and
-// the definition of the format (shortest round-trip, fixed or scientific whichever is shorter, fixed
-// on a tie). Catches a layout rule that differs (the tie rule, the exponent's digits, the place of
-// the point, a lost sign), which would change the bytes of every log.csv, and digits that are not
-// the shortest round-trip ones.
+// the definition of the format (shortest round-trip, fixed or scientific whichever is shorter,
+// fixed on a tie). Catches a layout rule that differs (the tie rule, the exponent's digits, the
+// place of the point, a lost sign), which would change the bytes of every log.csv, and digits that
+// are not the shortest round-trip ones.
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -39,14 +39,34 @@ struct Checker {
 
 TEST(LogCsvNumbers, SpecialValuesAndBoundaries) {
   Checker check;
-  const double lim[] = {0.0, -0.0, std::numeric_limits<double>::infinity(),
-                        -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN(),
-                        std::numeric_limits<double>::max(), std::numeric_limits<double>::min(),
-                        std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::epsilon(),
-                        1.0, -1.0, 0.1, 1e-5, 1e-4, 1e-3, 1e15, 1e16, 1e17, 1e21, 1e22, 1e23, 123456789012.0,
-                        9007199254740993.0, 4.9406564584124654e-324, 2.2250738585072009e-308};
+  const double lim[] = {0.0,
+                        -0.0,
+                        std::numeric_limits<double>::infinity(),
+                        -std::numeric_limits<double>::infinity(),
+                        std::numeric_limits<double>::quiet_NaN(),
+                        std::numeric_limits<double>::max(),
+                        std::numeric_limits<double>::min(),
+                        std::numeric_limits<double>::denorm_min(),
+                        std::numeric_limits<double>::epsilon(),
+                        1.0,
+                        -1.0,
+                        0.1,
+                        1e-5,
+                        1e-4,
+                        1e-3,
+                        1e15,
+                        1e16,
+                        1e17,
+                        1e21,
+                        1e22,
+                        1e23,
+                        123456789012.0,
+                        9007199254740993.0,
+                        4.9406564584124654e-324,
+                        2.2250738585072009e-308};
   for (double x : lim) check(x), check(-x);
-  for (int e = -1074; e <= 1023; ++e) check(std::ldexp(1.0, e)), check(std::nextafter(std::ldexp(1.0, e), 0.0));
+  for (int e = -1074; e <= 1023; ++e)
+    check(std::ldexp(1.0, e)), check(std::nextafter(std::ldexp(1.0, e), 0.0));
   EXPECT_EQ(check.bad, 0);
 }
 

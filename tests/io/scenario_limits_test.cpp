@@ -38,21 +38,24 @@ TEST(ScenarioLimits, SafeNameRule) {
   EXPECT_TRUE(armctl::io::unsafe_name_reason(std::string(101, 'a')));  // kMaxNameLength
 }
 
-TEST(ScenarioLimits, TinyLogStepRefused) {  // bug: duration 1e-300 with log_dt 1e-300 ended in SIGSEGV
+TEST(ScenarioLimits,
+     TinyLogStepRefused) {  // bug: duration 1e-300 with log_dt 1e-300 ended in SIGSEGV
   const auto e = error_of({"simulation.duration=1e-300", "simulation.log_dt=1e-300"});
   EXPECT_NE(e.find("simulation.log_dt"), std::string::npos) << e;
 }
 
-TEST(ScenarioLimits, LogRowsLimited) {  // bug: duration 1e9 / log_dt 1e-12 ended in bad_alloc (exit 4)
+TEST(ScenarioLimits,
+     LogRowsLimited) {  // bug: duration 1e9 / log_dt 1e-12 ended in bad_alloc (exit 4)
   for (const auto& sets : std::vector<std::vector<std::string>>{{"simulation.duration=1e9"},
-                                                                 {"simulation.log_dt=1e-9"}}) {
+                                                                {"simulation.log_dt=1e-9"}}) {
     const auto e = error_of(sets);
     EXPECT_NE(e.find("simulation.log_dt"), std::string::npos) << e;
     EXPECT_NE(e.find("max_log_rows"), std::string::npos) << e;
   }
 }
 
-TEST(ScenarioLimits, SampledRateLimited) {  // bug: rate_hz 1e9 ran with no budget; 1e300 logged nothing, "ok"
+TEST(ScenarioLimits,
+     SampledRateLimited) {  // bug: rate_hz 1e9 ran with no budget; 1e300 logged nothing, "ok"
   auto e = error_of({"simulation.mode=sampled", "simulation.rate_hz=1e300"});
   EXPECT_NE(e.find("simulation.rate_hz"), std::string::npos) << e;
   EXPECT_NE(e.find("max_samples"), std::string::npos) << e;

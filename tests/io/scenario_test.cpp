@@ -46,8 +46,9 @@ TEST(Scenario, PaperFileAsPrinted) {
 }
 
 TEST(Scenario, OverridesReplaceValuesAndAngleUnits) {
-  const auto sc = fixture::build_with(fixture::paper_doc(),
-                                      {"controller.sigma=100", "controller.Kp=[50,20]", "initial.q=[0.1,0.2]"});
+  const auto sc =
+      fixture::build_with(fixture::paper_doc(),
+                          {"controller.sigma=100", "controller.Kp=[50,20]", "initial.q=[0.1,0.2]"});
   const auto& c = dynamic_cast<const control::BoundedAdaptiveOFB&>(*sc.controller);
   EXPECT_EQ(c.gains().sigma, 100);
   EXPECT_EQ(c.gains().Kp, (Vec(2) << 50, 20).finished());
@@ -55,7 +56,8 @@ TEST(Scenario, OverridesReplaceValuesAndAngleUnits) {
 }
 
 TEST(Scenario, UnknownKeyGetsDidYouMean) {
-  expect_error({"controller.sigmaa=3"}, {"controller.sigmaa", "unknown key", "did you mean 'sigma'"}, "paper.yaml");
+  expect_error({"controller.sigmaa=3"},
+               {"controller.sigmaa", "unknown key", "did you mean 'sigma'"}, "paper.yaml");
   expect_error({"simulaton.duration=3"}, {"simulaton", "did you mean 'simulation'"});
 }
 
@@ -72,7 +74,8 @@ TEST(Scenario, MissingKey) {
 }
 
 TEST(Scenario, WrongListLength) {
-  expect_error({"controller.Kp=[1,2,3]"}, {"controller.Kp", "expected 2 entries, got 3 (one per joint)"});
+  expect_error({"controller.Kp=[1,2,3]"},
+               {"controller.Kp", "expected 2 entries, got 3 (one per joint)"});
   expect_error({"controller.Gamma=[1,2]"}, {"controller.Gamma", "expected 5 entries"});
   expect_error({"limits.tau_max=150"}, {"limits.tau_max", "expected a list of 2 numbers"});
 }

@@ -20,7 +20,9 @@ using armctl::InputError;
 
 namespace {
 
-std::string paper_text() { return armctl::test::slurp(armctl::fixture::scenario_path("paper.yaml")); }
+std::string paper_text() {
+  return armctl::test::slurp(armctl::fixture::scenario_path("paper.yaml"));
+}
 
 // Writes `text` to a scratch file and returns its path.
 std::string write_yaml(const std::string& name, const std::string& text) {
@@ -54,7 +56,8 @@ TEST(YamlStrict, PaperScenarioStillLoads) {  // the strict reader must not refus
 }
 
 TEST(YamlStrict, DuplicateKeyRefused) {  // bug: `sigma` given twice, the first silently won
-  const auto p = write_yaml("dup-key", replace(paper_text(), "  sigma: 6620\n", "  sigma: 6620\n  sigma: 1\n"));
+  const auto p = write_yaml(
+      "dup-key", replace(paper_text(), "  sigma: 6620\n", "  sigma: 6620\n  sigma: 1\n"));
   const auto e = load_error(p);
   EXPECT_NE(e.find(p + ": controller.sigma"), std::string::npos) << e;
   EXPECT_NE(e.find("duplicate key"), std::string::npos) << e;
@@ -110,11 +113,13 @@ TEST(YamlStrict, TuningSamplesRangeChecked) {  // bug: samples 2^32 narrowed to 
     (void)armctl::tuning::read_tuning_spec(sc);
     FAIL() << "accepted samples = 2^32";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("tuning.optimizer.samples"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("tuning.optimizer.samples"), std::string::npos)
+        << e.what();
   }
 }
 
-TEST(YamlStrict, DirectoryAsScenarioRefused) {  // bug: a directory path ended in exit 4 (and leaked)
+TEST(YamlStrict,
+     DirectoryAsScenarioRefused) {  // bug: a directory path ended in exit 4 (and leaked)
   const auto dir = armctl::test::scratch_dir("yaml-dir");
   fs::create_directories(dir);
   const auto e = load_error(dir.string());
@@ -122,7 +127,8 @@ TEST(YamlStrict, DirectoryAsScenarioRefused) {  // bug: a directory path ended i
   EXPECT_NE(e.find("directory"), std::string::npos) << e;
 }
 
-TEST(YamlStrict, AliasBombRefusedByNodeLimit) {  // a "billion laughs" tree must not be walked in full
+TEST(YamlStrict,
+     AliasBombRefusedByNodeLimit) {  // a "billion laughs" tree must not be walked in full
   // a0 has 10 entries, each a_i 10 aliases of a_(i-1): a11 stands for 10^12 nodes.
   std::string t = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
   for (int i = 1; i < 12; ++i) {
@@ -137,7 +143,8 @@ TEST(YamlStrict, AliasBombRefusedByNodeLimit) {  // a "billion laughs" tree must
   EXPECT_NE(e.find("ARMCTL_LIMIT_MAX_YAML_NODES"), std::string::npos) << e;
 }
 
-TEST(YamlStrict, LongListRefusedByLengthLimit) {  // bug: a huge list was read in full before the size check
+TEST(YamlStrict,
+     LongListRefusedByLengthLimit) {  // bug: a huge list was read in full before the size check
   std::string t = replace(paper_text(), "  Kp: [240, 240]\n", "  Kp: [");
   std::string list;
   for (int i = 0; i < 20000; ++i) list += "1, ";
@@ -180,7 +187,8 @@ TEST(YamlStrict, LeadingCommaDocumentRefusedNotHung) {
 // above does not see it). The parse runs first in a child process with a CPU limit; this input
 // must come back as InputError naming the file, within seconds, instead of hanging.
 TEST(YamlStrict, ParserLoopInChildRefusedNotHung) {
-  const std::string path = std::string(ARMCTL_SOURCE_DIR) + "/tests/hostile/scenarios/yaml-parser-loop.yaml";
+  const std::string path =
+      std::string(ARMCTL_SOURCE_DIR) + "/tests/hostile/scenarios/yaml-parser-loop.yaml";
   std::ifstream in(path, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   ASSERT_FALSE(text.empty());

@@ -1,14 +1,14 @@
 // Cross-check of SerialChain on every URDF of models/ against Orocos KDL: the URDF is turned into a
 // KDL chain here, from urdfdom's objects (not from our loader), fixed joints as KDL's Joint::None
-// segments (KDL lumps them itself); then ChainIdSolver_RNE vs Y theta and ChainDynParam vs M, Vm qdot,
-// G; and a 2 % change of one link's mass is detected.
+// segments (KDL lumps them itself); then ChainIdSolver_RNE vs Y theta and ChainDynParam vs M, Vm
+// qdot, G; and a 2 % change of one link's mass is detected.
 #include <gtest/gtest.h>
 
+#include <urdf_parser/urdf_parser.h>
 #include <kdl/chain.hpp>
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/jntarray.hpp>
-#include <urdf_parser/urdf_parser.h>
 
 #include "urdf_models.hpp"
 
@@ -22,8 +22,9 @@ using armctl::test::model_path;
 using armctl::test::scaled_error;
 
 KDL::Frame frame_of(const urdf::Pose& p) {
-  return KDL::Frame(KDL::Rotation::Quaternion(p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w),
-                    KDL::Vector(p.position.x, p.position.y, p.position.z));
+  return KDL::Frame(
+      KDL::Rotation::Quaternion(p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w),
+      KDL::Vector(p.position.x, p.position.y, p.position.z));
 }
 
 // The link's inertia in its own frame (KDL: expressed in the segment's tip frame = the link frame).
@@ -31,13 +32,15 @@ KDL::RigidBodyInertia inertia_of(const urdf::Link& l, double mass_scale) {
   if (!l.inertial) return KDL::RigidBodyInertia::Zero();
   const auto& i = *l.inertial;
   const KDL::Frame o = frame_of(i.origin);
-  const KDL::RigidBodyInertia about_com(i.mass * mass_scale, KDL::Vector::Zero(),
-                                        KDL::RotationalInertia(i.ixx, i.iyy, i.izz, i.ixy, i.ixz, i.iyz));
+  const KDL::RigidBodyInertia about_com(
+      i.mass * mass_scale, KDL::Vector::Zero(),
+      KDL::RotationalInertia(i.ixx, i.iyy, i.izz, i.ixy, i.ixz, i.iyz));
   return o * about_com;  // moved and turned into the link frame
 }
 
 // `scaled_link`'s mass multiplied by `mass_scale`.
-KDL::Chain chain_of(const std::string& path, const std::string& scaled_link = "", double mass_scale = 1.0) {
+KDL::Chain chain_of(const std::string& path, const std::string& scaled_link = "",
+                    double mass_scale = 1.0) {
   const auto model = urdf::parseURDFFile(path);
   if (!model) throw std::runtime_error("urdfdom cannot read " + path);
   KDL::Chain chain;
@@ -51,8 +54,9 @@ KDL::Chain chain_of(const std::string& path, const std::string& scaled_link = ""
       joint = KDL::Joint(j->name, origin.p, axis, KDL::Joint::RotAxis);
     else if (j->type == urdf::Joint::PRISMATIC)
       joint = KDL::Joint(j->name, origin.p, axis, KDL::Joint::TransAxis);
-    chain.addSegment(KDL::Segment(child->name, joint, origin,
-                                  inertia_of(*child, child->name == scaled_link ? mass_scale : 1.0)));
+    chain.addSegment(
+        KDL::Segment(child->name, joint, origin,
+                     inertia_of(*child, child->name == scaled_link ? mass_scale : 1.0)));
     l = child;
   }
   return chain;

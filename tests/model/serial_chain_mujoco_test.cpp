@@ -1,6 +1,6 @@
-// Cross-check of SerialChain on every URDF of models/ against MuJoCo 2.2.2, which loads the same URDF
-// with its own parser and computes the dynamics with its own algorithms (composite rigid body for M,
-// recursive Newton-Euler for the bias): M vs mj_fullM, Vm qdot + G vs qfrc_bias, Y theta vs
+// Cross-check of SerialChain on every URDF of models/ against MuJoCo 2.2.2, which loads the same
+// URDF with its own parser and computes the dynamics with its own algorithms (composite rigid body
+// for M, recursive Newton-Euler for the bias): M vs mj_fullM, Vm qdot + G vs qfrc_bias, Y theta vs
 // mj_inverse's qfrc_inverse; and a 2 % change of one link's mass is detected.
 #include <gtest/gtest.h>
 
@@ -46,8 +46,8 @@ ModelPtr load(const std::string& path) {
 // are round-off, ~1e-14 relative; 1e-9 keeps orders of margin while a 2 % parameter change moves
 // results by ~1e-3 (tested below). But MuJoCo stores each body's inertia in principal axes found by
 // its own iterative eigensolver, which for a non-diagonal inertia (the Panda's) reproduces the URDF
-// tensor only to ~1e-6 relative (measured below as `inertia_error`); the dynamics then differ by up to
-// that much, so the tolerance is 1e-9 plus the measured reconstruction error (KDL, which keeps
+// tensor only to ~1e-6 relative (measured below as `inertia_error`); the dynamics then differ by up
+// to that much, so the tolerance is 1e-9 plus the measured reconstruction error (KDL, which keeps
 // the tensor as given, agrees with the Panda to 1e-14: serial_chain_kdl_test.cpp).
 constexpr double kRelTol = 1e-9;
 
@@ -60,12 +60,14 @@ double inertia_error(const model::SerialChain& arm, const mjModel* m) {
     if (b < 0) throw std::runtime_error("MuJoCo has no body " + link);
     const mjtNum* q = m->body_iquat + 4 * b;
     const Eigen::Matrix3d R = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
-    const Eigen::Vector3d d(m->body_inertia[3 * b], m->body_inertia[3 * b + 1], m->body_inertia[3 * b + 2]);
+    const Eigen::Vector3d d(m->body_inertia[3 * b], m->body_inertia[3 * b + 1],
+                            m->body_inertia[3 * b + 2]);
     double mass;
     Eigen::Vector3d c;
     Eigen::Matrix3d Ic;
     model::body_of(arm.description().pi[i], mass, c, Ic);
-    e = std::max(e, (R * d.asDiagonal() * R.transpose() - Ic).cwiseAbs().maxCoeff() / Ic.cwiseAbs().maxCoeff());
+    e = std::max(e, (R * d.asDiagonal() * R.transpose() - Ic).cwiseAbs().maxCoeff() /
+                        Ic.cwiseAbs().maxCoeff());
   }
   return e;
 }
@@ -81,7 +83,8 @@ Errors compare(const model::SerialChain& arm, const mjModel* m, mjData* d, unsig
   std::vector<mjtNum> dense(n * n);
   for (int k = 0; k < 100; ++k) {
     const auto s = states.next();
-    for (int i = 0; i < n; ++i) d->qpos[i] = s.q(i), d->qvel[i] = s.qdot(i), d->qacc[i] = s.qddot(i);
+    for (int i = 0; i < n; ++i)
+      d->qpos[i] = s.q(i), d->qvel[i] = s.qdot(i), d->qacc[i] = s.qddot(i);
     mj_forward(m, d);
     mj_fullM(m, dense.data(), d->qM);
     Mat M_mj(n, n);
@@ -96,15 +99,17 @@ Errors compare(const model::SerialChain& arm, const mjModel* m, mjData* d, unsig
     for (int i = 0; i < n; ++i) inv(i) = d->qfrc_inverse[i];
     e.M = std::max(e.M, scaled_error(arm.M(s.q), M_mj));
     e.bias = std::max(e.bias, scaled_error(Vec(arm.Vm(s.q, s.qdot) * s.qdot + arm.G(s.q)), bias));
-    e.inverse = std::max(e.inverse, scaled_error(Vec(arm.Y(s.q, s.qdot, s.qddot) * arm.theta()), inv));
+    e.inverse =
+        std::max(e.inverse, scaled_error(Vec(arm.Y(s.q, s.qdot, s.qddot) * arm.theta()), inv));
   }
   return e;
 }
 
 class MujocoUrdf : public ::testing::TestWithParam<std::string> {};
-INSTANTIATE_TEST_SUITE_P(Models, MujocoUrdf, ::testing::ValuesIn(model_files()), [](const auto& info) {
-  return info.param.substr(0, info.param.find('.'));
-});
+INSTANTIATE_TEST_SUITE_P(Models, MujocoUrdf, ::testing::ValuesIn(model_files()),
+                         [](const auto& info) {
+                           return info.param.substr(0, info.param.find('.'));
+                         });
 
 // Catches any disagreement of our URDF reading (frames, rpy, inertia rotation, lumping) or dynamics
 // with an independent engine.
@@ -115,8 +120,10 @@ TEST_P(MujocoUrdf, DynamicsMatchMujocoAtRandomStates) {
   const DataPtr d(mj_makeData(m.get()));
   const Errors e = compare(*arm, m.get(), d.get(), 41);
   const double ie = inertia_error(*arm, m.get()), tol = kRelTol + ie;
-  std::cout << GetParam() << ": max scaled |diff| M " << e.M << ", bias " << e.bias << ", Y theta vs "
-            << "qfrc_inverse " << e.inverse << "; MuJoCo's inertia reconstruction error " << ie << "\n";
+  std::cout << GetParam() << ": max scaled |diff| M " << e.M << ", bias " << e.bias
+            << ", Y theta vs "
+            << "qfrc_inverse " << e.inverse << "; MuJoCo's inertia reconstruction error " << ie
+            << "\n";
   EXPECT_LE(ie, 1e-5);  // beyond that MuJoCo did not read the inertia we did
   EXPECT_LE(e.M, tol);
   EXPECT_LE(e.bias, tol);
@@ -133,7 +140,8 @@ TEST_P(MujocoUrdf, DetectsATwoPercentMassChange) {
   // The last link's <mass value="x"/> (every model has one on its last moving link).
   const std::regex mass(R"(<mass value="([0-9.eE+-]+)\"/>)");
   std::smatch last;
-  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), mass); it != std::sregex_iterator(); ++it)
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), mass); it != std::sregex_iterator();
+       ++it)
     last = *it;
   ASSERT_FALSE(last.empty());
   const double value = std::stod(last[1].str()) * 1.02;

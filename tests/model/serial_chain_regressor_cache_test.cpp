@@ -2,9 +2,9 @@
 // same (q, qdot, qddot) (the controller's logged signals right after its update). Catches a cache
 // that returns another Y than a fresh pass would (beyond round-off) and a stale cache (a Y of
 // other inputs).
+#include <gtest/gtest.h>
 #include <algorithm>
 #include <cstdio>
-#include <gtest/gtest.h>
 
 #include "urdf_models.hpp"
 

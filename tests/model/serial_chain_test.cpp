@@ -4,9 +4,9 @@
 // against the closed-form TwoLinkPlanar.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
-#include <fmt/format.h>
 
 #include "armctl/error.hpp"
 #include "armctl/model/two_link_planar.hpp"
@@ -24,7 +24,8 @@ using armctl::test::scaled_error;
 
 // Everything in the world frame, Euler's equations about each centre of mass, no recursion over
 // body frames or regressors: independent of the templated code.
-Vec plain_inverse_dynamics(const ChainDescription& c, const Vec& q, const Vec& qdot, const Vec& qddot) {
+Vec plain_inverse_dynamics(const ChainDescription& c, const Vec& q, const Vec& qdot,
+                           const Vec& qddot) {
   const int n = c.dof();
   std::vector<Eigen::Vector3d> z(n), o(n), com(n), f(n), nc(n);
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
@@ -60,8 +61,9 @@ Vec plain_inverse_dynamics(const ChainDescription& c, const Vec& q, const Vec& q
   Vec tau = Vec::Zero(n);
   for (int j = 0; j < n; ++j) {
     for (int i = j; i < n; ++i)
-      tau(j) += c.joints[j].kind == JointKind::revolute ? z[j].dot(nc[i] + (com[i] - o[j]).cross(f[i]))
-                                                        : z[j].dot(f[i]);
+      tau(j) += c.joints[j].kind == JointKind::revolute
+                    ? z[j].dot(nc[i] + (com[i] - o[j]).cross(f[i]))
+                    : z[j].dot(f[i]);
     const auto& jt = c.joints[j];
     tau(j) += jt.armature * qddot(j) + jt.damping * qdot(j);
     if (c.extra.coulomb) tau(j) += jt.friction * std::tanh(qdot(j) / c.extra.coulomb_eps);
@@ -91,8 +93,9 @@ TEST_P(EveryModel, RegressorTimesParametersEqualsPlainNewtonEuler) {
       const auto s = states.next();
       const Vec tau = plain_inverse_dynamics(arm->description(), s.q, s.qdot, s.qddot);
       const Vec Ytheta = arm->Y(s.q, s.qdot, s.qddot) * arm->theta();
-      ASSERT_LE(scaled_error(Ytheta, tau), kTol) << "state " << k << "\nY theta " << Ytheta.transpose()
-                                                 << "\nplain NE " << tau.transpose();
+      ASSERT_LE(scaled_error(Ytheta, tau), kTol)
+          << "state " << k << "\nY theta " << Ytheta.transpose() << "\nplain NE "
+          << tau.transpose();
       // M qddot + Vm qdot + G + Fd qdot: the dynamics the simulator integrates.
       const Vec id = arm->M(s.q) * s.qddot + arm->Vm(s.q, s.qdot) * s.qdot + arm->G(s.q) +
                      arm->Fd().cwiseProduct(s.qdot);
@@ -128,8 +131,8 @@ TEST_P(EveryModel, YDotIsTheCentralDifferenceOfY) {
   }
 }
 
-// Property 3 and Property 1. Catches: a Vm that is not Christoffel-consistent (e.g. the transpose of
-// D, or Vm from the RNEA's C qdot only), an asymmetric or indefinite M. M' by central difference
+// Property 3 and Property 1. Catches: a Vm that is not Christoffel-consistent (e.g. the transpose
+// of D, or Vm from the RNEA's C qdot only), an asymmetric or indefinite M. M' by central difference
 // (h = 1e-6; error ~1e-10 relative), so the skew test tolerates 1e-7 relative to |M'|.
 TEST_P(EveryModel, InertiaIsSymmetricPositiveDefiniteAndMdotMinusTwoVmSkew) {
   const auto arm = load_model(GetParam());
@@ -143,7 +146,8 @@ TEST_P(EveryModel, InertiaIsSymmetricPositiveDefiniteAndMdotMinusTwoVmSkew) {
     const Mat Mdot = (arm->M(s.q + h * s.qdot) - arm->M(s.q - h * s.qdot)) / (2 * h);
     const Mat N = Mdot - 2.0 * arm->Vm(s.q, s.qdot);
     ASSERT_LE((N + N.transpose()).cwiseAbs().maxCoeff(), 1e-7 * (1.0 + Mdot.cwiseAbs().maxCoeff()))
-        << "state " << k << "\nN + N^T\n" << N + N.transpose();
+        << "state " << k << "\nN + N^T\n"
+        << N + N.transpose();
   }
 }
 
@@ -168,7 +172,8 @@ TEST_P(EveryModel, ForwardDynamicsInvertsInverseDynamics) {
   for (int k = 0; k < 30; ++k) {
     const auto s = states.next();
     const Vec tau = arm->Y(s.q, s.qdot, s.qddot) * arm->theta();
-    ASSERT_LE(scaled_error(arm->forward_dynamics(s.q, s.qdot, tau), s.qddot), 1e-9) << "state " << k;
+    ASSERT_LE(scaled_error(arm->forward_dynamics(s.q, s.qdot, tau), s.qddot), 1e-9)
+        << "state " << k;
   }
 }
 
@@ -184,7 +189,11 @@ TEST_P(EveryModel, EnergyIsConservedWithoutTorque) {
     ChainStates states(c, 16);
     auto s = states.next();
     Vec q = s.q, v = s.qdot, tau = Vec::Zero(c.dof());
-    auto f = [&](const Vec& qq, const Vec& vv) { Vec a; arm.forward_dynamics(qq, vv, tau, *d, a); return a; };
+    auto f = [&](const Vec& qq, const Vec& vv) {
+      Vec a;
+      arm.forward_dynamics(qq, vv, tau, *d, a);
+      return a;
+    };
     const auto energy = [&] { return arm.kinetic_energy(q, v) + arm.potential_energy(q); };
     const double E0 = energy(), scale = arm.kinetic_energy(q, v) + arm.G(q).norm() + 1.0;
     const double dt = 1e-4;
@@ -230,21 +239,24 @@ TEST_P(EveryModel, BaseParameterCountIsStable) {
 }
 
 // Perturbing a dependent parameter together with the base map leaves every torque unchanged: moving
-// pi along the null space (pi_d += e, pi_b -= beta e) changes no torque. Catches a wrong sign of beta.
+// pi along the null space (pi_d += e, pi_b -= beta e) changes no torque. Catches a wrong sign of
+// beta.
 TEST_P(EveryModel, NullSpaceDirectionChangesNoTorque) {
   const auto arm = load_model(GetParam(), model::ParameterSetKind::full);
   const auto& bp = arm->base();
   if (bp.dependent.empty()) GTEST_SKIP() << "no dependent parameters";
   Eigen::VectorXd pi = arm->pi_full(), moved = pi;
   moved(bp.dependent[0]) += 0.3;
-  for (std::size_t r = 0; r < bp.independent.size(); ++r) moved(bp.independent[r]) -= bp.beta(r, 0) * 0.3;
+  for (std::size_t r = 0; r < bp.independent.size(); ++r)
+    moved(bp.independent[r]) -= bp.beta(r, 0) * 0.3;
   ChainStates states(arm->description(), 5);
   for (int k = 0; k < 20; ++k) {
     const auto s = states.next();
     const Regressor Y = arm->Y(s.q, s.qdot, s.qddot);
     ASSERT_LE(scaled_error(Vec(Y * moved), Vec(Y * pi)), 1e-10);
   }
-  EXPECT_LE((bp.map(moved) - bp.map(pi)).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + pi.cwiseAbs().maxCoeff()));
+  EXPECT_LE((bp.map(moved) - bp.map(pi)).cwiseAbs().maxCoeff(),
+            1e-12 * (1.0 + pi.cwiseAbs().maxCoeff()));
 }
 
 // The 2-link URDF is the paper's arm: the same Y theta, M and G as the closed form to 1e-12 (both
@@ -259,7 +271,8 @@ TEST(TwoLinkUrdf, EqualsClosedFormTwoLinkPlanar) {
   for (int k = 0; k < 200; ++k) {
     const auto s = states.next();
     ASSERT_LE(scaled_error(Vec(arm->Y(s.q, s.qdot, s.qddot) * arm->theta()),
-                           Vec(ref.Y(s.q, s.qdot, s.qddot) * ref.theta())), 1e-12);
+                           Vec(ref.Y(s.q, s.qdot, s.qddot) * ref.theta())),
+              1e-12);
     ASSERT_LE(scaled_error(arm->M(s.q), ref.M(s.q)), 1e-12);
     ASSERT_LE(scaled_error(arm->G(s.q), ref.G(s.q)), 1e-12);
     ASSERT_LE(scaled_error(arm->Vm(s.q, s.qdot), ref.Vm(s.q, s.qdot)), 1e-12);
@@ -276,7 +289,8 @@ TEST(FixedJointLumping, MatchesHandMergedLink) {
       <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.02"/></inertial></link>
     <joint name="j2" type="continuous"><parent link="l1"/><child link="l2"/>
       <origin xyz="0.4 0 0" rpy="1.5707963267948966 0 0"/><axis xyz="0 0 1"/></joint>)";
-  // Point mass 3 kg at (0.3, 0, 0.1) in l2 (fixed joint at xyz 0.3 0 0.1, rpy 0 0 0.5, body at its origin).
+  // Point mass 3 kg at (0.3, 0, 0.1) in l2 (fixed joint at xyz 0.3 0 0.1, rpy 0 0 0.5, body at its
+  // origin).
   const std::string with_fixed = head + R"(
     <link name="l2"><inertial><origin xyz="0.1 0 0"/><mass value="1"/>
       <inertia ixx="0.005" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
@@ -284,32 +298,38 @@ TEST(FixedJointLumping, MatchesHandMergedLink) {
     <link name="tool"><inertial><origin xyz="0 0 0"/><mass value="3"/>
       <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial></link></robot>)";
   // By hand: total mass 4, COM (1*0.1 + 3*0.3)/4 = 0.25 in x, 3*0.1/4 = 0.075 in z; inertia about
-  // the COM by the parallel-axis theorem (the tool's isotropic inertia is unchanged by its rotation).
+  // the COM by the parallel-axis theorem (the tool's isotropic inertia is unchanged by its
+  // rotation).
   const double m = 4.0, cx = 0.25, cz = 0.075;
   const double ixx = 0.005 + 0.001 + 1 * (cz * cz) + 3 * ((0.1 - cz) * (0.1 - cz));
   const double iyy = 0.01 + 0.001 + 1 * ((0.1 - cx) * (0.1 - cx) + cz * cz) +
                      3 * ((0.3 - cx) * (0.3 - cx) + (0.1 - cz) * (0.1 - cz));
   const double izz = 0.01 + 0.001 + 1 * (0.1 - cx) * (0.1 - cx) + 3 * (0.3 - cx) * (0.3 - cx);
   const double ixz = -(1 * (0.1 - cx) * (0 - cz) + 3 * (0.3 - cx) * (0.1 - cz));
-  const std::string merged = head + "<link name=\"l2\"><inertial><origin xyz=\"" + std::to_string(cx) +
-                             " 0 " + std::to_string(cz) + "\"/><mass value=\"4\"/><inertia ixx=\"" +
-                             fmt::format("{:.17g}", ixx) + "\" ixy=\"0\" ixz=\"" + fmt::format("{:.17g}", ixz) +
-                             "\" iyy=\"" + fmt::format("{:.17g}", iyy) + "\" iyz=\"0\" izz=\"" +
-                             fmt::format("{:.17g}", izz) + "\"/></inertial></link></robot>";
+  const std::string merged =
+      head + "<link name=\"l2\"><inertial><origin xyz=\"" + std::to_string(cx) + " 0 " +
+      std::to_string(cz) + "\"/><mass value=\"4\"/><inertia ixx=\"" + fmt::format("{:.17g}", ixx) +
+      "\" ixy=\"0\" ixz=\"" + fmt::format("{:.17g}", ixz) + "\" iyy=\"" +
+      fmt::format("{:.17g}", iyy) + "\" iyz=\"0\" izz=\"" + fmt::format("{:.17g}", izz) +
+      "\"/></inertial></link></robot>";
   (void)m;
-  const model::SerialChain a(model::parse_urdf(with_fixed, "with_fixed.urdf"), model::ParameterSetKind::full);
-  const model::SerialChain b(model::parse_urdf(merged, "merged.urdf"), model::ParameterSetKind::full);
+  const model::SerialChain a(model::parse_urdf(with_fixed, "with_fixed.urdf"),
+                             model::ParameterSetKind::full);
+  const model::SerialChain b(model::parse_urdf(merged, "merged.urdf"),
+                             model::ParameterSetKind::full);
   ASSERT_EQ(a.dof(), 2);
   ChainStates states(a.description(), 31);
   for (int k = 0; k < 50; ++k) {
     const auto s = states.next();
     ASSERT_LE(scaled_error(Vec(a.Y(s.q, s.qdot, s.qddot) * a.theta()),
-                           Vec(b.Y(s.q, s.qdot, s.qddot) * b.theta())), 1e-12);
+                           Vec(b.Y(s.q, s.qdot, s.qddot) * b.theta())),
+              1e-12);
   }
   // And the lumped mass is really there: without the tool the torques differ.
-  const model::SerialChain c(model::parse_urdf(head + R"(<link name="l2"><inertial><origin xyz="0.1 0 0"/>
+  const model::SerialChain c(
+      model::parse_urdf(head + R"(<link name="l2"><inertial><origin xyz="0.1 0 0"/>
       <mass value="1"/><inertia ixx="0.005" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link></robot>)",
-                                               "bare.urdf"));
+                        "bare.urdf"));
   const auto s = states.next();
   EXPECT_GT(scaled_error(Vec(c.G(s.q)), Vec(a.G(s.q))), 1e-3);
 }
@@ -365,7 +385,8 @@ TEST_P(EveryModel, PhysicalParametersRoundTrip) {
   for (int k = 0; k < 20; ++k) {
     const auto s = states.next();
     ASSERT_LE(scaled_error(same->inverse_dynamics(s.q, s.qdot, s.qddot),
-                           arm->inverse_dynamics(s.q, s.qdot, s.qddot)), 1e-12);
+                           arm->inverse_dynamics(s.q, s.qdot, s.qddot)),
+              1e-12);
   }
 }
 
@@ -389,7 +410,8 @@ TEST(SerialChainPhysical, PerturbedTwoLinkUrdfMatchesTheClosedForm) {
     const auto s = states.next();
     // As EqualsClosedFormTwoLinkPlanar: two double evaluations of the same expressions.
     ASSERT_LE(scaled_error(perturbed->inverse_dynamics(s.q, s.qdot, s.qddot),
-                           ref.inverse_dynamics(s.q, s.qdot, s.qddot)), 1e-12);
+                           ref.inverse_dynamics(s.q, s.qdot, s.qddot)),
+              1e-12);
     ASSERT_LE(scaled_error(perturbed->M(s.q), ref.M(s.q)), 1e-12);
   }
 }

@@ -3,8 +3,8 @@
 
 #include <random>
 
-#include <boost/numeric/odeint.hpp>
 #include <gtest/gtest.h>
+#include <boost/numeric/odeint.hpp>
 
 using armctl::Mat;
 using armctl::Vec;
@@ -151,8 +151,9 @@ TEST(TwoLinkPlanar, EnergyConservedWithoutTorque) {
       if (E > previous + 1e-9) monotone = false;
       previous = E;
     };
-    odeint::integrate_const(odeint::make_controlled(1e-12, 1e-12, odeint::runge_kutta_dopri5<State>()),
-                            rhs, x, 0.0, 10.0, 0.01, obs);
+    odeint::integrate_const(
+        odeint::make_controlled(1e-12, 1e-12, odeint::runge_kutta_dopri5<State>()), rhs, x, 0.0,
+        10.0, 0.01, obs);
     if (!friction) {
       // Energy ~ 100 J; integrator tolerance 1e-12 per step over ~1e4 steps.
       EXPECT_LT(max_drift, 1e-6);

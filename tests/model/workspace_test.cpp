@@ -41,7 +41,8 @@ std::vector<double> evaluate(const Manipulator& arm, ManipulatorData& d, const V
   std::vector<double> out;
   for (const auto* m : {&M, &V}) out.insert(out.end(), m->data(), m->data() + m->size());
   for (const auto* v : {&G, &a}) out.insert(out.end(), v->data(), v->data() + v->size());
-  for (const auto* y : {&Y, &Yd, &Y2, &Y2d, &Ysl}) out.insert(out.end(), y->data(), y->data() + y->size());
+  for (const auto* y : {&Y, &Yd, &Y2, &Y2d, &Ysl})
+    out.insert(out.end(), y->data(), y->data() + y->size());
   return out;
 }
 

@@ -22,7 +22,8 @@ void check(const model::TwoLinkPlanar& arm) {
   for (int trial = 0; trial < 200; ++trial) {
     const Vec q = random_vec(g, M_PI), qd = random_vec(g, 3), qr_d = random_vec(g, 3),
               qr_dd = random_vec(g, 10);
-    const Vec want = arm.M(q) * qr_dd + arm.Vm(q, qd) * qr_d + arm.G(q) + arm.Fd().cwiseProduct(qr_d);
+    const Vec want =
+        arm.M(q) * qr_dd + arm.Vm(q, qd) * qr_d + arm.G(q) + arm.Fd().cwiseProduct(qr_d);
     const Vec closed = arm.Y_sl(q, qd, qr_d, qr_dd) * arm.theta();
     const Vec generic = arm.model::Manipulator::Y_sl(q, qd, qr_d, qr_dd) * arm.theta();
     // Values are O(100) N m; 1e-10 is round-off of a few dozen flops.

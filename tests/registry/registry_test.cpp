@@ -16,21 +16,22 @@ namespace {
 
 // A new controller type: PD + gravity with one gain for every joint.
 registry::ControllerType shared_pd() {
-  return {"pd_gravity_shared",
-          "pd_gravity with one Kp, Kd and filter for all joints",
-          {registry::number("Kp", registry::Sign::positive, "N m/rad", "position gain"),
-           registry::number("Kd", registry::Sign::positive, "N m s/rad", "damping gain"),
-           registry::with_default(
-               registry::number("filter", registry::Sign::positive, "rad/s", "derivative bandwidth"),
-               {50.0})},
-          [](const registry::ParameterSet& p, const registry::ControllerContext& c) {
-            const int n = c.model->dof();
-            control::PdGravityGains k;
-            k.Kp = Vec::Constant(n, p.number("Kp"));
-            k.Kd = Vec::Constant(n, p.number("Kd"));
-            k.b = Vec::Constant(n, p.number("filter"));
-            return std::make_shared<control::PdGravity>(c.model, c.desired, std::move(k), c.tau_max);
-          }};
+  return {
+      "pd_gravity_shared",
+      "pd_gravity with one Kp, Kd and filter for all joints",
+      {registry::number("Kp", registry::Sign::positive, "N m/rad", "position gain"),
+       registry::number("Kd", registry::Sign::positive, "N m s/rad", "damping gain"),
+       registry::with_default(
+           registry::number("filter", registry::Sign::positive, "rad/s", "derivative bandwidth"),
+           {50.0})},
+      [](const registry::ParameterSet& p, const registry::ControllerContext& c) {
+        const int n = c.model->dof();
+        control::PdGravityGains k;
+        k.Kp = Vec::Constant(n, p.number("Kp"));
+        k.Kd = Vec::Constant(n, p.number("Kd"));
+        k.b = Vec::Constant(n, p.number("filter"));
+        return std::make_shared<control::PdGravity>(c.model, c.desired, std::move(k), c.tau_max);
+      }};
 }
 
 YAML::Node shared_pd_doc() {

@@ -43,8 +43,8 @@ bool is_table_one_arm(const YAML::Node& r) {
   };
   const bool friction = r["friction"] && !all_zero(r["friction"]);
   return same("m", {10, 5}) && same("l", {1, 1}) && same("lc", {0.5, 0.5}) &&
-         same("I", {10.0 / 12, 5.0 / 12}) && (!r["g"] || r["g"].as<double>() == 9.81) && !friction &&
-         !r["friction_in_regressor"];
+         same("I", {10.0 / 12, 5.0 / 12}) && (!r["g"] || r["g"].as<double>() == 9.81) &&
+         !friction && !r["friction_in_regressor"];
 }
 
 YAML::Node with_urdf_arm(YAML::Node doc, int base_params) {
@@ -61,14 +61,15 @@ YAML::Node with_urdf_arm(YAML::Node doc, int base_params) {
 
 }  // namespace
 
-// The two arm types agree to ~1e-15 relative in their dynamics (TwoLinkUrdf.EqualsClosedFormTwoLinkPlanar);
-// through a closed loop the difference grows only by the loop's sensitivity. Continuous runs are
-// tightened to rtol = 1e-12, atol = 1e-14 (at the scenarios' 1e-8 the adaptive step sequence reacts
-// to round-off and the runs differ by the integration error, 3e-7 rad); sampled runs take the same
-// fixed steps. 1e-9 rad then separates round-off from a modelling difference (a 1e-6 relative change
-// of one link parameter moves q by more than 1e-9 rad). Catches: a URDF arm that is not the paper's
-// arm (frames, angle origin, centre of mass, inertia about the wrong point, gravity direction), a
-// `urdf` robot that drops a scenario key (limits, sensor, simulation settings) the closed form keeps.
+// The two arm types agree to ~1e-15 relative in their dynamics
+// (TwoLinkUrdf.EqualsClosedFormTwoLinkPlanar); through a closed loop the difference grows only by
+// the loop's sensitivity. Continuous runs are tightened to rtol = 1e-12, atol = 1e-14 (at the
+// scenarios' 1e-8 the adaptive step sequence reacts to round-off and the runs differ by the
+// integration error, 3e-7 rad); sampled runs take the same fixed steps. 1e-9 rad then separates
+// round-off from a modelling difference (a 1e-6 relative change of one link parameter moves q by
+// more than 1e-9 rad). Catches: a URDF arm that is not the paper's arm (frames, angle origin,
+// centre of mass, inertia about the wrong point, gravity direction), a `urdf` robot that drops a
+// scenario key (limits, sensor, simulation settings) the closed form keeps.
 TEST(UrdfTwoLinkScenarios, NonAdaptingScenariosGiveTheSameClosedLoopOnTheUrdfArm) {
   const int base_params =
       io::load_scenario(fixture::scenario_path("urdf-two-link-paper.yaml")).robot->num_params();
@@ -76,7 +77,9 @@ TEST(UrdfTwoLinkScenarios, NonAdaptingScenariosGiveTheSameClosedLoopOnTheUrdfArm
   for (const auto& entry : fs::directory_iterator(std::string(ARMCTL_SOURCE_DIR) + "/scenarios")) {
     if (entry.path().extension() != ".yaml") continue;
     const YAML::Node doc = YAML::LoadFile(entry.path().string());
-    if (doc["robot"]["type"].as<std::string>() != "two_link_planar" || !adapts_nothing(doc["controller"])) continue;
+    if (doc["robot"]["type"].as<std::string>() != "two_link_planar" ||
+        !adapts_nothing(doc["controller"]))
+      continue;
     const std::string name = entry.path().filename().string();
     if (!is_table_one_arm(doc["robot"]) || doc["plant"]) {
       std::cout << name << ": another arm or a separate plant, not compared\n";
@@ -95,8 +98,10 @@ TEST(UrdfTwoLinkScenarios, NonAdaptingScenariosGiveTheSameClosedLoopOnTheUrdfArm
     double worst = 0.0;
     for (std::size_t r = 0; r < ra.log.rows(); ++r)
       for (int i = 0; i < 2; ++i)
-        worst = std::max(worst, std::abs(ra.log.at(r, ra.log.col_q(i)) - rb.log.at(r, rb.log.col_q(i))));
-    std::cout << name << ": max |q_urdf - q_closed_form| = " << worst << " rad over " << ra.log.rows() << " rows\n";
+        worst = std::max(worst,
+                         std::abs(ra.log.at(r, ra.log.col_q(i)) - rb.log.at(r, rb.log.col_q(i))));
+    std::cout << name << ": max |q_urdf - q_closed_form| = " << worst << " rad over "
+              << ra.log.rows() << " rows\n";
     EXPECT_LE(worst, 1e-9) << name;
     ++compared;
   }

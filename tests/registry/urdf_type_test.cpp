@@ -29,13 +29,15 @@ std::string read(const std::string& path) {
   return s.str();
 }
 
-std::string model_file(const std::string& name) { return std::string(ARMCTL_SOURCE_DIR) + "/models/" + name; }
+std::string model_file(const std::string& name) {
+  return std::string(ARMCTL_SOURCE_DIR) + "/models/" + name;
+}
 
 // The serial-chain model of the same arm gives the same closed loop as the closed form. The two
 // dynamics agree to ~1e-15 relative, but the adaptive integrator's step sequence reacts to
 // round-off, so the runs differ by the integration error: 3e-7 rad at the scenarios' rtol = 1e-8.
-// With rtol = 1e-12, atol = 1e-14 that error is ~1e-11 rad and 1e-9 rad is a sharp test. Catches any
-// modelling difference (a 1e-6 relative change of a parameter moves q by more than 1e-9 rad).
+// With rtol = 1e-12, atol = 1e-14 that error is ~1e-11 rad and 1e-9 rad is a sharp test. Catches
+// any modelling difference (a 1e-6 relative change of a parameter moves q by more than 1e-9 rad).
 TEST(UrdfType, PdGravityClosedLoopEqualsClosedFormArm) {
   const std::vector<std::string> tight = {"simulation.rtol=1e-12", "simulation.atol=1e-14"};
   const auto a = io::load_scenario(fixture::scenario_path("urdf-two-link-pd-gravity.yaml"), tight);
@@ -47,7 +49,8 @@ TEST(UrdfType, PdGravityClosedLoopEqualsClosedFormArm) {
   double worst = 0.0;
   for (std::size_t r = 0; r < ra.log.rows(); ++r)
     for (int i = 0; i < 2; ++i)
-      worst = std::max(worst, std::abs(ra.log.at(r, ra.log.col_q(i)) - rb.log.at(r, rb.log.col_q(i))));
+      worst =
+          std::max(worst, std::abs(ra.log.at(r, ra.log.col_q(i)) - rb.log.at(r, rb.log.col_q(i))));
   std::cout << "max |q_urdf - q_closed_form| over the run: " << worst << " rad\n";
   EXPECT_LE(worst, 1e-9);
 }
@@ -58,7 +61,8 @@ TEST(UrdfType, TauMaxDefaultsToUrdfEffortsAndSaysSo) {
   EXPECT_EQ(sc.tau_max(0), 150.0);
   EXPECT_EQ(sc.tau_max(1), 35.0);
   EXPECT_EQ(sc.resolved["limits"]["tau_max"][0], 150.0);
-  EXPECT_NE(sc.resolved["limits"]["tau_max_from"].get<std::string>().find("robot"), std::string::npos);
+  EXPECT_NE(sc.resolved["limits"]["tau_max_from"].get<std::string>().find("robot"),
+            std::string::npos);
   // Given explicitly, the scenario's value wins.
   const auto sc2 = io::load_scenario(fixture::scenario_path("urdf-two-link-pd-gravity.yaml"),
                                      {"limits.tau_max=[140, 30]"});
@@ -86,22 +90,25 @@ std::vector<BadCase> bad_cases() {
   std::vector<BadCase> v;
   v.push_back({"not XML", "this is not xml", "not an XML document"});
   v.push_back({"not a URDF", "<robot name=\"x\"><link name=\"a\"></robot>", "not a valid URDF"});
-  std::string no_inertial = std::regex_replace(two_link(), std::regex("<link name=\"link2\">[\\s\\S]*?</link>"),
-                                               "<link name=\"link2\"/>");
+  std::string no_inertial = std::regex_replace(
+      two_link(), std::regex("<link name=\"link2\">[\\s\\S]*?</link>"), "<link name=\"link2\"/>");
   v.push_back({"no inertial on a moving link", no_inertial, "link 'link2'"});
-  std::string branching = std::regex_replace(two_link(), std::regex("</robot>"),
-                                             "<joint name=\"b\" type=\"continuous\"><parent link=\"link1\"/>"
-                                             "<child link=\"side\"/><axis xyz=\"0 0 1\"/></joint>"
-                                             "<link name=\"side\"/></robot>");
+  std::string branching =
+      std::regex_replace(two_link(), std::regex("</robot>"),
+                         "<joint name=\"b\" type=\"continuous\"><parent link=\"link1\"/>"
+                         "<child link=\"side\"/><axis xyz=\"0 0 1\"/></joint>"
+                         "<link name=\"side\"/></robot>");
   v.push_back({"a branching chain", branching, "link 'link1' branches into"});
   // The PUMA 560 as published: link 3's moments 0.066, 0.086, 0.0125 (triangle inequality fails).
   std::string puma = read(model_file("puma560.urdf"));
   puma = std::regex_replace(puma, std::regex("ixx=\"0.076\""), "ixx=\"0.066\"");
   puma = std::regex_replace(puma, std::regex("izz=\"0.0225\""), "izz=\"0.0125\"");
   v.push_back({"the published PUMA 560", puma, "link 'link3': not a rigid body"});
-  std::string zero_mass = std::regex_replace(read(model_file("puma560.urdf")),
-                                             std::regex("<mass value=\"1.0\"/>"), "<mass value=\"0.0\"/>");
-  v.push_back({"a link of zero mass", zero_mass, "link 'link1': not a rigid body (links fixed to it included): mass 0"});
+  std::string zero_mass =
+      std::regex_replace(read(model_file("puma560.urdf")), std::regex("<mass value=\"1.0\"/>"),
+                         "<mass value=\"0.0\"/>");
+  v.push_back({"a link of zero mass", zero_mass,
+               "link 'link1': not a rigid body (links fixed to it included): mass 0"});
   return v;
 }
 
@@ -121,7 +128,8 @@ TEST(UrdfType, BadUrdfsAreRefusedNamingFileAndLink) {
   try {
     model::parse_urdf(bad_cases()[4].xml, "puma.urdf");
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("0.0125 + 0.066 = 0.0785 < 0.086"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("0.0125 + 0.066 = 0.0785 < 0.086"), std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(model::load_urdf("no/such/file.urdf"), InputError);
 }
@@ -135,24 +143,27 @@ TEST(UrdfType, RunWithBadUrdfExitsTwoAndWritesNothing) {
   std::string sc = read(fixture::scenario_path("urdf-two-link-pd-gravity.yaml"));
   sc = std::regex_replace(sc, std::regex("file: ../models/two_link_planar.urdf"), "file: bad.urdf");
   std::ofstream(dir / "s.yaml") << sc;
-  const auto r = test::run_armctl("run " + (dir / "s.yaml").string() + " --out " + (dir / "out").string());
+  const auto r =
+      test::run_armctl("run " + (dir / "s.yaml").string() + " --out " + (dir / "out").string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("bad.urdf: link 'link3'"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "out"));
   // A missing file, relative to the scenario's directory.
   sc = std::regex_replace(sc, std::regex("file: bad.urdf"), "file: missing.urdf");
   std::ofstream(dir / "s.yaml") << sc;
-  const auto r2 = test::run_armctl("run " + (dir / "s.yaml").string() + " --out " + (dir / "out").string());
+  const auto r2 =
+      test::run_armctl("run " + (dir / "s.yaml").string() + " --out " + (dir / "out").string());
   EXPECT_EQ(r2.code, 2) << r2.output;
-  EXPECT_NE(r2.output.find((dir / "missing.urdf").string() + ": cannot open the URDF file"), std::string::npos)
+  EXPECT_NE(r2.output.find((dir / "missing.urdf").string() + ": cannot open the URDF file"),
+            std::string::npos)
       << r2.output;
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
 // A 7-joint arm's scenario with lists of the wrong length: exit 2 naming the key, the expected and
 // the given length and what the length follows, nothing written. Catches a list silently truncated
-// or padded to the joint count, or a Gamma of the full parameter count (70) accepted for an arm that
-// adapts its 43 base parameters.
+// or padded to the joint count, or a Gamma of the full parameter count (70) accepted for an arm
+// that adapts its 43 base parameters.
 TEST(UrdfType, ListLengthsOfASevenJointArmAreChecked) {
   const fs::path dir = fs::temp_directory_path() / "armctl-urdf-sizes-test";
   fs::remove_all(dir);
@@ -166,9 +177,9 @@ TEST(UrdfType, ListLengthsOfASevenJointArmAreChecked) {
       << "name: panda-sizes\nrobot: {type: urdf, file: " << model_file("panda.urdf") << "}\n"
       << "trajectory: {type: cosine, offset_deg: [0, 0, 0, -90, 0, 100, 0], amplitude_deg: "
       << list(7, "20") << ", omega: " << list(7, "1") << "}\n"
-      << "controller: {type: bounded_adaptive_ofb, Kp: " << list(7, "10") << ", Kv: " << list(7, "5")
-      << ", A: " << list(7, "10") << ", B: " << list(7, "10") << ", Gamma: " << list(43, "0.1")
-      << ", sigma: 10, xi: 1}\n"
+      << "controller: {type: bounded_adaptive_ofb, Kp: " << list(7, "10")
+      << ", Kv: " << list(7, "5") << ", A: " << list(7, "10") << ", B: " << list(7, "10")
+      << ", Gamma: " << list(43, "0.1") << ", sigma: 10, xi: 1}\n"
       << "initial: {q_deg: [0, 0, 0, -90, 0, 100, 0]}\n"
       << "simulation: {mode: sampled, duration: 0.01}\n";
   const std::string run = "run " + (dir / "s.yaml").string() + " --out " + (dir / "out").string();
@@ -179,8 +190,10 @@ TEST(UrdfType, ListLengthsOfASevenJointArmAreChecked) {
     std::string set, message;
   } cases[] = {
       {"controller.Kp=[10,10]", "controller.Kp: expected 7 entries, got 2 (one per joint)"},
-      {"controller.Gamma=" + list(70, "0.1"), "controller.Gamma: expected 43 entries, got 70 (one per model parameter"},
-      {"robot.parameters=full", "controller.Gamma: expected 70 entries, got 43 (one per model parameter"},
+      {"controller.Gamma=" + list(70, "0.1"),
+       "controller.Gamma: expected 43 entries, got 70 (one per model parameter"},
+      {"robot.parameters=full",
+       "controller.Gamma: expected 70 entries, got 43 (one per model parameter"},
       {"trajectory.omega=[1,1,1]", "trajectory.omega: expected 7 entries, got 3"},
       {"initial.q_deg=[0,0]", "initial.q_deg: expected 7 entries, got 2"},
   };
@@ -200,8 +213,9 @@ TEST(UrdfType, ArmatureIsPerJointOfTheUrdf) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::string sc = read(fixture::scenario_path("urdf-two-link-pd-gravity.yaml"));
-  sc = std::regex_replace(sc, std::regex("file: ../models/two_link_planar.urdf"),
-                          "file: " + model_file("two_link_planar.urdf") + "\n  armature: [0.5, 0.25]");
+  sc = std::regex_replace(
+      sc, std::regex("file: ../models/two_link_planar.urdf"),
+      "file: " + model_file("two_link_planar.urdf") + "\n  armature: [0.5, 0.25]");
   std::ofstream(dir / "s.yaml") << sc;
   const auto s = io::load_scenario((dir / "s.yaml").string());
   const auto ref = io::load_scenario(fixture::scenario_path("urdf-two-link-pd-gravity.yaml"));
@@ -213,15 +227,22 @@ TEST(UrdfType, ArmatureIsPerJointOfTheUrdf) {
   EXPECT_NEAR(dM(1, 1), 0.25, 1e-12);
   EXPECT_NEAR(dM(0, 1), 0.0, 1e-12);
   const Vec z = Vec::Zero(2);
-  EXPECT_LE((s.robot->Y(q, z, qddot) * s.robot->theta() - ref.robot->Y(q, z, qddot) * ref.robot->theta() -
-             Vec((Vec(2) << 0.5, 0.5).finished())).norm(), 1e-10);
-  std::ofstream(dir / "s.yaml") << std::regex_replace(sc, std::regex("armature: \\[0.5, 0.25\\]"), "armature: [0.5]");
-  const auto r = test::run_armctl("run " + (dir / "s.yaml").string() + " --out " + (dir / "out").string());
+  EXPECT_LE((s.robot->Y(q, z, qddot) * s.robot->theta() -
+             ref.robot->Y(q, z, qddot) * ref.robot->theta() - Vec((Vec(2) << 0.5, 0.5).finished()))
+                .norm(),
+            1e-10);
+  std::ofstream(dir / "s.yaml") << std::regex_replace(sc, std::regex("armature: \\[0.5, 0.25\\]"),
+                                                      "armature: [0.5]");
+  const auto r =
+      test::run_armctl("run " + (dir / "s.yaml").string() + " --out " + (dir / "out").string());
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("s.yaml: robot.armature: expected 2 entries, got 1"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("s.yaml: robot.armature: expected 2 entries, got 1"), std::string::npos)
+      << r.output;
   EXPECT_FALSE(fs::exists(dir / "out"));
-  std::ofstream(dir / "s.yaml") << std::regex_replace(sc, std::regex("armature: \\[0.5, 0.25\\]"), "armature: [0.5, -1]");
-  const auto r2 = test::run_armctl("run " + (dir / "s.yaml").string() + " --out " + (dir / "out").string());
+  std::ofstream(dir / "s.yaml") << std::regex_replace(sc, std::regex("armature: \\[0.5, 0.25\\]"),
+                                                      "armature: [0.5, -1]");
+  const auto r2 =
+      test::run_armctl("run " + (dir / "s.yaml").string() + " --out " + (dir / "out").string());
   EXPECT_EQ(r2.code, 2) << r2.output;
   EXPECT_NE(r2.output.find("robot.armature[1]"), std::string::npos) << r2.output;
 }

@@ -59,7 +59,8 @@ TEST(CApi, BadInputGivesACodeAndAMessageNamingTheKey) {
   YAML::Node doc = fixture::paper_doc();
   doc["controller"]["Kp"] = std::vector<double>{1, 2, 3};
   const std::string yaml = YAML::Dump(doc);
-  EXPECT_EQ(armctl_controller_create_from_string(yaml.c_str(), "inline.yaml", &c), ARMCTL_ERROR_INPUT);
+  EXPECT_EQ(armctl_controller_create_from_string(yaml.c_str(), "inline.yaml", &c),
+            ARMCTL_ERROR_INPUT);
   const std::string msg = armctl_last_error();
   EXPECT_NE(msg.find("inline.yaml"), std::string::npos) << msg;
   EXPECT_NE(msg.find("controller.Kp"), std::string::npos) << msg;
@@ -67,7 +68,8 @@ TEST(CApi, BadInputGivesACodeAndAMessageNamingTheKey) {
   EXPECT_EQ(armctl_controller_create_from_string(nullptr, nullptr, &c), ARMCTL_ERROR_ARGUMENT);
   EXPECT_EQ(armctl_controller_create_from_file("x", nullptr, 0, nullptr), ARMCTL_ERROR_ARGUMENT);
   EXPECT_EQ(c, nullptr);
-  EXPECT_EQ(armctl_controller_step(nullptr, 0.0, nullptr, nullptr), (uint32_t)ARMCTL_STATUS_HELD_ARGUMENT);
+  EXPECT_EQ(armctl_controller_step(nullptr, 0.0, nullptr, nullptr),
+            (uint32_t)ARMCTL_STATUS_HELD_ARGUMENT);
   EXPECT_EQ(armctl_controller_dof(nullptr), 0);
   armctl_controller_destroy(nullptr);
   EXPECT_STREQ(armctl_version(), "0.2.0");

@@ -190,7 +190,7 @@ TEST(RtController, NonFiniteOutputIsRolledBack) {
   EXPECT_TRUE(s.flags & rt::kHeldNonFiniteOutput);
   EXPECT_EQ(tau(0), 2.0);
   EXPECT_EQ(c.signals()(0), 1.0);  // signals of the last accepted sample
-  EXPECT_EQ(c.tau_cmd()(0), 2.0);   // and its command, not the rejected NaN
+  EXPECT_EQ(c.tau_cmd()(0), 2.0);  // and its command, not the rejected NaN
   c.step(3.0, q, tau);             // from s = 1 at t = 1 over the measured 2 s: s = 3
   EXPECT_EQ(tau(0), 4.0);
 }
@@ -238,7 +238,8 @@ TEST(RtController, ReportsTheAdmissibilityOfItsGains) {
   EXPECT_FALSE(c.admissibility()->all_pass());
 
   const auto& ofb = dynamic_cast<const control::BoundedAdaptiveOFB&>(*sc.controller);
-  auto direct = rt::Controller::bounded_adaptive_ofb(sc.robot, ofb.gains(), sc.tau_max, sc.trajectory);
+  auto direct =
+      rt::Controller::bounded_adaptive_ofb(sc.robot, ofb.gains(), sc.tau_max, sc.trajectory);
   ASSERT_TRUE(direct.admissibility().has_value());
   EXPECT_FALSE(direct.admissibility()->all_pass());
   auto open = rt::Controller::bounded_adaptive_ofb(sc.robot, ofb.gains(), sc.tau_max);

@@ -85,20 +85,25 @@ TEST(MujocoPlant, ClosedLoopAgreesWithArmctl) {
 // payload or friction itself moves q by 1e-4 rad or more (asserted).
 TEST(MujocoPlant, PayloadAndFrictionScenariosAgreeWithArmctl) {
   for (const char* name : {"mismatch-payload.yaml", "mismatch-friction.yaml"}) {
-    const auto mj = io::load_scenario(fixture::scenario_path(name),
-                                      {"plant.engine=mujoco", "plant.model=../models/two_link_planar.xml"});
+    const auto mj =
+        io::load_scenario(fixture::scenario_path(name),
+                          {"plant.engine=mujoco", "plant.model=../models/two_link_planar.xml"});
     const auto ours = io::load_scenario(fixture::scenario_path(name), {"plant.timestep=0.0001"});
     const auto nominal = io::load_scenario(fixture::scenario_path("paper-tuned-mujoco.yaml"));
-    const auto a = app::run_scenario(mj), b = app::run_scenario(ours), c = app::run_scenario(nominal);
+    const auto a = app::run_scenario(mj), b = app::run_scenario(ours),
+               c = app::run_scenario(nominal);
     ASSERT_EQ(a.log.status, simulation::Status::ok) << a.log.message;
     ASSERT_EQ(a.log.rows(), b.log.rows());
     double worst = 0, effect = 0;
     for (std::size_t r = 0; r < a.log.rows(); ++r)
       for (int i = 0; i < 2; ++i) {
-        worst = std::max(worst, std::abs(a.log.at(r, a.log.col_q(i)) - b.log.at(r, b.log.col_q(i))));
-        effect = std::max(effect, std::abs(a.log.at(r, a.log.col_q(i)) - c.log.at(r, c.log.col_q(i))));
+        worst =
+            std::max(worst, std::abs(a.log.at(r, a.log.col_q(i)) - b.log.at(r, b.log.col_q(i))));
+        effect =
+            std::max(effect, std::abs(a.log.at(r, a.log.col_q(i)) - c.log.at(r, c.log.col_q(i))));
       }
-    std::cout << name << " on MuJoCo vs armctl plant: max |dq| = " << worst << " rad; the effect " << effect << " rad\n";
+    std::cout << name << " on MuJoCo vs armctl plant: max |dq| = " << worst << " rad; the effect "
+              << effect << " rad\n";
     EXPECT_LT(worst, 1e-8) << name;
     EXPECT_GT(effect, 1e-4) << name;
   }
@@ -118,7 +123,9 @@ BadRun run_with(const std::string& name, const std::string& plant_yaml, const st
   doc["plant"] = YAML::Load(plant_yaml);
   std::ofstream(dir / "s.yaml") << doc;
   const fs::path out = dir / "out";
-  return {test::run_armctl("run " + (dir / "s.yaml").string() + " --out " + out.string() + " " + extra), out};
+  return {
+      test::run_armctl("run " + (dir / "s.yaml").string() + " --out " + out.string() + " " + extra),
+      out};
 }
 
 std::string renamed_model() {
@@ -134,11 +141,10 @@ TEST(MujocoPlant, BadInputExitsTwoNamingFileAndKeyWithNothingWritten) {
     std::string name, plant, mjcf, extra, expect;
   };
   const std::vector<Case> cases{
-      {"names", "{engine: mujoco, model: arm.xml}", renamed_model(), "",
-       "s.yaml: plant.model: "},
+      {"names", "{engine: mujoco, model: arm.xml}", renamed_model(), "", "s.yaml: plant.model: "},
       {"missing", "{engine: mujoco, model: nowhere.xml}", "", "", "s.yaml: plant.model: "},
-      {"broken", "{engine: mujoco, model: arm.xml}", "<mujoco><worldbody><body></worldbody></mujoco>", "",
-       "s.yaml: plant.model: "},
+      {"broken", "{engine: mujoco, model: arm.xml}",
+       "<mujoco><worldbody><body></worldbody></mujoco>", "", "s.yaml: plant.model: "},
       {"continuous", "{engine: mujoco, model: arm.xml}", test::slurp(kModel),
        "--set simulation.mode=continuous", "s.yaml: simulation.mode: "},
       {"timestep", "{engine: mujoco, model: arm.xml, timestep: 0.0003}", test::slurp(kModel), "",
@@ -147,7 +153,8 @@ TEST(MujocoPlant, BadInputExitsTwoNamingFileAndKeyWithNothingWritten) {
   for (const auto& c : cases) {
     const auto r = run_with(c.name, c.plant, c.mjcf, c.extra);
     EXPECT_EQ(r.result.code, 2) << c.name << ": " << r.result.output;
-    EXPECT_NE(r.result.output.find(c.expect), std::string::npos) << c.name << ": " << r.result.output;
+    EXPECT_NE(r.result.output.find(c.expect), std::string::npos)
+        << c.name << ": " << r.result.output;
     EXPECT_FALSE(fs::exists(r.out)) << c.name;
   }
   const auto names = run_with("names2", "{engine: mujoco, model: arm.xml}", renamed_model());
@@ -156,18 +163,20 @@ TEST(MujocoPlant, BadInputExitsTwoNamingFileAndKeyWithNothingWritten) {
 }
 
 // Catches: a MuJoCo failure (it resets the state and carries on) passed off as a good run. An arm
-// of 1e-9 kg links with 1e-10 kg m^2 driven by 150 N m has |qacc| > 1e10, MuJoCo's bad-qacc threshold:
-// the run must stop as diverged (exit 3) with MuJoCo's own words.
+// of 1e-9 kg links with 1e-10 kg m^2 driven by 150 N m has |qacc| > 1e10, MuJoCo's bad-qacc
+// threshold: the run must stop as diverged (exit 3) with MuJoCo's own words.
 TEST(MujocoPlant, MujocoWarningEndsTheRunAsDiverged) {
   std::string x = test::slurp(kModel);
-  for (const char* from : {"mass=\"10\"", "mass=\"5\""}) x.replace(x.find(from), std::strlen(from), "mass=\"1e-9\"");
+  for (const char* from : {"mass=\"10\"", "mass=\"5\""})
+    x.replace(x.find(from), std::strlen(from), "mass=\"1e-9\"");
   for (const char* from : {"0.008333333333333333 0.8333333333333334 0.8333333333333334",
                            "0.004166666666666667 0.4166666666666667 0.4166666666666667"})
     x.replace(x.find(from), std::strlen(from), "1e-10 1e-10 1e-10");
   const fs::path dir = test::scratch_dir("plant-diverge");
   fs::create_directories(dir);
   std::ofstream(dir / "light.xml") << x;
-  const simulation::MujocoPlant mj((dir / "light.xml").string(), {"joint1", "joint2"}, 1e-4, 10, {}, "test");
+  const simulation::MujocoPlant mj((dir / "light.xml").string(), {"joint1", "joint2"}, 1e-4, 10, {},
+                                   "test");
   auto d = mj.make_data();
   mj.reset(0, Vec::Zero(2), Vec::Zero(2), *d);
   const std::string why = mj.step(0, 1e-3, Vec::Constant(2, 150.0), *d);

@@ -107,7 +107,8 @@ TEST(MujocoPanda, OpenLoopAgreesWithArmctlAndSeesAOnePercentMassChange) {
   EXPECT_GT(heavy.q, 1e3 * 1e-6);  // the comparison can fail: far outside the tolerance
 }
 
-// max |q_mj - q_ours| and max |qdot_mj - qdot_ours| over two runs' logs (rows at the same instants).
+// max |q_mj - q_ours| and max |qdot_mj - qdot_ours| over two runs' logs (rows at the same
+// instants).
 std::pair<double, double> log_difference(const app::RunResult& a, const app::RunResult& b) {
   EXPECT_EQ(a.log.rows(), b.log.rows());
   double dq = 0, dv = 0;
@@ -125,10 +126,10 @@ std::pair<double, double> log_difference(const app::RunResult& a, const app::Run
 // loop then amplifies it (the 20 s runs differ by ~1e-3 rad: docs/simulation.md). Without it the
 // loop is smooth and stable, so the ~1e-6 relative dynamics difference gives q differences of about
 // 1e-6 times the tracking error's sensitivity to the plant; 1e-6 rad and 1e-4 rad/s (measured:
-// 4.9e-8 rad, 1.1e-5 rad/s) sit below the 1 % mass change's effect (1.3e-3 rad, asserted). Also catches the
-// controller reading the wrong MuJoCo state (a joint permutation, qvel for qpos), the torque
-// applied a period late, and the log's qdot columns not being MuJoCo's qvel (zeros, the desired
-// velocity, or a finite difference of q would differ by far more than 1e-4 rad/s).
+// 4.9e-8 rad, 1.1e-5 rad/s) sit below the 1 % mass change's effect (1.3e-3 rad, asserted). Also
+// catches the controller reading the wrong MuJoCo state (a joint permutation, qvel for qpos), the
+// torque applied a period late, and the log's qdot columns not being MuJoCo's qvel (zeros, the
+// desired velocity, or a finite difference of q would differ by far more than 1e-4 rad/s).
 TEST(MujocoPanda, ClosedLoopAgreesWithArmctlAndSeesAOnePercentMassChange) {
   const std::vector<std::string> sets{"sensor.counts_per_rev=0", "simulation.duration=2"};
   auto with = [&](std::vector<std::string> more) {
@@ -172,7 +173,8 @@ TEST(MujocoPanda, ImportedModelHasNoContactsNoFrictionAndTheRunStaysInsideTheLim
     EXPECT_EQ(m->dof_frictionloss[i], 0.0);
     EXPECT_EQ(m->dof_armature[i], 0.0);
   }
-  const auto r = app::run_scenario(io::load_scenario(fixture::scenario_path("panda-paper-tuned-mujoco.yaml")));
+  const auto r =
+      app::run_scenario(io::load_scenario(fixture::scenario_path("panda-paper-tuned-mujoco.yaml")));
   ASSERT_EQ(r.log.status, simulation::Status::ok) << r.log.message;
   double margin = INFINITY;
   for (std::size_t row = 0; row < r.log.rows(); ++row)
@@ -211,7 +213,8 @@ TEST(MujocoPanda, FrictionAgreesWithArmctl) {
   const simulation::MujocoPlant off(kUrdf, sc.robot->joint_names(), 1e-4, 10, other, "test");
   const simulation::ArmctlPlant ours(sc.robot, 10, fx);
   const double wrong = open_loop(off, ours).q;
-  std::cout << "  friction's own effect " << effect << " rad; joint 4 viscous 10 % off: " << wrong << " rad\n";
+  std::cout << "  friction's own effect " << effect << " rad; joint 4 viscous 10 % off: " << wrong
+            << " rad\n";
   EXPECT_GT(effect, 1e-3);
   EXPECT_GT(wrong, 1e-5);
 }
@@ -230,10 +233,12 @@ model::Payload tool() {
 std::string panda_with_tool() {
   std::string x = test::slurp(kUrdf);
   const std::string link =
-      "  <link name=\"tool\">\n    <inertial>\n      <origin xyz=\"0.03 -0.02 0.12\" rpy=\"0 0 0\"/>\n"
+      "  <link name=\"tool\">\n    <inertial>\n      <origin xyz=\"0.03 -0.02 0.12\" rpy=\"0 0 "
+      "0\"/>\n"
       "      <mass value=\"1.5\"/>\n      <inertia ixx=\"0.004\" ixy=\"0\" ixz=\"0\" iyy=\"0.003\" "
       "iyz=\"0\" izz=\"0.002\"/>\n    </inertial>\n  </link>\n  <joint name=\"tool_joint\" "
-      "type=\"fixed\">\n    <parent link=\"panda_link7\"/>\n    <child link=\"tool\"/>\n  </joint>\n";
+      "type=\"fixed\">\n    <parent link=\"panda_link7\"/>\n    <child link=\"tool\"/>\n  "
+      "</joint>\n";
   x.insert(x.rfind("</robot>"), link);
   const fs::path dir = test::scratch_dir("panda-tool");
   fs::create_directories(dir);

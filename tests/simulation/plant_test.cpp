@@ -102,7 +102,8 @@ TEST(ArmctlPlant, ZeroMassPayloadChangesNothing) {
 // 0.02 + 1 (1 - lc)^2. Tolerance 1e-9 rad: the two parameter sets differ by round-off (1e-16) and
 // the loop's 2 s sensitivity to its parameters stays far below 1e7.
 TEST(ArmctlPlant, PayloadAtZeroEqualsTheHandMergedArm) {
-  const auto sc = sampled({"plant.payload={mass: 1, com: [1, 0, 0], inertia: [0, 0.02, 0], link: 1, t_attach: 0}"});
+  const auto sc = sampled(
+      {"plant.payload={mass: 1, com: [1, 0, 0], inertia: [0, 0.02, 0], link: 1, t_attach: 0}"});
   model::TwoLinkParams p;
   p.m2 = 6.0;
   p.lc2 = 3.5 / 6.0;

@@ -7,8 +7,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "armctl/error.hpp"
 #include "armctl/app/run.hpp"
+#include "armctl/error.hpp"
 #include "scenario_fixture.hpp"
 
 using namespace armctl;
@@ -30,10 +30,14 @@ double max_abs_q_difference(const simulation::Log& a, const simulation::Log& b) 
 // A well-damped, never-saturating variant of the paper's loop (checked: peak |tau_cmd| 107 / 22
 // N m): solver and sampling comparisons on the printed gains measure chatter, not convergence.
 std::vector<std::string> benign(double duration) {
-  return {"controller.sigma=5", "controller.Kp=[100,30]", "controller.Kv=[60,20]",
-          "controller.A=[50,50]", "controller.B=[50,50]",
+  return {"controller.sigma=5",
+          "controller.Kp=[100,30]",
+          "controller.Kv=[60,20]",
+          "controller.A=[50,50]",
+          "controller.B=[50,50]",
           "controller.theta_hat0=[1.6666666666666667,2.5,5.833333333333333,10,2.5]",
-          "initial.q_deg=[-89,-91]", fmt::format("simulation.duration={}", duration)};
+          "initial.q_deg=[-89,-91]",
+          fmt::format("simulation.duration={}", duration)};
 }
 
 }  // namespace
@@ -74,9 +78,10 @@ TEST(Simulator, SampledConvergesToContinuousAsRateGrows) {
 
 // Samples sit at integer ticks: t_k = k / rate exactly, not an accumulated sum.
 TEST(Simulator, SampledTimeIsCountedInTicks) {
-  const auto sc = fixture::build_with(fixture::paper_doc("paper-zero-error.yaml"),
-                                      {"simulation.mode=sampled", "simulation.rate_hz=3000",
-                                       "simulation.duration=7", "simulation.log_dt=0.00033333333333333332"});
+  const auto sc =
+      fixture::build_with(fixture::paper_doc("paper-zero-error.yaml"),
+                          {"simulation.mode=sampled", "simulation.rate_hz=3000",
+                           "simulation.duration=7", "simulation.log_dt=0.00033333333333333332"});
   const auto run = app::run_scenario(sc);
   ASSERT_EQ(run.log.rows(), 21001u);
   for (std::size_t r = 0; r < run.log.rows(); ++r)
@@ -112,7 +117,8 @@ TEST(Simulator, AppliedTorqueNeverAboveLimit) {
         fmt::format("controller.Kv=[{},{}]", logu(1, 100), logu(1, 100)),
         fmt::format("controller.sigma={}", logu(1, 200)),
         fmt::format("initial.q_deg=[{},{}]", angle(rng), angle(rng)),
-        "simulation.duration=1.5", k % 2 ? "simulation.mode=sampled" : "simulation.mode=continuous",
+        "simulation.duration=1.5",
+        k % 2 ? "simulation.mode=sampled" : "simulation.mode=continuous",
         "simulation.max_qdot=1000"};
     const auto sc = fixture::build_with(doc, sets);
     const auto run = app::run_scenario(sc);
@@ -133,8 +139,8 @@ TEST(Simulator, AppliedTorqueNeverAboveLimit) {
 // Divergence stops the run, keeps the log up to then and says why, in both modes.
 TEST(Simulator, DivergenceIsDetectedAndReported) {
   for (const char* mode : {"continuous", "sampled"}) {
-    const auto sc = fixture::build_with(fixture::paper_doc(),
-                                        {"simulation.max_qdot=0.5", std::string("simulation.mode=") + mode});
+    const auto sc = fixture::build_with(
+        fixture::paper_doc(), {"simulation.max_qdot=0.5", std::string("simulation.mode=") + mode});
     const auto run = app::run_scenario(sc);
     EXPECT_EQ(run.log.status, simulation::Status::diverged) << mode;
     EXPECT_NE(run.log.message.find("max_qdot"), std::string::npos) << run.log.message;
@@ -149,9 +155,9 @@ TEST(Simulator, DivergenceIsDetectedAndReported) {
 // huge torque limit): NaN/Inf never reaches the log as data.
 TEST(Simulator, BlowUpIsNotLoggedAsData) {
   const auto sc = fixture::build_with(
-      fixture::paper_doc(), {"limits.tau_max=[1e12,1e12]", "controller.Kp=[1e11,1e11]",
-                             "controller.sigma=1e4", "simulation.mode=sampled", "simulation.rate_hz=100",
-                             "simulation.max_qdot=1e300"});
+      fixture::paper_doc(),
+      {"limits.tau_max=[1e12,1e12]", "controller.Kp=[1e11,1e11]", "controller.sigma=1e4",
+       "simulation.mode=sampled", "simulation.rate_hz=100", "simulation.max_qdot=1e300"});
   const auto run = app::run_scenario(sc);
   EXPECT_EQ(run.log.status, simulation::Status::diverged);
   for (std::size_t r = 0; r < run.log.rows(); ++r)
@@ -224,17 +230,17 @@ TEST(Simulator, VelocityColumnsAgreeWithFiniteDifferenceOfPositions) {
 
 // Peak torques and the saturated fraction are measured in the loop, so logging every 10 ms or
 // every 1 ms gives the same figures. Catches computing them from logged rows: on the paper's gains
-// from q(0) = qd(0) (3 s), the rows at 10 ms give a peak commanded torque of 118.3 / 42.7 N m against
-// 121.3 / 45.5 N m at 1 ms (2.5 % / 6 %: the relay-like spikes last under 10 ms); in the loop both
-// give 121.7 / 46.2 N m. 1 %: the agreement required of the in-loop figures (dopri5's steps do not
-// depend on log_dt, the sampled loop runs the same samples, so they agree far closer).
+// from q(0) = qd(0) (3 s), the rows at 10 ms give a peak commanded torque of 118.3 / 42.7 N m
+// against 121.3 / 45.5 N m at 1 ms (2.5 % / 6 %: the relay-like spikes last under 10 ms); in the
+// loop both give 121.7 / 46.2 N m. 1 %: the agreement required of the in-loop figures (dopri5's
+// steps do not depend on log_dt, the sampled loop runs the same samples, so they agree far closer).
 TEST(Simulator, PeaksAndSaturationDoNotDependOnLogDt) {
   const auto doc = fixture::paper_doc("paper-zero-error.yaml");
   for (const std::string mode : {"continuous", "sampled"}) {
     auto run_at = [&](const std::string& log_dt) {
-      return app::run_scenario(fixture::build_with(
-          doc, {"simulation.duration=3", "simulation.mode=" + mode, "simulation.rate_hz=10000",
-                "simulation.log_dt=" + log_dt}));
+      return app::run_scenario(
+          fixture::build_with(doc, {"simulation.duration=3", "simulation.mode=" + mode,
+                                    "simulation.rate_hz=10000", "simulation.log_dt=" + log_dt}));
     };
     const auto ra = run_at("0.01"), rb = run_at("0.001");
     ASSERT_EQ(ra.log.status, simulation::Status::ok) << ra.log.message;
@@ -242,7 +248,8 @@ TEST(Simulator, PeaksAndSaturationDoNotDependOnLogDt) {
     ASSERT_GT(rb.log.rows(), 5 * ra.log.rows()) << mode << ": the two runs must log differently";
     for (std::size_t i = 0; i < ra.metrics.joints.size(); ++i) {
       const auto &ja = ra.metrics.joints[i], &jb = rb.metrics.joints[i];
-      EXPECT_NEAR(ja.peak_tau_cmd, jb.peak_tau_cmd, 0.01 * jb.peak_tau_cmd) << mode << " joint " << i + 1;
+      EXPECT_NEAR(ja.peak_tau_cmd, jb.peak_tau_cmd, 0.01 * jb.peak_tau_cmd)
+          << mode << " joint " << i + 1;
       EXPECT_NEAR(ja.peak_tau, jb.peak_tau, 0.01 * jb.peak_tau) << mode << " joint " << i + 1;
       EXPECT_NEAR(ja.saturated_fraction, jb.saturated_fraction, 0.01) << mode << " joint " << i + 1;
     }

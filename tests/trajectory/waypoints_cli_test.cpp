@@ -22,7 +22,8 @@ void expect_refused(const std::string& overrides, const std::string& key, const 
   const auto r = run_armctl("run " + kScenario + " " + overrides + " --out " + out.string());
   EXPECT_EQ(r.code, 2) << overrides << "\n" << r.output;
   EXPECT_NE(r.output.find("panda-waypoints.yaml: trajectory." + key), std::string::npos)
-      << overrides << "\n" << r.output;
+      << overrides << "\n"
+      << r.output;
   EXPECT_NE(r.output.find(what), std::string::npos) << overrides << "\n" << r.output;
   EXPECT_FALSE(fs::exists(out / "log.csv")) << overrides;
 }
@@ -50,13 +51,16 @@ TEST(WaypointsCli, AWaypointOfTheWrongLength) {
                  "waypoints[1]", "expected 7 entries, got 2 (one per joint)");
 }
 
-TEST(WaypointsCli, AWaypointOutsideTheJointLimits) {  // Panda joint 4 is limited to [-3.07, -0.07] rad
-  expect_refused("--set 'trajectory.waypoints=[" + kRow + ",[0,-0.8,0,0.5,0,1.6,0.8]]' --set 'trajectory.times=[0,2]'",
+TEST(WaypointsCli,
+     AWaypointOutsideTheJointLimits) {  // Panda joint 4 is limited to [-3.07, -0.07] rad
+  expect_refused("--set 'trajectory.waypoints=[" + kRow +
+                     ",[0,-0.8,0,0.5,0,1.6,0.8]]' --set 'trajectory.times=[0,2]'",
                  "waypoints[1]", "joint 4: 0.5 rad");
 }
 
 TEST(WaypointsCli, ANonFiniteNumber) {
-  expect_refused("--set 'trajectory.waypoints=[" + kRow + ",[0,-0.8,.nan,-2.4,0,1.6,0.8]]' --set 'trajectory.times=[0,2]'",
+  expect_refused("--set 'trajectory.waypoints=[" + kRow +
+                     ",[0,-0.8,.nan,-2.4,0,1.6,0.8]]' --set 'trajectory.times=[0,2]'",
                  "waypoints[1][2]", "finite");
 }
 
@@ -67,8 +71,8 @@ TEST(WaypointsCli, TooManyWaypoints) {
 
 TEST(WaypointsCli, ANegativeStartAndASingleWaypoint) {
   expect_refused("--set 'trajectory.times=[-1,3,5,7,11,13]'", "times[0]", "non-negative");
-  expect_refused("--set 'trajectory.waypoints=[" + kRow + "]' --set 'trajectory.times=[0]'", "waypoints",
-                 "at least 2");
+  expect_refused("--set 'trajectory.waypoints=[" + kRow + "]' --set 'trajectory.times=[0]'",
+                 "waypoints", "at least 2");
 }
 
 // describe and list read the registry: the type, its two keys and the waypoint limit are shown.
@@ -76,8 +80,10 @@ TEST(WaypointsCli, ANegativeStartAndASingleWaypoint) {
 TEST(WaypointsCli, DescribeAndListShowTheType) {
   const auto d = run_armctl("describe waypoints");
   EXPECT_EQ(d.code, 0) << d.output;
-  EXPECT_NE(d.output.find("waypoints (or waypoints_deg) [up to 1000 lists, one entry per joint each]"),
-            std::string::npos) << d.output;
+  EXPECT_NE(
+      d.output.find("waypoints (or waypoints_deg) [up to 1000 lists, one entry per joint each]"),
+      std::string::npos)
+      << d.output;
   EXPECT_NE(d.output.find("times [list] s"), std::string::npos) << d.output;
   const auto l = run_armctl("list");
   EXPECT_NE(l.output.find("waypoints"), std::string::npos) << l.output;

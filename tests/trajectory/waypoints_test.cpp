@@ -6,8 +6,8 @@
 #include <random>
 #include <utility>
 
-#include <Eigen/LU>
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 
 #include "armctl/analysis/trajectory_bounds.hpp"
 #include "armctl/error.hpp"
@@ -25,12 +25,8 @@ namespace {
 // slopes (joint 2, where the velocity cap acts).
 Waypoints example() {
   Eigen::MatrixXd p(6, 3);
-  p << 0.0, 1.0, -0.5,
-       0.4, 1.2, -0.5,
-       1.0, 0.3, 0.2,
-       1.1, -0.2, 0.9,
-       0.2, -0.25, 0.95,
-       0.0, 0.5, 0.1;
+  p << 0.0, 1.0, -0.5, 0.4, 1.2, -0.5, 1.0, 0.3, 0.2, 1.1, -0.2, 0.9, 0.2, -0.25, 0.95, 0.0, 0.5,
+      0.1;
   Eigen::VectorXd t(6);
   t << 0.5, 2.0, 3.5, 6.0, 7.5, 10.0;
   return Waypoints(p, t);
@@ -58,7 +54,8 @@ double sup_abs(const Waypoints& w, int m) {
 // and a hold that does not rest on the end waypoints.
 TEST(Waypoints, PassesThroughEveryWaypointAtItsTimeAndRestsOutside) {
   Eigen::MatrixXd p(6, 3);
-  p << 0.0, 1.0, -0.5, 0.4, 1.2, -0.5, 1.0, 0.3, 0.2, 1.1, -0.2, 0.9, 0.2, -0.25, 0.95, 0.0, 0.5, 0.1;
+  p << 0.0, 1.0, -0.5, 0.4, 1.2, -0.5, 1.0, 0.3, 0.2, 1.1, -0.2, 0.9, 0.2, -0.25, 0.95, 0.0, 0.5,
+      0.1;
   const Waypoints w = example();
   for (int k = 0; k < 6; ++k)  // tau = 0 gives c0 = the waypoint exactly; the last rests on it
     EXPECT_LT((w.at(times()(k)).q - p.row(k).transpose()).norm(), 1e-14) << "waypoint " << k;
@@ -107,7 +104,8 @@ TEST(Waypoints, DerivativesUpToJerkAreContinuousAtEveryWaypoint) {
 // relative to the derivative's scale.
 TEST(Waypoints, EqualsAnIndependentSolveOfEachSegment) {
   Eigen::MatrixXd p(6, 3);
-  p << 0.0, 1.0, -0.5, 0.4, 1.2, -0.5, 1.0, 0.3, 0.2, 1.1, -0.2, 0.9, 0.2, -0.25, 0.95, 0.0, 0.5, 0.1;
+  p << 0.0, 1.0, -0.5, 0.4, 1.2, -0.5, 1.0, 0.3, 0.2, 1.1, -0.2, 0.9, 0.2, -0.25, 0.95, 0.0, 0.5,
+      0.1;
   const Waypoints w = example();
   const Eigen::MatrixXd& v = w.waypoint_velocities();
   // d^m/du^m u^k at u, m = 0..3.
@@ -156,7 +154,8 @@ TEST(Waypoints, DerivativesMatchFiniteDifferences) {
     const Desired a = w.at(t - h), b = w.at(t + h), c = w.at(t);
     EXPECT_LT(((b.q - a.q) / (2 * h) - c.qdot).cwiseAbs().maxCoeff(), 1e-6) << "t = " << t;
     EXPECT_LT(((b.qdot - a.qdot) / (2 * h) - c.qddot).cwiseAbs().maxCoeff(), 1e-6) << "t = " << t;
-    EXPECT_LT(((b.qddot - a.qddot) / (2 * h) - c.qdddot).cwiseAbs().maxCoeff(), 2e-3) << "t = " << t;
+    EXPECT_LT(((b.qddot - a.qddot) / (2 * h) - c.qdddot).cwiseAbs().maxCoeff(), 2e-3)
+        << "t = " << t;
   }
 }
 
@@ -202,17 +201,14 @@ TEST(Waypoints, NeverOvershootsTheRangeOfItsWaypoints) {
 // sign error, or a velocity at a turning point (which would overshoot the extreme waypoint).
 TEST(Waypoints, InteriorVelocityRule) {
   Eigen::MatrixXd p(4, 3);
-  p << 0.0, 0.0, 0.0,
-       1.0, 1.0, 1.0,
-       2.0, 0.5, 1.0,
-       3.0, 2.0, 3.0;
+  p << 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 2.0, 0.5, 1.0, 3.0, 2.0, 3.0;
   const Waypoints w(p, Eigen::Vector4d(0, 1, 2, 4));
   const auto& v = w.waypoint_velocities();
-  EXPECT_NEAR(v(1, 0), 1.0, 1e-15);              // slopes 1 and 1
-  EXPECT_NEAR(v(2, 0), 2 * 1.0 * 0.5 / 1.5, 1e-15);  // slopes 1 and 0.5: harmonic mean 2/3
-  EXPECT_EQ(v(1, 1), 0.0);                       // turns (slopes 1, -0.5)
-  EXPECT_EQ(v(2, 1), 0.0);                       // turns (slopes -0.5, 0.75)
-  EXPECT_EQ(v(2, 2), 0.0);                       // pauses (slope 0 before)
+  EXPECT_NEAR(v(1, 0), 1.0, 1e-15);                   // slopes 1 and 1
+  EXPECT_NEAR(v(2, 0), 2 * 1.0 * 0.5 / 1.5, 1e-15);   // slopes 1 and 0.5: harmonic mean 2/3
+  EXPECT_EQ(v(1, 1), 0.0);                            // turns (slopes 1, -0.5)
+  EXPECT_EQ(v(2, 1), 0.0);                            // turns (slopes -0.5, 0.75)
+  EXPECT_EQ(v(2, 2), 0.0);                            // pauses (slope 0 before)
   EXPECT_EQ(v.row(0).norm() + v.row(3).norm(), 0.0);  // at rest at both ends
 }
 

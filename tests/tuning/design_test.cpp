@@ -16,7 +16,8 @@ namespace {
 
 // PD + gravity with one gain for both joints; known only to this test.
 registry::ControllerType shared_pd() {
-  return {"test_shared_pd", "pd_gravity with one Kp for all joints",
+  return {"test_shared_pd",
+          "pd_gravity with one Kp for all joints",
           {registry::number("Kp", registry::Sign::positive, "N m/rad", "position gain"),
            registry::number("Kd", registry::Sign::positive, "N m s/rad", "damping gain")},
           [](const registry::ParameterSet& p, const registry::ControllerContext& c) {
@@ -25,7 +26,8 @@ registry::ControllerType shared_pd() {
             k.Kp = Vec::Constant(n, p.number("Kp"));
             k.Kd = Vec::Constant(n, p.number("Kd"));
             k.b = Vec::Constant(n, 200.0);
-            return std::make_shared<control::PdGravity>(c.model, c.desired, std::move(k), c.tau_max);
+            return std::make_shared<control::PdGravity>(c.model, c.desired, std::move(k),
+                                                        c.tau_max);
           }};
 }
 
@@ -78,7 +80,9 @@ TEST(TuneDesign, ControllerBuiltInCppIsTunedWithoutYaml) {
 
   const auto best = tuning::minimise(
       spec.dim, tuning::baseline_point(spec),
-      [&](const std::vector<double>& u, long) { return ev.evaluate(tuning::design_at(spec, u)).worst.f; },
+      [&](const std::vector<double>& u, long) {
+        return ev.evaluate(tuning::design_at(spec, u)).worst.f;
+      },
       spec.optimizer);
   const auto& b = best.trials[best.best];
   EXPECT_LE(b.f, best.trials[0].f);  // trial 0 is the C++ scenario's own Kp = 100
@@ -88,7 +92,7 @@ TEST(TuneDesign, ControllerBuiltInCppIsTunedWithoutYaml) {
   const tuning::Design d = tuning::design_at(spec, b.u);
   io::Scenario direct = sc;
   direct.controller_parameters.set("Kp", d.values[0].second[0]);
-  direct.controller = registry::build_controller(direct.controller_type, direct.controller_parameters,
-                                                 {sc.robot, sc.trajectory, sc.tau_max});
+  direct.controller = registry::build_controller(
+      direct.controller_type, direct.controller_parameters, {sc.robot, sc.trajectory, sc.tau_max});
   EXPECT_EQ(ev.evaluate_scenario(direct).worst.f, b.f);
 }

@@ -50,9 +50,11 @@ std::vector<std::string> lines_of(const fs::path& file) {
   return lines;
 }
 
-void write_lines(const fs::path& file, const std::vector<std::string>& lines, bool last_newline = true) {
+void write_lines(const fs::path& file, const std::vector<std::string>& lines,
+                 bool last_newline = true) {
   std::ofstream out(file, std::ios::trunc);
-  for (std::size_t i = 0; i < lines.size(); ++i) out << lines[i] << (i + 1 < lines.size() || last_newline ? "\n" : "");
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    out << lines[i] << (i + 1 < lines.size() || last_newline ? "\n" : "");
 }
 
 // The trials as (id, u, f): what must not change when a search is cut and resumed.
@@ -68,9 +70,11 @@ std::vector<std::tuple<long, std::vector<double>, double>> trial_points(const Js
 long on_journaled_points(const std::vector<std::string>& journal, const Json& tune_json) {
   std::set<std::vector<double>> points;
   for (const auto& l : journal)
-    if (const Json j = Json::parse(l); j.contains("u")) points.insert(j["u"].get<std::vector<double>>());
+    if (const Json j = Json::parse(l); j.contains("u"))
+      points.insert(j["u"].get<std::vector<double>>());
   long n = 0;
-  for (const auto& t : tune_json["trials"]) n += points.count(t["u"].get<std::vector<double>>()) ? 1 : 0;
+  for (const auto& t : tune_json["trials"])
+    n += points.count(t["u"].get<std::vector<double>>()) ? 1 : 0;
   return n;
 }
 
@@ -105,7 +109,8 @@ TEST(TuneJournal, ResumedSearchEqualsTheUninterruptedOne) {
     EXPECT_EQ(resumed.replayed, on_journaled_points(journal, resumed.json)) << n;
     if (n == 48) EXPECT_GE(resumed.replayed, n / 2);
     EXPECT_GE(resumed.replayed, 8) << n;
-    EXPECT_EQ(trial_lines(cut / tuning::kJournalFile), journaled + resumed.evaluations - resumed.replayed);
+    EXPECT_EQ(trial_lines(cut / tuning::kJournalFile),
+              journaled + resumed.evaluations - resumed.replayed);
     EXPECT_EQ(resumed.json["journal"]["replayed"], resumed.replayed);
   }
 }
@@ -177,12 +182,16 @@ TEST(TuneJournal, ACutLastLineIsIgnoredAndTheSearchResumes) {
   // The line cut is a trial whose point is journaled once (lines may come in any order).
   auto lines = lines_of(dir / tuning::kJournalFile);
   std::multiset<std::vector<double>> points;
-  for (std::size_t i = 1; i < lines.size(); ++i) points.insert(Json::parse(lines[i])["u"].get<std::vector<double>>());
+  for (std::size_t i = 1; i < lines.size(); ++i)
+    points.insert(Json::parse(lines[i])["u"].get<std::vector<double>>());
   std::size_t k = 1;
-  while (k < lines.size() && points.count(Json::parse(lines[k])["u"].get<std::vector<double>>()) > 1) ++k;
+  while (k < lines.size() &&
+         points.count(Json::parse(lines[k])["u"].get<std::vector<double>>()) > 1)
+    ++k;
   ASSERT_LT(k, lines.size());
   const long cut_id = Json::parse(lines[k])["id"].get<long>();
-  std::rotate(lines.begin() + static_cast<long>(k), lines.begin() + static_cast<long>(k) + 1, lines.end());
+  std::rotate(lines.begin() + static_cast<long>(k), lines.begin() + static_cast<long>(k) + 1,
+              lines.end());
   lines.back() = lines.back().substr(0, lines.back().size() / 2);
   write_lines(dir / tuning::kJournalFile, lines, false);
   lines.pop_back();  // what is left to replay: the whole lines
@@ -223,7 +232,8 @@ TEST(TuneJournal, ACorruptLineIsAnErrorNamingFileAndLine) {
       tune(Problem(8), dir, true);
       ADD_FAILURE() << "accepted " << c.text;
     } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(tuning::kJournalFile + std::string(": ") + c.expect), std::string::npos)
+      EXPECT_NE(std::string(e.what()).find(tuning::kJournalFile + std::string(": ") + c.expect),
+                std::string::npos)
           << e.what();
     }
   }

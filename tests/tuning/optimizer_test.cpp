@@ -31,7 +31,8 @@ TEST(Optimizer, FindsTheMinimumOfAQuadratic) {
     o.max_evals = 400;
     o.local = alg;
     o.threads = 2;
-    const auto r = minimise(3, {}, [](const std::vector<double>& u, long) { return quadratic(u); }, o);
+    const auto r = minimise(
+        3, {}, [](const std::vector<double>& u, long) { return quadratic(u); }, o);
     const auto& best = r.trials[r.best];
     // 1e-6 in f is a distance of 1e-3 in the unit box: far tighter than the global stage alone
     // (24 Latin-hypercube points) reaches, so the local NLopt stage must have worked.
@@ -47,7 +48,8 @@ TEST(Optimizer, GlobalStageFindsTheNarrowBasin) {
   o.starts = 2;
   o.local_evals = 20;
   // Start in the wrong basin: a purely local search from u0 would stop at f = 0.1.
-  const auto r = minimise(1, {0.2}, [](const std::vector<double>& u, long) { return two_basins(u); }, o);
+  const auto r = minimise(
+      1, {0.2}, [](const std::vector<double>& u, long) { return two_basins(u); }, o);
   EXPECT_EQ(r.trials.front().stage, "baseline");
   EXPECT_NEAR(r.trials[r.best].u[0], 0.83, 1e-3);
   EXPECT_LT(r.trials[r.best].f, 1e-4);
@@ -59,9 +61,12 @@ TEST(Optimizer, TrialsDoNotDependOnTheThreadCount) {
     o.max_evals = 150;
     o.seed = 7;
     o.threads = threads;
-    return minimise(3, {0.5, 0.5, 0.5},
-                    [](const std::vector<double>& u, long) { return quadratic(u) + 0.01 * std::sin(40 * u[0]); },
-                    o);
+    return minimise(
+        3, {0.5, 0.5, 0.5},
+        [](const std::vector<double>& u, long) {
+          return quadratic(u) + 0.01 * std::sin(40 * u[0]);
+        },
+        o);
   };
   const auto a = run(1), b = run(2);
   ASSERT_EQ(a.trials.size(), b.trials.size());
@@ -78,7 +83,8 @@ TEST(Optimizer, DifferentSeedsSampleDifferently) {
     OptimizerOptions o;
     o.max_evals = 16;
     o.seed = seed;
-    return minimise(2, {}, [](const std::vector<double>& u, long) { return u[0] + u[1]; }, o);
+    return minimise(
+        2, {}, [](const std::vector<double>& u, long) { return u[0] + u[1]; }, o);
   };
   EXPECT_NE(run(1).trials[3].u, run(2).trials[3].u);
 }
@@ -90,10 +96,13 @@ TEST(Optimizer, StopFlagEndsTheSearch) {
   o.max_evals = 100000;
   o.stop = &stop;
   o.threads = 2;
-  const auto r = minimise(2, {}, [&](const std::vector<double>& u, long) {
-    if (++calls == 50) stop = true;
-    return quadratic({u[0], u[1], 0.55});
-  }, o);
+  const auto r = minimise(
+      2, {},
+      [&](const std::vector<double>& u, long) {
+        if (++calls == 50) stop = true;
+        return quadratic({u[0], u[1], 0.55});
+      },
+      o);
   EXPECT_EQ(r.stop, StopReason::interrupted);
   EXPECT_LT(r.trials.size(), 100u);  // at most the trials already running when the flag was set
 }
@@ -101,6 +110,7 @@ TEST(Optimizer, StopFlagEndsTheSearch) {
 TEST(Optimizer, RejectsNonFiniteObjective) {
   OptimizerOptions o;
   o.max_evals = 10;
-  EXPECT_THROW(minimise(1, {}, [](const std::vector<double>&, long) { return std::nan(""); }, o),
+  EXPECT_THROW(minimise(
+                   1, {}, [](const std::vector<double>&, long) { return std::nan(""); }, o),
                std::logic_error);
 }

@@ -8,14 +8,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "armctl/error.hpp"
 #include "armctl/app/run.hpp"
+#include "armctl/error.hpp"
 #include "armctl/io/scenario.hpp"
-#include "test_support.hpp"
 #include "armctl/tuning/constraints.hpp"
 #include "armctl/tuning/evaluate.hpp"
 #include "armctl/tuning/spec.hpp"
 #include "armctl/tuning/tuner.hpp"
+#include "test_support.hpp"
 
 using namespace armctl;
 
@@ -69,7 +69,8 @@ TEST(TuningSpec, DesignRoundTripsThroughTheScenario) {
 }
 
 TEST(TuningSpec, PiecewiseLinearEnvelope) {
-  auto sc = io::load_scenario(kSmall, {"tuning.envelope.points=[[1, 0.1], [2, 0.01], [2.5, 0.02]]"});
+  auto sc =
+      io::load_scenario(kSmall, {"tuning.envelope.points=[[1, 0.1], [2, 0.01], [2.5, 0.02]]"});
   const auto spec = tuning::read_tuning_spec(sc);
   EXPECT_DOUBLE_EQ(spec.envelope.bound(0.5), INFINITY);
   EXPECT_DOUBLE_EQ(spec.envelope.bound(1.5), 0.055);
@@ -116,7 +117,11 @@ TEST(Robust, VariationsArePerturbedSeededAndScoredOnTheWorst) {
   for (std::size_t k = 1; k < 4; ++k) {
     EXPECT_EQ(ev.plants()[k].params, ev2.plants()[k].params);  // same seed, same arms
     for (const auto& [name, v] : ev.plants()[k].params) {
-      const double nominal = name == "m1" ? 10 : name == "m2" ? 5 : name[0] == 'l' ? 0.5 : name == "I1" ? 10.0 / 12 : 5.0 / 12;
+      const double nominal = name == "m1"     ? 10
+                             : name == "m2"   ? 5
+                             : name[0] == 'l' ? 0.5
+                             : name == "I1"   ? 10.0 / 12
+                                              : 5.0 / 12;
       EXPECT_LE(std::abs(v / nominal - 1), 0.2 + 1e-12) << name;
       EXPECT_NE(v, nominal) << name;
     }
@@ -220,18 +225,20 @@ TEST(Tune, FeasibleVerdictHoldsWhenTheTunedScenarioIsRunAgain) {
   // tune.json lists every trial with parameters, violation, metrics and seed.
   const auto t = nlohmann::json::parse(slurp(dir + "/tune.json"));
   ASSERT_EQ(t["trials"].size(), t["evaluations"].get<std::size_t>());
-  for (const char* key : {"params", "violation", "metrics", "seed", "f"}) EXPECT_TRUE(t["trials"][0].contains(key));
+  for (const char* key : {"params", "violation", "metrics", "seed", "f"})
+    EXPECT_TRUE(t["trials"][0].contains(key));
   EXPECT_TRUE(t["verification"]["reproduced_trial"].get<bool>());
 }
 
 // tuned.yaml is written into --out but read the robot's URDF relative to the scenario's directory:
 // the reference must be rewritten relative to --out. Catches the verification rerun (and any later
-// `armctl run` of tuned.yaml) failing with "cannot open the URDF file" for a scenario naming its URDF
-// relatively (every committed urdf scenario: `file: ../models/...`).
+// `armctl run` of tuned.yaml) failing with "cannot open the URDF file" for a scenario naming its
+// URDF relatively (every committed urdf scenario: `file: ../models/...`).
 TEST(Tune, TunedYamlOfAUrdfScenarioFindsItsModelFromTheOutputDirectory) {
   const std::string dir = tmp_dir("urdf_relative") + "/nested";
-  const auto r = run_cli("tune " + std::string(ARMCTL_SOURCE_DIR) + "/scenarios/urdf-two-link-pd-gravity.yaml --out " +
-                         dir + " --quiet --evals 2 --threads 1 --set simulation.duration=1" +
+  const auto r = run_cli("tune " + std::string(ARMCTL_SOURCE_DIR) +
+                         "/scenarios/urdf-two-link-pd-gravity.yaml --out " + dir +
+                         " --quiet --evals 2 --threads 1 --set simulation.duration=1" +
                          " --set 'tuning.free={Kp: {scale: true, min: 0.5, max: 2}}'" +
                          " --set 'tuning.envelope.points=[[0.5, 1.0]]'" +
                          " --set 'tuning.optimizer={samples: 2, starts: 1, local_evals: 1}'");
@@ -247,10 +254,12 @@ TEST(Tune, SameSeedSameTunedScenarioWithOneAndTwoThreads) {
   for (int threads : {1, 2}) {
     const std::string dir = tmp_dir("threads" + std::to_string(threads));
     // Four free coordinates and a short paper run, so local runs really interleave on 2 threads.
-    const auto r = run_cli("tune " + kPaper + " --out " + dir + " --quiet --evals 40 --seed 5 --threads " +
-                           std::to_string(threads) +
-                           " --set simulation.duration=4 --set simulation.rtol=1e-6 --set 'tuning.envelope.points=[[3, 0.001]]'"
-                           " --set 'tuning.free={Kp: {min: [10, 2], max: [2000, 400]}, Kv: {min: [1, 0.5], max: [500, 100]}}'"
+    const auto r = run_cli("tune " + kPaper + " --out " + dir +
+                           " --quiet --evals 40 --seed 5 --threads " + std::to_string(threads) +
+                           " --set simulation.duration=4 --set simulation.rtol=1e-6 --set "
+                           "'tuning.envelope.points=[[3, 0.001]]'"
+                           " --set 'tuning.free={Kp: {min: [10, 2], max: [2000, 400]}, Kv: {min: "
+                           "[1, 0.5], max: [500, 100]}}'"
                            " --set 'tuning.optimizer={samples: 12, starts: 2, local_evals: 10}'");
     ASSERT_TRUE(r.code == 0 || r.code == 1) << r.output;
     yaml[threads - 1] = slurp(dir + "/tuned.yaml");
@@ -265,13 +274,16 @@ TEST(TuneInput, BadTuningSectionsExitWithCode2) {
   };
   const std::vector<Case> cases = {
       {"tuning.free.Kp={shared: true, min: 5, max: 5}", "tuning.free.Kp.max: empty range"},
-      {"tuning.free.Kp={shared: true, min: 50, max: 5}", "tuning.free.Kp.min: lower end 50 is above"},
+      {"tuning.free.Kp={shared: true, min: 50, max: 5}",
+       "tuning.free.Kp.min: lower end 50 is above"},
       {"tuning.free.Kq={min: 1, max: 2}", "tuning.free.Kq: not a tunable parameter"},
-      {"tuning.free.sigma={min: 0, max: 10, log: true}", "tuning.free.sigma.log: a log-scale range needs min > 0"},
+      {"tuning.free.sigma={min: 0, max: 10, log: true}",
+       "tuning.free.sigma.log: a log-scale range needs min > 0"},
       {"tuning.free.Kp={min: [1, 2, 3], max: 10}", "tuning.free.Kp.min: expected 2 entries"},
       {"tuning.free.Kp={shared: true, min: -5, max: 10}", "tuning.free: at the lower ends"},
       {"tuning.free={}", "tuning.free: no free parameters"},
-      {"tuning.envelope.points=[[2, 0.001], [1, 0.001]]", "tuning.envelope.points[1]: times must increase"},
+      {"tuning.envelope.points=[[2, 0.001], [1, 0.001]]",
+       "tuning.envelope.points[1]: times must increase"},
       {"tuning.envelope.points=[[1, -1]]", "the bound must be positive"},
       {"tuning.objective=fastest", "tuning.objective: unknown value 'fastest'"},
       {"tuning.constraints=[gains_below_tau]", "did you mean 'gains_below_tau_max'"},
@@ -279,15 +291,17 @@ TEST(TuneInput, BadTuningSectionsExitWithCode2) {
       {"tuning.robust.params=[m3]", "tuning.robust.params[0]: unknown arm parameter 'm3'"},
   };
   for (const auto& c : cases) {
-    const auto r = run_cli("tune " + kSmall + " --out " + tmp_dir("bad") + " --quiet --set '" + c.set + "'");
+    const auto r =
+        run_cli("tune " + kSmall + " --out " + tmp_dir("bad") + " --quiet --set '" + c.set + "'");
     EXPECT_EQ(r.code, 2) << c.set << "\n" << r.output;
     EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.set << "\n" << r.output;
     EXPECT_NE(r.output.find("small-tune.yaml"), std::string::npos) << r.output;  // names the file
   }
-  const auto none = run_cli("tune " + std::string(ARMCTL_SOURCE_DIR) + "/scenarios/paper.yaml --out " +
-                            tmp_dir("none") + " --quiet");
+  const auto none = run_cli("tune " + std::string(ARMCTL_SOURCE_DIR) +
+                            "/scenarios/paper.yaml --out " + tmp_dir("none") + " --quiet");
   EXPECT_EQ(none.code, 2);
-  EXPECT_NE(none.output.find("paper.yaml: tuning: missing section"), std::string::npos) << none.output;
+  EXPECT_NE(none.output.find("paper.yaml: tuning: missing section"), std::string::npos)
+      << none.output;
 }
 
 TEST(Tune, CtrlCStopsCleanlyAndWritesTheBestSoFar) {
@@ -295,11 +309,12 @@ TEST(Tune, CtrlCStopsCleanlyAndWritesTheBestSoFar) {
   // A budget it cannot finish (the 60 s cap turns a missing handler into a failure, not a hang);
   // SIGINT once the journal holds a finished trial (header + one line; a fixed sleep raced a slow
   // first trial in the sanitizer build) must end it with the usual outputs.
-  const std::string wait_for_trial = "i=0; while [ $i -lt 1200 ] && [ $(cat " + dir +
-                                     "/trials.jsonl 2>/dev/null | wc -l) -lt 2 ]; do sleep 0.05; i=$((i+1)); done; ";
-  const std::string cmd = "sh -c '" + std::string(ARMCTL_BINARY) + " tune " + kSmall + " --out " + dir +
-                          " --evals 1000000 --budget-s 60 --threads 2 & pid=$!; " + wait_for_trial +
-                          "kill -INT $pid; wait $pid; echo rc=$?'";
+  const std::string wait_for_trial =
+      "i=0; while [ $i -lt 1200 ] && [ $(cat " + dir +
+      "/trials.jsonl 2>/dev/null | wc -l) -lt 2 ]; do sleep 0.05; i=$((i+1)); done; ";
+  const std::string cmd = "sh -c '" + std::string(ARMCTL_BINARY) + " tune " + kSmall + " --out " +
+                          dir + " --evals 1000000 --budget-s 60 --threads 2 & pid=$!; " +
+                          wait_for_trial + "kill -INT $pid; wait $pid; echo rc=$?'";
   FILE* p = popen((cmd + " 2>&1").c_str(), "r");
   std::string out;
   char buf[4096];
@@ -331,7 +346,8 @@ TEST(Constraints, AdmissibilityHookFollowsArmctlCheck) {
   const auto& reg = tuning::constraints();
   // scenarios/admissible-example.yaml passes every row of `armctl check`; the paper's design fails
   // (17) (nonzero initial error), (18) and (19).
-  const auto good = io::load_scenario(std::string(ARMCTL_SOURCE_DIR) + "/scenarios/admissible-example.yaml");
+  const auto good =
+      io::load_scenario(std::string(ARMCTL_SOURCE_DIR) + "/scenarios/admissible-example.yaml");
   const auto paper = io::load_scenario(kPaper);
   for (const char* name : {"admissible", "condition_18", "condition_19"}) {
     EXPECT_EQ(reg.get(name)->build(good), 0.0) << name;

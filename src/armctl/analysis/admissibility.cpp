@@ -5,7 +5,6 @@
 
 #include <fmt/format.h>
 
-
 namespace armctl::analysis {
 namespace {
 
@@ -19,9 +18,12 @@ Json vec_json(const Eigen::Ref<const Eigen::VectorXd>& v) {
 }
 
 Json estimate_json(const Estimate& e) {
-  return {{"kind", e.kind},         {"method", e.method},
-          {"sampling", e.sampling}, {"samples", e.samples},
-          {"grid_per_axis", e.grid_per_axis}, {"directions", e.directions},
+  return {{"kind", e.kind},
+          {"method", e.method},
+          {"sampling", e.sampling},
+          {"samples", e.samples},
+          {"grid_per_axis", e.grid_per_axis},
+          {"directions", e.directions},
           {"refined_starts", e.refined_starts}};
 }
 
@@ -45,9 +47,9 @@ namespace {
 // (16): tau_max_i > sup_q |G_i(q)|, whatever the controller.
 void gravity_conditions(const AdmissibilityInput& in, AdmissibilityReport& r) {
   for (int i = 0; i < in.arm->dof(); ++i)
-    r.conditions.push_back(control::make_condition(
-        "gravity", "(16)", i + 1, in.tau_max(i), ">", r.gravity_sup(i),
-        "torque limit above the largest gravity torque sup|G_i|"));
+    r.conditions.push_back(
+        control::make_condition("gravity", "(16)", i + 1, in.tau_max(i), ">", r.gravity_sup(i),
+                                "torque limit above the largest gravity torque sup|G_i|"));
 }
 
 // What the controller's own conditions may use, including the residual-dynamics constants of (9)
@@ -82,13 +84,15 @@ control::AdmissibilityContext context(const AdmissibilityInput& in, const Admiss
   D["alpha"] = num(ctx.alpha);
   D["delta_alpha"] = num(ctx.delta_alpha);
   D["c1"] = num(ctx.c1);
-  notes["delta"] = "printed delta is garbled; used kG + kM ||qd''||_M + kC2 ||qd'||_M^2 (docs/paper-notes.md)";
+  notes["delta"] =
+      "printed delta is garbled; used kG + kM ||qd''||_M + kC2 ||qd'||_M^2 (docs/paper-notes.md)";
   return ctx;
 }
 
 }  // namespace
 
-AdmissibilityModel admissibility_model(const AdmissibilityInput& in, const AdmissibilityOptions& o) {
+AdmissibilityModel admissibility_model(const AdmissibilityInput& in,
+                                       const AdmissibilityOptions& o) {
   const model::Manipulator& arm = *in.arm;
   AdmissibilityModel m;
   m.constants = model_constants(arm, o.constants);
@@ -97,7 +101,8 @@ AdmissibilityModel admissibility_model(const AdmissibilityInput& in, const Admis
   return m;
 }
 
-AdmissibilityReport check_admissibility(const AdmissibilityInput& in, const AdmissibilityOptions& o) {
+AdmissibilityReport check_admissibility(const AdmissibilityInput& in,
+                                        const AdmissibilityOptions& o) {
   return check_admissibility(in, o, admissibility_model(in, o));
 }
 
@@ -132,9 +137,14 @@ AdmissibilityReport check_admissibility(const AdmissibilityInput& in, const Admi
 
 Json to_json(const AdmissibilityReport& r) {
   const ModelConstants& k = r.constants;
-  Json c = {{"lambda_min_M", num(k.lambda_min_M.value)}, {"lambda_max_M", num(k.lambda_max_M.value)},
-            {"kM", num(k.kM.value)},  {"kC1", num(k.kC1.value)}, {"kC2", num(k.kC2.value)},
-            {"kG", num(k.kG.value)},  {"k1", num(k.k1.value)},   {"k2", num(k.k2.value)}};
+  Json c = {{"lambda_min_M", num(k.lambda_min_M.value)},
+            {"lambda_max_M", num(k.lambda_max_M.value)},
+            {"kM", num(k.kM.value)},
+            {"kC1", num(k.kC1.value)},
+            {"kC2", num(k.kC2.value)},
+            {"kG", num(k.kG.value)},
+            {"k1", num(k.k1.value)},
+            {"k2", num(k.k2.value)}};
   c["gravity_sup"] = vec_json(r.gravity_sup);
   c["estimation"] = {{"lambda_min_M", estimate_json(k.lambda_min_M)},
                      {"lambda_max_M", estimate_json(k.lambda_max_M)},
@@ -149,7 +159,8 @@ Json to_json(const AdmissibilityReport& r) {
             {"qd_ddot_max", num(tb.qd_ddot_max)},
             {"qd_dddot_max", num(tb.qd_dddot_max)},
             {"Yd_row_max", vec_json(tb.Yd_row_max)},
-            {"continuity", tb.continuity == trajectory::Trajectory::kSmooth ? Json("smooth") : Json(tb.continuity)},
+            {"continuity", tb.continuity == trajectory::Trajectory::kSmooth ? Json("smooth")
+                                                                            : Json(tb.continuity)},
             {"t0", tb.t0},
             {"t1", tb.t1},
             {"samples", tb.samples},
@@ -181,51 +192,61 @@ std::string fmt_num(double v) {
 // One line per constant: lower/upper estimate, q samples, directions, refinement starts.
 std::string estimation_lines(const ModelConstants& k) {
   std::string out;
-  const std::pair<const char*, const Estimate*> rows[] = {
-      {"lambda_min_M", &k.lambda_min_M}, {"lambda_max_M", &k.lambda_max_M}, {"kM", &k.kM}, {"kC1", &k.kC1},
-      {"kC2", &k.kC2}, {"kG", &k.kG}, {"k1", &k.k1}};
+  const std::pair<const char*, const Estimate*> rows[] = {{"lambda_min_M", &k.lambda_min_M},
+                                                          {"lambda_max_M", &k.lambda_max_M},
+                                                          {"kM", &k.kM},
+                                                          {"kC1", &k.kC1},
+                                                          {"kC2", &k.kC2},
+                                                          {"kG", &k.kG},
+                                                          {"k1", &k.k1}};
   for (const auto& [name, e] : rows)
-    out += fmt::format("  {:<12} {}: {} {}{}{}, {} NLopt starts\n", name, e->kind, e->samples,
-                       e->sampling == "grid" ? fmt::format("grid points ({}/joint)", e->grid_per_axis)
-                                             : std::string("Sobol points"),
-                       e->directions > 0 ? fmt::format(" x {} directions", e->directions) : "",
-                       e->method.find("joint-limit box") != std::string::npos ? " in the joint-limit box"
-                                                                             : " on the torus",
-                       e->refined_starts);
+    out += fmt::format(
+        "  {:<12} {}: {} {}{}{}, {} NLopt starts\n", name, e->kind, e->samples,
+        e->sampling == "grid" ? fmt::format("grid points ({}/joint)", e->grid_per_axis)
+                              : std::string("Sobol points"),
+        e->directions > 0 ? fmt::format(" x {} directions", e->directions) : "",
+        e->method.find("joint-limit box") != std::string::npos ? " in the joint-limit box"
+                                                               : " on the torus",
+        e->refined_starts);
   return out;
 }
 }  // namespace
 
 std::string format_report(const AdmissibilityReport& r) {
   const ModelConstants& k = r.constants;
-  std::string out = "model constants (suprema: lower estimates; lambda_min_M: upper estimate of the infimum; k2 = lambda_max_M)\n";
-  out += fmt::format("  lambda_min_M {}  lambda_max_M {}  kM {}  kC1 {}  kC2 {}  kG {}  k1 {}  k2 {}\n",
-                     fmt_num(k.lambda_min_M.value), fmt_num(k.lambda_max_M.value), fmt_num(k.kM.value),
-                     fmt_num(k.kC1.value), fmt_num(k.kC2.value), fmt_num(k.kG.value), fmt_num(k.k1.value),
-                     fmt_num(k.k2.value));
+  std::string out =
+      "model constants (suprema: lower estimates; lambda_min_M: upper estimate of the infimum; k2 "
+      "= lambda_max_M)\n";
+  out += fmt::format(
+      "  lambda_min_M {}  lambda_max_M {}  kM {}  kC1 {}  kC2 {}  kG {}  k1 {}  k2 {}\n",
+      fmt_num(k.lambda_min_M.value), fmt_num(k.lambda_max_M.value), fmt_num(k.kM.value),
+      fmt_num(k.kC1.value), fmt_num(k.kC2.value), fmt_num(k.kG.value), fmt_num(k.k1.value),
+      fmt_num(k.k2.value));
   out += estimation_lines(k);
   const TrajectoryBounds& tb = r.trajectory;
-  out += fmt::format("trajectory on [{:g}, {:g}] s: ||qd'||_M {}  ||qd''||_M {}  ||qd'''||_M {}  C^{}\n", tb.t0,
-                     tb.t1, fmt_num(tb.qd_dot_max), fmt_num(tb.qd_ddot_max), fmt_num(tb.qd_dddot_max),
-                     tb.continuity == trajectory::Trajectory::kSmooth ? "inf" : std::to_string(tb.continuity));
+  out += fmt::format(
+      "trajectory on [{:g}, {:g}] s: ||qd'||_M {}  ||qd''||_M {}  ||qd'''||_M {}  C^{}\n", tb.t0,
+      tb.t1, fmt_num(tb.qd_dot_max), fmt_num(tb.qd_ddot_max), fmt_num(tb.qd_dddot_max),
+      tb.continuity == trajectory::Trajectory::kSmooth ? "inf" : std::to_string(tb.continuity));
   if (r.controller_conditions) {
     const auto& D = r.derived;
     auto g = [&](const char* key) {
-      return D.contains(key) && D[key].is_number() ? fmt_num(D[key].get<double>()) : std::string("undefined");
+      return D.contains(key) && D[key].is_number() ? fmt_num(D[key].get<double>())
+                                                   : std::string("undefined");
     };
-    out += fmt::format("derived: delta {}  alpha {}  c1 {}  gamma1 {}  ||theta_hat||_M {}  X {}\n", g("delta"),
-                       g("alpha"), g("c1"), g("gamma1"), g("theta_hat_M"), g("X"));
-    out += fmt::format("  xi1..xi6: {} {} {} {} {} {}  xi_min {}  xi_max {}\n", g("xi1"), g("xi2"), g("xi3"),
-                       g("xi4"), g("xi5"), g("xi6"), g("xi_min"), g("xi_max"));
+    out += fmt::format("derived: delta {}  alpha {}  c1 {}  gamma1 {}  ||theta_hat||_M {}  X {}\n",
+                       g("delta"), g("alpha"), g("c1"), g("gamma1"), g("theta_hat_M"), g("X"));
+    out += fmt::format("  xi1..xi6: {} {} {} {} {} {}  xi_min {}  xi_max {}\n", g("xi1"), g("xi2"),
+                       g("xi3"), g("xi4"), g("xi5"), g("xi6"), g("xi_min"), g("xi_max"));
   }
-  out += fmt::format("\n{:<23} {:<12} {:>5} {:>12} {:>3} {:>12} {:>12}  {:<4}  {}\n", "condition", "eq.", "joint",
-                     "value", "", "required", "margin", "", "meaning");
+  out += fmt::format("\n{:<23} {:<12} {:>5} {:>12} {:>3} {:>12} {:>12}  {:<4}  {}\n", "condition",
+                     "eq.", "joint", "value", "", "required", "margin", "", "meaning");
   for (const auto& c : r.conditions) {
     const bool smooth = c.name == "trajectory_C3" && c.value == trajectory::Trajectory::kSmooth;
-    out += fmt::format("{:<23} {:<12} {:>5} {:>12} {:>3} {:>12} {:>12}  {:<4}  {}\n", c.name, c.equation,
-                       c.joint ? std::to_string(*c.joint) : "-", smooth ? "smooth" : fmt_num(c.value),
-                       c.relation, fmt_num(c.required), smooth ? "inf" : fmt_num(c.margin),
-                       c.pass ? "pass" : "FAIL", c.meaning);
+    out += fmt::format("{:<23} {:<12} {:>5} {:>12} {:>3} {:>12} {:>12}  {:<4}  {}\n", c.name,
+                       c.equation, c.joint ? std::to_string(*c.joint) : "-",
+                       smooth ? "smooth" : fmt_num(c.value), c.relation, fmt_num(c.required),
+                       smooth ? "inf" : fmt_num(c.margin), c.pass ? "pass" : "FAIL", c.meaning);
     if (!c.note.empty()) out += fmt::format("{:<23} note: {}\n", "", c.note);
   }
   for (const auto& n : r.notes) out += "note: " + n + "\n";

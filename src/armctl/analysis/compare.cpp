@@ -15,7 +15,8 @@ std::optional<std::string> first_difference(const Json& a, const Json& b, const 
   if (a.is_object() && b.is_object()) {
     for (auto it = a.begin(); it != a.end(); ++it) {
       const std::string p = path + "." + it.key();
-      if (!b.contains(it.key())) return fmt::format("{}: {} vs (absent)", p, short_dump(it.value()));
+      if (!b.contains(it.key()))
+        return fmt::format("{}: {} vs (absent)", p, short_dump(it.value()));
       if (auto d = first_difference(it.value(), b.at(it.key()), p)) return d;
     }
     for (auto it = b.begin(); it != b.end(); ++it)
@@ -49,7 +50,8 @@ Json comparable_part(const Json& r) {
     out[s] = r.contains(s) ? r.at(s) : Json(nullptr);
   Json sim = Json::object();
   for (const char* k : {"duration", "settle_after", "settle_band"})
-    if (r.contains("simulation") && r.at("simulation").contains(k)) sim[k] = r.at("simulation").at(k);
+    if (r.contains("simulation") && r.at("simulation").contains(k))
+      sim[k] = r.at("simulation").at(k);
   out["simulation"] = sim;
   return out;
 }
@@ -69,7 +71,8 @@ std::string gains_inline(const Json& c) {
     std::string v;
     if (it.value().is_array()) {
       for (const auto& x : it.value())
-        v += (v.empty() ? "" : ", ") + (x.is_number() ? fmt::format("{:.4g}", x.get<double>()) : x.dump());
+        v += (v.empty() ? "" : ", ") +
+             (x.is_number() ? fmt::format("{:.4g}", x.get<double>()) : x.dump());
       v = "[" + v + "]";
     } else if (it.value().is_number()) {
       v = fmt::format("{:.4g}", it.value().get<double>());
@@ -84,8 +87,8 @@ std::string gains_inline(const Json& c) {
 Json compare_json(const std::vector<CompareEntry>& entries, const CompareSettings& s) {
   Json runs = Json::array();
   for (const auto& e : entries) {
-    Json j = {{"name", e.name},          {"file", e.file},     {"controller", e.controller},
-              {"status", e.status},      {"wall_s", e.wall_s}, {"gains", e.gains}};
+    Json j = {{"name", e.name},     {"file", e.file},     {"controller", e.controller},
+              {"status", e.status}, {"wall_s", e.wall_s}, {"gains", e.gains}};
     if (!e.message.empty()) j["message"] = e.message;
     if (e.metrics) {
       const Metrics& m = *e.metrics;
@@ -107,16 +110,20 @@ Json compare_json(const std::vector<CompareEntry>& entries, const CompareSetting
 
 std::string compare_markdown(const std::vector<CompareEntry>& entries, const CompareSettings& s) {
   std::string out = fmt::format(
-      "# armctl compare\n\nBand {:g} rad; \"after\" means t >= {:g} s. Settling time: first t after "
-      "which |e_i| stays inside the band (\"never\" if it leaves it at the end). Saturated: fraction "
+      "# armctl compare\n\nBand {:g} rad; \"after\" means t >= {:g} s. Settling time: first t "
+      "after "
+      "which |e_i| stays inside the band (\"never\" if it leaves it at the end). Saturated: "
+      "fraction "
       "of time with |tau_cmd_i| > tau_max_i (measured in the loop). Parameter error: ||theta - "
       "theta_hat(T)||.{}\n\n",
       s.settle_band, s.settle_after,
       s.allow_different ? " **--allow-different: the scenarios differ in robot, trajectory, "
                           "limits, initial state or settling window.**"
                         : "");
-  out += "| run | controller | status | joint | max abs e after (rad) | settling time (s) | RMS e after "
-         "(rad) | peak tau (N m) | saturated | param error | wall (s) |\n";
+  out +=
+      "| run | controller | status | joint | max abs e after (rad) | settling time (s) | RMS e "
+      "after "
+      "(rad) | peak tau (N m) | saturated | param error | wall (s) |\n";
   out += "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& e : entries) {
     if (!e.metrics) {
@@ -128,12 +135,12 @@ std::string compare_markdown(const std::vector<CompareEntry>& entries, const Com
     for (std::size_t i = 0; i < m.joints.size(); ++i) {
       const auto& j = m.joints[i];
       const bool first = i == 0;
-      out += fmt::format("| {} | {} | {} | {} | {:.3e} | {} | {:.3e} | {:.1f} | {:.3f} | {} | {} |\n",
-                         first ? e.name : "", first ? e.controller : "", first ? e.status : "",
-                         i + 1, j.max_abs_e_after, fmt_opt(j.settling_time, "{:.3f}", "never"),
-                         j.rms_e_after, j.peak_tau, j.saturated_fraction,
-                         first ? fmt_opt(m.param_error, "{:.4g}", "-") : "",
-                         first ? fmt::format("{:.3g}", e.wall_s) : "");
+      out += fmt::format(
+          "| {} | {} | {} | {} | {:.3e} | {} | {:.3e} | {:.1f} | {:.3f} | {} | {} |\n",
+          first ? e.name : "", first ? e.controller : "", first ? e.status : "", i + 1,
+          j.max_abs_e_after, fmt_opt(j.settling_time, "{:.3f}", "never"), j.rms_e_after, j.peak_tau,
+          j.saturated_fraction, first ? fmt_opt(m.param_error, "{:.4g}", "-") : "",
+          first ? fmt::format("{:.3g}", e.wall_s) : "");
     }
   }
   out += "\n## Gains\n\n| run | file | gains |\n|---|---|---|\n";

@@ -32,7 +32,7 @@ struct CompareEntry {
   std::string status;      // "ok" or "diverged"
   std::string message;     // why it diverged
   std::optional<Metrics> metrics;  // none if the run logged nothing
-  double wall_s = 0;       // simulation wall time
+  double wall_s = 0;               // simulation wall time
 };
 
 struct CompareSettings {

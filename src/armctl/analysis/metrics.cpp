@@ -94,12 +94,10 @@ Metrics compute_metrics(const simulation::Log& log, const MetricsOptions& o) {
 }
 
 Json to_json(const JointMetrics& j) {
-  return {{"max_abs_e_after", j.max_abs_e_after},
-          {"settling_time", finite_or_null(j.settling_time)},
-          {"rms_e_after", j.rms_e_after},
-          {"peak_tau", j.peak_tau},
-          {"peak_tau_cmd", j.peak_tau_cmd},
-          {"saturated_fraction", j.saturated_fraction}};
+  return {
+      {"max_abs_e_after", j.max_abs_e_after}, {"settling_time", finite_or_null(j.settling_time)},
+      {"rms_e_after", j.rms_e_after},         {"peak_tau", j.peak_tau},
+      {"peak_tau_cmd", j.peak_tau_cmd},       {"saturated_fraction", j.saturated_fraction}};
 }
 
 JointMetrics joint_metrics_from_json(const Json& j) {

@@ -11,22 +11,23 @@
 namespace armctl::analysis {
 
 struct MetricsOptions {
-  double settle_after = 6.0;   // s: the paper's claim window starts here
-  double settle_band = 1e-3;   // rad: the paper's claimed tracking accuracy
-  Vec tau_max;                 // for the saturation fraction
-  ParamVec theta;              // true parameters, for ||theta - theta_hat|| (may be empty)
+  double settle_after = 6.0;  // s: the paper's claim window starts here
+  double settle_band = 1e-3;  // rad: the paper's claimed tracking accuracy
+  Vec tau_max;                // for the saturation fraction
+  ParamVec theta;             // true parameters, for ||theta - theta_hat|| (may be empty)
 };
 
 // The figures of one joint; the one per-joint record of summary.json, compare.json and tune.json.
 struct JointMetrics {
-  double max_abs_e_after = 0;         // max |e_i(t)| for t >= settle_after
+  double max_abs_e_after = 0;           // max |e_i(t)| for t >= settle_after
   std::optional<double> settling_time;  // settling_time() below with the settle band
-  double rms_e_after = 0;             // RMS of e_i over t >= settle_after
+  double rms_e_after = 0;               // RMS of e_i over t >= settle_after
   // Torque figures: from the loop when the log has them (simulation::LoopTorque: every accepted
   // solver step / every control sample), else from the logged rows.
-  double peak_tau = 0;                // max |tau_i| applied
-  double peak_tau_cmd = 0;            // max |tau_cmd_i| commanded
-  double saturated_fraction = 0;      // fraction of time with |tau_cmd_i| > tau_max_i (rows: of instants)
+  double peak_tau = 0;      // max |tau_i| applied
+  double peak_tau_cmd = 0;  // max |tau_cmd_i| commanded
+  double saturated_fraction =
+      0;  // fraction of time with |tau_cmd_i| > tau_max_i (rows: of instants)
 };
 
 struct Metrics {

@@ -7,13 +7,13 @@
 #include <random>
 #include <vector>
 
+#include <fmt/format.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 #include <boost/random/sobol.hpp>
-#include <fmt/format.h>
 #include <nlopt.hpp>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include "armctl/error.hpp"
 
@@ -80,16 +80,18 @@ Box box_of(const model::Manipulator& arm) {
   const model::Manipulator::PositionLimits L = arm.position_limits();
   const int n = arm.dof();
   if (L.lower.size() != n || L.upper.size() != n)
-    throw std::logic_error(fmt::format("{}: position_limits() gives {} lower and {} upper values for {} joints",
-                                       arm.type(), L.lower.size(), L.upper.size(), n));
+    throw std::logic_error(
+        fmt::format("{}: position_limits() gives {} lower and {} upper values for {} joints",
+                    arm.type(), L.lower.size(), L.upper.size(), n));
   Box B{L.lower, L.upper, std::vector<bool>(static_cast<std::size_t>(n)), true};
   const std::vector<std::string> names = arm.joint_names();
   for (int i = 0; i < n; ++i) {
     if (!std::isfinite(B.lo(i)) || !std::isfinite(B.hi(i)) || !(B.lo(i) < B.hi(i)))
-      throw InputError("", fmt::format("robot joint {} ('{}'): position limits [{}, {}] are not a bounded "
-                                       "range (the model constants are suprema over the joint-limit box)",
-                                       i + 1, i < static_cast<int>(names.size()) ? names[i] : "", B.lo(i),
-                                       B.hi(i)));
+      throw InputError(
+          "",
+          fmt::format("robot joint {} ('{}'): position limits [{}, {}] are not a bounded "
+                      "range (the model constants are suprema over the joint-limit box)",
+                      i + 1, i < static_cast<int>(names.size()) ? names[i] : "", B.lo(i), B.hi(i)));
     B.periodic[i] = B.hi(i) - B.lo(i) >= 2.0 * M_PI * (1.0 - 1e-12);
     B.torus = B.torus && B.periodic[i];
   }
@@ -187,7 +189,8 @@ struct QSamples {
       }
       const long j = rest % per_axis;
       rest /= per_axis;
-      q(i) = !B.periodic[i] && j == per_axis - 1 ? B.hi(i) : B.lo(i) + step(i) * static_cast<double>(j);
+      q(i) = !B.periodic[i] && j == per_axis - 1 ? B.hi(i)
+                                                 : B.lo(i) + step(i) * static_cast<double>(j);
     }
     return q;
   }
@@ -232,7 +235,8 @@ bool better(const Candidate& a, const Candidate& b, double sign) {
 void offer(std::vector<Candidate>& best, Candidate c, int K, double sign) {
   if (static_cast<int>(best.size()) == K && !better(c, best.back(), sign)) return;
   best.push_back(std::move(c));
-  std::sort(best.begin(), best.end(), [sign](const Candidate& a, const Candidate& b) { return better(a, b, sign); });
+  std::sort(best.begin(), best.end(),
+            [sign](const Candidate& a, const Candidate& b) { return better(a, b, sign); });
   if (static_cast<int>(best.size()) > K) best.pop_back();
 }
 
@@ -264,7 +268,8 @@ std::vector<Candidate> sample_search(const Setting& S, const Problem& p, const D
           const double v = f(u);
           if (static_cast<int>(best.size()) == K && sign * v <= sign * best.back().value) continue;
           Candidate cand{v, k, c, std::vector<double>(q.data(), q.data() + p.n)};
-          for (long d : di) cand.x.insert(cand.x.end(), D.angle_sets[d].begin(), D.angle_sets[d].end());
+          for (long d : di)
+            cand.x.insert(cand.x.end(), D.angle_sets[d].begin(), D.angle_sets[d].end());
           offer(best, std::move(cand), K, sign);
         }
       }
@@ -286,12 +291,17 @@ double refine(const Setting& S, const Problem& p, const Candidate& c, const Vec&
     const double h = 1.5 * (i < n ? dq(i) : da);
     lo[i] = c.x[i] - h;
     hi[i] = c.x[i] + h;
-    if (i < n && !S.box.periodic[i]) lo[i] = std::max(lo[i], S.box.lo(i)), hi[i] = std::min(hi[i], S.box.hi(i));
+    if (i < n && !S.box.periodic[i])
+      lo[i] = std::max(lo[i], S.box.lo(i)), hi[i] = std::min(hi[i], S.box.hi(i));
   }
   opt.set_lower_bounds(lo);
   opt.set_upper_bounds(hi);
   const ArmEval eval(S.arm);
-  struct Ctx { const Problem* p; const ArmEval* eval; int n, na; } ctx{&p, &eval, n, na};
+  struct Ctx {
+    const Problem* p;
+    const ArmEval* eval;
+    int n, na;
+  } ctx{&p, &eval, n, na};
   auto obj = [](unsigned, const double* x, double*, void* data) -> double {
     const auto& c = *static_cast<Ctx*>(data);
     Vec qq = Eigen::Map<const Eigen::VectorXd>(x, c.n);
@@ -305,8 +315,10 @@ double refine(const Setting& S, const Problem& p, const Candidate& c, const Vec&
     }
     return c.p->at(*c.eval, qq)(uu);
   };
-  if (p.maximize) opt.set_max_objective(obj, &ctx);
-  else opt.set_min_objective(obj, &ctx);
+  if (p.maximize)
+    opt.set_max_objective(obj, &ctx);
+  else
+    opt.set_min_objective(obj, &ctx);
   opt.set_xtol_abs(1e-10);
   opt.set_maxeval(S.o.refine_evals);
   std::vector<double> x = c.x;
@@ -331,14 +343,14 @@ Estimate solve(const Setting& S, const Problem& p, const std::string& what) {
   long combos = 1;
   for (int s = 0; s < p.spheres; ++s) combos *= D.count;
   const QSamples Q = plan_q_samples(S.box, combos, S.o);
-  const std::vector<Candidate> best = sample_search(S, p, D, Q, combos, std::max(1, S.o.refine_starts));
+  const std::vector<Candidate> best =
+      sample_search(S, p, D, Q, combos, std::max(1, S.o.refine_starts));
 
   const double sign = p.maximize ? 1.0 : -1.0;
   const double da = na > 0 ? M_PI / (D.m - 1) : 0.0;
   std::vector<double> refined(best.size());
-  tbb::parallel_for(std::size_t{0}, best.size(), [&](std::size_t i) {
-    refined[i] = refine(S, p, best[i], Q.step, da);
-  });
+  tbb::parallel_for(std::size_t{0}, best.size(),
+                    [&](std::size_t i) { refined[i] = refine(S, p, best[i], Q.step, da); });
   double result = best.front().value;
   for (double v : refined)
     if (sign * v > sign * result) result = v;
@@ -352,8 +364,9 @@ Estimate solve(const Setting& S, const Problem& p, const std::string& what) {
   e.directions = p.spheres > 0 ? static_cast<int>(D.count) : 0;
   e.refined_starts = static_cast<int>(best.size());
   e.method = fmt::format(
-      "{}: {}{}, then NLopt {} (at most {} evaluations each, within the box) from the best {} samples", what,
-      sampling_text(S.box, Q),
+      "{}: {}{}, then NLopt {} (at most {} evaluations each, within the box) from the best {} "
+      "samples",
+      what, sampling_text(S.box, Q),
       p.spheres > 0 ? fmt::format(" x {} {}directions on each of {} unit sphere(s)", D.count,
                                   D.random ? "seeded random " : "", p.spheres)
                     : std::string(),
@@ -386,8 +399,8 @@ void inertia_constants(const Setting& S, ModelConstants& c) {
   };
   c.lambda_max_M = solve(S, p, "lambda_max(M(q))");
   c.k2 = c.lambda_max_M;
-  c.k2.method = "k2 = sup ||M(q)|| = lambda_max_M (M symmetric positive definite); " +
-                c.lambda_max_M.method;
+  c.k2.method =
+      "k2 = sup ||M(q)|| = lambda_max_M (M symmetric positive definite); " + c.lambda_max_M.method;
 }
 
 // k1 = sup ||G||, kG = sup ||dG/dq||.
@@ -455,7 +468,8 @@ Estimate coriolis_lipschitz(const Setting& S) {
     for (int k = 0; k < n; ++k)
       for (int j = 0; j < n; ++j)
         T[k * n + j] = (arm.Vm(shifted(q, k, 1, h), Vec::Unit(n, j)) -
-                        arm.Vm(shifted(q, k, -1, h), Vec::Unit(n, j))) / (2 * h);
+                        arm.Vm(shifted(q, k, -1, h), Vec::Unit(n, j))) /
+                       (2 * h);
     return DirFn([T, n](const std::vector<Vec>& u) {
       Mat S = Mat::Zero(n, n);
       for (int k = 0; k < n; ++k)

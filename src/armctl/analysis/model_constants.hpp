@@ -26,12 +26,12 @@ struct Estimate {
   // "lower estimate of a supremum" or "upper estimate of an infimum": a sampled extremum can only
   // miss the true one on that side. "exact" where a closed form was used.
   std::string kind;
-  std::string method;     // how it was obtained, one line
-  std::string sampling;   // "grid" or "sobol": how the q samples were placed in the box
-  long samples = 0;       // q samples (grid points or Sobol points)
-  int grid_per_axis = 0;  // q grid points per joint (0: Sobol points)
-  int directions = 0;     // unit-vector samples per sphere factor (0: none)
-  int refined_starts = 0; // NLopt local refinements
+  std::string method;      // how it was obtained, one line
+  std::string sampling;    // "grid" or "sobol": how the q samples were placed in the box
+  long samples = 0;        // q samples (grid points or Sobol points)
+  int grid_per_axis = 0;   // q grid points per joint (0: Sobol points)
+  int directions = 0;      // unit-vector samples per sphere factor (0: none)
+  int refined_starts = 0;  // NLopt local refinements
 };
 
 struct ModelConstants {
@@ -39,11 +39,12 @@ struct ModelConstants {
 };
 
 struct ConstantsOptions {
-  int q_budget = 2500;     // q grid points at most (per axis: largest multiple of 4 fitting it, >= 4)
-  int angle_points = 6;    // per hyperspherical angle in [0, pi]; the last angle gets 2x on [0, 2pi)
-  int max_directions = 24; // per sphere; above it (n >= 3) seeded random directions instead of the grid
-  long eval_budget = 400000;  // q samples x direction tuples per constant; the q grid shrinks to fit,
-                              // and below 4 per axis becomes Sobol points
+  int q_budget = 2500;   // q grid points at most (per axis: largest multiple of 4 fitting it, >= 4)
+  int angle_points = 6;  // per hyperspherical angle in [0, pi]; the last angle gets 2x on [0, 2pi)
+  int max_directions =
+      24;  // per sphere; above it (n >= 3) seeded random directions instead of the grid
+  long eval_budget = 400000;  // q samples x direction tuples per constant; the q grid shrinks to
+                              // fit, and below 4 per axis becomes Sobol points
   // n >= 3 (or a grid that does not fit): Sobol points in the box, the largest power of 2 within
   // eval_budget / direction tuples, between 64 and sobol_max.
   long sobol_max = 8192;

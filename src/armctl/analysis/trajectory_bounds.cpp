@@ -37,8 +37,7 @@ double refine_sup(const std::function<double(double)>& f, const std::vector<doub
     double val = v[i];
     try {
       opt.optimize(x, val);
-    } catch (const std::exception&) {
-    }
+    } catch (const std::exception&) {}
     best = std::max(best, val);
   }
   return best;
@@ -46,8 +45,9 @@ double refine_sup(const std::function<double(double)>& f, const std::vector<doub
 
 }  // namespace
 
-TrajectoryBounds trajectory_bounds(const trajectory::Trajectory& traj, const model::Manipulator& arm,
-                                   double t0, double t1, const TrajectoryBoundsOptions& o) {
+TrajectoryBounds trajectory_bounds(const trajectory::Trajectory& traj,
+                                   const model::Manipulator& arm, double t0, double t1,
+                                   const TrajectoryBoundsOptions& o) {
   const int n = arm.dof();
   TrajectoryBounds b;
   b.t0 = t0;
@@ -92,9 +92,10 @@ TrajectoryBounds trajectory_bounds(const trajectory::Trajectory& traj, const mod
   b.qd_dddot_max = sup[2];
   b.Yd_row_max.resize(n);
   for (int i = 0; i < n; ++i) b.Yd_row_max(i) = sup[3 + i];
-  b.method = fmt::format("{} samples on [{:g}, {:g}] s, then NLopt LN_COBYLA from the best {} of each "
-                         "(lower estimates of the suprema)",
-                         N, t0, t1, o.refine_starts);
+  b.method = fmt::format(
+      "{} samples on [{:g}, {:g}] s, then NLopt LN_COBYLA from the best {} of each "
+      "(lower estimates of the suprema)",
+      N, t0, t1, o.refine_starts);
   return b;
 }
 

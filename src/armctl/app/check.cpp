@@ -56,14 +56,16 @@ std::string key_material(const io::Scenario& sc, const analysis::AdmissibilityOp
   const auto& arm = *sc.robot;
   const auto& c = o.constants;
   const auto& t = o.trajectory;
-  const model::Manipulator::PositionLimits arm_limits = arm.position_limits();  // the box of the suprema
+  const model::Manipulator::PositionLimits arm_limits =
+      arm.position_limits();  // the box of the suprema
   Json k = {{"version", kVersion},
             {"robot", sc.resolved.value("robot", Json())},
             {"trajectory", sc.resolved.value("trajectory", Json())},
             {"t0", bits(sc.simulation.t0)},
             {"duration", bits(sc.simulation.duration)},
-            {"constants", {c.q_budget, c.angle_points, c.max_directions, c.eval_budget,
-                           c.refine_starts, bits(c.fd_step), c.sobol_max, c.refine_evals}},
+            {"constants",
+             {c.q_budget, c.angle_points, c.max_directions, c.eval_budget, c.refine_starts,
+              bits(c.fd_step), c.sobol_max, c.refine_evals}},
             {"position_limits", {vec_bits(arm_limits.lower), vec_bits(arm_limits.upper)}},
             {"trajectory_options", {bits(t.dt), t.max_samples, t.refine_starts}}};
   Json probe = Json::array();  // the model and trajectory code at fixed points
@@ -76,7 +78,8 @@ std::string key_material(const io::Scenario& sc, const analysis::AdmissibilityOp
     }
     const Mat M = arm.M(q), V = arm.Vm(q, x);
     probe.push_back({vec_bits(Eigen::Map<const Eigen::VectorXd>(M.data(), M.size())),
-                     vec_bits(Eigen::Map<const Eigen::VectorXd>(V.data(), V.size())), vec_bits(arm.G(q))});
+                     vec_bits(Eigen::Map<const Eigen::VectorXd>(V.data(), V.size())),
+                     vec_bits(arm.G(q))});
     trajectory::Desired d;
     sc.trajectory->evaluate(sc.simulation.t0 + sc.simulation.duration * p / 2.0, d);
     probe.push_back({vec_bits(d.q), vec_bits(d.qdot), vec_bits(d.qddot), vec_bits(d.qdddot)});
@@ -92,8 +95,8 @@ std::uint64_t fnv1a(const std::string& s) {
 }
 
 Json estimate_bits(const analysis::Estimate& e) {
-  return {bits(e.value), e.kind, e.method, e.grid_per_axis, e.directions, e.refined_starts, e.sampling,
-          e.samples};
+  return {bits(e.value), e.kind,           e.method,   e.grid_per_axis,
+          e.directions,  e.refined_starts, e.sampling, e.samples};
 }
 analysis::Estimate estimate_from(const Json& j) {
   analysis::Estimate e;
@@ -112,13 +115,14 @@ Json model_json(const analysis::AdmissibilityModel& m) {
   const auto& k = m.constants;
   const auto& t = m.trajectory;
   Json c = Json::array();
-  for (const auto* e : {&k.lambda_min_M, &k.lambda_max_M, &k.kM, &k.kC1, &k.kC2, &k.kG, &k.k1, &k.k2})
+  for (const auto* e :
+       {&k.lambda_min_M, &k.lambda_max_M, &k.kM, &k.kC1, &k.kC2, &k.kG, &k.k1, &k.k2})
     c.push_back(estimate_bits(*e));
   return {{"constants", c},
           {"gravity_sup", vec_bits(m.gravity_sup)},
-          {"trajectory", {bits(t.qd_dot_max), bits(t.qd_ddot_max), bits(t.qd_dddot_max),
-                          vec_bits(t.Yd_row_max), t.continuity, bits(t.t0), bits(t.t1), t.samples,
-                          t.method}}};
+          {"trajectory",
+           {bits(t.qd_dot_max), bits(t.qd_ddot_max), bits(t.qd_dddot_max), vec_bits(t.Yd_row_max),
+            t.continuity, bits(t.t0), bits(t.t1), t.samples, t.method}}};
 }
 
 analysis::AdmissibilityModel model_from(const Json& j) {
@@ -163,7 +167,8 @@ analysis::AdmissibilityReport check_scenario(const io::Scenario& sc,
   return analysis::check_admissibility(input_of(sc), options);
 }
 
-analysis::AdmissibilityReport check_scenario_cached(const io::Scenario& sc, const std::string& cache_dir,
+analysis::AdmissibilityReport check_scenario_cached(const io::Scenario& sc,
+                                                    const std::string& cache_dir,
                                                     const analysis::AdmissibilityOptions& options) {
   const analysis::AdmissibilityInput in = input_of(sc);
   if (cache_dir.empty()) return analysis::check_admissibility(in, options);

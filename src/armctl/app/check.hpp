@@ -18,8 +18,9 @@ analysis::AdmissibilityReport check_scenario(const io::Scenario& sc,
 // or trajectory code gives a new key rather than a stale entry). Values are stored as their
 // exact bit patterns, so a hit gives the very report a miss computes. An unreadable, corrupt or
 // mismatching entry is recomputed; a failed write is ignored. Empty `cache_dir`: no cache.
-analysis::AdmissibilityReport check_scenario_cached(const io::Scenario& sc, const std::string& cache_dir,
-                                                    const analysis::AdmissibilityOptions& options = {});
+analysis::AdmissibilityReport check_scenario_cached(
+    const io::Scenario& sc, const std::string& cache_dir,
+    const analysis::AdmissibilityOptions& options = {});
 // $ARMCTL_CACHE_DIR, else $XDG_CACHE_HOME/armctl, else $HOME/.cache/armctl; "" if none is set
 // or ARMCTL_CACHE_DIR is "off".
 std::string default_cache_dir();

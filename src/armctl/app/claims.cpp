@@ -14,40 +14,49 @@ const PaperValues& paper_values() {
 
 const std::vector<ReproScenario>& reproduction_scenarios() {
   static const std::vector<ReproScenario> list{
-      {"paper.yaml", "proposed", "the paper's case study as printed: printed gains, q(0) = (-90, 30) deg",
-       true, "", ReproScenario::PaperFigures::case_study},
-      {"paper-zero-error.yaml", "proposed", "the same, started on the trajectory: q(0) = qd(0)", true, "",
+      {"paper.yaml", "proposed",
+       "the paper's case study as printed: printed gains, q(0) = (-90, 30) deg", true, "",
        ReproScenario::PaperFigures::case_study},
-      {"paper-tuned.yaml", "proposed", "the paper's controller with gains from `armctl tune`", false,
-       "written by `armctl tune`"},
+      {"paper-zero-error.yaml", "proposed", "the same, started on the trajectory: q(0) = qd(0)",
+       true, "", ReproScenario::PaperFigures::case_study},
+      {"paper-tuned.yaml", "proposed", "the paper's controller with gains from `armctl tune`",
+       false, "written by `armctl tune`"},
       {"paper-tuned-nosat.yaml", "proposed",
-       "the paper's controller tuned with `allow_saturation: false` (commanded torque within the limits)",
+       "the paper's controller tuned with `allow_saturation: false` (commanded torque within the "
+       "limits)",
        false, "written by `armctl tune`"},
       {"paper-tuned-sampled.yaml", "proposed",
        "the paper's controller tuned as a digital loop at 1 kHz (sampled mode)", false,
        "written by `armctl tune`"},
       {"compare-dcal.yaml", "comparison",
-       "filter-based DCAL output feedback (Burg et al. 1997 / Zhang et al. 2000 family), the paper's comparison",
+       "filter-based DCAL output feedback (Burg et al. 1997 / Zhang et al. 2000 family), the "
+       "paper's comparison",
        false, "the dcal_ofb comparison scenario", ReproScenario::PaperFigures::comparison},
-      {"compare-slotine-li.yaml", "comparison", "Slotine-Li adaptive controller, an extra reference", false,
+      {"compare-slotine-li.yaml", "comparison",
+       "Slotine-Li adaptive controller, an extra reference", false,
        "the slotine_li comparison scenario"},
       {"paper-tuned-mujoco.yaml", "cross-engine",
-       "paper-tuned-sampled with MuJoCo 2.2 as the simulated arm (same arm, RK4, 10 substeps)", false,
-       "the MuJoCo plant scenario"},
-      {"mismatch-payload.yaml", "mismatch", "1 kg payload (20 % of m2) at the tip from t = 8 s, adaptation on",
-       false, "a mismatch scenario"},
+       "paper-tuned-sampled with MuJoCo 2.2 as the simulated arm (same arm, RK4, 10 substeps)",
+       false, "the MuJoCo plant scenario"},
+      {"mismatch-payload.yaml", "mismatch",
+       "1 kg payload (20 % of m2) at the tip from t = 8 s, adaptation on", false,
+       "a mismatch scenario"},
       {"mismatch-payload-fixed.yaml", "mismatch",
-       "1 kg payload (20 % of m2) at the tip from t = 8 s, adaptation off (Gamma = 0, nominal theta_hat)",
+       "1 kg payload (20 % of m2) at the tip from t = 8 s, adaptation off (Gamma = 0, nominal "
+       "theta_hat)",
        false, "a mismatch scenario"},
-      {"mismatch-friction.yaml", "mismatch", "unmodelled friction (20 % of sup |G| at peak speed) from t = 8 s, adaptation on",
-       false, "a mismatch scenario"},
+      {"mismatch-friction.yaml", "mismatch",
+       "unmodelled friction (20 % of sup |G| at peak speed) from t = 8 s, adaptation on", false,
+       "a mismatch scenario"},
       {"mismatch-friction-fixed.yaml", "mismatch",
        "unmodelled friction (20 % of sup |G| at peak speed) from t = 8 s, adaptation off", false,
        "a mismatch scenario"},
-      {"mismatch-disturbance.yaml", "mismatch", "step disturbance of 10 % of tau_max from t = 8 s, adaptation on",
-       false, "a mismatch scenario"},
+      {"mismatch-disturbance.yaml", "mismatch",
+       "step disturbance of 10 % of tau_max from t = 8 s, adaptation on", false,
+       "a mismatch scenario"},
       {"mismatch-disturbance-fixed.yaml", "mismatch",
-       "step disturbance of 10 % of tau_max from t = 8 s, adaptation off", false, "a mismatch scenario"},
+       "step disturbance of 10 % of tau_max from t = 8 s, adaptation off", false,
+       "a mismatch scenario"},
   };
   return list;
 }
@@ -69,8 +78,9 @@ std::vector<ReproScenario> arm_scenarios() {
   std::vector<ReproScenario> out;
   for (const auto& arm : reproduction_arms())
     for (const auto& c : controllers) {
-      ReproScenario s{arm + "-" + c.key + "-tuned.yaml", c.role, arm + " arm (URDF): " + c.what, true, "",
-                       ReproScenario::PaperFigures::none, arm};
+      ReproScenario s{
+          arm + "-" + c.key + "-tuned.yaml", c.role, arm + " arm (URDF): " + c.what, true, "",
+          ReproScenario::PaperFigures::none, arm};
       out.push_back(s);
     }
   return out;
@@ -88,8 +98,10 @@ const std::vector<ProposedRun>& proposed_runs() {
 const std::vector<ComparisonClaim>& comparison_claims() {
   static const std::vector<ComparisonClaim> list{
       {"C4", "compare-dcal.yaml",
-       "settles faster than the comparison controller (Zhang et al. [3]; here filter-based DCAL OFB)"},
-      {"C4s", "compare-slotine-li.yaml", "(not a claim of the paper) settles faster than Slotine-Li"}};
+       "settles faster than the comparison controller (Zhang et al. [3]; here filter-based DCAL "
+       "OFB)"},
+      {"C4s", "compare-slotine-li.yaml",
+       "(not a claim of the paper) settles faster than Slotine-Li"}};
   return list;
 }
 
@@ -113,12 +125,14 @@ std::optional<double> settling(const ReproRun& r) {
 std::string settling_text(const ReproRun& r) {
   const auto& js = r.result.metrics.joints;
   return per_joint(static_cast<int>(js.size()), [&](int i) {
-    return js[i].settling_time ? fmt::format("{:.2f} s", *js[i].settling_time) : std::string("never");
+    return js[i].settling_time ? fmt::format("{:.2f} s", *js[i].settling_time)
+                               : std::string("never");
   });
 }
 
 std::string diverged_text(const ReproRun& r) {
-  return fmt::format("the run diverged at t = {:.3g} s ({})", r.result.log.t_failure, r.result.log.message);
+  return fmt::format("the run diverged at t = {:.3g} s ({})", r.result.log.t_failure,
+                     r.result.log.message);
 }
 
 Claim skipped_claim(Claim c, const std::string& file, const Reproduction& rep) {
@@ -130,7 +144,8 @@ Claim skipped_claim(Claim c, const std::string& file, const Reproduction& rep) {
 }
 
 std::string tau_max_text(const Vec& tau_max) {
-  return per_joint(static_cast<int>(tau_max.size()), [&](int i) { return fmt::format("{:g}", tau_max[i]); });
+  return per_joint(static_cast<int>(tau_max.size()),
+                   [&](int i) { return fmt::format("{:g}", tau_max[i]); });
 }
 
 // C1: tracking error within 0.001 rad.
@@ -140,8 +155,9 @@ Claim claim_tracking_on(const Reproduction& rep, const ReproRun& r, Claim c) {
   c.command = run_command(r);
   c.quick = rep.options.quick;
   c.measured = fmt::format("max |e_i| for t >= {:g} s: {} rad", sc.metrics.settle_after,
-                           per_joint(static_cast<int>(m.joints.size()),
-                                     [&](int i) { return fmt::format("{:.3g}", m.joints[i].max_abs_e_after); }));
+                           per_joint(static_cast<int>(m.joints.size()), [&](int i) {
+                             return fmt::format("{:.3g}", m.joints[i].max_abs_e_after);
+                           }));
   if (diverged(r)) {
     c.verdict = Verdict::does_not_hold;
     c.why = diverged_text(r);
@@ -157,8 +173,14 @@ Claim claim_tracking_on(const Reproduction& rep, const ReproRun& r, Claim c) {
 
 void claim_tracking(const Reproduction& rep, std::vector<Claim>& out) {
   for (const auto& p : proposed_runs()) {
-    Claim c{std::string("C1") + p.suffix, "tracking error within 0.001 rad (0.03 deg) in steady state",
-            p.file, "max |e_i| <= 0.001 rad", "", Verdict::not_evaluated, "", ""};
+    Claim c{std::string("C1") + p.suffix,
+            "tracking error within 0.001 rad (0.03 deg) in steady state",
+            p.file,
+            "max |e_i| <= 0.001 rad",
+            "",
+            Verdict::not_evaluated,
+            "",
+            ""};
     const ReproRun* r = rep.find(p.file);
     out.push_back(r ? claim_tracking_on(rep, *r, c) : skipped_claim(c, p.file, rep));
   }
@@ -169,7 +191,8 @@ Claim claim_settling_on(const Reproduction& rep, const ReproRun& r, Claim c) {
   const auto& sc = *r.scenario;
   c.command = run_command(r);
   c.quick = rep.options.quick;
-  c.measured = fmt::format("settling into the {:g} rad band: {}", sc.metrics.settle_band, settling_text(r));
+  c.measured =
+      fmt::format("settling into the {:g} rad band: {}", sc.metrics.settle_band, settling_text(r));
   const auto ts = settling(r);
   if (diverged(r)) {
     c.verdict = Verdict::does_not_hold;
@@ -185,8 +208,14 @@ Claim claim_settling_on(const Reproduction& rep, const ReproRun& r, Claim c) {
 
 void claim_settling(const Reproduction& rep, std::vector<Claim>& out) {
   for (const auto& p : proposed_runs()) {
-    Claim c{std::string("C2") + p.suffix, "settling time less than 6 s", p.file, "t_s < 6 s", "",
-            Verdict::not_evaluated, "", ""};
+    Claim c{std::string("C2") + p.suffix,
+            "settling time less than 6 s",
+            p.file,
+            "t_s < 6 s",
+            "",
+            Verdict::not_evaluated,
+            "",
+            ""};
     const ReproRun* r = rep.find(p.file);
     out.push_back(r ? claim_settling_on(rep, *r, c) : skipped_claim(c, p.file, rep));
   }
@@ -206,17 +235,25 @@ Claim claim_torque_on(const Reproduction& rep, const ReproRun& r, Claim c, bool 
     ok = ok && (commanded ? js[i].peak_tau_cmd : js[i].peak_tau) <= sc.tau_max[i] * (1 + 1e-12);
   c.verdict = ok ? Verdict::holds : Verdict::does_not_hold;
   if (!commanded) {
-    c.measured = "peak |tau_i|: " + per_joint(n, [&](int i) { return fmt::format("{:.1f}", js[i].peak_tau); }) + " N m";
-    c.why = "by construction: the saturation (16) clips the command; see C3b" + suffix + " for the command itself";
+    c.measured = "peak |tau_i|: " +
+                 per_joint(n, [&](int i) { return fmt::format("{:.1f}", js[i].peak_tau); }) +
+                 " N m";
+    c.why = "by construction: the saturation (16) clips the command; see C3b" + suffix +
+            " for the command itself";
   } else {
-    c.measured = "peak |tau_cmd_i|: " +
-                 per_joint(n, [&](int i) { return fmt::format("{:.1f}", js[i].peak_tau_cmd); }) +
-                 " N m; saturated " +
-                 per_joint(n, [&](int i) { return fmt::format("{:.1f}%", 100 * js[i].saturated_fraction); }) +
-                 " of the time";
-    c.why = std::string("our stricter reading of Figs. 6-7 (the paper shows the input torque inside the bounds); "
-                        "peaks and saturation measured in the loop, at every ") +
-            (sc.simulation.mode == simulation::Mode::continuous ? "accepted solver step" : "control sample");
+    c.measured =
+        "peak |tau_cmd_i|: " +
+        per_joint(n, [&](int i) { return fmt::format("{:.1f}", js[i].peak_tau_cmd); }) +
+        " N m; saturated " +
+        per_joint(n,
+                  [&](int i) { return fmt::format("{:.1f}%", 100 * js[i].saturated_fraction); }) +
+        " of the time";
+    c.why = std::string(
+                "our stricter reading of Figs. 6-7 (the paper shows the input torque inside the "
+                "bounds); "
+                "peaks and saturation measured in the loop, at every ") +
+            (sc.simulation.mode == simulation::Mode::continuous ? "accepted solver step"
+                                                                : "control sample");
   }
   if (diverged(r)) c.why += "; " + diverged_text(r);
   return c;
@@ -226,18 +263,26 @@ void claim_torque(const Reproduction& rep, std::vector<Claim>& out) {
   for (const auto& p : proposed_runs()) {
     for (const bool commanded : {false, true}) {
       Claim c{std::string(commanded ? "C3b" : "C3") + p.suffix,
-              commanded ? "torque within +-150 / +-35 N m, read strictly: the commanded torque never needs the saturation"
+              commanded ? "torque within +-150 / +-35 N m, read strictly: the commanded torque "
+                          "never needs the saturation"
                         : "applied torque within +-150 / +-35 N m",
-              p.file, "", "", Verdict::not_evaluated, "", ""};
+              p.file,
+              "",
+              "",
+              Verdict::not_evaluated,
+              "",
+              ""};
       const ReproRun* r = rep.find(p.file);
-      out.push_back(r ? claim_torque_on(rep, *r, c, commanded, p.suffix) : skipped_claim(c, p.file, rep));
+      out.push_back(r ? claim_torque_on(rep, *r, c, commanded, p.suffix)
+                      : skipped_claim(c, p.file, rep));
     }
   }
 }
 
 }  // namespace
 
-// The proposed run from the same initial state as `comp`, else the paper's; `same_start` says which.
+// The proposed run from the same initial state as `comp`, else the paper's; `same_start` says
+// which.
 const ReproRun* proposed_for(const Reproduction& rep, const ReproRun& comp, bool& same_start) {
   const ReproRun* prop = nullptr;
   for (const char* f : {"paper.yaml", "paper-zero-error.yaml"}) {
@@ -255,7 +300,8 @@ namespace {
 // C4: faster settling than the comparison controller (Section 8).
 void claim_faster(const Reproduction& rep, std::vector<Claim>& out) {
   for (const auto& k : comparison_claims()) {
-    Claim c{k.id, k.claim, "", "t_s(proposed) < t_s(comparison)", "", Verdict::not_evaluated, "", ""};
+    Claim c{k.id, k.claim, "", "t_s(proposed) < t_s(comparison)", "", Verdict::not_evaluated,
+            "",   ""};
     const ReproRun* comp = rep.find(k.file);
     if (!comp) {
       c.scenario = k.file;
@@ -264,12 +310,17 @@ void claim_faster(const Reproduction& rep, std::vector<Claim>& out) {
     }
     bool same_start = false;
     const ReproRun* prop = proposed_for(rep, *comp, same_start);
-    if (!prop) { out.push_back(skipped_claim(c, "paper.yaml", rep)); continue; }
+    if (!prop) {
+      out.push_back(skipped_claim(c, "paper.yaml", rep));
+      continue;
+    }
     c.scenario = prop->spec.file + " vs " + k.file;
     c.command = run_command(*prop) + " && " + run_command(*comp);
     c.quick = rep.options.quick;
     const auto tp = settling(*prop), tc = settling(*comp);
-    auto txt = [](const std::optional<double>& t) { return t ? fmt::format("{:.2f} s", *t) : std::string("never"); };
+    auto txt = [](const std::optional<double>& t) {
+      return t ? fmt::format("{:.2f} s", *t) : std::string("never");
+    };
     c.measured = fmt::format("t_s: {} vs {}", txt(tp), txt(tc));
     c.verdict = tp && (!tc || *tp < *tc) ? Verdict::holds : Verdict::does_not_hold;
     c.why = same_start ? "both from the same initial state"
@@ -284,7 +335,8 @@ void claim_faster(const Reproduction& rep, std::vector<Claim>& out) {
 std::string check_command(const ReproRun& r) { return "armctl check " + shown_path(r.path); }
 
 std::string condition_values(const std::vector<const analysis::Condition*>& v) {
-  return per_joint(static_cast<int>(v.size()), [&](int i) { return fmt::format("{:.4g}", v[i]->value); });
+  return per_joint(static_cast<int>(v.size()),
+                   [&](int i) { return fmt::format("{:.4g}", v[i]->value); });
 }
 
 Claim claim_condition_18_on(const ReproRun& r, Claim c, const std::string& file) {
@@ -296,12 +348,13 @@ Claim claim_condition_18_on(const ReproRun& r, Claim c, const std::string& file)
     (k.name == "torque_gains" ? gains : bound).push_back(&k);
   }
   if (bound.empty()) {
-    c.why = "armctl check evaluates (18) only for bounded_adaptive_ofb, not " + report.controller_type;
+    c.why =
+        "armctl check evaluates (18) only for bounded_adaptive_ofb, not " + report.controller_type;
     return c;
   }
   c.measured = "sup_t ||Yd_i|| ||theta_hat||_M + kv_i + kp_i = " + condition_values(bound) +
-               " N m (kv_i + kp_i = " + condition_values(gains) + ") vs tau_max_i = " +
-               tau_max_text(r.scenario->tau_max) + " N m";
+               " N m (kv_i + kp_i = " + condition_values(gains) +
+               ") vs tau_max_i = " + tau_max_text(r.scenario->tau_max) + " N m";
   bool pass = true;
   for (const auto* k : bound) pass = pass && k->pass;
   for (const auto* k : gains) pass = pass && k->pass;
@@ -322,10 +375,17 @@ Claim claim_condition_18_on(const ReproRun& r, Claim c, const std::string& file)
 }
 
 void claim_condition_18(const Reproduction& rep, std::vector<Claim>& out) {
-  for (const auto& [file, suffix] : {std::pair{"paper.yaml", ""}, std::pair{"paper-tuned.yaml", "t"}}) {
+  for (const auto& [file, suffix] :
+       {std::pair{"paper.yaml", ""}, std::pair{"paper-tuned.yaml", "t"}}) {
     Claim c{std::string("C5") + suffix,
-            "the gains meet the torque condition (18): sup_t ||Yd_i|| ||theta_hat||_M + kv_i + kp_i < tau_max_i",
-            file, "met (Sections 4-5: the design keeps tau inside the bounds)", "", Verdict::not_evaluated, "", ""};
+            "the gains meet the torque condition (18): sup_t ||Yd_i|| ||theta_hat||_M + kv_i + "
+            "kp_i < tau_max_i",
+            file,
+            "met (Sections 4-5: the design keeps tau inside the bounds)",
+            "",
+            Verdict::not_evaluated,
+            "",
+            ""};
     const ReproRun* r = rep.find(file);
     out.push_back(r ? claim_condition_18_on(*r, c, file) : skipped_claim(c, file, rep));
   }
@@ -345,8 +405,14 @@ Claim claim_admissible_on(const ReproRun& r, Claim c) {
 
 void claim_admissible(const Reproduction& rep, std::vector<Claim>& out) {
   for (const auto& p : proposed_runs()) {
-    Claim c{std::string("C6") + p.suffix, "the design is admissible: all conditions (16)-(19) of Sections 4-5 hold",
-            p.file, "admissible", "", Verdict::not_evaluated, "", ""};
+    Claim c{std::string("C6") + p.suffix,
+            "the design is admissible: all conditions (16)-(19) of Sections 4-5 hold",
+            p.file,
+            "admissible",
+            "",
+            Verdict::not_evaluated,
+            "",
+            ""};
     const ReproRun* r = rep.find(p.file);
     out.push_back(r ? claim_admissible_on(*r, c) : skipped_claim(c, p.file, rep));
   }
@@ -358,12 +424,21 @@ void claim_arms(const Reproduction& rep, std::vector<Claim>& out) {
   for (const auto& spec : arm_scenarios()) {
     const std::string stem = spec.file.substr(0, spec.file.size() - 5), file = spec.file;
     const std::string tau = "torque within the arm's limits tau_max";
-    Claim c1{"C1-" + stem, "tracking error within 0.001 rad in steady state", file, "max |e_i| <= 0.001 rad",
-             "", Verdict::not_evaluated, "", ""};
-    Claim c2{"C2-" + stem, "settling time less than 6 s", file, "t_s < 6 s", "", Verdict::not_evaluated, "", ""};
+    Claim c1{"C1-" + stem, "tracking error within 0.001 rad in steady state",
+             file,         "max |e_i| <= 0.001 rad",
+             "",           Verdict::not_evaluated,
+             "",           ""};
+    Claim c2{"C2-" + stem, "settling time less than 6 s", file, "t_s < 6 s",
+             "",           Verdict::not_evaluated,        "",   ""};
     Claim c3{"C3-" + stem, "applied " + tau, file, "", "", Verdict::not_evaluated, "", ""};
-    Claim c3b{"C3b-" + stem, tau + ", read strictly: the commanded torque never needs the saturation", file, "",
-              "", Verdict::not_evaluated, "", ""};
+    Claim c3b{"C3b-" + stem,
+              tau + ", read strictly: the commanded torque never needs the saturation",
+              file,
+              "",
+              "",
+              Verdict::not_evaluated,
+              "",
+              ""};
     const ReproRun* r = rep.find(file);
     if (!r) {
       for (Claim* c : {&c1, &c2, &c3, &c3b}) out.push_back(skipped_claim(*c, file, rep));
@@ -379,8 +454,9 @@ void claim_arms(const Reproduction& rep, std::vector<Claim>& out) {
 }  // namespace
 
 const std::vector<ClaimBuilder>& claim_builders() {
-  static const std::vector<ClaimBuilder> b{claim_tracking,     claim_settling,   claim_torque, claim_faster,
-                                           claim_condition_18, claim_admissible, claim_arms};
+  static const std::vector<ClaimBuilder> b{claim_tracking, claim_settling,     claim_torque,
+                                           claim_faster,   claim_condition_18, claim_admissible,
+                                           claim_arms};
   return b;
 }
 

@@ -11,8 +11,8 @@
 namespace armctl::app {
 
 struct PaperValues {
-  double band = 1e-3;      // rad: "within 0.001 radians" (Conclusion)
-  double settling = 6.0;   // s: "settling time is less than 6 seconds" (Conclusion)
+  double band = 1e-3;     // rad: "within 0.001 radians" (Conclusion)
+  double settling = 6.0;  // s: "settling time is less than 6 seconds" (Conclusion)
 };
 const PaperValues& paper_values();
 

@@ -17,7 +17,8 @@ std::vector<std::string> run_names(const std::vector<io::Scenario>& scs) {
   std::set<std::string> used;
   for (const auto& sc : scs) {
     std::string base = sc.name;
-    std::replace_if(base.begin(), base.end(), [](char c) { return c == '/' || c == ' '; }, '_');
+    std::replace_if(
+        base.begin(), base.end(), [](char c) { return c == '/' || c == ' '; }, '_');
     if (base.empty() || base == "." || base == "..") base = "run";
     std::string name = base;
     for (int k = 2; used.count(name); ++k) name = fmt::format("{}-{}", base, k);
@@ -44,7 +45,8 @@ void require_comparable(const std::vector<io::Scenario>& scs, bool allow_differe
   }
 }
 
-analysis::CompareEntry entry(const std::string& name, const io::Scenario& sc, const RunResult& run) {
+analysis::CompareEntry entry(const std::string& name, const io::Scenario& sc,
+                             const RunResult& run) {
   analysis::CompareEntry e;
   e.name = name;
   e.file = sc.file;
@@ -81,7 +83,8 @@ CompareOutcome compare_files(const CompareRequest& rq, std::ostream* warnings) {
                                            rq.allow_different};
   out.markdown = analysis::compare_markdown(out.entries, settings);
   out.json = analysis::compare_json(out.entries, settings);
-  io::write_file_atomically(rq.out_dir + "/compare.md", [&](std::ostream& o) { o << out.markdown; });
+  io::write_file_atomically(rq.out_dir + "/compare.md",
+                            [&](std::ostream& o) { o << out.markdown; });
   io::write_file_atomically(rq.out_dir + "/compare.json",
                             [&](std::ostream& o) { o << out.json.dump(2) << '\n'; });
   return out;

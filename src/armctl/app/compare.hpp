@@ -14,8 +14,8 @@ struct CompareRequest {
   std::vector<std::string> scenarios;  // files, two or more
   std::vector<std::string> overrides;  // applied to every scenario
   std::string out_dir;
-  bool allow_different = false;        // compare even if the comparable parts differ
-  int jobs = 1;                        // runs at once
+  bool allow_different = false;  // compare even if the comparable parts differ
+  int jobs = 1;                  // runs at once
 };
 
 struct CompareOutcome {

@@ -5,13 +5,13 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <exception>
-#include <future>
-#include <thread>
 #include <filesystem>
 #include <fstream>
-#include <cmath>
+#include <future>
 #include <limits>
+#include <thread>
 
 #include <unistd.h>
 
@@ -41,7 +41,8 @@ namespace figures_detail {
 
 // Colour-blind-safe palette (Okabe-Ito) for joints / runs, styles 1-8; 20 = desired, 21 = bounds,
 // 22 = marker. `alpha` (hex "00".."ff", transparency) makes the run colours see-through.
-constexpr const char* kPalette[] = {"0072b2", "d55e00", "009e73", "cc79a7", "e69f00", "56b4e9", "000000", "f0e442"};
+constexpr const char* kPalette[] = {"0072b2", "d55e00", "009e73", "cc79a7",
+                                    "e69f00", "56b4e9", "000000", "f0e442"};
 std::string palette_styles(const std::string& alpha = "") {
   std::string out;
   for (int k = 0; k < 8; ++k)
@@ -56,7 +57,6 @@ set style line 23 lc rgb '#a8a8a8' lw 1
 
 std::string ls(int k) { return std::to_string(k % 8 + 1); }  // k from 0
 
-
 std::string terminal(const FigureOptions& o, const Script& s) {
   const int h = s.height ? s.height : std::max(800, s.rows * o.row_height + 100);
   const int w = s.width ? s.width : o.width;
@@ -65,9 +65,10 @@ std::string terminal(const FigureOptions& o, const Script& s) {
       return fmt::format("set terminal pngcairo size {},{} noenhanced font 'Sans,{}'", w, h,
                          o.font_size);
     case FigureFormat::svg:
-      return fmt::format("set terminal svg size {},{} dynamic noenhanced font 'Sans,{}' "
-                         "background rgb 'white'",
-                         w, h, o.font_size);
+      return fmt::format(
+          "set terminal svg size {},{} dynamic noenhanced font 'Sans,{}' "
+          "background rgb 'white'",
+          w, h, o.font_size);
     case FigureFormat::pdf:
       return fmt::format("set terminal pdfcairo size {:.2f}in,{:.2f}in noenhanced font 'Sans,{}'",
                          w / 100.0, h / 100.0, o.font_size);
@@ -88,18 +89,22 @@ std::string preamble(const Script& s, const FigureOptions& o, const std::string&
       "# Made by armctl {} ({}) from {}.\n"
       "# Restyle freely, then re-run from this directory:  gnuplot {}.gp   (writes {})\n"
       "# {}\n",
-      s.id, io::gnuplot_text(s.caption), s.paper_ref.empty() ? "" : " (paper " + s.paper_ref + ")", kVersion,
-      kGitRevision, io::gnuplot_text(source), s.id, img,
-      s.hint.empty() ? fmt::format("Another run, another name:  gnuplot -e \"logfile='../other/log.csv'; "
-                                   "outfile='x.{}'\" {}.gp", extension(o.format), s.id)
-                     : io::gnuplot_text(s.hint));
+      s.id, io::gnuplot_text(s.caption), s.paper_ref.empty() ? "" : " (paper " + s.paper_ref + ")",
+      kVersion, kGitRevision, io::gnuplot_text(source), s.id, img,
+      s.hint.empty()
+          ? fmt::format("Another run, another name:  gnuplot -e \"logfile='../other/log.csv'; "
+                        "outfile='x.{}'\" {}.gp",
+                        extension(o.format), s.id)
+          : io::gnuplot_text(s.hint));
   out += data_vars;
   out += fmt::format("if (!exists(\"outfile\")) outfile = {}\n", gnuplot_quote(img));
   out += fmt::format("if (!exists(\"every_n\")) every_n = {}  # plot every n-th row\n", o.every);
   out += "set datafile separator ','\nset datafile columnheaders\n";
   out += terminal(o, s) + "\nset output outfile\n";
   out += palette_styles() + kMarkStyles;
-  out += "set grid\nset key below horizontal height 1.5 samplen 3 width -1\nset offsets 0, 0, graph 0.06, graph 0.06\nset xlabel 't [s]'\ndeg = 180/pi\n";
+  out +=
+      "set grid\nset key below horizontal height 1.5 samplen 3 width -1\nset offsets 0, 0, graph "
+      "0.06, graph 0.06\nset xlabel 't [s]'\ndeg = 180/pi\n";
   return out;
 }
 
@@ -120,7 +125,8 @@ std::string settle_marks(const std::optional<double>& after) {
 constexpr const char* kUnsetMarks = "unset arrow 1\nunset label 1\n";
 
 std::string channel_caption(const std::string& name) {
-  if (name == "vartheta") return "filter state vartheta of (11), the controller's velocity surrogate";
+  if (name == "vartheta")
+    return "filter state vartheta of (11), the controller's velocity surrogate";
   if (name == "theta_hat") return "parameter estimates theta_hat against the true values";
   return "controller signal '" + name + "'";
 }
@@ -154,23 +160,35 @@ Script positions_script(const RunData& r) {
 Script errors_script(const RunData& r) {
   const int n = r.log.dof();
   Script s{"errors",
-           "tracking errors e = qd - q [rad] per joint: linear (left) and |e| on a log scale with the settle "
+           "tracking errors e = qd - q [rad] per joint: linear (left) and |e| on a log scale with "
+           "the settle "
            "band (right)",
-           "Fig. 5", "", n, 2, 0};
+           "Fig. 5",
+           "",
+           n,
+           2,
+           0};
   s.body = multiplot(s, "Tracking errors, run " + r.label);
   const std::string b = r.settle_band ? fmt_num(*r.settle_band) : "";
   for (int i = 1; i <= n; ++i) {
-    s.body += fmt::format("set title 'Joint {0}: e{0}'\nset ylabel 'e{0} [rad]'\n"
-                          "plot {1} using 't':'e{0}' with lines ls {2} title 'e{0}'",
-                          i, L, ls(i - 1));
+    s.body += fmt::format(
+        "set title 'Joint {0}: e{0}'\nset ylabel 'e{0} [rad]'\n"
+        "plot {1} using 't':'e{0}' with lines ls {2} title 'e{0}'",
+        i, L, ls(i - 1));
     if (r.settle_band)
-      s.body += fmt::format(", \\\n     {0} with lines ls 21 title 'settle band ±{0} rad', -{0} with lines ls 21 notitle", b);
-    s.body += fmt::format("\nset title 'Joint {0}: |e{0}|, log scale'\nset ylabel '|e{0}| [rad]'\n"
-                          "set logscale y\nset format y '%.0e'\nset yrange [1e-9<*:*]\n{3}"
-                          "plot {1} using 't':(abs(column('e{0}'))) with lines ls {2} title '|e{0}|'",
-                          i, L, ls(i - 1), settle_marks(r.settle_after));
-    if (r.settle_band) s.body += fmt::format(", \\\n     {0} with lines ls 21 title 'settle band {0} rad'", b);
-    s.body += std::string("\n") + kUnsetMarks + "unset logscale y\nset format y '% h'\nset autoscale y\n";
+      s.body += fmt::format(
+          ", \\\n     {0} with lines ls 21 title 'settle band ±{0} rad', -{0} with lines ls 21 "
+          "notitle",
+          b);
+    s.body += fmt::format(
+        "\nset title 'Joint {0}: |e{0}|, log scale'\nset ylabel '|e{0}| [rad]'\n"
+        "set logscale y\nset format y '%.0e'\nset yrange [1e-9<*:*]\n{3}"
+        "plot {1} using 't':(abs(column('e{0}'))) with lines ls {2} title '|e{0}|'",
+        i, L, ls(i - 1), settle_marks(r.settle_after));
+    if (r.settle_band)
+      s.body += fmt::format(", \\\n     {0} with lines ls 21 title 'settle band {0} rad'", b);
+    s.body +=
+        std::string("\n") + kUnsetMarks + "unset logscale y\nset format y '% h'\nset autoscale y\n";
     s.panels += 2;
   }
   return s;
@@ -179,13 +197,21 @@ Script errors_script(const RunData& r) {
 // Figs. 6-7: applied and commanded torque of joint i (1-based) with the bounds.
 Script torque_script(const RunData& r, int i) {
   Script s{fmt::format("torque{}", i),
-           fmt::format("joint {} torque: applied tau{} (after saturation (16)) and commanded tau_cmd{} [N m], bounds dashed", i, i, i),
-           i <= 2 ? fmt::format("Fig. {}", 5 + i) : "", "", 2, 1, 0};
+           fmt::format("joint {} torque: applied tau{} (after saturation (16)) and commanded "
+                       "tau_cmd{} [N m], bounds dashed",
+                       i, i, i),
+           i <= 2 ? fmt::format("Fig. {}", 5 + i) : "",
+           "",
+           2,
+           1,
+           0};
   s.body = multiplot(s, fmt::format("Joint {} torque, run {}", i, r.label));
   std::string bounds;
   if (!r.tau_max.empty()) {
     const std::string tm = fmt_num(r.tau_max[i - 1]);
-    bounds = fmt::format(", \\\n     {0} with lines ls 21 title 'bounds ±{0} N m', -{0} with lines ls 21 notitle", tm);
+    bounds = fmt::format(
+        ", \\\n     {0} with lines ls 21 title 'bounds ±{0} N m', -{0} with lines ls 21 notitle",
+        tm);
     s.body += fmt::format("set yrange [-1.25*{0}:1.25*{0}]\n", tm);
   }
   s.body += fmt::format(
@@ -210,18 +236,25 @@ Script channel_script(const RunData& r, const control::Channel& ch) {
   s.cols = estimates || ch.size > 4 ? 2 : 1;
   if (ch.size == 1) s.cols = 1;
   s.rows = (ch.size + s.cols - 1) / s.cols;
-  s.body = multiplot(s, (estimates ? std::string("Parameter estimates") : channel_caption(ch.name)) + ", run " + r.label);
+  s.body =
+      multiplot(s, (estimates ? std::string("Parameter estimates") : channel_caption(ch.name)) +
+                       ", run " + r.label);
   for (int k = 1; k <= ch.size; ++k) {
     const std::string col = ch.name + std::to_string(k);
-    const std::string what =
-        estimates && k <= static_cast<int>(r.theta_names.size()) ? " = " + r.theta_names[k - 1] : "";
-    const std::string unit =
-        estimates && k <= static_cast<int>(r.theta_names.size()) ? param_unit(r.theta_names[k - 1]) : "";
-    s.body += fmt::format("set title {}\nset ylabel {}\n", gnuplot_quote(col + what),
-                          gnuplot_quote(estimates ? "estimate [" + (unit.empty() ? "SI" : unit) + "]" : col));
-    s.body += fmt::format("plot {} using 't':'{}' with lines ls {} title '{}'", L, col, ls(k - 1), col);
+    const std::string what = estimates && k <= static_cast<int>(r.theta_names.size())
+                                 ? " = " + r.theta_names[k - 1]
+                                 : "";
+    const std::string unit = estimates && k <= static_cast<int>(r.theta_names.size())
+                                 ? param_unit(r.theta_names[k - 1])
+                                 : "";
+    s.body += fmt::format(
+        "set title {}\nset ylabel {}\n", gnuplot_quote(col + what),
+        gnuplot_quote(estimates ? "estimate [" + (unit.empty() ? "SI" : unit) + "]" : col));
+    s.body +=
+        fmt::format("plot {} using 't':'{}' with lines ls {} title '{}'", L, col, ls(k - 1), col);
     if (truth)
-      s.body += fmt::format(", \\\n     {} with lines ls 20 title 'true value {:.4g}'", fmt_num(r.theta_true[k - 1]), r.theta_true[k - 1]);
+      s.body += fmt::format(", \\\n     {} with lines ls 20 title 'true value {:.4g}'",
+                            fmt_num(r.theta_true[k - 1]), r.theta_true[k - 1]);
     s.body += "\n";
     ++s.panels;
   }
@@ -229,21 +262,28 @@ Script channel_script(const RunData& r, const control::Channel& ch) {
 }
 
 // The true error rate e' = qd_dot - qdot (ground truth the controller never sees) against the
-// controller's velocity surrogate scaled to rad/s, one panel per joint. The paper has no such figure.
+// controller's velocity surrogate scaled to rad/s, one panel per joint. The paper has no such
+// figure.
 Script velocity_script(const RunData& r) {
   const int n = r.log.dof();
   const auto& vs = *r.velocity_surrogate;
   Script s{"velocity",
            "true error rate e' = qd_dot - qdot [rad/s] (simulation ground truth) against the "
-           "controller's velocity surrogate " + vs.meaning,
-           "", "", n, 1, 0};
+           "controller's velocity surrogate " +
+               vs.meaning,
+           "",
+           "",
+           n,
+           1,
+           0};
   s.body = multiplot(s, "Velocity estimation, run " + r.label);
   for (int i = 1; i <= n; ++i) {
     s.series.push_back(error_rate(r, i - 1));
     const std::string scale = fmt_num(vs.scale(i - 1));
     s.body += fmt::format(
         "set title 'Joint {0}'\nset ylabel 'rad/s'\n"
-        "plot {1} using 't':(column('qd_dot{0}')-column('qdot{0}')) with lines ls 20 title \"e'{0} (true)\", \\\n"
+        "plot {1} using 't':(column('qd_dot{0}')-column('qdot{0}')) with lines ls 20 title \"e'{0} "
+        "(true)\", \\\n"
         "     {1} using 't':({3}*column('{2}{0}')) with lines ls {4} title {5}\n",
         i, L, vs.channel, scale, ls(i - 1),
         gnuplot_quote(fmt::format("{} * {}{} (surrogate)", scale, vs.channel, i)));
@@ -258,14 +298,14 @@ Script velocity_script(const RunData& r) {
 // optional narrow zoom column on the right. Panels are placed by screen margins, not by
 // `multiplot layout`, so the main and zoom columns can differ in width.
 
-
 Stack stack_of(int rows, const FigureOptions& o, bool zoom) { return {rows, zoom, o.panel_height}; }
 
 // A panel placed by its edges (screen fractions); tic labels and t label on the bottom row only.
 std::string margins_at(double l, double r, double t, double b) {
-  return fmt::format("set lmargin at screen {:.4f}; set rmargin at screen {:.4f}; set tmargin at screen {:.4f}; "
-                     "set bmargin at screen {:.4f}\n",
-                     l, r, t, b);
+  return fmt::format(
+      "set lmargin at screen {:.4f}; set rmargin at screen {:.4f}; set tmargin at screen {:.4f}; "
+      "set bmargin at screen {:.4f}\n",
+      l, r, t, b);
 }
 std::string time_axis(bool bottom) {
   return bottom ? "set format x '% h'\nset xlabel 't [s]'\n" : "set format x ''\nunset xlabel\n";
@@ -276,21 +316,25 @@ std::string panel_at(const Stack& st, int row, int col) {
   const double H = st.height();
   const double top = 1 - kHeadPx / H, bottom = kFootPx / H, h = (top - bottom) / st.rows;
   const double l = col == 0 ? 0.09 : 0.77, r = col == 0 ? (st.zoom ? 0.73 : 0.98) : 0.98;
-  return margins_at(l, r, top - row * h - 7 / H, top - (row + 1) * h + 7 / H) + time_axis(row == st.rows - 1);
+  return margins_at(l, r, top - row * h - 7 / H, top - (row + 1) * h + 7 / H) +
+         time_axis(row == st.rows - 1);
 }
 
 // Before the first panel: title, the legend above the panels; after it the legend is dropped.
 std::string stack_begin(const Stack& st, const std::string& title) {
   return fmt::format(
       "set multiplot title {}\nunset title\nset offsets 0, 0, graph 0.08, graph 0.08\n"
-      "set key at screen 0.5, screen {:.4f} center center horizontal noautotitle samplen 3 width 1\n"
+      "set key at screen 0.5, screen {:.4f} center center horizontal noautotitle samplen 3 width "
+      "1\n"
       "set style textbox opaque noborder\n",
       gnuplot_quote(title), 1 - 52.0 / st.height());
 }
 
 // A joint's label inside the top-left corner of its panel.
 std::string panel_label(const std::string& text) {
-  return fmt::format("set label 3 {} at graph 0.005, graph 0.88 left front boxed tc rgb '#404040'\n", gnuplot_quote(text));
+  return fmt::format(
+      "set label 3 {} at graph 0.005, graph 0.88 left front boxed tc rgb '#404040'\n",
+      gnuplot_quote(text));
 }
 
 Script stack_script(std::string id, std::string caption, std::string ref, const Stack& st) {
@@ -303,15 +347,18 @@ Script stack_script(std::string id, std::string caption, std::string ref, const 
 Script positions_stack(const RunData& r, const FigureOptions& o) {
   const int n = r.log.dof();
   const Stack st = stack_of(n, o);
-  Script s = stack_script("positions", "joint positions q against desired qd [deg], one panel per joint", "Fig. 4", st);
+  Script s = stack_script(
+      "positions", "joint positions q against desired qd [deg], one panel per joint", "Fig. 4", st);
   s.body = stack_begin(st, "Joint positions, run " + r.label);
   for (int i = 1; i <= n; ++i) {
-    s.body += panel_at(st, i - 1) + panel_label(fmt::format("joint {}", i)) +
-              fmt::format("set ylabel 'q{0} [deg]'\n"
-                          "plot {1} using 't':(column('q{0}')*deg) with lines ls 1 title 'q (actual)', \\\n"
-                          "     {1} using 't':(column('qd{0}')*deg) with lines ls 20 title 'qd (desired)'\n",
-                          i, L) +
-              (i == 1 ? kKeyOff : "");
+    s.body +=
+        panel_at(st, i - 1) + panel_label(fmt::format("joint {}", i)) +
+        fmt::format(
+            "set ylabel 'q{0} [deg]'\n"
+            "plot {1} using 't':(column('q{0}')*deg) with lines ls 1 title 'q (actual)', \\\n"
+            "     {1} using 't':(column('qd{0}')*deg) with lines ls 20 title 'qd (desired)'\n",
+            i, L) +
+        (i == 1 ? kKeyOff : "");
     ++s.panels;
   }
   return s;
@@ -321,16 +368,23 @@ Script positions_stack(const RunData& r, const FigureOptions& o) {
 Script errors_stack(const RunData& r, const FigureOptions& o) {
   const int n = r.log.dof();
   const Stack st = stack_of(n, o);
-  Script s = stack_script("errors",
-                          "tracking errors |e_i| = |qd_i - q_i| [rad] on a log scale, one panel per joint, with the "
-                          "settle band",
-                          "Fig. 5", st);
+  Script s = stack_script(
+      "errors",
+      "tracking errors |e_i| = |qd_i - q_i| [rad] on a log scale, one panel per joint, with the "
+      "settle band",
+      "Fig. 5", st);
   s.body = stack_begin(st, "Tracking errors, run " + r.label);
-  s.body += "set logscale y\nset format y '%.0e'\nset yrange [1e-9<*:*]\nset ytics 100\n" + settle_marks(r.settle_after);
+  s.body += "set logscale y\nset format y '%.0e'\nset yrange [1e-9<*:*]\nset ytics 100\n" +
+            settle_marks(r.settle_after);
   for (int i = 1; i <= n; ++i) {
     s.body += panel_at(st, i - 1) + panel_label(fmt::format("joint {}", i)) +
-              fmt::format("set ylabel '|e{0}| [rad]'\nplot {1} using 't':(abs(column('e{0}'))) with lines ls 1 title '|e_i|'", i, L);
-    if (r.settle_band) s.body += fmt::format(", \\\n     {0} with lines ls 21 title 'settle band {0} rad'", fmt_num(*r.settle_band));
+              fmt::format(
+                  "set ylabel '|e{0}| [rad]'\nplot {1} using 't':(abs(column('e{0}'))) with lines "
+                  "ls 1 title '|e_i|'",
+                  i, L);
+    if (r.settle_band)
+      s.body += fmt::format(", \\\n     {0} with lines ls 21 title 'settle band {0} rad'",
+                            fmt_num(*r.settle_band));
     s.body += std::string("\n") + (i == 1 ? kKeyOff : "");
     if (i == 1) s.body += "unset label 1\n";  // the settle_after text once
     ++s.panels;
@@ -339,9 +393,9 @@ Script errors_stack(const RunData& r, const FigureOptions& o) {
 }
 
 // Where the applied torque switches most: for each joint, the window of `width` logged rows with
-// the most reversals of sign of tau_i's increments larger than 2 % of its scale (tau_max_i, else its
-// peak). A window in which one joint reverses at least every 5th row counts as chattering; then the
-// torque figure gets a zoom column on it (at full scale a chattering torque is a solid band).
+// the most reversals of sign of tau_i's increments larger than 2 % of its scale (tau_max_i, else
+// its peak). A window in which one joint reverses at least every 5th row counts as chattering; then
+// the torque figure gets a zoom column on it (at full scale a chattering torque is a solid band).
 struct ChatterWindow {
   double t0 = 0, t1 = 0;
   int reversals = 0, joint = 0;  // joint from 1
@@ -369,7 +423,8 @@ std::optional<ChatterWindow> chatter_window(const RunData& r) {
     int count = 0;
     for (std::size_t k = 0; k < rows; ++k) {
       count += rev[k] - (k >= width ? rev[k - width] : 0);
-      if (k + 1 >= width && count * 5 >= static_cast<int>(width) && (!best || count > best->reversals))
+      if (k + 1 >= width && count * 5 >= static_cast<int>(width) &&
+          (!best || count > best->reversals))
         best = ChatterWindow{log.t(k + 1 - width), log.t(k), count, i + 1};
     }
   }
@@ -382,19 +437,22 @@ Script torques_stack(const RunData& r, const FigureOptions& o) {
   const int n = r.log.dof();
   const auto zoom = chatter_window(r);
   const Stack st = stack_of(n, o, zoom.has_value());
-  std::string caption = "applied torque tau_i (after saturation (16)) and commanded tau_cmd_i (grey) [N m], one panel "
-                        "per joint, bounds +-tau_max dashed";
+  std::string caption =
+      "applied torque tau_i (after saturation (16)) and commanded tau_cmd_i (grey) [N m], one "
+      "panel "
+      "per joint, bounds +-tau_max dashed";
   if (zoom)
-    caption += fmt::format("; right: zoom on t = {:.4g}..{:.4g} s, where the torque switches most (joint {}: {} "
-                           "reversals in {} logged rows)",
-                           zoom->t0, zoom->t1, zoom->joint, zoom->reversals,
-                           chatter_rows(r.log.rows()));
+    caption += fmt::format(
+        "; right: zoom on t = {:.4g}..{:.4g} s, where the torque switches most (joint {}: {} "
+        "reversals in {} logged rows)",
+        zoom->t0, zoom->t1, zoom->joint, zoom->reversals, chatter_rows(r.log.rows()));
   Script s = stack_script("torques", caption, "Figs. 6-7", st);
   s.cols = zoom ? 2 : 1;
   if (zoom) s.keep_all.emplace_back(zoom->t0, zoom->t1);  // the zoom panel draws every row
   if (zoom)
-    s.body += fmt::format("if (!exists(\"zoom_t0\")) zoom_t0 = {}\nif (!exists(\"zoom_t1\")) zoom_t1 = {}\n",
-                          fmt_num(zoom->t0), fmt_num(zoom->t1));
+    s.body += fmt::format(
+        "if (!exists(\"zoom_t0\")) zoom_t0 = {}\nif (!exists(\"zoom_t1\")) zoom_t1 = {}\n",
+        fmt_num(zoom->t0), fmt_num(zoom->t1));
   s.body += stack_begin(st, "Joint torques, run " + r.label);
   for (int i = 1; i <= n; ++i) {
     std::string plot = fmt::format(
@@ -404,17 +462,23 @@ Script torques_stack(const RunData& r, const FigureOptions& o) {
     std::string range = "set autoscale y\n";
     if (!r.tau_max.empty()) {
       const std::string tm = fmt_num(r.tau_max[i - 1]);
-      plot += fmt::format(", \\\n     {0} with lines ls 21 title 'bounds +-tau_max', -{0} with lines ls 21 notitle", tm);
+      plot += fmt::format(
+          ", \\\n     {0} with lines ls 21 title 'bounds +-tau_max', -{0} with lines ls 21 notitle",
+          tm);
       range = fmt::format("set yrange [-1.25*{0}:1.25*{0}]\n", tm);
     }
-    s.body += panel_at(st, i - 1) + range + panel_label(fmt::format("joint {}", i)) +
-              fmt::format("unset title\nset ylabel 'tau{} [N m]'\nset autoscale x\nset xtics autofreq\n", i) + plot +
-              "\n" + (i == 1 ? kKeyOff : "");
+    s.body +=
+        panel_at(st, i - 1) + range + panel_label(fmt::format("joint {}", i)) +
+        fmt::format("unset title\nset ylabel 'tau{} [N m]'\nset autoscale x\nset xtics autofreq\n",
+                    i) +
+        plot + "\n" + (i == 1 ? kKeyOff : "");
     ++s.panels;
     if (!zoom) continue;
     s.body += panel_at(st, i - 1, 1) +
-              "unset label 3\nunset ylabel\nset xrange [zoom_t0:zoom_t1]\nset xtics 0.5 * (zoom_t1 - zoom_t0)\n" +
-              (i == 1 ? "set title 'zoom: most switching' offset 0,-0.6\n" : "unset title\n") + plot + "\n";
+              "unset label 3\nunset ylabel\nset xrange [zoom_t0:zoom_t1]\nset xtics 0.5 * (zoom_t1 "
+              "- zoom_t0)\n" +
+              (i == 1 ? "set title 'zoom: most switching' offset 0,-0.6\n" : "unset title\n") +
+              plot + "\n";
     ++s.panels;
   }
   s.body += "unset title\n";
@@ -426,19 +490,25 @@ Script velocity_stack(const RunData& r, const FigureOptions& o) {
   const int n = r.log.dof();
   const auto& vs = *r.velocity_surrogate;
   const Stack st = stack_of(n, o);
-  Script s = stack_script("velocity",
-                          "true error rate e' = qd_dot - qdot [rad/s] (simulation ground truth) against the "
-                          "controller's velocity surrogate " + vs.meaning + ", one panel per joint",
-                          "", st);
+  Script s = stack_script(
+      "velocity",
+      "true error rate e' = qd_dot - qdot [rad/s] (simulation ground truth) against the "
+      "controller's velocity surrogate " +
+          vs.meaning + ", one panel per joint",
+      "", st);
   s.body = stack_begin(st, "Velocity estimation, run " + r.label);
   for (int i = 1; i <= n; ++i) {
     s.series.push_back(error_rate(r, i - 1));
     const std::string scale = fmt_num(vs.scale(i - 1));
-    s.body += panel_at(st, i - 1) + panel_label(fmt::format("joint {}: surrogate = {} * {}{}", i, scale, vs.channel, i)) +
-              fmt::format("set ylabel 'rad/s'\n"
-                          "plot {0} using 't':(column('qd_dot{1}')-column('qdot{1}')) with lines ls 20 title \"e' (true)\", \\\n"
-                          "     {0} using 't':({2}*column('{3}{1}')) with lines ls 1 title 'scale_i * {3}_i (surrogate)'\n",
-                          L, i, scale, vs.channel) +
+    s.body += panel_at(st, i - 1) +
+              panel_label(fmt::format("joint {}: surrogate = {} * {}{}", i, scale, vs.channel, i)) +
+              fmt::format(
+                  "set ylabel 'rad/s'\n"
+                  "plot {0} using 't':(column('qd_dot{1}')-column('qdot{1}')) with lines ls 20 "
+                  "title \"e' (true)\", \\\n"
+                  "     {0} using 't':({2}*column('{3}{1}')) with lines ls 1 title 'scale_i * "
+                  "{3}_i (surrogate)'\n",
+                  L, i, scale, vs.channel) +
               (i == 1 ? kKeyOff : "");
     ++s.panels;
   }
@@ -451,8 +521,10 @@ Script channel_stack(const RunData& r, const control::Channel& ch, const FigureO
   Script s = stack_script(ch.name, channel_caption(ch.name) + ", one panel per component", "", st);
   s.body = stack_begin(st, channel_caption(ch.name) + ", run " + r.label) + kKeyOff;
   for (int k = 1; k <= ch.size; ++k) {
-    s.body += panel_at(st, k - 1) + fmt::format("set ylabel '{0}{1}'\nplot {2} using 't':'{0}{1}' with lines ls 1 notitle\n",
-                                                ch.name, k, L);
+    s.body +=
+        panel_at(st, k - 1) +
+        fmt::format("set ylabel '{0}{1}'\nplot {2} using 't':'{0}{1}' with lines ls 1 notitle\n",
+                    ch.name, k, L);
     ++s.panels;
   }
   return s;
@@ -482,14 +554,19 @@ std::string param_unit(const std::string& name) {
     if (digits == f.size() || digits == 0) return "";  // every factor ends in its link number
     if (lead == f && (stem == "fv" || stem == "fd")) return "N m s/rad";
     if (lead == f && stem == "fc") return "N m";
-    if (stem == "m") mass += power;
-    else if (stem == "l" || stem == "lc" || stem == "cx" || stem == "cy" || stem == "cz") length += power;
-    else if (stem == "Ia" || (stem.size() == 3 && stem[0] == 'I') || stem == "I") mass += 1, length += 2;
-    else return "";
+    if (stem == "m")
+      mass += power;
+    else if (stem == "l" || stem == "lc" || stem == "cx" || stem == "cy" || stem == "cz")
+      length += power;
+    else if (stem == "Ia" || (stem.size() == 3 && stem[0] == 'I') || stem == "I")
+      mass += 1, length += 2;
+    else
+      return "";
   }
   if (mass == 0 && length == 0) return "";
   std::string u = mass ? (mass == 1 ? "kg" : fmt::format("kg^{}", mass)) : "";
-  if (length) u += (u.empty() ? "" : " ") + (length == 1 ? std::string("m") : fmt::format("m^{}", length));
+  if (length)
+    u += (u.empty() ? "" : " ") + (length == 1 ? std::string("m") : fmt::format("m^{}", length));
   return u;
 }
 
@@ -503,7 +580,8 @@ std::vector<int> selected_params(const RunData& r, const control::Channel& ch, b
   std::vector<std::pair<double, int>> mag;
   for (int k = 0; k < ch.size; ++k)
     mag.emplace_back(std::abs(truth ? r.theta_true[k] : r.log.at(r.log.rows() - 1, col + k)), k);
-  std::stable_sort(mag.begin(), mag.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::stable_sort(mag.begin(), mag.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
   std::vector<int> out;
   for (int j = 0; j < std::min<int>(kSelectedParams, ch.size); ++j) out.push_back(mag[j].second);
   return out;
@@ -515,18 +593,20 @@ Script params_stack(const RunData& r, const control::Channel& ch, const FigureOp
   const bool truth = static_cast<int>(r.theta_true.size()) == ch.size;
   const auto chosen = selected_params(r, ch, truth);
   const Stack st = stack_of(1 + static_cast<int>(chosen.size()), o);
-  Script s = stack_script(
-      ch.name,
-      fmt::format("parameter estimates: {} over time, then the {} parameters of largest |{}| of {} with their "
-                  "true values",
-                  truth ? "||theta - theta_hat|| (mixed SI units)" : "||theta_hat||", chosen.size(),
-                  truth ? "theta_i" : "final theta_hat_i", ch.size),
-      "Fig. 8", st);
+  Script s =
+      stack_script(ch.name,
+                   fmt::format("parameter estimates: {} over time, then the {} parameters of "
+                               "largest |{}| of {} with their "
+                               "true values",
+                               truth ? "||theta - theta_hat|| (mixed SI units)" : "||theta_hat||",
+                               chosen.size(), truth ? "theta_i" : "final theta_hat_i", ch.size),
+                   "Fig. 8", st);
   std::string norm, ref;
   double ref_value = 0;
   for (int k = 1; k <= ch.size; ++k) {
     const std::string c = fmt::format("column('{}{}')", ch.name, k);
-    norm += (k > 1 ? "+" : "") + (truth ? fmt::format("({}-({}))**2", c, fmt_num(r.theta_true[k - 1])) : c + "**2");
+    norm += (k > 1 ? "+" : "") +
+            (truth ? fmt::format("({}-({}))**2", c, fmt_num(r.theta_true[k - 1])) : c + "**2");
     if (truth) ref_value += r.theta_true[k - 1] * r.theta_true[k - 1];
   }
   s.series.push_back([&r, &ch, truth](std::size_t row) {  // the norm drawn in the first panel
@@ -538,25 +618,34 @@ Script params_stack(const RunData& r, const control::Channel& ch, const FigureOp
     }
     return std::sqrt(sum);
   });
-  s.body = stack_begin(st, fmt::format("Parameter estimates ({} parameters), run {}", ch.size, r.label));
+  s.body =
+      stack_begin(st, fmt::format("Parameter estimates ({} parameters), run {}", ch.size, r.label));
   s.body += panel_at(st, 0) + panel_label(truth ? "||theta - theta_hat||" : "||theta_hat||") +
             fmt::format("set ylabel '{}'\nplot {} using 't':(sqrt({})) with lines ls 1 title '{}'",
-                        truth ? "error norm" : "norm", L, norm, truth ? "||theta - theta_hat||" : "||theta_hat||");
+                        truth ? "error norm" : "norm", L, norm,
+                        truth ? "||theta - theta_hat||" : "||theta_hat||");
   if (truth)
-    s.body += fmt::format(", \\\n     {} with lines ls 22 title '||theta|| = {:.4g} (error at theta_hat = 0)'",
-                          fmt_num(std::sqrt(ref_value)), std::sqrt(ref_value));
-  s.body += fmt::format(", \\\n     keyentry with lines ls 2 title 'theta_hat_k', keyentry with lines ls 20 title 'true value'\n{}", kKeyOff);
+    s.body += fmt::format(
+        ", \\\n     {} with lines ls 22 title '||theta|| = {:.4g} (error at theta_hat = 0)'",
+        fmt_num(std::sqrt(ref_value)), std::sqrt(ref_value));
+  s.body += fmt::format(
+      ", \\\n     keyentry with lines ls 2 title 'theta_hat_k', keyentry with lines ls 20 title "
+      "'true value'\n{}",
+      kKeyOff);
   s.panels = 1;
   for (std::size_t j = 0; j < chosen.size(); ++j) {
     const int k = chosen[j] + 1;
-    const std::string name = k <= static_cast<int>(r.theta_names.size()) ? r.theta_names[k - 1] : "";
+    const std::string name =
+        k <= static_cast<int>(r.theta_names.size()) ? r.theta_names[k - 1] : "";
     const std::string unit = param_unit(name);
     std::string label = fmt::format("{}{}{}", ch.name, k, name.empty() ? "" : " = " + name);
     if (label.size() > 110) label = label.substr(0, 107) + "...";
-    s.body += panel_at(st, static_cast<int>(j) + 1) + panel_label(label) +
-              fmt::format("set ylabel {}\nplot {} using 't':'{}{}' with lines ls 2 notitle", gnuplot_quote(fmt::format("[{}]", unit.empty() ? "SI" : unit)),
-                          L, ch.name, k);
-    if (truth) s.body += fmt::format(", \\\n     {} with lines ls 20 notitle", fmt_num(r.theta_true[k - 1]));
+    s.body +=
+        panel_at(st, static_cast<int>(j) + 1) + panel_label(label) +
+        fmt::format("set ylabel {}\nplot {} using 't':'{}{}' with lines ls 2 notitle",
+                    gnuplot_quote(fmt::format("[{}]", unit.empty() ? "SI" : unit)), L, ch.name, k);
+    if (truth)
+      s.body += fmt::format(", \\\n     {} with lines ls 20 notitle", fmt_num(r.theta_true[k - 1]));
     s.body += "\n";
     ++s.panels;
   }
@@ -571,13 +660,17 @@ std::vector<Script> run_scripts(const RunData& r, const FigureOptions& o) {
   std::vector<Script> out;
   out.push_back(stacked ? positions_stack(r, o) : positions_script(r));
   out.push_back(stacked ? errors_stack(r, o) : errors_script(r));
-  if (stacked) out.push_back(torques_stack(r, o));
+  if (stacked)
+    out.push_back(torques_stack(r, o));
   else
     for (int i = 1; i <= r.log.dof(); ++i) out.push_back(torque_script(r, i));
   for (const auto& ch : r.log.channels()) {
-    if (ch.name == "theta_hat" && ch.size > kMaxParamPanels) out.push_back(params_stack(r, ch, o));
-    else if (ch.name != "theta_hat" && ch.size > 4) out.push_back(channel_stack(r, ch, o));
-    else out.push_back(channel_script(r, ch));
+    if (ch.name == "theta_hat" && ch.size > kMaxParamPanels)
+      out.push_back(params_stack(r, ch, o));
+    else if (ch.name != "theta_hat" && ch.size > 4)
+      out.push_back(channel_stack(r, ch, o));
+    else
+      out.push_back(channel_script(r, ch));
   }
   if (r.velocity_surrogate && r.log.has_velocity())
     out.push_back(stacked ? velocity_stack(r, o) : velocity_script(r));
@@ -596,7 +689,8 @@ bool image_complete(const std::string& path, FigureFormat f) {
   in.seekg(size - tail_len);
   in.read(tail.data(), tail_len);
   switch (f) {
-    case FigureFormat::png: return tail.compare(tail.size() - 8, 8, std::string("IEND\xae\x42\x60\x82", 8)) == 0;
+    case FigureFormat::png:
+      return tail.compare(tail.size() - 8, 8, std::string("IEND\xae\x42\x60\x82", 8)) == 0;
     case FigureFormat::svg: return tail.find("</svg>") != std::string::npos;
     case FigureFormat::pdf: return tail.find("%%EOF") != std::string::npos;
   }
@@ -606,14 +700,16 @@ bool image_complete(const std::string& path, FigureFormat f) {
 // Draws figures [b, e) in one gnuplot process (a process start per figure was most of the cost of
 // small figures): each to a fresh temporary file (random name, created without following links),
 // checked to be complete (a full disk truncates it), then moved into place.
-void draw_group(const std::vector<Script>& scripts, const std::vector<Figure>& figs, std::size_t b, std::size_t e,
-                const std::string& out_dir, const FigureOptions& o, const std::string& source) {
+void draw_group(const std::vector<Script>& scripts, const std::vector<Figure>& figs, std::size_t b,
+                std::size_t e, const std::string& out_dir, const FigureOptions& o,
+                const std::string& source) {
   std::vector<std::string> tmps;
   try {
     std::vector<io::GnuplotJob> jobs;
     for (std::size_t i = b; i < e; ++i) {
       tmps.push_back(io::create_temporary(figs[i].image));
-      jobs.push_back({scripts[i].id + ".gp", {"outfile=" + gnuplot_quote(fs::path(tmps.back()).filename().string())}});
+      jobs.push_back({scripts[i].id + ".gp",
+                      {"outfile=" + gnuplot_quote(fs::path(tmps.back()).filename().string())}});
     }
     try {
       io::run_gnuplot_batch(jobs, out_dir);
@@ -634,8 +730,8 @@ void draw_group(const std::vector<Script>& scripts, const std::vector<Figure>& f
 
 // Draws the figures in up to `jobs` gnuplot processes at once, each a consecutive share of them;
 // progress and the first error are reported in the figures' order.
-void draw_all(const std::vector<Script>& scripts, const std::vector<Figure>& figs, const std::string& out_dir,
-              const FigureOptions& o, const std::string& source) {
+void draw_all(const std::vector<Script>& scripts, const std::vector<Figure>& figs,
+              const std::string& out_dir, const FigureOptions& o, const std::string& source) {
   const std::size_t n = scripts.size();
   if (n == 0) return;
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
@@ -677,34 +773,44 @@ std::vector<Figure> render(const std::vector<Script>& scripts, const std::string
   ensure_directory(out_dir);
   std::vector<Figure> figs;
   for (const auto& s : scripts) {
-    Figure f{s.id, s.caption, s.paper_ref, (fs::path(out_dir) / (s.id + "." + extension(o.format))).string(),
-             (fs::path(out_dir) / (s.id + ".gp")).string(), s.panels};
+    Figure f{s.id,
+             s.caption,
+             s.paper_ref,
+             (fs::path(out_dir) / (s.id + "." + extension(o.format))).string(),
+             (fs::path(out_dir) / (s.id + ".gp")).string(),
+             s.panels};
     std::string body = s.body;  // every data clause honours every_n
     for (const std::string from : {"logfile using ", "logs[k] using "}) {
       const std::string to = from.substr(0, from.size() - 6) + "every every_n using ";
-      for (auto pos = body.find(from); pos != std::string::npos; pos = body.find(from, pos + to.size()))
+      for (auto pos = body.find(from); pos != std::string::npos;
+           pos = body.find(from, pos + to.size()))
         body.replace(pos, from.size(), to);
     }
-    const std::string text = preamble(s, o, source, s.data_vars.empty() ? data_vars : s.data_vars) + body;
+    const std::string text =
+        preamble(s, o, source, s.data_vars.empty() ? data_vars : s.data_vars) + body;
     write_file_atomically(f.script, [&](std::ostream& os) { os << text; });
     figs.push_back(f);
   }
-  if (o.render) draw_all(scripts, figs, out_dir, o, source);
+  if (o.render)
+    draw_all(scripts, figs, out_dir, o, source);
   else if (o.progress)
     for (const auto& f : figs) o.progress(f);
   return figs;
 }
 
-void attach_data(std::vector<Script>& scripts, const RunData& run, const std::string& out_dir, const FigureOptions& o) {
+void attach_data(std::vector<Script>& scripts, const RunData& run, const std::string& out_dir,
+                 const FigureOptions& o) {
   if (o.every > 1) return;
   for (auto& s : scripts) {
     Decimation d{o.width, columns_named(run.log, s.body), s.series, s.keep_all};
     const std::string file = s.id + ".csv";
-    write_figure_data((fs::path(out_dir) / file).string(), run.log, d.columns, decimate_rows(run.log, d));
-    s.data_vars = fmt::format("if (!exists(\"logfile\")) logfile = {}  # the rows of {} that keep every extremum "
-                              "per pixel column; the whole log: logfile='{}'\n",
-                              gnuplot_quote(file), io::gnuplot_text(run.log_path),
-                              io::gnuplot_text(rel(run.log_path, out_dir)));
+    write_figure_data((fs::path(out_dir) / file).string(), run.log, d.columns,
+                      decimate_rows(run.log, d));
+    s.data_vars = fmt::format(
+        "if (!exists(\"logfile\")) logfile = {}  # the rows of {} that keep every extremum "
+        "per pixel column; the whole log: logfile='{}'\n",
+        gnuplot_quote(file), io::gnuplot_text(run.log_path),
+        io::gnuplot_text(rel(run.log_path, out_dir)));
   }
 }
 
@@ -729,16 +835,24 @@ CompareMarks compare_marks(const std::vector<RunData>& runs) {
 std::string overlay_styles() { return palette_styles("50"); }
 
 Script compare_errors_script(int n, const CompareMarks& m) {
-  Script s{"compare_errors", "|e| of each joint on a log scale, runs overlaid, with the settle band",
-           "Fig. 9", "", n, 1, n};
+  Script s{"compare_errors",
+           "|e| of each joint on a log scale, runs overlaid, with the settle band",
+           "Fig. 9",
+           "",
+           n,
+           1,
+           n};
   s.body = overlay_styles() + multiplot(s, "Tracking errors, runs compared");
   s.body += "set logscale y\nset format y '%.0e'\nset yrange [1e-9<*:*]\n" + settle_marks(m.after);
   for (int i = 1; i <= n; ++i) {
     s.body += fmt::format(
         "set title 'Joint {0}'\nset ylabel '|e{0}| [rad]'\n"
-        "plot for [k=1:|logs|] logs[k] using 't':(abs(column('e{0}'))) with lines ls ((k-1)%8+1) title names[k]",
+        "plot for [k=1:|logs|] logs[k] using 't':(abs(column('e{0}'))) with lines ls ((k-1)%8+1) "
+        "title names[k]",
         i);
-    if (m.band) s.body += fmt::format(", \\\n     {0} with lines ls 21 title 'settle band {0} rad'", fmt_num(*m.band));
+    if (m.band)
+      s.body += fmt::format(", \\\n     {0} with lines ls 21 title 'settle band {0} rad'",
+                            fmt_num(*m.band));
     s.body += "\n";
   }
   s.body += std::string(kUnsetMarks) + "unset multiplot\n";
@@ -746,7 +860,13 @@ Script compare_errors_script(int n, const CompareMarks& m) {
 }
 
 Script compare_torques_script(int n, const CompareMarks& m) {
-  Script s{"compare_torques", "applied torque of each joint, runs overlaid, bounds dashed", "Fig. 9", "", n, 1, n};
+  Script s{"compare_torques",
+           "applied torque of each joint, runs overlaid, bounds dashed",
+           "Fig. 9",
+           "",
+           n,
+           1,
+           n};
   s.body = overlay_styles() + multiplot(s, "Applied torques, runs compared");
   for (int i = 1; i <= n; ++i) {
     s.body += fmt::format(
@@ -755,7 +875,9 @@ Script compare_torques_script(int n, const CompareMarks& m) {
         i);
     if (!m.tau_max.empty()) {
       const std::string tm = fmt_num(m.tau_max[i - 1]);
-      s.body += fmt::format(", \\\n     {0} with lines ls 21 title 'bounds ±{0} N m', -{0} with lines ls 21 notitle", tm);
+      s.body += fmt::format(
+          ", \\\n     {0} with lines ls 21 title 'bounds ±{0} N m', -{0} with lines ls 21 notitle",
+          tm);
     }
     s.body += "\n";
   }
@@ -775,15 +897,16 @@ std::string grid_panel(const Grid& g, int row, int col) {
   const double H = g.height(), W = g.width;
   const double top = 1 - kHeadPx / H, bottom = kFootPx / H, h = (top - bottom) / g.rows;
   const double left = 90 / W, right = 1 - 15 / W, w = (right - left) / g.cols;
-  std::string s = margins_at(left + col * w + 10 / W, left + (col + 1) * w - 10 / W, top - row * h - 7 / H,
-                             top - (row + 1) * h + 7 / H) +
+  std::string s = margins_at(left + col * w + 10 / W, left + (col + 1) * w - 10 / W,
+                             top - row * h - 7 / H, top - (row + 1) * h + 7 / H) +
                   time_axis(row == g.rows - 1);
   s += col == 0 ? "set format y '% h'\n" : "set format y ''\nunset ylabel\n";
   return s;
 }
 
 // Max over runs of |column| of joint i (0-based) and its smallest positive value.
-std::pair<double, double> abs_range(const std::vector<RunData>& runs, int (simulation::Log::*col)(int) const, int i) {
+std::pair<double, double> abs_range(const std::vector<RunData>& runs,
+                                    int (simulation::Log::*col)(int) const, int i) {
   double lo = std::numeric_limits<double>::infinity(), hi = 0;
   for (const auto& r : runs)
     for (std::size_t k = 0; k < r.log.rows(); ++k) {
@@ -794,42 +917,59 @@ std::pair<double, double> abs_range(const std::vector<RunData>& runs, int (simul
   return {std::isfinite(lo) ? lo : 0.0, hi};
 }
 
-Script compare_grid_script(const std::vector<RunData>& runs, const CompareMarks& m, const FigureOptions& o,
-                           bool errors) {
+Script compare_grid_script(const std::vector<RunData>& runs, const CompareMarks& m,
+                           const FigureOptions& o, bool errors) {
   const int n = runs[0].log.dof(), K = static_cast<int>(runs.size());
   const Grid g{n, K, o.panel_height, std::max(o.width, 90 + 15 + K * 260)};
-  Script s{errors ? "compare_errors" : "compare_torques",
-           errors ? "|e| of each joint (rows) for each run (columns) on a log scale, with the settle band"
-                  : "applied torque of each joint (rows) for each run (columns), bounds dashed",
-           "Fig. 9", "", n, K, 0};
+  Script s{
+      errors ? "compare_errors" : "compare_torques",
+      errors
+          ? "|e| of each joint (rows) for each run (columns) on a log scale, with the settle band"
+          : "applied torque of each joint (rows) for each run (columns), bounds dashed",
+      "Fig. 9",
+      "",
+      n,
+      K,
+      0};
   s.height = g.height();
   s.width = g.width;
-  s.body = fmt::format("set multiplot title {}\nunset title\nunset key\nset offsets 0, 0, 0, 0\n",
-                       gnuplot_quote(errors ? "Tracking errors, runs compared" : "Applied torques, runs compared"));
+  s.body = fmt::format(
+      "set multiplot title {}\nunset title\nunset key\nset offsets 0, 0, 0, 0\n",
+      gnuplot_quote(errors ? "Tracking errors, runs compared" : "Applied torques, runs compared"));
   double t_end = 0;  // a common time axis, also when a run stopped early (diverged)
-  for (const auto& r : runs) t_end = std::max(t_end, r.log.rows() ? r.log.t(r.log.rows() - 1) : 0.0);
+  for (const auto& r : runs)
+    t_end = std::max(t_end, r.log.rows() ? r.log.t(r.log.rows() - 1) : 0.0);
   if (t_end > 0) s.body += fmt::format("set xrange [0:{}]\n", fmt_num(t_end));
   if (errors) s.body += "set logscale y\nset ytics 100\n";
   for (int i = 1; i <= n; ++i) {
-    const auto [lo, hi] = abs_range(runs, errors ? &simulation::Log::col_e : &simulation::Log::col_tau, i - 1);
+    const auto [lo, hi] =
+        abs_range(runs, errors ? &simulation::Log::col_e : &simulation::Log::col_tau, i - 1);
     std::string range;
     if (errors) {
       const double top = std::max({hi, m.band.value_or(0.0), 1e-8}) * 2;
-      range = fmt::format("set yrange [{}:{}]\n", fmt_num(std::max(1e-9, std::min(lo, top / 1e3))), fmt_num(top));
+      range = fmt::format("set yrange [{}:{}]\n", fmt_num(std::max(1e-9, std::min(lo, top / 1e3))),
+                          fmt_num(top));
     } else {
       const double tm = m.tau_max.empty() ? hi : m.tau_max[i - 1];
-      range = fmt::format("set yrange [{0}:{1}]\n", fmt_num(-1.25 * std::max(tm, 1e-12)), fmt_num(1.25 * std::max(tm, 1e-12)));
+      range = fmt::format("set yrange [{0}:{1}]\n", fmt_num(-1.25 * std::max(tm, 1e-12)),
+                          fmt_num(1.25 * std::max(tm, 1e-12)));
     }
     for (int k = 1; k <= K; ++k) {
       s.body += grid_panel(g, i - 1, k - 1) + range;
       if (errors) s.body += k == 1 ? "set format y '%.0e'\n" : "";
-      if (k == 1) s.body += errors ? fmt::format("set ylabel '|e{}| [rad]'\n", i) : fmt::format("set ylabel 'tau{} [N m]'\n", i);
-      s.body += i == 1 ? "set title names[" + std::to_string(k) + "] noenhanced\n" : "unset title\n";
-      s.body += fmt::format("plot logs[{0}] using 't':{1} with lines ls {2} notitle", k,
-                            errors ? fmt::format("(abs(column('e{}')))", i) : fmt::format("'tau{}'", i), ls(k - 1));
-      if (errors && m.band) s.body += fmt::format(", {} with lines ls 21 notitle", fmt_num(*m.band));
+      if (k == 1)
+        s.body += errors ? fmt::format("set ylabel '|e{}| [rad]'\n", i)
+                         : fmt::format("set ylabel 'tau{} [N m]'\n", i);
+      s.body +=
+          i == 1 ? "set title names[" + std::to_string(k) + "] noenhanced\n" : "unset title\n";
+      s.body += fmt::format(
+          "plot logs[{0}] using 't':{1} with lines ls {2} notitle", k,
+          errors ? fmt::format("(abs(column('e{}')))", i) : fmt::format("'tau{}'", i), ls(k - 1));
+      if (errors && m.band)
+        s.body += fmt::format(", {} with lines ls 21 notitle", fmt_num(*m.band));
       if (!errors && !m.tau_max.empty())
-        s.body += fmt::format(", {0} with lines ls 21 notitle, -{0} with lines ls 21 notitle", fmt_num(m.tau_max[i - 1]));
+        s.body += fmt::format(", {0} with lines ls 21 notitle, -{0} with lines ls 21 notitle",
+                              fmt_num(m.tau_max[i - 1]));
       s.body += "\n";
       ++s.panels;
     }
@@ -838,9 +978,10 @@ Script compare_grid_script(const std::vector<RunData>& runs, const CompareMarks&
   return s;
 }
 
-// The gnuplot arrays logs[k], names[k] (labels: scenario names, made unique); `source` lists the logs.
-// Each run's data once for both compare figures (unless drafts thin log.csv): out_dir/run<k>.csv
-// with t, e_i and tau_i, the rows that keep every extremum per pixel column. Returns the files.
+// The gnuplot arrays logs[k], names[k] (labels: scenario names, made unique); `source` lists the
+// logs. Each run's data once for both compare figures (unless drafts thin log.csv):
+// out_dir/run<k>.csv with t, e_i and tau_i, the rows that keep every extremum per pixel column.
+// Returns the files.
 std::vector<std::string> compare_data(const std::vector<RunData>& runs, const std::string& out_dir,
                                       const FigureOptions& o) {
   std::vector<std::string> files;
@@ -851,13 +992,14 @@ std::vector<std::string> compare_data(const std::vector<RunData>& runs, const st
     for (int i = 0; i < log.dof(); ++i) d.columns.push_back(log.col_e(i));
     for (int i = 0; i < log.dof(); ++i) d.columns.push_back(log.col_tau(i));
     files.push_back(fmt::format("run{}.csv", k + 1));
-    write_figure_data((fs::path(out_dir) / files.back()).string(), log, d.columns, decimate_rows(log, d));
+    write_figure_data((fs::path(out_dir) / files.back()).string(), log, d.columns,
+                      decimate_rows(log, d));
   }
   return files;
 }
 
-std::string compare_vars(const std::vector<RunData>& runs, const std::string& out_dir, std::string& source,
-                         const std::vector<std::string>& data) {
+std::string compare_vars(const std::vector<RunData>& runs, const std::string& out_dir,
+                         std::string& source, const std::vector<std::string>& data) {
   std::vector<std::string> labels;
   for (const auto& r : runs) {
     std::string l = r.label;
@@ -868,8 +1010,8 @@ std::string compare_vars(const std::vector<RunData>& runs, const std::string& ou
   std::string vars = fmt::format("array logs[{}]\narray names[{}]\n", K, K);
   for (int k = 0; k < K; ++k) {
     vars += fmt::format("logs[{}] = {}; names[{}] = {}\n", k + 1,
-                        gnuplot_quote(data.empty() ? rel(runs[k].log_path, out_dir) : data[k]), k + 1,
-                        gnuplot_quote(labels[k]));
+                        gnuplot_quote(data.empty() ? rel(runs[k].log_path, out_dir) : data[k]),
+                        k + 1, gnuplot_quote(labels[k]));
     source += (k ? ", " : "") + runs[k].log_path;
   }
   return vars;
@@ -879,11 +1021,12 @@ std::string compare_vars(const std::vector<RunData>& runs, const std::string& ou
 
 using namespace figures_detail;
 
-std::vector<Figure> plot_run(const RunData& run, const std::string& out_dir, const FigureOptions& o) {
+std::vector<Figure> plot_run(const RunData& run, const std::string& out_dir,
+                             const FigureOptions& o) {
   if (o.render) find_gnuplot();  // fail before writing anything
   ensure_directory(out_dir);
-  const std::string vars =
-      fmt::format("if (!exists(\"logfile\")) logfile = {}\n", gnuplot_quote(rel(run.log_path, out_dir)));
+  const std::string vars = fmt::format("if (!exists(\"logfile\")) logfile = {}\n",
+                                       gnuplot_quote(rel(run.log_path, out_dir)));
   std::vector<Script> scripts = run_scripts(run, o);
   attach_data(scripts, run, out_dir, o);
   return render(scripts, out_dir, o, run.log_path, vars);
@@ -895,18 +1038,20 @@ std::vector<Figure> plot_compare(const std::vector<RunData>& runs, const std::st
   const int n = runs[0].log.dof();
   for (const auto& r : runs)
     if (r.log.dof() != n)
-      throw InputError(r.log_path, fmt::format("has {} joints but {} has {}: runs to compare must share the arm",
-                                               r.log.dof(), runs[0].log_path, n));
+      throw InputError(
+          r.log_path, fmt::format("has {} joints but {} has {}: runs to compare must share the arm",
+                                  r.log.dof(), runs[0].log_path, n));
   if (o.render) find_gnuplot();
   ensure_directory(out_dir);
   std::string source;
   const std::string vars = compare_vars(runs, out_dir, source, compare_data(runs, out_dir, o));
   const CompareMarks marks = compare_marks(runs);
   if (static_cast<int>(runs.size()) > o.overlay_max)
-    return render({compare_grid_script(runs, marks, o, true), compare_grid_script(runs, marks, o, false)}, out_dir, o,
-                  source, vars);
-  return render({compare_errors_script(n, marks), compare_torques_script(n, marks)}, out_dir, o, source,
-                vars);
+    return render(
+        {compare_grid_script(runs, marks, o, true), compare_grid_script(runs, marks, o, false)},
+        out_dir, o, source, vars);
+  return render({compare_errors_script(n, marks), compare_torques_script(n, marks)}, out_dir, o,
+                source, vars);
 }
 
 }  // namespace armctl::app

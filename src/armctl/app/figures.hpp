@@ -2,10 +2,11 @@
 // Figures of runs, drawn by gnuplot from log.csv: for each figure a .gp script that reads the CSV
 // directly (kept next to the image, so a user can restyle and re-run it) and the image it makes.
 //   one run : positions (paper Fig. 4), errors (Fig. 5), torque<i> (Figs. 6-7),
-//             theta_hat (Fig. 8), one figure per other controller channel (vartheta, ...), velocity;
-//             arms of 3 or more joints get small multiples instead (one panel per joint, shared
-//             time axis): positions, errors, torques (all joints, zoom where it chatters), ...,
-//             and theta_hat of more than 8 parameters shows ||theta - theta_hat|| and a selection
+//             theta_hat (Fig. 8), one figure per other controller channel (vartheta, ...),
+//             velocity; arms of 3 or more joints get small multiples instead (one panel per joint,
+//             shared time axis): positions, errors, torques (all joints, zoom where it chatters),
+//             ..., and theta_hat of more than 8 parameters shows ||theta - theta_hat|| and a
+//             selection
 //   compare : compare_errors, compare_torques (Figs. 9-10 style): up to overlay_max runs
 //             overlaid, more as a grid of small multiples (joints x runs)
 #include <functional>
@@ -19,8 +20,8 @@
 
 namespace armctl::app {
 
-using io::RunData;
 using io::load_run_dir;
+using io::RunData;
 
 enum class FigureFormat { png, svg, pdf };
 inline constexpr EnumTable<FigureFormat, 3> kFigureFormatNames{
@@ -37,10 +38,10 @@ struct FigureOptions {
   int panel_height = 170;  // px per panel of the small multiples (arms of 3 or more joints)
   int overlay_max = 3;     // compare: up to this many runs overlaid, more as small multiples
   int font_size = 12;
-  bool render = true;      // false: write the .gp scripts only
-  int every = 1;           // plot every k-th row of log.csv (faster; drops peaks of chattering signals);
-                           // 1: each figure reads its own data file, the rows keeping every extremum
-  int jobs = 0;            // gnuplot processes at once; 0: 2, or 1 on a single core
+  bool render = true;  // false: write the .gp scripts only
+  int every = 1;  // plot every k-th row of log.csv (faster; drops peaks of chattering signals);
+                  // 1: each figure reads its own data file, the rows keeping every extremum
+  int jobs = 0;   // gnuplot processes at once; 0: 2, or 1 on a single core
   std::function<void(const Figure&)> progress;  // called after each figure is written
 };
 
@@ -73,9 +74,9 @@ PlotDirKind plot_dir_kind(const std::string& dir);
 // the coordinates the search used (the unit box: log scale where the range is searched on one).
 inline constexpr double kBoundTolerance = 0.01;  // 1 % of the searched range
 struct BoundHit {
-  std::string name;     // "Kp[2]", "sigma", "Gamma (multiplier)" (scale mode)
-  double value = 0;     // the coordinate's value (an entry, the shared value or the multiplier)
-  double bound = 0;     // the range's min or max it is near
+  std::string name;  // "Kp[2]", "sigma", "Gamma (multiplier)" (scale mode)
+  double value = 0;  // the coordinate's value (an entry, the shared value or the multiplier)
+  double bound = 0;  // the range's min or max it is near
   bool at_max = false;
   double distance = 0;  // from the bound, as a fraction of the searched range
   bool log = false;     // the range is searched on a log scale
@@ -84,7 +85,8 @@ io::Json read_tune_json(const std::string& path);  // InputError (exit 2) if mis
 // From tune.json's free ranges and the best trial's unit-box point u; InputError naming the key.
 std::vector<BoundHit> bounds_reached(const io::Json& tune, const std::string& file,
                                      double tolerance = kBoundTolerance);
-std::string bound_text(const BoundHit& hit);  // "Kp[2] = 398 at its max 400 (0.2 % of the log range from it)"
+std::string bound_text(
+    const BoundHit& hit);  // "Kp[2] = 398 at its max 400 (0.2 % of the log range from it)"
 
 struct TuneView {
   std::vector<Figure> figures;
@@ -92,6 +94,7 @@ struct TuneView {
   std::string violation_unit;      // "rad s", or the sum's terms when saturation/constraints count
   std::vector<std::string> notes;  // what could not be drawn and why
 };
-TuneView plot_tune(const std::string& tune_dir, const std::string& out_dir, const FigureOptions& options = {});
+TuneView plot_tune(const std::string& tune_dir, const std::string& out_dir,
+                   const FigureOptions& options = {});
 
 }  // namespace armctl::app

@@ -58,9 +58,12 @@ std::vector<std::size_t> decimate_rows(const simulation::Log& log, const Decimat
   for (std::size_t r = 0; r < rows; ++r) {
     if (const int b = bucket(r); b != current) flush(), current = b;
     for (std::size_t k = 0; k < nseries; ++k) {
-      const double v = k < d.columns.size() ? log.at(r, d.columns[k]) : d.series[k - d.columns.size()](r);
-      if (std::isfinite(v)) ex[k].add(r, v);
-      else keep[r] = 1;  // a gap or an overflow shows as in the full log
+      const double v =
+          k < d.columns.size() ? log.at(r, d.columns[k]) : d.series[k - d.columns.size()](r);
+      if (std::isfinite(v))
+        ex[k].add(r, v);
+      else
+        keep[r] = 1;  // a gap or an overflow shows as in the full log
     }
   }
   flush();
@@ -70,8 +73,8 @@ std::vector<std::size_t> decimate_rows(const simulation::Log& log, const Decimat
   return out;
 }
 
-void write_figure_data(const std::string& path, const simulation::Log& log, const std::vector<int>& columns,
-                       const std::vector<std::size_t>& rows) {
+void write_figure_data(const std::string& path, const simulation::Log& log,
+                       const std::vector<int>& columns, const std::vector<std::size_t>& rows) {
   io::write_file_atomically(path, [&](std::ostream& os) {
     os << "t";
     for (int c : columns) os << ',' << log.columns()[c];
@@ -91,7 +94,8 @@ void write_figure_data(const std::string& path, const simulation::Log& log, cons
 std::vector<int> columns_named(const simulation::Log& log, const std::string& script) {
   std::vector<char> used(log.width(), 0);
   static const std::regex quoted("'([A-Za-z_][A-Za-z0-9_]*)'");
-  for (auto it = std::sregex_iterator(script.begin(), script.end(), quoted); it != std::sregex_iterator(); ++it)
+  for (auto it = std::sregex_iterator(script.begin(), script.end(), quoted);
+       it != std::sregex_iterator(); ++it)
     if (const int c = log.col((*it)[1].str()); c > 0) used[c] = 1;
   std::vector<int> out;
   for (int c = 1; c < log.width(); ++c)

@@ -23,9 +23,10 @@ namespace armctl::app {
 
 struct Decimation {
   int buckets = 1200;
-  std::vector<int> columns;                                  // log columns whose extrema are kept
-  std::vector<std::function<double(std::size_t)>> series;    // derived values (row -> value), also kept
-  std::vector<std::pair<double, double>> keep_all;           // [t0, t1] windows kept row by row
+  std::vector<int> columns;  // log columns whose extrema are kept
+  std::vector<std::function<double(std::size_t)>>
+      series;                                       // derived values (row -> value), also kept
+  std::vector<std::pair<double, double>> keep_all;  // [t0, t1] windows kept row by row
 };
 
 // Ascending row indices.
@@ -33,8 +34,8 @@ std::vector<std::size_t> decimate_rows(const simulation::Log& log, const Decimat
 
 // Writes `t` and `columns` (log column indices, t excluded) of `rows` as CSV with a header,
 // numbers in log.csv's format, atomically.
-void write_figure_data(const std::string& path, const simulation::Log& log, const std::vector<int>& columns,
-                       const std::vector<std::size_t>& rows);
+void write_figure_data(const std::string& path, const simulation::Log& log,
+                       const std::vector<int>& columns, const std::vector<std::size_t>& rows);
 
 // The log columns a gnuplot script names in quotes ('e1', column('q2')), in log order, t excluded.
 std::vector<int> columns_named(const simulation::Log& log, const std::string& script);

@@ -24,7 +24,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const io::Json& need(const io::Json& j, const std::string& key, const std::string& file, bool array) {
+const io::Json& need(const io::Json& j, const std::string& key, const std::string& file,
+                     bool array) {
   if (!j.is_object() || !j.contains(key) || (array ? !j[key].is_array() : !j[key].is_object()))
     throw InputError(file, fmt::format("key '{}': expected {} (as armctl tune writes it)", key,
                                        array ? "an array" : "an object"));
@@ -52,16 +53,18 @@ std::vector<double> numbers(const io::Json& j, const std::string& key, const std
 const io::Json& best_trial(const io::Json& tune, const std::string& file) {
   const double id = number(need(tune, "best", file, false), "id", file);
   for (const auto& t : need(tune, "trials", file, true))
-    if (t.is_object() && t.contains("id") && t["id"].is_number() && t["id"].get<double>() == id) return t;
+    if (t.is_object() && t.contains("id") && t["id"].is_number() && t["id"].get<double>() == id)
+      return t;
   throw InputError(file, fmt::format("key 'best.id': trial {} is not in 'trials'", id));
 }
 
 // The violation's unit: the envelope term is rad s; the others appear only when the spec has them.
 std::string violation_unit_of(const io::Json& tune) {
   const io::Json& t = tune.contains("tuning") ? tune["tuning"] : io::Json();
-  const bool saturation = t.is_object() && t.contains("allow_saturation") && t["allow_saturation"] == false;
-  const bool constraints = t.is_object() && t.contains("constraints") && t["constraints"].is_array() &&
-                           !t["constraints"].empty();
+  const bool saturation =
+      t.is_object() && t.contains("allow_saturation") && t["allow_saturation"] == false;
+  const bool constraints = t.is_object() && t.contains("constraints") &&
+                           t["constraints"].is_array() && !t["constraints"].empty();
   if (!saturation && !constraints) return "rad s";
   std::string u = "rad s (envelope)";
   if (saturation) u += " + s (saturation)";
@@ -73,9 +76,11 @@ std::string violation_unit_of(const io::Json& tune) {
 
 io::Json read_tune_json(const std::string& path) {
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw InputError(path, "missing: a tune directory holds tune.json (written by `armctl tune`)");
+  if (!fs::is_regular_file(path, ec))
+    throw InputError(path, "missing: a tune directory holds tune.json (written by `armctl tune`)");
   if (fs::file_size(path, ec) > io::limit_value(io::kMaxInputBytes))
-    throw InputError(path, io::limit_message(io::kMaxInputBytes, static_cast<double>(fs::file_size(path, ec))));
+    throw InputError(
+        path, io::limit_message(io::kMaxInputBytes, static_cast<double>(fs::file_size(path, ec))));
   std::ifstream in(path);
   if (!in) throw InputError(path, "cannot open");
   io::Json j;
@@ -88,7 +93,8 @@ io::Json read_tune_json(const std::string& path) {
   return j;
 }
 
-std::vector<BoundHit> bounds_reached(const io::Json& tune, const std::string& file, double tolerance) {
+std::vector<BoundHit> bounds_reached(const io::Json& tune, const std::string& file,
+                                     double tolerance) {
   const io::Json& best = best_trial(tune, file);
   const std::vector<double> u = numbers(best, "u", file);
   std::vector<BoundHit> hits;
@@ -98,12 +104,15 @@ std::vector<BoundHit> bounds_reached(const io::Json& tune, const std::string& fi
     const std::string name = p["name"].get<std::string>();
     const auto lo = numbers(p, "min", file), hi = numbers(p, "max", file);
     const int offset = static_cast<int>(number(p, "offset", file));
-    const std::string mode = p.contains("mode") && p["mode"].is_string() ? p["mode"].get<std::string>() : "per_entry";
+    const std::string mode =
+        p.contains("mode") && p["mode"].is_string() ? p["mode"].get<std::string>() : "per_entry";
     std::vector<bool> log(lo.size(), false);
     if (p.contains("log") && p["log"].is_array())
-      for (std::size_t c = 0; c < std::min(log.size(), p["log"].size()); ++c) log[c] = p["log"][c] == true;
+      for (std::size_t c = 0; c < std::min(log.size(), p["log"].size()); ++c)
+        log[c] = p["log"][c] == true;
     if (lo.size() != hi.size() || offset < 0 || offset + lo.size() > u.size())
-      throw InputError(file, "key 'free." + name + "': min, max and offset do not match the best trial's 'u'");
+      throw InputError(
+          file, "key 'free." + name + "': min, max and offset do not match the best trial's 'u'");
     for (std::size_t c = 0; c < lo.size(); ++c) {
       const double x = std::clamp(u[offset + c], 0.0, 1.0);  // the optimiser's unit-box coordinate
       if (x > tolerance && x < 1 - tolerance) continue;
@@ -111,7 +120,8 @@ std::vector<BoundHit> bounds_reached(const io::Json& tune, const std::string& fi
       h.name = mode == "per_entry" && lo.size() > 1 ? fmt::format("{}[{}]", name, c + 1)
                : mode == "scale"                    ? name + " (multiplier)"
                                                     : name;
-      h.value = log[c] ? std::exp(std::log(lo[c]) + x * (std::log(hi[c]) - std::log(lo[c]))) : lo[c] + x * (hi[c] - lo[c]);
+      h.value = log[c] ? std::exp(std::log(lo[c]) + x * (std::log(hi[c]) - std::log(lo[c])))
+                       : lo[c] + x * (hi[c] - lo[c]);
       h.at_max = x >= 1 - tolerance;
       h.bound = h.at_max ? hi[c] : lo[c];
       h.distance = h.at_max ? 1 - x : x;
@@ -123,8 +133,9 @@ std::vector<BoundHit> bounds_reached(const io::Json& tune, const std::string& fi
 }
 
 std::string bound_text(const BoundHit& h) {
-  return fmt::format("{} = {:.6g} at its {} {:.6g} ({:.2g} % of the {}range from it)", h.name, h.value,
-                     h.at_max ? "max" : "min", h.bound, 100 * h.distance, h.log ? "log " : "");
+  return fmt::format("{} = {:.6g} at its {} {:.6g} ({:.2g} % of the {}range from it)", h.name,
+                     h.value, h.at_max ? "max" : "min", h.bound, 100 * h.distance,
+                     h.log ? "log " : "");
 }
 
 PlotDirKind plot_dir_kind(const std::string& dir) {
@@ -132,9 +143,10 @@ PlotDirKind plot_dir_kind(const std::string& dir) {
   if (!fs::is_directory(dir, ec)) throw InputError(dir, "no such directory");
   if (fs::exists(fs::path(dir) / "tune.json", ec)) return PlotDirKind::tune;
   if (fs::exists(fs::path(dir) / "log.csv", ec)) return PlotDirKind::run;
-  throw InputError(dir, fmt::format("neither a run directory (no {0}/log.csv, from `armctl run`) nor a tune "
-                                    "directory (no {0}/tune.json, from `armctl tune`)",
-                                    dir));
+  throw InputError(
+      dir, fmt::format("neither a run directory (no {0}/log.csv, from `armctl run`) nor a tune "
+                       "directory (no {0}/tune.json, from `armctl tune`)",
+                       dir));
 }
 
 namespace {
@@ -161,21 +173,29 @@ Envelope envelope_of(const io::Json& tune, const std::string& file) {
 std::string envelope_block(const Envelope& e, double t_end) {
   std::string s = "$envelope << EOD\nt,bound\n";
   for (const auto& [t, b] : e.points) s += fmt::format("{},{}\n", fmt_num(t), fmt_num(b));
-  if (t_end > e.points.back().first) s += fmt::format("{},{}\n", fmt_num(t_end), fmt_num(e.points.back().second));
+  if (t_end > e.points.back().first)
+    s += fmt::format("{},{}\n", fmt_num(t_end), fmt_num(e.points.back().second));
   return s + "EOD\n";
 }
 
 // Per joint |e_i| of the baseline and the best design on a log scale, the envelope dashed.
-Script envelope_script(const RunData& best, const RunData* baseline, const Envelope& env, const FigureOptions& o) {
+Script envelope_script(const RunData& best, const RunData* baseline, const Envelope& env,
+                       const FigureOptions& o) {
   const int n = best.log.dof();
   double t_end = best.log.rows() ? best.log.t(best.log.rows() - 1) : 0.0;
-  if (baseline && baseline->log.rows()) t_end = std::max(t_end, baseline->log.t(baseline->log.rows() - 1));
+  if (baseline && baseline->log.rows())
+    t_end = std::max(t_end, baseline->log.t(baseline->log.rows() - 1));
   const bool stacked = n >= 3;
   const Stack st = stack_of(n, o);
-  Script s = stacked ? stack_script("tune_envelope", "", "", st) : Script{"tune_envelope", "", "", "", n, 1, 0};
-  s.caption = std::string("|e_i| [rad] on a log scale per joint: ") + (baseline ? "the baseline design (the scenario's own), " : "") +
-              "the best design (the rerun of tuned.yaml, verify/) and the envelope b(t) it was scored against (dashed)";
-  s.hint = "Other runs:  gnuplot -e \"best_log='../x/log.csv'; baseline_log='../y/log.csv'\" tune_envelope.gp";
+  Script s = stacked ? stack_script("tune_envelope", "", "", st)
+                     : Script{"tune_envelope", "", "", "", n, 1, 0};
+  s.caption = std::string("|e_i| [rad] on a log scale per joint: ") +
+              (baseline ? "the baseline design (the scenario's own), " : "") +
+              "the best design (the rerun of tuned.yaml, verify/) and the envelope b(t) it was "
+              "scored against (dashed)";
+  s.hint =
+      "Other runs:  gnuplot -e \"best_log='../x/log.csv'; baseline_log='../y/log.csv'\" "
+      "tune_envelope.gp";
   s.body = envelope_block(env, t_end);
   const std::string title = "Error envelope: baseline and best design";
   s.body += stacked ? stack_begin(st, title) : multiplot(s, title);
@@ -183,14 +203,24 @@ Script envelope_script(const RunData& best, const RunData* baseline, const Envel
   if (stacked) s.body += "set ytics 100\n";
   for (int i = 1; i <= n; ++i) {
     const bool constrained = std::count(env.joints.begin(), env.joints.end(), i) > 0;
-    const std::string what = fmt::format("joint {}{}", i, constrained ? "" : " (not constrained by the envelope)");
-    s.body += stacked ? panel_at(st, i - 1) + panel_label(what) : fmt::format("set title '{}'\n", what);
+    const std::string what =
+        fmt::format("joint {}{}", i, constrained ? "" : " (not constrained by the envelope)");
+    s.body +=
+        stacked ? panel_at(st, i - 1) + panel_label(what) : fmt::format("set title '{}'\n", what);
     s.body += fmt::format("set ylabel '|e{}| [rad]'\nplot ", i);
     if (baseline)
-      s.body += fmt::format("baseline_log every every_n using 't':(abs(column('e{}'))) with lines ls 2 title 'baseline', \\\n     ", i);
-    s.body += fmt::format("best_log every every_n using 't':(abs(column('e{}'))) with lines ls 1 title 'best (verify/)'", i);
-    if (constrained) s.body += ", \\\n     $envelope using 1:2 with lines ls 21 title 'envelope b(t)'";
-    else if (stacked && i == 1) s.body += ", \\\n     keyentry with lines ls 21 title 'envelope b(t)'";
+      s.body += fmt::format(
+          "baseline_log every every_n using 't':(abs(column('e{}'))) with lines ls 2 title "
+          "'baseline', \\\n     ",
+          i);
+    s.body += fmt::format(
+        "best_log every every_n using 't':(abs(column('e{}'))) with lines ls 1 title 'best "
+        "(verify/)'",
+        i);
+    if (constrained)
+      s.body += ", \\\n     $envelope using 1:2 with lines ls 21 title 'envelope b(t)'";
+    else if (stacked && i == 1)
+      s.body += ", \\\n     keyentry with lines ls 21 title 'envelope b(t)'";
     s.body += std::string("\n") + (stacked && i == 1 ? kKeyOff : "");
     ++s.panels;
   }
@@ -211,11 +241,13 @@ std::vector<TrialRow> trial_rows(const io::Json& tune, const std::string& file) 
     rows.push_back(r);
   }
   if (rows.empty()) throw InputError(file, "key 'trials': no trial");
-  std::stable_sort(rows.begin(), rows.end(), [](const TrialRow& a, const TrialRow& b) { return a.id < b.id; });
+  std::stable_sort(rows.begin(), rows.end(),
+                   [](const TrialRow& a, const TrialRow& b) { return a.id < b.id; });
   return rows;
 }
 
-// trials.csv beside the figure: per trial its objective and violation, and those of the best so far.
+// trials.csv beside the figure: per trial its objective and violation, and those of the best so
+// far.
 void write_trials_csv(const std::string& path, const std::vector<TrialRow>& rows) {
   io::write_file_atomically(path, [&](std::ostream& os) {
     os << "id,f,best_f,violation,best_violation,feasible\n";
@@ -223,8 +255,8 @@ void write_trials_csv(const std::string& path, const std::vector<TrialRow>& rows
     for (const auto& r : rows) {
       if (r.f < best_f) best_f = r.f, best_v = r.violation;
       const auto num = [](double x) { return std::isfinite(x) ? fmt_num(x) : std::string("NaN"); };
-      os << num(r.id) << ',' << num(r.f) << ',' << num(best_f) << ',' << num(r.violation) << ',' << num(best_v)
-         << ',' << (r.feasible ? 1 : 0) << '\n';
+      os << num(r.id) << ',' << num(r.f) << ',' << num(best_f) << ',' << num(r.violation) << ','
+         << num(best_v) << ',' << (r.feasible ? 1 : 0) << '\n';
     }
   });
 }
@@ -233,7 +265,8 @@ void write_trials_csv(const std::string& path, const std::vector<TrialRow>& rows
 std::pair<double, double> log_range(const std::vector<TrialRow>& rows, double TrialRow::*field) {
   double lo = INFINITY, hi = 0;
   for (const auto& r : rows)
-    if (const double x = r.*field; std::isfinite(x) && x > 0) lo = std::min(lo, x), hi = std::max(hi, x);
+    if (const double x = r.*field; std::isfinite(x) && x > 0)
+      lo = std::min(lo, x), hi = std::max(hi, x);
   if (!(hi > 0)) return {1e-3, 1.0};
   return {lo / 2, hi * 2};
 }
@@ -242,63 +275,100 @@ std::pair<double, double> log_range(const std::vector<TrialRow>& rows, double Tr
 Script convergence_script(const std::vector<TrialRow>& rows, const std::string& unit,
                           const std::vector<BoundHit>& hits, const FigureOptions& o) {
   constexpr int kPanelPx = 300, kLinePx = 20, kMaxLines = 12;
-  const int lines = 1 + std::min<int>(static_cast<int>(hits.size()), kMaxLines) + (static_cast<int>(hits.size()) > kMaxLines);
+  const int lines = 1 + std::min<int>(static_cast<int>(hits.size()), kMaxLines) +
+                    (static_cast<int>(hits.size()) > kMaxLines);
   const int H = kHeadPx + 2 * kPanelPx + kFootPx + 25 + lines * kLinePx;
   Script s{"tune_convergence", "", "", "", 2, 1, 2};
-  s.caption = "objective f and constraint violation V [" + unit + "] of every trial (dots: feasible green) and of the best "
-              "so far (line), log scales with 0 on the bottom edge; free parameters at a range bound listed below";
+  s.caption = "objective f and constraint violation V [" + unit +
+              "] of every trial (dots: feasible green) and of the best "
+              "so far (line), log scales with 0 on the bottom edge; free parameters at a range "
+              "bound listed below";
   s.height = H;
   s.width = o.width;
   s.hint = "The data: trials.csv (from tune.json), written by armctl plot beside this script";
-  const auto first_feasible = std::find_if(rows.begin(), rows.end(), [](const TrialRow& r) { return r.feasible; });
+  const auto first_feasible =
+      std::find_if(rows.begin(), rows.end(), [](const TrialRow& r) { return r.feasible; });
   s.body = "if (!exists(\"trials\")) trials = 'trials.csv'\n";
   s.body += "fmax(a, b) = a > b ? a : b\n";
-  s.body += "set multiplot title 'Tuning convergence'\nset xlabel 'trial id'\nset logscale y\nset format y '%.0e'\n";
+  s.body +=
+      "set multiplot title 'Tuning convergence'\nset xlabel 'trial id'\nset logscale y\nset format "
+      "y '%.0e'\n";
   if (first_feasible != rows.end())
-    s.body += fmt::format("set arrow 1 from {0}, graph 0 to {0}, graph 1 nohead ls 22\n"
-                          "set label 1 'first feasible: trial {0}' at {0}, graph 0.92 offset 0.5,0 tc rgb '#606060'\n",
-                          fmt_num(first_feasible->id));
+    s.body += fmt::format(
+        "set arrow 1 from {0}, graph 0 to {0}, graph 1 nohead ls 22\n"
+        "set label 1 'first feasible: trial {0}' at {0}, graph 0.92 offset 0.5,0 tc rgb "
+        "'#606060'\n",
+        fmt_num(first_feasible->id));
   const double top = 1 - kHeadPx / double(H), ph = kPanelPx / double(H);
-  const auto panel = [&](int k) {  // one trial axis: tic labels and its label under the bottom panel
-    return fmt::format("set lmargin at screen 0.09; set rmargin at screen 0.98; set tmargin at screen {:.4f}; "
-                       "set bmargin at screen {:.4f}\n{}",
-                       top - k * ph - 5.0 / H, top - (k + 1) * ph + 5.0 / H,
-                       k == 0 ? "unset xlabel\nset format x ''\n" : "set xlabel 'trial id'\nset format x '% h'\n");
-  };
+  const auto panel =
+      [&](int k) {  // one trial axis: tic labels and its label under the bottom panel
+        return fmt::format(
+            "set lmargin at screen 0.09; set rmargin at screen 0.98; set tmargin at screen {:.4f}; "
+            "set bmargin at screen {:.4f}\n{}",
+            top - k * ph - 5.0 / H, top - (k + 1) * ph + 5.0 / H,
+            k == 0 ? "unset xlabel\nset format x ''\n"
+                   : "set xlabel 'trial id'\nset format x '% h'\n");
+      };
   // Log axes over the positive values; a value of 0 (f of a design settled at once, V inside the
-  // envelope) is drawn on the bottom edge, so every trial shows. Fixed ranges: no autoscale failure.
+  // envelope) is drawn on the bottom edge, so every trial shows. Fixed ranges: no autoscale
+  // failure.
   const auto [f_lo, f_hi] = log_range(rows, &TrialRow::f);
   const auto [v_lo, v_hi] = log_range(rows, &TrialRow::violation);
-  s.body += panel(0) + fmt::format("set ylabel 'f (0 on the bottom edge)'\nset yrange [{0}:{1}]\nf_floor = {0}\n", fmt_num(f_lo), fmt_num(f_hi)) +
-            "set key at graph 0.99, graph 0.97 right top opaque\n"
-            "plot trials using 'id':(column('feasible') > 0 ? NaN : fmax(column('f'), f_floor)) with points pt 7 ps 0.5 lc rgb '#a8a8a8' title 'f of a trial', \\\n"
-            "     trials using 'id':(column('feasible') > 0 ? fmax(column('f'), f_floor) : NaN) with points pt 7 ps 0.5 lc rgb '#009e73' title 'f of a feasible trial', \\\n"
-            "     trials using 'id':(fmax(column('best_f'), f_floor)) with steps ls 1 title 'best so far'\n";
-  s.body += panel(1) + fmt::format("unset label 1\nset ylabel {}\nset yrange [{}:{}]\nv_floor = {}\n", gnuplot_quote("V [" + unit + "] (0 on the bottom edge)"),
-                                   fmt_num(v_lo), fmt_num(v_hi), fmt_num(v_lo)) +
-            "plot trials using 'id':(column('feasible') > 0 ? NaN : fmax(column('violation'), v_floor)) with points pt 7 ps 0.5 lc rgb '#a8a8a8' title 'V of a trial', \\\n"
-            "     trials using 'id':(column('feasible') > 0 ? fmax(column('violation'), v_floor) : NaN) with points pt 7 ps 0.5 lc rgb '#009e73' title 'V of a feasible trial', \\\n"
-            "     trials using 'id':(fmax(column('best_violation'), v_floor)) with steps ls 1 title 'V of the best so far'\n";
+  s.body +=
+      panel(0) +
+      fmt::format("set ylabel 'f (0 on the bottom edge)'\nset yrange [{0}:{1}]\nf_floor = {0}\n",
+                  fmt_num(f_lo), fmt_num(f_hi)) +
+      "set key at graph 0.99, graph 0.97 right top opaque\n"
+      "plot trials using 'id':(column('feasible') > 0 ? NaN : fmax(column('f'), f_floor)) with "
+      "points pt 7 ps 0.5 lc rgb '#a8a8a8' title 'f of a trial', \\\n"
+      "     trials using 'id':(column('feasible') > 0 ? fmax(column('f'), f_floor) : NaN) with "
+      "points pt 7 ps 0.5 lc rgb '#009e73' title 'f of a feasible trial', \\\n"
+      "     trials using 'id':(fmax(column('best_f'), f_floor)) with steps ls 1 title 'best so "
+      "far'\n";
+  s.body += panel(1) +
+            fmt::format("unset label 1\nset ylabel {}\nset yrange [{}:{}]\nv_floor = {}\n",
+                        gnuplot_quote("V [" + unit + "] (0 on the bottom edge)"), fmt_num(v_lo),
+                        fmt_num(v_hi), fmt_num(v_lo)) +
+            "plot trials using 'id':(column('feasible') > 0 ? NaN : fmax(column('violation'), "
+            "v_floor)) with points pt 7 ps 0.5 lc rgb '#a8a8a8' title 'V of a trial', \\\n"
+            "     trials using 'id':(column('feasible') > 0 ? fmax(column('violation'), v_floor) : "
+            "NaN) with points pt 7 ps 0.5 lc rgb '#009e73' title 'V of a feasible trial', \\\n"
+            "     trials using 'id':(fmax(column('best_violation'), v_floor)) with steps ls 1 "
+            "title 'V of the best so far'\n";
   // The bound list, as labels at screen positions under the panels (names quoted: user text).
-  std::vector<std::string> text{hits.empty() ? fmt::format("No free parameter ended within {:g} % of its range's bounds.", 100 * kBoundTolerance)
-                                             : fmt::format("Free parameters at a range bound in the best trial (within {:g} % of the searched range):", 100 * kBoundTolerance)};
-  for (int k = 0; k < std::min<int>(static_cast<int>(hits.size()), kMaxLines); ++k) text.push_back("  " + bound_text(hits[k]));
-  if (static_cast<int>(hits.size()) > kMaxLines) text.push_back(fmt::format("  ... and {} more (armctl plot prints all)", hits.size() - kMaxLines));
+  std::vector<std::string> text{
+      hits.empty() ? fmt::format("No free parameter ended within {:g} % of its range's bounds.",
+                                 100 * kBoundTolerance)
+                   : fmt::format("Free parameters at a range bound in the best trial (within {:g} "
+                                 "% of the searched range):",
+                                 100 * kBoundTolerance)};
+  for (int k = 0; k < std::min<int>(static_cast<int>(hits.size()), kMaxLines); ++k)
+    text.push_back("  " + bound_text(hits[k]));
+  if (static_cast<int>(hits.size()) > kMaxLines)
+    text.push_back(
+        fmt::format("  ... and {} more (armctl plot prints all)", hits.size() - kMaxLines));
   for (std::size_t k = 0; k < text.size(); ++k)
-    s.body += fmt::format("set label {} {} at screen 0.02, screen {:.4f} left tc rgb '{}'\n", 10 + k, gnuplot_quote(text[k]),
-                          (lines - static_cast<double>(k)) * kLinePx / H, hits.empty() ? "#404040" : "#c00000");
-  s.body += "unset border; unset tics; unset xlabel; unset ylabel; unset key; unset arrow 1; unset logscale y\n"
-            "set lmargin at screen 0; set rmargin at screen 1; set tmargin at screen 0.01; set bmargin at screen 0\n"
-            "plot [0:1][0:1] NaN notitle\nunset multiplot\n";
+    s.body +=
+        fmt::format("set label {} {} at screen 0.02, screen {:.4f} left tc rgb '{}'\n", 10 + k,
+                    gnuplot_quote(text[k]), (lines - static_cast<double>(k)) * kLinePx / H,
+                    hits.empty() ? "#404040" : "#c00000");
+  s.body +=
+      "unset border; unset tics; unset xlabel; unset ylabel; unset key; unset arrow 1; unset "
+      "logscale y\n"
+      "set lmargin at screen 0; set rmargin at screen 1; set tmargin at screen 0.01; set bmargin "
+      "at screen 0\n"
+      "plot [0:1][0:1] NaN notitle\nunset multiplot\n";
   return s;
 }
 
 }  // namespace
 
-TuneView plot_tune(const std::string& tune_dir, const std::string& out_dir, const FigureOptions& o) {
+TuneView plot_tune(const std::string& tune_dir, const std::string& out_dir,
+                   const FigureOptions& o) {
   const std::string file = (fs::path(tune_dir) / "tune.json").string();
   const io::Json tune = read_tune_json(file);
-  io::verify_manifest(tune_dir, {"tuned.yaml", "tune.json"}, "armctl tune");  // not one cut short or mixed
+  io::verify_manifest(tune_dir, {"tuned.yaml", "tune.json"},
+                      "armctl tune");  // not one cut short or mixed
   TuneView v;
   v.violation_unit = violation_unit_of(tune);
   v.at_bounds = bounds_reached(tune, file);
@@ -311,7 +381,8 @@ TuneView plot_tune(const std::string& tune_dir, const std::string& out_dir, cons
     baseline = io::load_run_dir((fs::path(tune_dir) / "baseline").string());
   else
     v.notes.push_back("no " + (fs::path(tune_dir) / "baseline").string() +
-                      "/ (a tune directory from before armctl tune kept the baseline's run): the baseline is not drawn");
+                      "/ (a tune directory from before armctl tune kept the baseline's run): the "
+                      "baseline is not drawn");
   if (baseline && baseline->log.dof() != best.log.dof())
     throw InputError(baseline->log_path, "has a different number of joints than " + best.log_path);
   if (o.render) io::find_gnuplot();  // fail before writing anything
@@ -322,14 +393,17 @@ TuneView plot_tune(const std::string& tune_dir, const std::string& out_dir, cons
     if (o.every > 1) return rel(r.log_path, out_dir);
     Decimation d{o.width, {}, {}, {}};
     for (int i = 0; i < r.log.dof(); ++i) d.columns.push_back(r.log.col_e(i));
-    write_figure_data((fs::path(out_dir) / name).string(), r.log, d.columns, decimate_rows(r.log, d));
+    write_figure_data((fs::path(out_dir) / name).string(), r.log, d.columns,
+                      decimate_rows(r.log, d));
     return name;
   };
-  std::string vars = fmt::format("if (!exists(\"best_log\")) best_log = {}  # from {}\n", gnuplot_quote(data(best, "best.csv")),
+  std::string vars = fmt::format("if (!exists(\"best_log\")) best_log = {}  # from {}\n",
+                                 gnuplot_quote(data(best, "best.csv")),
                                  io::gnuplot_text(rel(best.log_path, out_dir)));
   if (baseline)
     vars += fmt::format("if (!exists(\"baseline_log\")) baseline_log = {}  # from {}\n",
-                        gnuplot_quote(data(*baseline, "baseline.csv")), io::gnuplot_text(rel(baseline->log_path, out_dir)));
+                        gnuplot_quote(data(*baseline, "baseline.csv")),
+                        io::gnuplot_text(rel(baseline->log_path, out_dir)));
   write_trials_csv((fs::path(out_dir) / "trials.csv").string(), rows);
   v.figures = render({envelope_script(best, baseline ? &*baseline : nullptr, env, o),
                       convergence_script(rows, v.violation_unit, v.at_bounds, o)},

@@ -56,7 +56,8 @@ const std::map<std::string, std::string>& example_choices() {
 std::string list_text(std::vector<double> v, int size) {
   if (v.empty()) v.assign(size, 0.0);
   std::vector<std::string> s;
-  for (int i = 0; i < size; ++i) s.push_back(fmt::format("{:g}", v[std::min<std::size_t>(i, v.size() - 1)]));
+  for (int i = 0; i < size; ++i)
+    s.push_back(fmt::format("{:g}", v[std::min<std::size_t>(i, v.size() - 1)]));
   return "[" + join(s) + "]";
 }
 
@@ -71,7 +72,8 @@ std::string key_line(const std::string& type, const KeySpec& k, int dof, int par
   std::string name = k.name, value;
   if (k.kind == Kind::text && !k.required)  // optional text (a link name ...): shown, commented out
     return fmt::format("  # {}:  {}\n", k.name, k.meaning);
-  if (k.kind == Kind::list && k.size == registry::Size::any && !k.required)  // e.g. a URDF's armature
+  if (k.kind == Kind::list && k.size == registry::Size::any &&
+      !k.required)  // e.g. a URDF's armature
     return fmt::format("  # {}: [...]  [{}] {}\n", k.name, k.unit, k.meaning);
   if (k.kind == Kind::choice) {
     value = exc != example_choices().end() ? exc->second : k.default_choice;
@@ -89,9 +91,10 @@ std::string key_line(const std::string& type, const KeySpec& k, int dof, int par
     value = list_text(k.default_value, k.entries(dof, params));
   }
   if (value.empty() || (k.required && ex == examples.end() && exc == example_choices().end()))
-    throw InputError("armctl init", fmt::format("{} '{}' has a required key '{}' with no example value; "
-                                                "write that scenario by hand (armctl describe {})",
-                                                "type", type, k.name, type));
+    throw InputError("armctl init",
+                     fmt::format("{} '{}' has a required key '{}' with no example value; "
+                                 "write that scenario by hand (armctl describe {})",
+                                 "type", type, k.name, type));
   const std::string unit = k.degrees ? "deg" : k.unit;
   const int pad = std::max(2, 26 - static_cast<int>(name.size() + value.size()));
   return fmt::format("  {}: {}{}# {}{}{}\n", name, value, std::string(pad, ' '),
@@ -103,14 +106,14 @@ template <typename E>
 std::string section(const char* name, const E& e, int dof, int params, const Examples& ex,
                     const std::string& fixed_lines = "") {
   const int pad = std::max(2, 22 - static_cast<int>(e.name.size()));
-  std::string s = fmt::format("{}:\n  type: {}{}# {}\n", name, e.name, std::string(pad, ' '), e.description);
+  std::string s =
+      fmt::format("{}:\n  type: {}{}# {}\n", name, e.name, std::string(pad, ' '), e.description);
   s += fixed_lines;
   for (const auto& k : e.keys)
     if (fixed_lines.find("  " + k.name + ":") == std::string::npos)
       s += key_line(e.name, k, dof, params, ex);
   return s;
 }
-
 
 bool is_urdf_file(const std::string& robot) {
   return robot.size() > 5 && robot.substr(robot.size() - 5) == ".urdf";
@@ -124,7 +127,8 @@ void urdf_trajectory(const std::string& file, Examples& ex) {
   std::vector<double> offset, amplitude, omega;
   for (const auto& j : chain.joints) {
     const double mid = j.limited() ? 0.5 * (j.lower + j.upper) : 0.0;
-    const double amp = j.limited() ? std::min(20.0, 0.2 * (j.upper - j.lower) * 180.0 / M_PI) : 20.0;
+    const double amp =
+        j.limited() ? std::min(20.0, 0.2 * (j.upper - j.lower) * 180.0 / M_PI) : 20.0;
     offset.push_back(mid * 180.0 / M_PI - amp);
     amplitude.push_back(amp);
     omega.push_back(1.0);
@@ -163,22 +167,26 @@ std::string init_scenario(const InitRequest& rq) {
       "name: my-scenario\n"
       "description: {} on the {} arm, started on the desired trajectory\n",
       rq.robot, controller.name,
-      urdf ? "example gains of the paper's case study (Section 6)" : "the paper's case study (Section 6)",
+      urdf ? "example gains of the paper's case study (Section 6)"
+           : "the paper's case study (Section 6)",
       controller.name, urdf ? std::filesystem::path(rq.robot).stem().string() : robot.name);
   s += section("robot", robot, n, r, ex, robot_lines);
   s += section("trajectory", trajectory, n, r, ex);
   s += section("controller", controller, n, r, ex);
   const Vec efforts = arm->effort_limits();
   if (efforts.size() != n)
-    s += fmt::format("limits:\n  tau_max: {}        # [N m] torque bound of each joint (16)\n",
-                     list_text(n == 2 ? std::vector<double>{150, 35} : std::vector<double>{100}, n));
+    s +=
+        fmt::format("limits:\n  tau_max: {}        # [N m] torque bound of each joint (16)\n",
+                    list_text(n == 2 ? std::vector<double>{150, 35} : std::vector<double>{100}, n));
   else
     s += "# limits: tau_max defaults to the URDF's joint efforts (the resolved scenario says so)\n";
-  // cosine: qd(0) = offset (qd = offset + amplitude (1 - cos)), so q(0) = offset is zero initial error.
+  // cosine: qd(0) = offset (qd = offset + amplitude (1 - cos)), so q(0) = offset is zero initial
+  // error.
   const std::vector<double>& q0 = ex.at("cosine.offset");
-  s += fmt::format("initial:\n  q_deg: {}          # [deg] q(0); here = qd(0), zero initial error\n"
-                   "  qdot: {}             # [rad/s] q'(0)\n",
-                   list_text(q0, n), list_text({}, n));
+  s += fmt::format(
+      "initial:\n  q_deg: {}          # [deg] q(0); here = qd(0), zero initial error\n"
+      "  qdot: {}             # [rad/s] q'(0)\n",
+      list_text(q0, n), list_text({}, n));
   s += "simulation:\n"
        "  mode: continuous          # continuous | sampled (docs/simulation.md)\n"
        "  duration: 20              # [s]\n"

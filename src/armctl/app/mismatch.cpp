@@ -65,7 +65,8 @@ std::optional<MismatchResult> measure_mismatch(const io::Scenario& sc, const sim
   const double t_end = log.t(log.rows() - 1);
   for (int i = 0; i < n; ++i) {
     m.joints[i].reconverged = back_within(log, i, first_after, m.band, m.t_change);
-    m.joints[i].recovered = back_within(log, i, first_after, 2.0 * m.joints[i].error_before, m.t_change);
+    m.joints[i].recovered =
+        back_within(log, i, first_after, 2.0 * m.joints[i].error_before, m.t_change);
     for (std::size_t r = first_after; r < log.rows(); ++r)
       if (log.t(r) >= t_end - m.window)
         m.joints[i].error_end = std::max(m.joints[i].error_end, std::abs(log.at(r, log.col_e(i))));

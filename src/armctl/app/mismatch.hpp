@@ -18,7 +18,7 @@ struct MismatchJoint {
   std::optional<double> reconverged;  // s after t_change from which |e_i| <= band to the end
   // s after t_change from which |e_i| <= 2 error_before to the end (back to the accuracy it had)
   std::optional<double> recovered;
-  double error_end = 0.0;             // max |e_i| over the last `window` s of the run, rad
+  double error_end = 0.0;  // max |e_i| over the last `window` s of the run, rad
 };
 
 struct MismatchResult {
@@ -27,7 +27,7 @@ struct MismatchResult {
   double band = 0.0;      // rad, the scenario's settle_band
   std::vector<MismatchJoint> joints;
   std::vector<double> theta_hat_before, theta_hat_end;  // empty when the controller logs none
-  std::vector<double> theta_plant;                      // the plant's theta after the change, if known
+  std::vector<double> theta_plant;  // the plant's theta after the change, if known
 };
 
 // When the plant section changes the plant (nullopt: no plant section or nothing time-switched).

@@ -4,8 +4,8 @@
 #include <random>
 
 #include <fmt/format.h>
-#include <nlopt.hpp>
 #include <yaml-cpp/yaml.h>
+#include <nlopt.hpp>
 
 #include "armctl/error.hpp"
 #include "armctl/io/builders.hpp"
@@ -18,7 +18,8 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 // The URDF options of a scenario's robot section (type urdf), read with the type's own keys (the
@@ -65,7 +66,11 @@ double gravity_sup(const model::SerialChain& arm, int joint) {
     hi[i] = c.joints[i].limited() ? c.joints[i].upper : M_PI;
   }
   const auto d = arm.make_data();
-  struct Ctx { const model::SerialChain* arm; model::ManipulatorData* d; int joint, n; } ctx{&arm, d.get(), joint, n};
+  struct Ctx {
+    const model::SerialChain* arm;
+    model::ManipulatorData* d;
+    int joint, n;
+  } ctx{&arm, d.get(), joint, n};
   auto f = [](unsigned, const double* x, double*, void* data) -> double {
     const auto& k = *static_cast<Ctx*>(data);
     Vec q = Eigen::Map<const Eigen::VectorXd>(x, k.n), g;
@@ -109,7 +114,8 @@ Json joints_json(const model::SerialChain& arm, const Json& gsup) {
     const auto& j = c.joints[i];
     Json o;
     o["name"] = j.name;
-    o["type"] = j.kind == model::JointKind::revolute ? (j.limited() ? "revolute" : "continuous") : "prismatic";
+    o["type"] = j.kind == model::JointKind::revolute ? (j.limited() ? "revolute" : "continuous")
+                                                     : "prismatic";
     o["axis"] = {j.axis.x(), j.axis.y(), j.axis.z()};
     o["lower"] = j.limited() ? Json(j.lower) : Json(nullptr);
     o["upper"] = j.limited() ? Json(j.upper) : Json(nullptr);
@@ -127,7 +133,8 @@ Json joints_json(const model::SerialChain& arm, const Json& gsup) {
 
 Vec state_of(const std::optional<Eigen::VectorXd>& v, int n, const char* key) {
   if (!v) return Vec::Zero(n);
-  if (v->size() != n) throw InputError(key, fmt::format("expected {} entries (one per joint), got {}", n, v->size()));
+  if (v->size() != n)
+    throw InputError(key, fmt::format("expected {} entries (one per joint), got {}", n, v->size()));
   if (!v->allFinite()) throw InputError(key, "expected finite numbers");
   return *v;
 }
@@ -156,9 +163,10 @@ Json model_report(const ModelRequest& r) {
   j["gravity"] = {desc.gravity.x(), desc.gravity.y(), desc.gravity.z()};
   j["dof"] = n;
   j["joints"] = joints_json(full, gsup);
-  j["gravity_bound_note"] = "sup |G_i(q)| over the joint limits (a full turn for continuous joints): "
-                            "best of 4000 random samples refined locally with NLopt BOBYQA, a lower "
-                            "estimate; (16) needs each joint's torque limit above it";
+  j["gravity_bound_note"] =
+      "sup |G_i(q)| over the joint limits (a full turn for continuous joints): "
+      "best of 4000 random samples refined locally with NLopt BOBYQA, a lower "
+      "estimate; (16) needs each joint's torque limit above it";
   j["parameters"] = {{"full", full.num_params()},
                      {"base_inertial", base.base().rank_inertial},
                      {"base", base.num_params()}};
@@ -184,19 +192,20 @@ Json model_report(const ModelRequest& r) {
 }
 
 std::string format_model_report(const Json& j) {
-  std::string s = fmt::format("{}: {} joints from '{}' to '{}', gravity [{}, {}, {}] m/s^2\n",
-                              j["file"].get<std::string>(), j["dof"].get<int>(),
-                              j["base_link"].get<std::string>(), j["tip_link"].get<std::string>(),
-                              j["gravity"][0].get<double>(), j["gravity"][1].get<double>(),
-                              j["gravity"][2].get<double>());
+  std::string s = fmt::format(
+      "{}: {} joints from '{}' to '{}', gravity [{}, {}, {}] m/s^2\n", j["file"].get<std::string>(),
+      j["dof"].get<int>(), j["base_link"].get<std::string>(), j["tip_link"].get<std::string>(),
+      j["gravity"][0].get<double>(), j["gravity"][1].get<double>(), j["gravity"][2].get<double>());
   s += fmt::format("  {:<14} {:<10} {:>22} {:>20} {:>9} {:>11} {:>9}\n", "joint", "type", "axis",
                    "limits (rad|m)", "effort", "sup|G_i|", "mass kg");
   for (const auto& jt : j["joints"]) {
-    const auto num = [](const Json& v) { return v.is_null() ? std::string("-") : fmt::format("{:.4g}", v.get<double>()); };
-    s += fmt::format("  {:<14} {:<10} {:>22} {:>20} {:>9} {:>11.4g} {:>9.4g}\n", jt["name"].get<std::string>(),
-                     jt["type"].get<std::string>(),
-                     fmt::format("[{:.3g}, {:.3g}, {:.3g}]", jt["axis"][0].get<double>(), jt["axis"][1].get<double>(),
-                                 jt["axis"][2].get<double>()),
+    const auto num = [](const Json& v) {
+      return v.is_null() ? std::string("-") : fmt::format("{:.4g}", v.get<double>());
+    };
+    s += fmt::format("  {:<14} {:<10} {:>22} {:>20} {:>9} {:>11.4g} {:>9.4g}\n",
+                     jt["name"].get<std::string>(), jt["type"].get<std::string>(),
+                     fmt::format("[{:.3g}, {:.3g}, {:.3g}]", jt["axis"][0].get<double>(),
+                                 jt["axis"][1].get<double>(), jt["axis"][2].get<double>()),
                      "[" + num(jt["lower"]) + ", " + num(jt["upper"]) + "]", num(jt["effort"]),
                      jt["gravity_bound"].get<double>(), jt["link_mass"].get<double>());
   }
@@ -210,8 +219,10 @@ std::string format_model_report(const Json& j) {
   s += "physical validity: every moving link is a rigid body (mass > 0, inertia positive definite, "
        "triangle inequality)\n";
   if (j.contains("M")) {
-    s += "at q = " + j["q"].dump() + ", qdot = " + j["qdot"].dump() + ", qddot = " + j["qddot"].dump() + ":\n";
-    s += "  M = " + j["M"].dump() + "\n  G = " + j["G"].dump() + "\n  tau = " + j["tau"].dump() + "\n";
+    s += "at q = " + j["q"].dump() + ", qdot = " + j["qdot"].dump() +
+         ", qddot = " + j["qddot"].dump() + ":\n";
+    s += "  M = " + j["M"].dump() + "\n  G = " + j["G"].dump() + "\n  tau = " + j["tau"].dump() +
+         "\n";
   }
   return s;
 }

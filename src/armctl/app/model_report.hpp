@@ -15,10 +15,11 @@
 namespace armctl::app {
 
 struct ModelRequest {
-  std::string file;              ///< a URDF, or a scenario whose robot is of type urdf
-  std::string base, tip;         ///< override the URDF's (or the scenario's) base/tip
+  std::string file;                        ///< a URDF, or a scenario whose robot is of type urdf
+  std::string base, tip;                   ///< override the URDF's (or the scenario's) base/tip
   std::optional<Eigen::Vector3d> gravity;  ///< default: the scenario's, else [0, 0, -9.81]
-  std::optional<Eigen::VectorXd> q, qdot, qddot;  ///< a state for M, G and tau (rad, rad/s, rad/s^2)
+  std::optional<Eigen::VectorXd> q, qdot,
+      qddot;  ///< a state for M, G and tau (rad, rad/s, rad/s^2)
 };
 
 /// The arm (its full and base parameter sets) and the report as JSON; InputError on bad input.

@@ -65,7 +65,9 @@ std::vector<std::string> quick_overrides(const ReproduceOptions& o, const std::s
 }
 
 // Finds and loads one scenario of the list; false (with r.skipped set) when it is skipped.
-std::string arms_dir(const ReproduceOptions& o) { return o.arms_dir.empty() ? o.scenarios_dir : o.arms_dir; }
+std::string arms_dir(const ReproduceOptions& o) {
+  return o.arms_dir.empty() ? o.scenarios_dir : o.arms_dir;
+}
 
 bool load_run(const ReproduceOptions& o, ReproRun& r) {
   r.path = (fs::path(r.spec.arm.empty() ? o.scenarios_dir : arms_dir(o)) / r.spec.file).string();
@@ -113,7 +115,8 @@ bool run_and_draw(const ReproduceOptions& o, ReproRun& r) {
     return false;
   }
   // An arm's runs are named by their file (unique; scenario names of arm files may repeat).
-  const std::string name = r.spec.arm.empty() ? r.scenario->name : fs::path(r.spec.file).stem().string();
+  const std::string name =
+      r.spec.arm.empty() ? r.scenario->name : fs::path(r.spec.file).stem().string();
   r.run_dir = "runs/" + name;
   io::write_run_dir(out_path(o, r.run_dir), *r.scenario, r.result);
   if (log) *log << "     " << human_summary(*r.scenario, r.result);
@@ -123,7 +126,9 @@ bool run_and_draw(const ReproduceOptions& o, ReproRun& r) {
   r.figure_dir = "figures/" + name;
   r.figures = plot_run(load_run_dir(out_path(o, r.run_dir)), out_path(o, r.figure_dir), fo);
   assign_paper_figures(r.spec.paper_figures, r.figures);
-  if (log) *log << "     " << r.figures.size() << " figures in " << shown_path(out_path(o, r.figure_dir)) << "\n";
+  if (log)
+    *log << "     " << r.figures.size() << " figures in " << shown_path(out_path(o, r.figure_dir))
+         << "\n";
   return true;
 }
 
@@ -144,7 +149,8 @@ std::vector<Figure> compare_runs(const Reproduction& rep, const std::vector<cons
 void compare_figures(Reproduction& rep) {
   std::vector<const ReproRun*> all, comparisons;
   for (const auto& r : rep.runs)  // the paper's figures compare controllers, not plants
-    if (r.ran() && r.spec.arm.empty() && (r.spec.role == "proposed" || r.spec.role == "comparison")) {
+    if (r.ran() && r.spec.arm.empty() &&
+        (r.spec.role == "proposed" || r.spec.role == "comparison")) {
       all.push_back(&r);
       if (r.spec.role == "comparison") comparisons.push_back(&r);
     }
@@ -155,7 +161,8 @@ void compare_figures(Reproduction& rep) {
       rep.compare_figures = compare_runs(rep, comparisons, "compare");
     }
   }
-  if (all.size() > comparisons.size()) rep.compare_all_figures = compare_runs(rep, all, "compare-all");
+  if (all.size() > comparisons.size())
+    rep.compare_all_figures = compare_runs(rep, all, "compare-all");
   for (const auto& arm : reproduction_arms()) {
     std::vector<const ReproRun*> runs;
     for (const auto& r : rep.runs)
@@ -221,15 +228,20 @@ std::string per_joint(int n, F f, const char* sep = " / ") {
 std::string md(std::string s) {  // a markdown table cell
   std::string out;
   for (char ch : s) {
-    if (ch == '|') out += "\\|";
-    else if (ch == '\n') out += ' ';
-    else out += ch;
+    if (ch == '|')
+      out += "\\|";
+    else if (ch == '\n')
+      out += ' ';
+    else
+      out += ch;
   }
   return out;
 }
 
 std::string deg_list(const Vec& q) {
-  return per_joint(static_cast<int>(q.size()), [&](int i) { return fmt::format("{:.4g}", q[i] * 180 / M_PI); }, ", ");
+  return per_joint(
+      static_cast<int>(q.size()), [&](int i) { return fmt::format("{:.4g}", q[i] * 180 / M_PI); },
+      ", ");
 }
 
 std::string now_utc() {
@@ -240,15 +252,21 @@ std::string now_utc() {
 }
 
 std::string report_head(const ReproduceOptions& o) {
-  std::string s = "# Reproduction report: adaptive output-feedback tracking with bounded torque\n\n";
-  s += fmt::format("Made by `armctl reproduce{}{}` (armctl {}, revision {}) on {}, from the scenarios in `{}`{}.\n\n",
-                   o.quick ? " --quick" : "", o.arms ? " --arms" : "", kVersion, kGitRevision, now_utc(),
-                   shown_path(o.scenarios_dir),
-                   o.arms && !o.arms_dir.empty() ? " and the arm scenarios in `" + shown_path(o.arms_dir) + "`" : "");
+  std::string s =
+      "# Reproduction report: adaptive output-feedback tracking with bounded torque\n\n";
+  s += fmt::format(
+      "Made by `armctl reproduce{}{}` (armctl {}, revision {}) on {}, from the scenarios in "
+      "`{}`{}.\n\n",
+      o.quick ? " --quick" : "", o.arms ? " --arms" : "", kVersion, kGitRevision, now_utc(),
+      shown_path(o.scenarios_dir),
+      o.arms && !o.arms_dir.empty() ? " and the arm scenarios in `" + shown_path(o.arms_dir) + "`"
+                                    : "");
   if (o.quick)
-    s += fmt::format("**Quick mode**: runs cut to {:g} s and logged every {:g} s (continuous mode). Verdicts "
-                     "marked *(quick)* come from these short runs; `armctl reproduce` makes the full 20 s runs.\n\n",
-                     o.quick_duration, o.quick_log_dt);
+    s += fmt::format(
+        "**Quick mode**: runs cut to {:g} s and logged every {:g} s (continuous mode). Verdicts "
+        "marked *(quick)* come from these short runs; `armctl reproduce` makes the full 20 s "
+        "runs.\n\n",
+        o.quick_duration, o.quick_log_dt);
   return s;
 }
 
@@ -262,23 +280,26 @@ std::string scenario_row(const ReproRun& r) {
     const auto& t = m.joints[i].settling_time;
     return t ? fmt::format("{:.2f} s", *t) : std::string("never");
   });
-  return fmt::format("| {} | `{}` | {}: {} | {} | {} | {}, {:g} s | {} | {} | {} | {:.3g} |\n", sc.name,
-                     shown_path(r.path), r.spec.role, md(r.spec.what), sc.controller->type(),
-                     deg_list(sc.initial.q), io::to_string(sc.simulation.mode), sc.simulation.duration,
-                     status,
-                     per_joint(static_cast<int>(m.joints.size()),
-                               [&](int i) { return fmt::format("{:.3g}", m.joints[i].max_abs_e_after); }),
-                     settling, r.result.stats.wall_s);
+  return fmt::format(
+      "| {} | `{}` | {}: {} | {} | {} | {}, {:g} s | {} | {} | {} | {:.3g} |\n", sc.name,
+      shown_path(r.path), r.spec.role, md(r.spec.what), sc.controller->type(),
+      deg_list(sc.initial.q), io::to_string(sc.simulation.mode), sc.simulation.duration, status,
+      per_joint(static_cast<int>(m.joints.size()),
+                [&](int i) { return fmt::format("{:.3g}", m.joints[i].max_abs_e_after); }),
+      settling, r.result.stats.wall_s);
 }
 
 std::string scenarios_section(const Reproduction& rep) {
   std::string s = "## Scenarios\n\n";
-  s += "| scenario | file | role | controller | q(0) [deg] | mode, duration | status | max \\|e\\| after settle_after [rad] | settling | wall [s] |\n";
+  s += "| scenario | file | role | controller | q(0) [deg] | mode, duration | status | max \\|e\\| "
+       "after settle_after [rad] | settling | wall [s] |\n";
   s += "|---|---|---|---|---|---|---|---|---|---|\n";
   std::string skipped;
   for (const auto& r : rep.runs) {
-    if (r.ran()) s += scenario_row(r);
-    else skipped += "- `" + r.spec.file + "` (" + r.spec.what + "): " + r.skipped + "\n";
+    if (r.ran())
+      s += scenario_row(r);
+    else
+      skipped += "- `" + r.spec.file + "` (" + r.spec.what + "): " + r.skipped + "\n";
   }
   if (!skipped.empty()) s += "\nNot run:\n\n" + skipped;
   s += "\nEach run directory (`runs/<scenario>/`) holds `log.csv` and `summary.json`.\n\n";
@@ -287,17 +308,20 @@ std::string scenarios_section(const Reproduction& rep) {
 
 std::string claims_section(const Reproduction& rep) {
   std::string s = "## Claims\n\n";
-  s += "| # | claim of the paper | judged on | paper | measured | verdict | why / caveat | reproduce with |\n";
+  s += "| # | claim of the paper | judged on | paper | measured | verdict | why / caveat | "
+       "reproduce with |\n";
   s += "|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : rep.claims) {
     std::string v = std::string("**") + to_string(c.verdict) + "**";
     if (c.quick && c.verdict != Verdict::not_evaluated) v += " *(quick)*";
-    s += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", c.id, md(c.claim), md(c.scenario),
-                     md(c.paper_value), md(c.measured), v, md(c.why),
+    s += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", c.id, md(c.claim),
+                     md(c.scenario), md(c.paper_value), md(c.measured), v, md(c.why),
                      c.command.empty() ? "" : "`" + md(c.command) + "`");
   }
-  s += "\nVerdicts: *holds* = our run meets the paper's stated value; *does not hold* = it does not; "
-       "*not evaluated* = the run or the tool needed is missing (the caveat says which). The paper's values "
+  s += "\nVerdicts: *holds* = our run meets the paper's stated value; *does not hold* = it does "
+       "not; "
+       "*not evaluated* = the run or the tool needed is missing (the caveat says which). The "
+       "paper's values "
        "are from its Section 7 and Conclusion; settling uses each scenario's `settle_band`.\n\n";
   return s;
 }
@@ -321,8 +345,9 @@ std::string mismatch_section(const Reproduction& rep) {
     if (!m) continue;
     const int n = static_cast<int>(m->joints.size());
     rows += fmt::format(
-        "| {} | {} | {:g} s | {} | {} | {} | {} | {} | {} | {} |\n", r.scenario->name, md(r.spec.what),
-        m->t_change, per_joint(n, [&](int i) { return fmt::format("{:.3g}", m->joints[i].error_before); }),
+        "| {} | {} | {:g} s | {} | {} | {} | {} | {} | {} | {} |\n", r.scenario->name,
+        md(r.spec.what), m->t_change,
+        per_joint(n, [&](int i) { return fmt::format("{:.3g}", m->joints[i].error_before); }),
         per_joint(n, [&](int i) { return fmt::format("{:.3g}", m->joints[i].peak_after); }),
         per_joint(n, [&](int i) { return fmt::format("{:.3g}", m->joints[i].error_end); }),
         per_joint(n, [&](int i) { return seconds_or_never(m->joints[i].reconverged); }),
@@ -331,24 +356,32 @@ std::string mismatch_section(const Reproduction& rep) {
   }
   if (rows.empty()) return "";
   std::string s = "## Model mismatch\n\n";
-  s += "The plant changes at t_change while the controller keeps its nominal model. |e| before: max over "
-       "the 2 s before the change; peak after: max after it; end: max over the last 2 s; back in band: time after "
-       "the change from which |e_i| stays within settle_band to the end (0 = it never left); back to 2x before: "
+  s += "The plant changes at t_change while the controller keeps its nominal model. |e| before: "
+       "max over "
+       "the 2 s before the change; peak after: max after it; end: max over the last 2 s; back in "
+       "band: time after "
+       "the change from which |e_i| stays within settle_band to the end (0 = it never left); back "
+       "to 2x before: "
        "the same for twice the error before the change. Joint 1 / joint 2.\n\n";
-  s += "| scenario | change | t_change | max \\|e\\| before [rad] | peak \\|e\\| after [rad] | max \\|e\\| end [rad] | "
+  s += "| scenario | change | t_change | max \\|e\\| before [rad] | peak \\|e\\| after [rad] | max "
+       "\\|e\\| end [rad] | "
        "back in band | back to 2x before | theta_hat(T) | plant theta after |\n";
   s += "|---|---|---|---|---|---|---|---|---|---|\n";
   return s + rows + "\n";
 }
 
-// --arms: per arm run the claims' numbers at a glance (the rows themselves are in the claims table).
+// --arms: per arm run the claims' numbers at a glance (the rows themselves are in the claims
+// table).
 std::string arms_section(const Reproduction& rep) {
   if (!rep.options.arms) return "";
   std::string s = "## Arms from URDF (`--arms`)\n\n";
-  s += "The paper's claims judged on multi-joint arms read from URDF: max |e_i| for t >= settle_after (claim C1), "
-       "settling (C2), peak |tau_cmd_i| against tau_max_i (C3b; C3, the applied torque, holds by the saturation). "
+  s += "The paper's claims judged on multi-joint arms read from URDF: max |e_i| for t >= "
+       "settle_after (claim C1), "
+       "settling (C2), peak |tau_cmd_i| against tau_max_i (C3b; C3, the applied torque, holds by "
+       "the saturation). "
        "The claim rows are C1-<file>, C2-<file>, C3-<file>, C3b-<file>.\n\n";
-  s += "| arm | file | role | status | max_i max \\|e_i\\| after settle_after [rad] | slowest settling | "
+  s += "| arm | file | role | status | max_i max \\|e_i\\| after settle_after [rad] | slowest "
+       "settling | "
        "max_i peak \\|tau_cmd_i\\| / tau_max_i | saturated (max over joints) | wall [s] |\n";
   s += "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rep.runs) {
@@ -362,12 +395,13 @@ std::string arms_section(const Reproduction& rep) {
     }
     const bool ok = r.result.log.status == simulation::Status::ok;
     const auto ts = analysis::slowest_settling(js);
-    s += fmt::format("| {} | `{}` | {} | {} | {} | {} | {:.3g} | {:.1f} % | {:.3g} |\n", r.spec.arm,
-                     shown_path(r.path), r.spec.role,
-                     ok ? std::string("ok") : fmt::format("diverged at t = {:.3g} s", r.result.log.t_failure),
-                     ok ? fmt::format("{:.3g}", e) : std::string("-"),
-                     ok && ts ? fmt::format("{:.2f} s", *ts) : std::string("never"), ratio, 100 * sat,
-                     r.result.stats.wall_s);
+    s += fmt::format(
+        "| {} | `{}` | {} | {} | {} | {} | {:.3g} | {:.1f} % | {:.3g} |\n", r.spec.arm,
+        shown_path(r.path), r.spec.role,
+        ok ? std::string("ok") : fmt::format("diverged at t = {:.3g} s", r.result.log.t_failure),
+        ok ? fmt::format("{:.3g}", e) : std::string("-"),
+        ok && ts ? fmt::format("{:.2f} s", *ts) : std::string("never"), ratio, 100 * sat,
+        r.result.stats.wall_s);
   }
   return s + "\n";
 }
@@ -386,7 +420,8 @@ std::string figure_list(const std::vector<Figure>& figs, const std::string& out_
 std::string figures_section(const Reproduction& rep) {
   const auto& o = rep.options;
   std::string s = "## Figures\n\n";
-  s += "Each image has its gnuplot script next to it (`.gp`, reading the run's `log.csv`): edit it and run "
+  s += "Each image has its gnuplot script next to it (`.gp`, reading the run's `log.csv`): edit it "
+       "and run "
        "`gnuplot NAME.gp` in that directory. See docs/figures.md.\n\n";
   for (const auto& r : rep.runs) {
     if (!r.ran() || r.figures.empty()) continue;
@@ -412,15 +447,16 @@ std::string figures_section(const Reproduction& rep) {
 }  // namespace
 
 std::string report_markdown(const Reproduction& rep) {
-  return report_head(rep.options) + scenarios_section(rep) + claims_section(rep) + arms_section(rep) +
-         mismatch_section(rep) + figures_section(rep);
+  return report_head(rep.options) + scenarios_section(rep) + claims_section(rep) +
+         arms_section(rep) + mismatch_section(rep) + figures_section(rep);
 }
 
 std::string claims_text(const std::vector<Claim>& claims) {
   std::string s;
   for (const auto& c : claims) {
     s += fmt::format("  {:<5} {:<14} {:<24} {}\n", c.id,
-                     std::string(to_string(c.verdict)) + (c.quick && c.verdict != Verdict::not_evaluated ? "*" : ""),
+                     std::string(to_string(c.verdict)) +
+                         (c.quick && c.verdict != Verdict::not_evaluated ? "*" : ""),
                      c.scenario.substr(0, 24), c.measured.empty() ? c.why : c.measured);
   }
   return s;

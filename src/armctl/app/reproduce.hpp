@@ -20,35 +20,35 @@ namespace armctl::app {
 
 // One scenario file of the reproduction, looked up in the scenarios directory.
 struct ReproScenario {
-  std::string file;         // e.g. "paper.yaml"
-  std::string role;         // "proposed" or "comparison"
-  std::string what;         // one line for the report
-  bool required = false;    // absent required file: InputError; absent optional: skipped, reported
-  std::string if_absent;    // why an optional file may be missing
+  std::string file;       // e.g. "paper.yaml"
+  std::string role;       // "proposed" or "comparison"
+  std::string what;       // one line for the report
+  bool required = false;  // absent required file: InputError; absent optional: skipped, reported
+  std::string if_absent;  // why an optional file may be missing
   // Which of the paper's figures this run's figures stand for: its case study (Figs. 4-8), its
   // comparison controller (errors and torques Fig. 9, estimates Fig. 10), or none (our own runs,
   // e.g. tuning verification).
   enum class PaperFigures { none, case_study, comparison } paper_figures = PaperFigures::none;
-  std::string arm;          // an arm of `--arms` (e.g. "panda"); empty for the paper's 2-link arm
+  std::string arm;  // an arm of `--arms` (e.g. "panda"); empty for the paper's 2-link arm
 };
 
 struct ReproRun {
   ReproScenario spec;
-  std::string path;                    // the file, when present
+  std::string path;  // the file, when present
   bool present = false;
   std::string skipped;                 // why it was not run (absent, unloadable, ...); empty if run
   std::vector<std::string> overrides;  // --set overrides applied (quick mode)
   std::optional<io::Scenario> scenario;
   RunResult result;
-  std::string run_dir, figure_dir;     // relative to the output directory
+  std::string run_dir, figure_dir;  // relative to the output directory
   std::vector<Figure> figures;
   bool ran() const { return skipped.empty() && scenario.has_value(); }
 };
 
 enum class Verdict { holds, does_not_hold, not_evaluated };
 inline constexpr EnumTable<Verdict, 3> kVerdictNames{{{Verdict::holds, "holds"},
-                                                     {Verdict::does_not_hold, "does not hold"},
-                                                     {Verdict::not_evaluated, "not evaluated"}}};
+                                                      {Verdict::does_not_hold, "does not hold"},
+                                                      {Verdict::not_evaluated, "not evaluated"}}};
 inline const char* to_string(Verdict v) { return enum_name(kVerdictNames, v); }
 
 struct Claim {
@@ -58,9 +58,9 @@ struct Claim {
   std::string paper_value;  // what the paper states
   std::string measured;     // what we measured
   Verdict verdict = Verdict::not_evaluated;
-  std::string why;          // reason / caveat (always set for not_evaluated)
-  std::string command;      // the command that reproduces the row
-  bool quick = false;       // judged on quick-mode (shortened) runs
+  std::string why;      // reason / caveat (always set for not_evaluated)
+  std::string command;  // the command that reproduces the row
+  bool quick = false;   // judged on quick-mode (shortened) runs
 };
 
 struct ReproduceOptions {
@@ -94,7 +94,7 @@ struct Reproduction {
 // Runs everything and writes the report.
 Reproduction reproduce(const ReproduceOptions& options);
 std::string report_markdown(const Reproduction& r);
-std::string report_html(const Reproduction& r);  // report_html.cpp
+std::string report_html(const Reproduction& r);             // report_html.cpp
 std::string claims_text(const std::vector<Claim>& claims);  // for the terminal
 
 // Shown form of a path: relative to the working directory when below it, else absolute.

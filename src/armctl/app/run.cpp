@@ -52,11 +52,10 @@ std::string joint_table(const io::Scenario& sc, const analysis::Metrics& m) {
 }  // namespace
 
 std::string human_summary(const io::Scenario& sc, const RunResult& run) {
-  std::string out = fmt::format("{}: {} ({} mode, {:.3g} s simulated in {:.3g} s wall)\n", sc.name,
-                                simulation::to_string(run.log.status),
-                                io::to_string(sc.simulation.mode),
-                                run.log.rows() ? run.log.t(run.log.rows() - 1) - sc.simulation.t0 : 0.0,
-                                run.stats.wall_s);
+  std::string out = fmt::format(
+      "{}: {} ({} mode, {:.3g} s simulated in {:.3g} s wall)\n", sc.name,
+      simulation::to_string(run.log.status), io::to_string(sc.simulation.mode),
+      run.log.rows() ? run.log.t(run.log.rows() - 1) - sc.simulation.t0 : 0.0, run.stats.wall_s);
   if (run.log.status != simulation::Status::ok) out += "  " + run.log.message + "\n";
   if (!run.log.rows()) return out;
   const auto& m = run.metrics;
@@ -77,8 +76,9 @@ RunOutcome run_file(const RunRequest& rq, std::ostream* warnings) {
   if (warnings && !o.admissibility_failures.empty())
     *warnings << "armctl: warning: outside the paper's guarantees, fails "
               << o.admissibility_failures << " (see armctl check)\n";
-  o.out_dir = rq.out_dir.empty() ? "runs/" + o.scenario.name : rq.out_dir;  // name: a safe path component
-  io::ensure_directory(o.out_dir);  // fail on a bad --out before spending the simulation
+  o.out_dir =
+      rq.out_dir.empty() ? "runs/" + o.scenario.name : rq.out_dir;  // name: a safe path component
+  io::ensure_directory(o.out_dir);    // fail on a bad --out before spending the simulation
   const io::DirLock lock(o.out_dir);  // a second writer is refused until this run has written
   o.result = run_scenario(o.scenario);
   io::write_run_dir(o.out_dir, o.scenario, o.result);

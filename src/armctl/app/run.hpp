@@ -20,9 +20,9 @@ RunResult run_scenario(const io::Scenario& sc, const model::Manipulator& plant);
 std::string human_summary(const io::Scenario& sc, const RunResult& run);
 
 struct RunRequest {
-  std::string scenario;               // file
-  std::vector<std::string> overrides; // --set key.path=value
-  std::string out_dir;                // default: runs/<scenario name>
+  std::string scenario;                // file
+  std::vector<std::string> overrides;  // --set key.path=value
+  std::string out_dir;                 // default: runs/<scenario name>
 };
 struct RunOutcome {
   io::Scenario scenario;

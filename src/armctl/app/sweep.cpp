@@ -10,9 +10,9 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "armctl/app/run.hpp"
 #include "armctl/error.hpp"
 #include "armctl/io/files.hpp"
-#include "armctl/app/run.hpp"
 #include "armctl/io/scenario.hpp"
 #include "armctl/io/yaml_reader.hpp"
 #include "armctl/version.hpp"
@@ -48,7 +48,9 @@ Json read_json_file(const fs::path& p) {
 Planned read_plan(const std::string& dir) {
   const fs::path sj = fs::path(dir) / "sweep.json";
   if (!fs::exists(sj))
-    throw InputError(dir, "not a planned sweep (no sweep.json); create it with armctl sweep plan SPEC --out DIR");
+    throw InputError(
+        dir,
+        "not a planned sweep (no sweep.json); create it with armctl sweep plan SPEC --out DIR");
   Planned p;
   p.sweep = read_json_file(sj);
   p.keys = p.sweep.at("parameters").get<std::vector<std::string>>();
@@ -67,16 +69,19 @@ Planned read_plan(const std::string& dir) {
   }
   for (const auto& t : p.tasks)
     if (t.scenario < 0 || t.scenario >= static_cast<int>(p.sweep.at("scenarios").size()))
-      throw InputError(dir + "/tasks.jsonl", fmt::format("task {}: no scenario {}", t.index, t.scenario));
+      throw InputError(dir + "/tasks.jsonl",
+                       fmt::format("task {}: no scenario {}", t.index, t.scenario));
   if (static_cast<long>(p.tasks.size()) != p.sweep.at("tasks").get<long>())
-    throw InputError(dir + "/tasks.jsonl", "holds fewer tasks than sweep.json says (an interrupted plan?)");
+    throw InputError(dir + "/tasks.jsonl",
+                     "holds fewer tasks than sweep.json says (an interrupted plan?)");
   return p;
 }
 
 long plan_sweep(const SweepSpec& spec, const std::string& dir) {
   const std::vector<SweepTask> tasks = expand_sweep(spec);  // throws before anything is written
   if (fs::exists(fs::path(dir) / "sweep.json") || fs::exists(fs::path(dir) / "tasks.jsonl"))
-    throw InputError(dir, "already holds a planned sweep; plan into a new directory (or delete it)");
+    throw InputError(dir,
+                     "already holds a planned sweep; plan into a new directory (or delete it)");
   Json scenarios = Json::array();
   std::vector<std::string> texts;
   for (std::size_t k = 0; k < spec.scenarios.size(); ++k) {
@@ -138,7 +143,8 @@ Json run_task(const std::string& dir, const Planned& plan, const SweepTask& task
   r["sample"] = task.sample;
   r["seed"] = task.seed;
   Json v = Json::object();
-  for (std::size_t k = 0; k < keys.size() && k < task.values.size(); ++k) v[keys[k]] = task.values[k];
+  for (std::size_t k = 0; k < keys.size() && k < task.values.size(); ++k)
+    v[keys[k]] = task.values[k];
   r["values"] = v;
   const std::string scenario = dir + "/" + plan.scenario_file(task);
   try {
@@ -174,32 +180,39 @@ SweepRunReport run_sweep(const std::string& dir, const SweepRunOptions& o) {
   for (const auto& t : plan.tasks) {
     if (t.index % o.shard.n != o.shard.k) continue;
     ++rep.in_shard;
-    if (fs::exists(result_path(dir, t.index))) ++rep.done_before;
-    else pending.push_back(&t);
+    if (fs::exists(result_path(dir, t.index)))
+      ++rep.done_before;
+    else
+      pending.push_back(&t);
   }
   std::mutex mu;
   auto last = t0;
   const int threads = o.threads > 0 ? o.threads : tbb::this_task_arena::max_concurrency();
   tbb::task_arena arena(threads);
   arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pending.size(), 1), [&](const auto& range) {
-      for (std::size_t i = range.begin(); i != range.end(); ++i) {
-        if (o.interrupt && o.interrupt->load()) return;
-        const SweepTask& t = *pending[i];
-        const Json r = run_task(dir, plan, t);
-        io::write_file_atomically(result_path(dir, t.index), [&](std::ostream& out) { out << r.dump() << '\n'; });
-        std::lock_guard<std::mutex> lock(mu);
-        ++rep.ran;
-        if (r["status"] != "ok") ++rep.failed;
-        const auto now = std::chrono::steady_clock::now();
-        if (o.progress && std::chrono::duration<double>(now - last).count() >= o.progress_s) {
-          last = now;
-          *o.progress << fmt::format("shard {}/{}: {} of {} run, {} failed\n", o.shard.k, o.shard.n,
-                                     rep.ran + rep.done_before, rep.in_shard, rep.failed)
-                      << std::flush;
-        }
-      }
-    }, tbb::simple_partitioner());
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, pending.size(), 1),
+        [&](const auto& range) {
+          for (std::size_t i = range.begin(); i != range.end(); ++i) {
+            if (o.interrupt && o.interrupt->load()) return;
+            const SweepTask& t = *pending[i];
+            const Json r = run_task(dir, plan, t);
+            io::write_file_atomically(result_path(dir, t.index),
+                                      [&](std::ostream& out) { out << r.dump() << '\n'; });
+            std::lock_guard<std::mutex> lock(mu);
+            ++rep.ran;
+            if (r["status"] != "ok") ++rep.failed;
+            const auto now = std::chrono::steady_clock::now();
+            if (o.progress && std::chrono::duration<double>(now - last).count() >= o.progress_s) {
+              last = now;
+              *o.progress << fmt::format("shard {}/{}: {} of {} run, {} failed\n", o.shard.k,
+                                         o.shard.n, rep.ran + rep.done_before, rep.in_shard,
+                                         rep.failed)
+                          << std::flush;
+            }
+          }
+        },
+        tbb::simple_partitioner());
   });
   rep.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return rep;

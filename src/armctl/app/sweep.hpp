@@ -40,8 +40,8 @@ Shard parse_shard(const std::string& text);  // "K/N"; InputError otherwise
 
 struct SweepRunOptions {
   Shard shard;
-  int threads = 0;                         // 0: all cores
-  std::ostream* progress = nullptr;        // a line every progress_s seconds
+  int threads = 0;                   // 0: all cores
+  std::ostream* progress = nullptr;  // a line every progress_s seconds
   double progress_s = 30;
   const std::atomic<bool>* interrupt = nullptr;  // set: no new tasks start
 };

@@ -25,7 +25,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 struct Row {
   SweepTask task;
   std::string scenario;  // its name
-  Json result;  // null when missing
+  Json result;           // null when missing
   std::string status;
   double max_e = kInf, settle = kInf;  // over joints; inf: none (diverged, never settled)
   bool band = false;
@@ -65,7 +65,8 @@ Row make_row(const std::string& dir, const Planned& plan, const SweepTask& t) {
     r.settle = 0;
     for (const auto& j : m["joints"]) {
       r.max_e = std::max(r.max_e, j["max_abs_e_after"].get<double>());
-      r.settle = std::max(r.settle, j["settling_time"].is_null() ? kInf : j["settling_time"].get<double>());
+      r.settle = std::max(r.settle,
+                          j["settling_time"].is_null() ? kInf : j["settling_time"].get<double>());
     }
     r.band = m["within_band_after"].get<bool>();
   }
@@ -74,12 +75,14 @@ Row make_row(const std::string& dir, const Planned& plan, const SweepTask& t) {
 
 std::string num(const Json& j) { return j.is_number() ? fmt::format("{}", j.get<double>()) : ""; }
 
-void write_csv(const std::string& dir, const std::vector<std::string>& keys, const std::vector<Row>& rows) {
+void write_csv(const std::string& dir, const std::vector<std::string>& keys,
+               const std::vector<Row>& rows) {
   std::size_t n = 0;
   for (const auto& r : rows)
-    if (r.result.is_object() && r.result["metrics"].is_object()) n = std::max(n, r.result["metrics"]["joints"].size());
-  static const char* kJoint[] = {"max_abs_e_after", "settling_time", "rms_e_after", "peak_tau", "peak_tau_cmd",
-                                 "saturated_fraction"};
+    if (r.result.is_object() && r.result["metrics"].is_object())
+      n = std::max(n, r.result["metrics"]["joints"].size());
+  static const char* kJoint[] = {"max_abs_e_after", "settling_time", "rms_e_after",
+                                 "peak_tau",        "peak_tau_cmd",  "saturated_fraction"};
   io::write_file_atomically(dir + "/results.csv", [&](std::ostream& o) {
     o << "index,scenario,sample,seed";
     for (const auto& k : keys) o << ',' << k;
@@ -96,9 +99,10 @@ void write_csv(const std::string& dir, const std::vector<std::string>& keys, con
       for (const char* c : kJoint)
         for (std::size_t i = 0; i < n; ++i)
           o << ',' << (m.is_object() && i < m["joints"].size() ? num(m["joints"][i][c]) : "");
-      o << ',' << (m.is_object() ? (m["within_band_after"].get<bool>() ? "true" : "false") : "") << ','
-        << (m.is_object() ? num(m["param_error"]) : "") << ',' << (m.is_object() ? num(m["t_end"]) : "")
-        << ',' << (r.result.is_object() ? r.result.value("version", "") : "") << ','
+      o << ',' << (m.is_object() ? (m["within_band_after"].get<bool>() ? "true" : "false") : "")
+        << ',' << (m.is_object() ? num(m["param_error"]) : "") << ','
+        << (m.is_object() ? num(m["t_end"]) : "") << ','
+        << (r.result.is_object() ? r.result.value("version", "") : "") << ','
         << (r.result.is_object() ? r.result.value("git_revision", "") : "") << '\n';
     }
   });
@@ -107,7 +111,8 @@ void write_csv(const std::string& dir, const std::vector<std::string>& keys, con
 void write_jsonl(const std::string& dir, const std::vector<Row>& rows) {
   io::write_file_atomically(dir + "/results.jsonl", [&](std::ostream& o) {
     for (const auto& r : rows) {
-      Json j = r.result.is_object() ? r.result : Json{{"index", r.task.index}, {"status", "missing"}};
+      Json j =
+          r.result.is_object() ? r.result : Json{{"index", r.task.index}, {"status", "missing"}};
       j["overrides"] = r.task.overrides;
       o << j.dump() << '\n';
     }
@@ -120,7 +125,8 @@ Json quantiles(std::vector<double> v) {
   q["n"] = v.size();
   for (double p : {0.0, 0.05, 0.25, 0.5, 0.75, 0.95, 1.0}) {
     const double x = quantile_sorted(v, p);
-    q[fmt::format("p{:g}", p * 100)] = std::isfinite(x) ? Json(x) : Json(nullptr);  // null: never / none
+    q[fmt::format("p{:g}", p * 100)] =
+        std::isfinite(x) ? Json(x) : Json(nullptr);  // null: never / none
   }
   return q;
 }
@@ -138,7 +144,8 @@ bool worse(const Row& a, const Row& b) {
 }
 
 // Success rate, quantiles and the worst cases of a group of rows (one scenario, or all).
-Json group_summary(const std::string& dir, const Planned& plan, const std::vector<const Row*>& rows) {
+Json group_summary(const std::string& dir, const Planned& plan,
+                   const std::vector<const Row*>& rows) {
   long ok = 0, band = 0;
   std::map<std::string, long> by_status;
   std::vector<double> max_e, settle;
@@ -155,7 +162,8 @@ Json group_summary(const std::string& dir, const Planned& plan, const std::vecto
   s["status_counts"] = by_status;
   const double n = static_cast<double>(rows.size());
   s["ok_rate"] = n > 0 ? static_cast<double>(ok) / n : 0.0;
-  s["success_rate"] = n > 0 ? static_cast<double>(band) / n : 0.0;  // ok and inside the band after settle_after
+  s["success_rate"] =
+      n > 0 ? static_cast<double>(band) / n : 0.0;  // ok and inside the band after settle_after
   s["max_abs_e_after"] = quantiles(max_e);
   s["settling_time"] = quantiles(settle);
   std::vector<const Row*> order = rows;
@@ -203,13 +211,16 @@ Json summary_json(const std::string& dir, const Planned& plan, const std::vector
 std::string fmt_q(const Json& q, const char* unit) {
   std::string t;
   for (const auto& [k, v] : q.items())
-    if (k != "n") t += fmt::format(" {}={}", k, v.is_null() ? "never" : fmt::format("{:.4g}{}", v.get<double>(), unit));
+    if (k != "n")
+      t += fmt::format(" {}={}", k,
+                       v.is_null() ? "never" : fmt::format("{:.4g}{}", v.get<double>(), unit));
   return t;
 }
 
 std::string group_text(const std::string& title, const Json& s, bool commands) {
   std::string t = fmt::format("{}: {} tasks", title, s["tasks"].get<long>());
-  for (const auto& [k, v] : s["status_counts"].items()) t += fmt::format(", {} {}", v.get<long>(), k);
+  for (const auto& [k, v] : s["status_counts"].items())
+    t += fmt::format(", {} {}", v.get<long>(), k);
   t += fmt::format("\n  success (ok and inside the band after settle_after): {:.1f} %\n",
                    100 * s["success_rate"].get<double>());
   t += "  max|e| after settle_after:" + fmt_q(s["max_abs_e_after"], " rad") + "\n";
@@ -217,9 +228,11 @@ std::string group_text(const std::string& title, const Json& s, bool commands) {
   if (!commands) return t;
   t += "  worst:\n";
   for (const auto& w : s["worst"])
-    t += fmt::format("    task {} ({}, max|e| {}): {}\n", w["index"].get<long>(), w["status"].get<std::string>(),
-                     w["max_abs_e_after"].is_null() ? "-" : fmt::format("{:.3g}", w["max_abs_e_after"].get<double>()),
-                     w["command"].get<std::string>());
+    t += fmt::format(
+        "    task {} ({}, max|e| {}): {}\n", w["index"].get<long>(), w["status"].get<std::string>(),
+        w["max_abs_e_after"].is_null() ? "-"
+                                       : fmt::format("{:.3g}", w["max_abs_e_after"].get<double>()),
+        w["command"].get<std::string>());
   return t;
 }
 
@@ -239,7 +252,8 @@ MergeReport merge_sweep(const std::string& dir) {
   write_csv(dir, plan.keys, rows);
   write_jsonl(dir, rows);
   const Json s = summary_json(dir, plan, rows);
-  io::write_file_atomically(dir + "/summary.json", [&](std::ostream& o) { o << s.dump(2) << '\n'; });
+  io::write_file_atomically(dir + "/summary.json",
+                            [&](std::ostream& o) { o << s.dump(2) << '\n'; });
   MergeReport rep;
   rep.tasks = static_cast<long>(rows.size());
   rep.missing = s["all"]["status_counts"].value("missing", 0L);

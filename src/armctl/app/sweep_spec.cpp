@@ -5,12 +5,12 @@
 #include <filesystem>
 #include <map>
 
-#include <boost/math/distributions/normal.hpp>
 #include <fmt/format.h>
+#include <boost/math/distributions/normal.hpp>
 
 #include "armctl/error.hpp"
-#include "armctl/io/scenario.hpp"
 #include "armctl/io/files.hpp"
+#include "armctl/io/scenario.hpp"
 #include "armctl/io/yaml_reader.hpp"
 
 namespace armctl::app {
@@ -82,10 +82,13 @@ void parse_key(SweepParam& p, const YamlReader& r) {
   p.path = k;
   if (const auto open = k.find('['); open != std::string::npos) {
     const auto close = k.find(']', open);
-    const std::string digits = close == std::string::npos ? "" : k.substr(open + 1, close - open - 1);
-    const bool ok = close == k.size() - 1 && !digits.empty() &&
-                    std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; });
-    if (!ok || digits.size() > 6) r.fail(k, "expected section.key or section.key[i] (i a list index from 0)");
+    const std::string digits =
+        close == std::string::npos ? "" : k.substr(open + 1, close - open - 1);
+    const bool ok =
+        close == k.size() - 1 && !digits.empty() &&
+        std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; });
+    if (!ok || digits.size() > 6)
+      r.fail(k, "expected section.key or section.key[i] (i a list index from 0)");
     p.path = k.substr(0, open);
     p.index = std::stoi(digits);
   }
@@ -120,7 +123,8 @@ void read_grid_param(SweepParam& p, YamlReader& r, const YAML::Node& node) {
   p.low = r.number("low");
   p.high = r.number("high");
   const long count = r.integer("count", 0, 1);
-  if (!r.has("count")) r.fail("count", "a grid parameter needs `values: [...]` or low, high and count");
+  if (!r.has("count"))
+    r.fail("count", "a grid parameter needs `values: [...]` or low, high and count");
   if (!(p.high > p.low)) r.fail("high", fmt::format("must exceed low = {}", p.low));
   const bool log = r.choice("scale", {"linear", "log"}, "linear") == "log";
   if (log && !(p.low > 0)) r.fail("low", "must be positive for scale: log");
@@ -133,8 +137,9 @@ void read_grid_param(SweepParam& p, YamlReader& r, const YAML::Node& node) {
 
 // A distribution for Monte Carlo and Latin hypercube samples.
 void read_random_param(SweepParam& p, YamlReader& r, const YAML::Node& node) {
-  const std::string d = r.choice("distribution", {"uniform", "loguniform", "normal", "choice"},
-                                 r.has("values") ? std::optional<std::string>("choice") : std::nullopt);
+  const std::string d =
+      r.choice("distribution", {"uniform", "loguniform", "normal", "choice"},
+               r.has("values") ? std::optional<std::string>("choice") : std::nullopt);
   if (d == "choice") {
     p.dist = SweepParam::Dist::choice;
     r.skip("values");
@@ -155,7 +160,8 @@ void read_random_param(SweepParam& p, YamlReader& r, const YAML::Node& node) {
   p.low = r.number("low");
   p.high = r.number("high");
   if (!(p.high > p.low)) r.fail("high", fmt::format("must exceed low = {}", p.low));
-  if (d == "loguniform" && !(p.low > 0)) r.fail("low", "must be positive for distribution: loguniform");
+  if (d == "loguniform" && !(p.low > 0))
+    r.fail("low", "must be positive for distribution: loguniform");
 }
 
 SweepParam read_param(const YamlReader& parent, const std::string& key, const YAML::Node& node,
@@ -164,8 +170,10 @@ SweepParam read_param(const YamlReader& parent, const std::string& key, const YA
   p.key = key;
   parse_key(p, parent);
   YamlReader r(node, parent.file(), "parameters." + key, resolved);
-  if (method == SweepMethod::grid) read_grid_param(p, r, node);
-  else read_random_param(p, r, node);
+  if (method == SweepMethod::grid)
+    read_grid_param(p, r, node);
+  else
+    read_random_param(p, r, node);
   p.relative = r.boolean("relative", false);
   p.integer = r.boolean("integer", false);
   r.finish();
@@ -177,12 +185,14 @@ std::vector<SweepParam> read_params(YamlReader& root, const YAML::Node& doc, Swe
   root.skip("parameters");
   const YAML::Node ps = doc["parameters"];
   if (!ps || !ps.IsMap() || ps.size() == 0)
-    root.fail("parameters", "expected a mapping of scenario keys to distributions, e.g. "
-                            "robot.m[1]: {distribution: uniform, low: 4, high: 6}");
+    root.fail("parameters",
+              "expected a mapping of scenario keys to distributions, e.g. "
+              "robot.m[1]: {distribution: uniform, low: 4, high: 6}");
   std::vector<SweepParam> out;
   for (const auto& kv : ps) {
     const std::string key = kv.first.as<std::string>();
-    if (!kv.second.IsMap()) root.fail("parameters." + key, "expected a mapping (distribution: ..., low: ...)");
+    if (!kv.second.IsMap())
+      root.fail("parameters." + key, "expected a mapping (distribution: ..., low: ...)");
     out.push_back(read_param(root, key, kv.second, method, resolved[key]));
   }
   return out;
@@ -202,9 +212,11 @@ std::vector<std::string> string_list(YamlReader& r, const YAML::Node& doc, const
 }
 
 // `scenario: FILE` or `scenarios: [FILE, ...]`, relative to the spec's folder.
-std::vector<std::string> read_scenarios(YamlReader& r, const YAML::Node& doc, const std::string& path) {
+std::vector<std::string> read_scenarios(YamlReader& r, const YAML::Node& doc,
+                                        const std::string& path) {
   if (r.has("scenario") == r.has("scenarios"))
-    r.fail("scenario", "give either scenario: FILE or scenarios: [FILE, ...] (relative to this file)");
+    r.fail("scenario",
+           "give either scenario: FILE or scenarios: [FILE, ...] (relative to this file)");
   std::vector<std::string> files;
   if (r.has("scenario")) {
     r.skip("scenario");
@@ -225,7 +237,8 @@ std::vector<std::string> read_scenarios(YamlReader& r, const YAML::Node& doc, co
 
 SweepSpec read_sweep_spec(const std::string& path) {
   YAML::Node doc = io::load_yaml_file(path);  // strict: one document, unique keys, within limits
-  if (!doc.IsMap()) throw InputError(path, "expected a mapping at the top level (scenario:, parameters:, ...)");
+  if (!doc.IsMap())
+    throw InputError(path, "expected a mapping at the top level (scenario:, parameters:, ...)");
   SweepSpec s;
   s.file = path;
   s.resolved = Json::object();
@@ -240,9 +253,11 @@ SweepSpec read_sweep_spec(const std::string& path) {
   if (const auto why = io::unsafe_name_reason(s.name)) r.fail("name", *why);
   r.skip("name");
   r.skip("description");
-  const std::string m = r.choice("method", {"grid", "latin_hypercube", "monte_carlo"}, "monte_carlo");
-  s.method = m == "grid" ? SweepMethod::grid
-             : m == "latin_hypercube" ? SweepMethod::latin_hypercube : SweepMethod::monte_carlo;
+  const std::string m =
+      r.choice("method", {"grid", "latin_hypercube", "monte_carlo"}, "monte_carlo");
+  s.method = m == "grid"              ? SweepMethod::grid
+             : m == "latin_hypercube" ? SweepMethod::latin_hypercube
+                                      : SweepMethod::monte_carlo;
   if (s.method == SweepMethod::grid) {
     if (r.has("samples")) r.fail("samples", "a grid has as many tasks as its points; drop samples");
     r.skip("samples");
@@ -283,10 +298,12 @@ std::vector<std::string> split_path(const std::string& path) {
 BaseValue from_yaml(YAML::Node n) {
   BaseValue b;
   try {
-    if (n.IsScalar()) b.v.push_back(n.as<double>());
+    if (n.IsScalar())
+      b.v.push_back(n.as<double>());
     else if (n.IsSequence())
       for (const auto& e : n) b.v.push_back(e.as<double>());
-    else return b;
+    else
+      return b;
   } catch (const YAML::Exception&) {
     return b;
   }
@@ -300,7 +317,10 @@ BaseValue base_value(const YAML::Node& doc, const Json& resolved, const std::str
   YAML::Node cur = YAML::Clone(doc);
   bool in_doc = true;
   for (const auto& k : keys) {
-    if (!cur.IsMap() || !cur[k]) { in_doc = false; break; }
+    if (!cur.IsMap() || !cur[k]) {
+      in_doc = false;
+      break;
+    }
     YAML::Node next = cur[k];
     cur.reset(next);
   }
@@ -311,17 +331,21 @@ BaseValue base_value(const YAML::Node& doc, const Json& resolved, const std::str
     j = &(*j)[k];
   }
   BaseValue b;
-  if (j->is_number()) b.v.push_back(j->get<double>());
-  else if (j->is_array() && std::all_of(j->begin(), j->end(), [](const Json& e) { return e.is_number(); }))
+  if (j->is_number())
+    b.v.push_back(j->get<double>());
+  else if (j->is_array() &&
+           std::all_of(j->begin(), j->end(), [](const Json& e) { return e.is_number(); }))
     for (const auto& e : *j) b.v.push_back(e.get<double>());
-  else return b;
+  else
+    return b;
   b.found = true;
   b.is_list = j->is_array();
   return b;
 }
 
 std::string format_number(double v, bool integer) {
-  return integer ? fmt::format("{}", static_cast<long long>(std::llround(v))) : fmt::format("{}", v);
+  return integer ? fmt::format("{}", static_cast<long long>(std::llround(v)))
+                 : fmt::format("{}", v);
 }
 
 // Unit-cube points, one row per task: Monte Carlo from each task's own seed; a Latin hypercube
@@ -340,7 +364,8 @@ std::vector<std::vector<double>> unit_points(const SweepSpec& s, long count) {
       std::uint64_t st = task_seed(s.seed ^ 0x5851F42D4C957F2Dull, static_cast<long>(j));
       for (long i = 0; i < count; ++i) perm[i] = i;
       for (long i = count - 1; i > 0; --i)  // Fisher-Yates with our own generator
-        std::swap(perm[i], perm[static_cast<long>(splitmix(st) % static_cast<std::uint64_t>(i + 1))]);
+        std::swap(perm[i],
+                  perm[static_cast<long>(splitmix(st) % static_cast<std::uint64_t>(i + 1))]);
       for (long i = 0; i < count; ++i)
         u[i][j] = (static_cast<double>(perm[i]) + open_unit(st)) / static_cast<double>(count);
     }
@@ -362,14 +387,16 @@ long task_count(const SweepSpec& s) {
   long n = 1;
   for (const auto& p : s.params) {
     n *= static_cast<long>(p.values.size());
-    if (n > 10'000'000) throw InputError(s.file + ": parameters", "the grid has more than 10^7 points");
+    if (n > 10'000'000)
+      throw InputError(s.file + ": parameters", "the grid has more than 10^7 points");
   }
   return n;
 }
 
 YAML::Node base_document(const SweepSpec& s, const std::string& scenario) {
   YAML::Node doc = io::load_yaml_file(scenario);
-  if (!doc.IsMap()) throw InputError(s.file + ": scenario", scenario + " is not a scenario (a mapping)");
+  if (!doc.IsMap())
+    throw InputError(s.file + ": scenario", scenario + " is not a scenario (a mapping)");
   for (const auto& o : s.set) {
     try {
       io::apply_override(doc, o);
@@ -393,14 +420,15 @@ std::string list_text(const std::vector<double>& v, bool integer) {
 }
 
 // The scenario's values of every swept path, checked against how each parameter uses them.
-std::vector<BaseValue> base_values(const SweepSpec& s, const std::string& scenario, const YAML::Node& doc,
-                                   const Json& resolved) {
+std::vector<BaseValue> base_values(const SweepSpec& s, const std::string& scenario,
+                                   const YAML::Node& doc, const Json& resolved) {
   std::vector<BaseValue> out;
   std::map<std::string, bool> whole;  // path -> swept as a whole value
   for (const auto& p : s.params) {
     const std::string where = s.file + ": parameters." + p.key;
     if (const auto it = whole.find(p.path); it != whole.end() && (it->second || p.index < 0))
-      throw InputError(where, "'" + p.path + "' is swept twice (as a whole and entry by entry, or twice whole)");
+      throw InputError(
+          where, "'" + p.path + "' is swept twice (as a whole and entry by entry, or twice whole)");
     whole[p.path] = p.index < 0;
     BaseValue b = base_value(doc, resolved, p.path);
     const bool needed = p.index >= 0 || p.relative;
@@ -409,8 +437,8 @@ std::vector<BaseValue> base_values(const SweepSpec& s, const std::string& scenar
                                   (p.index >= 0 ? " (an entry needs the list it belongs to)"
                                                 : " (relative needs the scenario's own value)"));
     if (p.index >= 0 && (!b.is_list || p.index >= static_cast<int>(b.v.size())))
-      throw InputError(where, fmt::format("index {} is out of range: '{}' has {} entr{}", p.index, p.path,
-                                          b.v.size(), b.v.size() == 1 ? "y" : "ies"));
+      throw InputError(where, fmt::format("index {} is out of range: '{}' has {} entr{}", p.index,
+                                          p.path, b.v.size(), b.v.size() == 1 ? "y" : "ies"));
     out.push_back(std::move(b));
   }
   return out;
@@ -425,8 +453,8 @@ SweepTask make_task(const SweepSpec& s, int scenario, long sample, const std::ve
   t.overrides = s.set;
   std::map<std::string, std::vector<double>> lists;  // path -> entries, for indexed keys
   std::map<std::string, bool> list_integer;
-  std::vector<std::string> order;                    // paths in first-use order
-  std::map<std::string, std::string> whole;          // path -> override text
+  std::vector<std::string> order;            // paths in first-use order
+  std::map<std::string, std::string> whole;  // path -> override text
   bool sensor_seed_swept = false;
   for (std::size_t j = 0; j < s.params.size(); ++j) {
     const SweepParam& p = s.params[j];
@@ -452,10 +480,14 @@ SweepTask make_task(const SweepSpec& s, int scenario, long sample, const std::ve
     t.values.push_back(v);
   }
   for (const auto& path : order)
-    t.overrides.push_back(path + "=" + (whole.count(path) ? whole[path] : list_text(lists[path], list_integer[path])));
-  const bool seed_set = std::any_of(s.set.begin(), s.set.end(),
-                                    [](const std::string& o) { return o.rfind("sensor.seed=", 0) == 0; });
-  if (s.seed_sensor && !sensor_seed_swept && !seed_set) t.overrides.push_back(fmt::format("sensor.seed={}", t.seed));
+    t.overrides.push_back(
+        path + "=" +
+        (whole.count(path) ? whole[path] : list_text(lists[path], list_integer[path])));
+  const bool seed_set = std::any_of(s.set.begin(), s.set.end(), [](const std::string& o) {
+    return o.rfind("sensor.seed=", 0) == 0;
+  });
+  if (s.seed_sensor && !sensor_seed_swept && !seed_set)
+    t.overrides.push_back(fmt::format("sensor.seed={}", t.seed));
   return t;
 }
 
@@ -475,7 +507,8 @@ void expand_scenario(const SweepSpec& s, int k, const std::vector<std::vector<do
   try {
     base = io::build_scenario(doc, file);
   } catch (const InputError& e) {
-    throw InputError(s.file + ": scenario", std::string(e.what()) + (s.set.empty() ? "" : " (after set)"));
+    throw InputError(s.file + ": scenario",
+                     std::string(e.what()) + (s.set.empty() ? "" : " (after set)"));
   }
   const std::vector<BaseValue> bases = base_values(s, file, doc, base.resolved);
   const long n = static_cast<long>(u.size());
@@ -484,11 +517,12 @@ void expand_scenario(const SweepSpec& s, int k, const std::vector<std::vector<do
     t.index = static_cast<long>(tasks.size());
     YAML::Node d = YAML::Clone(doc);
     try {
-      for (std::size_t j = s.set.size(); j < t.overrides.size(); ++j) io::apply_override(d, t.overrides[j]);
+      for (std::size_t j = s.set.size(); j < t.overrides.size(); ++j)
+        io::apply_override(d, t.overrides[j]);
       io::build_scenario(d, file);
     } catch (const InputError& e) {
-      throw InputError(s.file + ": parameters",
-                       fmt::format("task {} ({}) breaks the scenario: {}", t.index, describe(s, t), e.what()));
+      throw InputError(s.file + ": parameters", fmt::format("task {} ({}) breaks the scenario: {}",
+                                                            t.index, describe(s, t), e.what()));
     }
     tasks.push_back(std::move(t));
   }

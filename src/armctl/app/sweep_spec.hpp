@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
+#include <nlohmann/json.hpp>
 
 namespace armctl::app {
 
@@ -36,24 +36,24 @@ struct SweepParam {
 };
 
 struct SweepSpec {
-  std::string file;               // the spec, for messages
+  std::string file;  // the spec, for messages
   std::string name;
   // Scenario files (resolved against the spec's folder): `scenario: FILE` or `scenarios: [...]`.
   // With several, every sample runs on each of them with the same values and seed (common random
   // numbers: the scenarios are compared on the same draws).
   std::vector<std::string> scenarios;
-  std::vector<std::string> set;   // overrides applied to every task first
+  std::vector<std::string> set;  // overrides applied to every task first
   SweepMethod method = SweepMethod::monte_carlo;
-  long samples = 0;               // Latin hypercube / Monte Carlo; the grid's size otherwise
+  long samples = 0;  // Latin hypercube / Monte Carlo; the grid's size otherwise
   std::uint64_t seed = 1;
-  bool seed_sensor = true;        // each task gets sensor.seed = its own seed
+  bool seed_sensor = true;  // each task gets sensor.seed = its own seed
   std::vector<SweepParam> params;
-  Json resolved;                  // the spec with defaults filled in
+  Json resolved;  // the spec with defaults filled in
 };
 
 struct SweepTask {
-  long index = 0;                      // scenario * samples + sample
-  int scenario = 0;                    // which of the spec's scenarios
+  long index = 0;    // scenario * samples + sample
+  int scenario = 0;  // which of the spec's scenarios
   long sample = 0;
   std::uint64_t seed = 0;              // derived from (sweep seed, sample) only; < 2^63
   std::vector<double> values;          // one per parameter, after relative scaling and rounding

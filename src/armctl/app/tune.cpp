@@ -9,8 +9,10 @@ namespace {
 // The command line's settings win over the tuning section's.
 void apply_request(const TuneRequest& a, const io::Scenario& sc, tuning::TuningSpec& spec) {
   auto& o = spec.optimizer;
-  if (a.evals > 0) o.max_evals = a.evals;
-  else if (a.budget_s > 0) o.max_evals = 0;  // a time budget alone: run until it is used
+  if (a.evals > 0)
+    o.max_evals = a.evals;
+  else if (a.budget_s > 0)
+    o.max_evals = 0;  // a time budget alone: run until it is used
   if (a.budget_s > 0) o.budget_s = a.budget_s;
   if (a.seed >= 0) {
     o.seed = static_cast<std::uint64_t>(a.seed);
@@ -49,7 +51,8 @@ TuneFileOutcome tune_file(const TuneRequest& a) {
   tuning::TuningSpec spec = tuning::read_tuning_spec(sc);
   apply_request(a, sc, spec);
   tuning::TuneOptions opt;
-  opt.out_dir = a.out_dir.empty() ? "runs/" + sc.name + "-tune" : a.out_dir;  // name: a safe path component
+  opt.out_dir =
+      a.out_dir.empty() ? "runs/" + sc.name + "-tune" : a.out_dir;  // name: a safe path component
   opt.command = command_line(a, opt.out_dir);
   opt.progress = a.progress;
   opt.tty = a.tty;

@@ -13,17 +13,17 @@
 namespace armctl::app {
 
 struct TuneRequest {
-  std::string scenario;                 // file with a tuning section
-  std::vector<std::string> overrides;   // --set key.path=value
-  std::string out_dir;                  // default: runs/<scenario name>-tune
-  double budget_s = -1;                 // > 0: wall-clock budget (alone: evaluations unlimited)
-  long evals = -1, seed = -1;           // >= 0 / > 0: override tuning.optimizer
-  int threads = 0;                      // 0: all cores
-  int robust = -1;                      // >= 0: tuning.robust.variations
-  std::ostream* progress = nullptr;     // progress lines; null: silent
-  bool tty = false;                     // redraw one progress line
+  std::string scenario;                // file with a tuning section
+  std::vector<std::string> overrides;  // --set key.path=value
+  std::string out_dir;                 // default: runs/<scenario name>-tune
+  double budget_s = -1;                // > 0: wall-clock budget (alone: evaluations unlimited)
+  long evals = -1, seed = -1;          // >= 0 / > 0: override tuning.optimizer
+  int threads = 0;                     // 0: all cores
+  int robust = -1;                     // >= 0: tuning.robust.variations
+  std::ostream* progress = nullptr;    // progress lines; null: silent
+  bool tty = false;                    // redraw one progress line
   const std::atomic<bool>* interrupt = nullptr;  // set: finish running trials, write the best
-  bool resume = false;                  // continue the search journaled in out_dir/trials.jsonl
+  bool resume = false;  // continue the search journaled in out_dir/trials.jsonl
 };
 
 struct TuneFileOutcome {

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <iostream>
 
+#include "armctl/app/check.hpp"
 #include "armctl/cli/command.hpp"
 #include "armctl/error.hpp"
-#include "armctl/app/check.hpp"
 #include "armctl/io/files.hpp"
 
 namespace armctl::cli {
@@ -19,30 +19,34 @@ struct CheckArgs {
   bool quiet = false;
 };
 
-Registration reg{"check", "Check the paper's admissibility conditions (16)-(19) for a scenario",
-                 [](CLI::App& sub) {
-  auto a = std::make_shared<CheckArgs>();
-  sub.add_option("scenario", a->scenario, "scenario file (YAML)")->required();
-  sub.add_option("--json", a->json, "also write the report as JSON to FILE");
-  add_set_option(sub, a->set);
-  sub.add_option("--d", a->d, "bound d > 0 on |vartheta_i| of the region of (19) (default 1)");
-  sub.add_flag("--quiet", a->quiet, "print nothing; the exit code tells");
-  set_examples(sub, {"armctl check scenarios/paper.yaml", "armctl check my.yaml --json check.json"});
-  return Action([a] {
-    if (!(a->d > 0) || !std::isfinite(a->d))
-      throw InputError("--d", "must be a positive number (the bound on |vartheta_i| of Section 5)");
-    const io::Scenario sc = io::load_scenario(a->scenario, a->set);
-    analysis::AdmissibilityOptions opt;
-    opt.d = a->d;
-    const analysis::AdmissibilityReport r = app::check_scenario(sc, opt);
-    if (!a->json.empty()) {
-      const auto j = analysis::to_json(r);
-      io::write_file_atomically(a->json, [&](std::ostream& out) { out << j.dump(2) << '\n'; });
-    }
-    if (!a->quiet) std::cout << sc.name << " (" << sc.file << ")\n" << analysis::format_report(r);
-    return r.all_pass() ? kExitOk : kExitCheckFailed;
-  });
-}};
+Registration reg{
+    "check", "Check the paper's admissibility conditions (16)-(19) for a scenario",
+    [](CLI::App& sub) {
+      auto a = std::make_shared<CheckArgs>();
+      sub.add_option("scenario", a->scenario, "scenario file (YAML)")->required();
+      sub.add_option("--json", a->json, "also write the report as JSON to FILE");
+      add_set_option(sub, a->set);
+      sub.add_option("--d", a->d, "bound d > 0 on |vartheta_i| of the region of (19) (default 1)");
+      sub.add_flag("--quiet", a->quiet, "print nothing; the exit code tells");
+      set_examples(sub,
+                   {"armctl check scenarios/paper.yaml", "armctl check my.yaml --json check.json"});
+      return Action([a] {
+        if (!(a->d > 0) || !std::isfinite(a->d))
+          throw InputError("--d",
+                           "must be a positive number (the bound on |vartheta_i| of Section 5)");
+        const io::Scenario sc = io::load_scenario(a->scenario, a->set);
+        analysis::AdmissibilityOptions opt;
+        opt.d = a->d;
+        const analysis::AdmissibilityReport r = app::check_scenario(sc, opt);
+        if (!a->json.empty()) {
+          const auto j = analysis::to_json(r);
+          io::write_file_atomically(a->json, [&](std::ostream& out) { out << j.dump(2) << '\n'; });
+        }
+        if (!a->quiet)
+          std::cout << sc.name << " (" << sc.file << ")\n" << analysis::format_report(r);
+        return r.all_pass() ? kExitOk : kExitCheckFailed;
+      });
+    }};
 
 }  // namespace
 }  // namespace armctl::cli

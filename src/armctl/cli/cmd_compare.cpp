@@ -26,14 +26,16 @@ Registration reg{
           ->required()
           ->expected(-1);  // at least two: checked below (CLI11 would print `scenarios(2x)`)
       sub.add_option("--out", a->out, "output directory")->required();
-      sub.add_flag("--allow-different", a->allow_different,
-                   "compare even if robot, trajectory, limits, initial state or settling window differ");
+      sub.add_flag(
+          "--allow-different", a->allow_different,
+          "compare even if robot, trajectory, limits, initial state or settling window differ");
       sub.add_option("--jobs", a->jobs, "runs at once (wall times then include contention)")
           ->check(CLI::Range(1, 64));
       add_set_option(sub, a->set, "initial.q_deg=[-90,-90] (applied to every scenario)");
       sub.add_flag("--quiet", a->quiet, "print nothing on success");
-      set_examples(sub, {"armctl compare scenarios/paper.yaml scenarios/compare-dcal.yaml --out runs/cmp",
-                         "armctl compare a.yaml b.yaml c.yaml --out runs/abc --jobs 2"});
+      set_examples(
+          sub, {"armctl compare scenarios/paper.yaml scenarios/compare-dcal.yaml --out runs/cmp",
+                "armctl compare a.yaml b.yaml c.yaml --out runs/abc --jobs 2"});
       return Action([a] {
         if (a->scenarios.size() < 2)
           throw InputError("armctl compare", "needs two or more scenario files, got " +

@@ -8,14 +8,16 @@
 namespace armctl::cli {
 namespace {
 
-Registration reg{"list", "List the robot, trajectory, controller and tuning-constraint types a scenario can name",
-                 [](CLI::App& sub) {
-  set_examples(sub, {"armctl list", "armctl describe dcal_ofb    # the keys of one"});
-  return Action([] {
-    std::cout << app::list_types();
-    return kExitOk;
-  });
-}};
+Registration reg{
+    "list",
+    "List the robot, trajectory, controller and tuning-constraint types a scenario can name",
+    [](CLI::App& sub) {
+      set_examples(sub, {"armctl list", "armctl describe dcal_ofb    # the keys of one"});
+      return Action([] {
+        std::cout << app::list_types();
+        return kExitOk;
+      });
+    }};
 
 }  // namespace
 }  // namespace armctl::cli

@@ -1,10 +1,11 @@
-// armctl reproduce [--out DIR] [--quick] [--scenarios DIR] [--arms [--arms-scenarios DIR]] [--format png|svg|pdf]
+// armctl reproduce [--out DIR] [--quick] [--scenarios DIR] [--arms [--arms-scenarios DIR]]
+// [--format png|svg|pdf]
 #include <filesystem>
 #include <iostream>
 
+#include "armctl/app/reproduce.hpp"
 #include "armctl/cli/command.hpp"
 #include "armctl/error.hpp"
-#include "armctl/app/reproduce.hpp"
 
 #ifndef ARMCTL_SCENARIOS_DIR
 #define ARMCTL_SCENARIOS_DIR "scenarios"
@@ -18,46 +19,55 @@ struct ReproduceArgs {
   bool quick = false, no_figures = false, quiet = false, arms = false;
 };
 
-Registration reg{"reproduce",
-                 "Run the paper's scenarios, draw every figure, judge the paper's claims: DIR/report.md",
-                 [](CLI::App& sub) {
-  auto a = std::make_shared<ReproduceArgs>();
-  sub.add_option("--out", a->out, "output directory (default: reproduction)");
-  sub.add_flag("--quick", a->quick, "short runs (10 s, log every 10 ms) for CI; verdicts say so");
-  sub.add_option("--scenarios", a->scenarios,
-                 "directory with paper.yaml etc. (default: ./scenarios when it exists, else the source tree's)");
-  sub.add_flag("--arms", a->arms,
-               "also the arms from URDF: <arm>-{paper,dcal,slotine-li,pd-gravity}-tuned.yaml for panda and puma560 "
-               "(all required)");
-  sub.add_option("--arms-scenarios", a->arms_scenarios, "directory with the arm files (default: the --scenarios one)");
-  sub.add_option("--format", a->format, "figure format: png (default), svg or pdf");
-  sub.add_flag("--no-figures", a->no_figures, "skip the figures (no gnuplot needed)");
-  sub.add_flag("--quiet", a->quiet, "print only the scenario directory and the claims table");
-  set_examples(sub, {"armctl reproduce --out out                 # full 20 s runs, figures, out/report.md and out/report.html",
-                     "armctl reproduce --out out-quick --quick   # short runs for CI",
-                     "armctl reproduce --out out-arms --arms     # and the panda and puma560 arms",
-                     "armctl reproduce --scenarios my-scenarios --no-figures"});
-  return Action([a] {
-    app::ReproduceOptions o;
-    o.out_dir = a->out;
-    o.quick = a->quick;
-    o.arms = a->arms || !a->arms_scenarios.empty();
-    o.arms_dir = a->arms_scenarios;
-    o.figures = !a->no_figures;
-    o.format = app::parse_figure_format(a->format);
-    o.scenarios_dir = a->scenarios;
-    if (o.scenarios_dir.empty())  // the working directory's first: what a user has edited
-      o.scenarios_dir = std::filesystem::is_directory("scenarios") || !std::filesystem::is_directory(ARMCTL_SCENARIOS_DIR)
-                            ? "scenarios"
-                            : ARMCTL_SCENARIOS_DIR;
-    std::cout << "scenarios: " << o.scenarios_dir << "\n" << std::flush;
-    if (!a->quiet) o.progress = &std::cout;
-    const app::Reproduction rep = app::reproduce(o);
-    std::cout << "claims (" << (o.quick ? "quick runs, marked *" : "full runs") << "):\n"
-              << app::claims_text(rep.claims) << "wrote " << rep.report_path << " and " << rep.html_path << "\n";
-    return kExitOk;
-  });
-}};
+Registration reg{
+    "reproduce",
+    "Run the paper's scenarios, draw every figure, judge the paper's claims: DIR/report.md",
+    [](CLI::App& sub) {
+      auto a = std::make_shared<ReproduceArgs>();
+      sub.add_option("--out", a->out, "output directory (default: reproduction)");
+      sub.add_flag("--quick", a->quick,
+                   "short runs (10 s, log every 10 ms) for CI; verdicts say so");
+      sub.add_option("--scenarios", a->scenarios,
+                     "directory with paper.yaml etc. (default: ./scenarios when it exists, else "
+                     "the source tree's)");
+      sub.add_flag("--arms", a->arms,
+                   "also the arms from URDF: <arm>-{paper,dcal,slotine-li,pd-gravity}-tuned.yaml "
+                   "for panda and puma560 "
+                   "(all required)");
+      sub.add_option("--arms-scenarios", a->arms_scenarios,
+                     "directory with the arm files (default: the --scenarios one)");
+      sub.add_option("--format", a->format, "figure format: png (default), svg or pdf");
+      sub.add_flag("--no-figures", a->no_figures, "skip the figures (no gnuplot needed)");
+      sub.add_flag("--quiet", a->quiet, "print only the scenario directory and the claims table");
+      set_examples(sub,
+                   {"armctl reproduce --out out                 # full 20 s runs, figures, "
+                    "out/report.md and out/report.html",
+                    "armctl reproduce --out out-quick --quick   # short runs for CI",
+                    "armctl reproduce --out out-arms --arms     # and the panda and puma560 arms",
+                    "armctl reproduce --scenarios my-scenarios --no-figures"});
+      return Action([a] {
+        app::ReproduceOptions o;
+        o.out_dir = a->out;
+        o.quick = a->quick;
+        o.arms = a->arms || !a->arms_scenarios.empty();
+        o.arms_dir = a->arms_scenarios;
+        o.figures = !a->no_figures;
+        o.format = app::parse_figure_format(a->format);
+        o.scenarios_dir = a->scenarios;
+        if (o.scenarios_dir.empty())  // the working directory's first: what a user has edited
+          o.scenarios_dir = std::filesystem::is_directory("scenarios") ||
+                                    !std::filesystem::is_directory(ARMCTL_SCENARIOS_DIR)
+                                ? "scenarios"
+                                : ARMCTL_SCENARIOS_DIR;
+        std::cout << "scenarios: " << o.scenarios_dir << "\n" << std::flush;
+        if (!a->quiet) o.progress = &std::cout;
+        const app::Reproduction rep = app::reproduce(o);
+        std::cout << "claims (" << (o.quick ? "quick runs, marked *" : "full runs") << "):\n"
+                  << app::claims_text(rep.claims) << "wrote " << rep.report_path << " and "
+                  << rep.html_path << "\n";
+        return kExitOk;
+      });
+    }};
 
 }  // namespace
 }  // namespace armctl::cli

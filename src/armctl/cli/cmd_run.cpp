@@ -1,9 +1,9 @@
 // armctl run SCENARIO.yaml [--out DIR] [--set key.path=value ...]
 #include <iostream>
 
+#include "armctl/app/run.hpp"
 #include "armctl/cli/command.hpp"
 #include "armctl/error.hpp"
-#include "armctl/app/run.hpp"
 #include "armctl/registry/registry.hpp"
 
 namespace armctl::cli {
@@ -15,29 +15,35 @@ struct RunArgs {
   bool quiet = false;
 };
 
-Registration reg{"run", "Simulate one scenario; writes log.csv and summary.json", [](CLI::App& sub) {
-  auto a = std::make_shared<RunArgs>();
-  sub.add_option("scenario", a->scenario, "scenario file (YAML)")->required();
-  sub.add_option("--out", a->out, "output directory (default: runs/<scenario name>)");
-  add_set_option(sub, a->set);
-  sub.add_flag("--quiet", a->quiet, "print nothing on success");
-  sub.footer("Scenario types and their keys (docs/scenario.md):\n" + registry::describe_types());
-  set_examples(sub, {"armctl run scenarios/paper.yaml --out runs/paper",
-                     "armctl run scenarios/paper-zero-error.yaml --set simulation.mode=sampled --set simulation.rate_hz=10000",
-                     "armctl run my.yaml --set 'controller.Kp=[50,20]'    # quote lists: zsh globs [...]"});
-  return Action([a] {
-    const app::RunOutcome r = app::run_file({a->scenario, a->set, a->out}, &std::cerr);
-    if (!a->quiet || r.diverged())
-      std::cout << app::human_summary(r.scenario, r.result) << "  wrote " << r.out_dir << "/log.csv, "
-                << r.out_dir << "/summary.json\n";
-    if (r.diverged()) {
-      std::cerr << "armctl: run diverged: " << r.result.log.message << " (log kept up to then, status "
-                << "'diverged' in summary.json)\n";
-      return kExitDiverged;
-    }
-    return kExitOk;
-  });
-}};
+Registration reg{
+    "run", "Simulate one scenario; writes log.csv and summary.json", [](CLI::App& sub) {
+      auto a = std::make_shared<RunArgs>();
+      sub.add_option("scenario", a->scenario, "scenario file (YAML)")->required();
+      sub.add_option("--out", a->out, "output directory (default: runs/<scenario name>)");
+      add_set_option(sub, a->set);
+      sub.add_flag("--quiet", a->quiet, "print nothing on success");
+      sub.footer("Scenario types and their keys (docs/scenario.md):\n" +
+                 registry::describe_types());
+      set_examples(
+          sub,
+          {"armctl run scenarios/paper.yaml --out runs/paper",
+           "armctl run scenarios/paper-zero-error.yaml --set simulation.mode=sampled --set "
+           "simulation.rate_hz=10000",
+           "armctl run my.yaml --set 'controller.Kp=[50,20]'    # quote lists: zsh globs [...]"});
+      return Action([a] {
+        const app::RunOutcome r = app::run_file({a->scenario, a->set, a->out}, &std::cerr);
+        if (!a->quiet || r.diverged())
+          std::cout << app::human_summary(r.scenario, r.result) << "  wrote " << r.out_dir
+                    << "/log.csv, " << r.out_dir << "/summary.json\n";
+        if (r.diverged()) {
+          std::cerr << "armctl: run diverged: " << r.result.log.message
+                    << " (log kept up to then, status "
+                    << "'diverged' in summary.json)\n";
+          return kExitDiverged;
+        }
+        return kExitOk;
+      });
+    }};
 
 }  // namespace
 }  // namespace armctl::cli

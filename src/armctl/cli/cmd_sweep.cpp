@@ -41,9 +41,10 @@ int do_plan(const SweepArgs& a) {
 }
 
 std::string report_line(const app::SweepRunReport& r, const std::string& who) {
-  return fmt::format("{}: ran {} task{} ({} failed), {} already done, of {}; {:.3g} s, {:.3g} tasks/s\n", who,
-                     r.ran, r.ran == 1 ? "" : "s", r.failed, r.done_before, r.in_shard, r.wall_s,
-                     r.wall_s > 0 ? static_cast<double>(r.ran) / r.wall_s : 0.0);
+  return fmt::format(
+      "{}: ran {} task{} ({} failed), {} already done, of {}; {:.3g} s, {:.3g} tasks/s\n", who,
+      r.ran, r.ran == 1 ? "" : "s", r.failed, r.done_before, r.in_shard, r.wall_s,
+      r.wall_s > 0 ? static_cast<double>(r.ran) / r.wall_s : 0.0);
 }
 
 int finish_code(const app::SweepRunReport& r) {
@@ -93,11 +94,13 @@ int do_run(const SweepArgs& a) {
   std::signal(SIGINT, on_stop);
   std::signal(SIGTERM, on_stop);
   if (a.mpi) {
-    if (!a.shard.empty()) throw InputError("--shard", "not with --mpi (the MPI rank and size are the shard)");
+    if (!a.shard.empty())
+      throw InputError("--shard", "not with --mpi (the MPI rank and size are the shard)");
 #ifdef ARMCTL_HAVE_MPI
     return do_run_mpi(a, o);
 #else
-    throw InputError("--mpi", "this armctl was built without MPI (install libopenmpi-dev and rebuild)");
+    throw InputError("--mpi",
+                     "this armctl was built without MPI (install libopenmpi-dev and rebuild)");
 #endif
   }
   if (!a.shard.empty()) o.shard = app::parse_shard(a.shard);
@@ -110,33 +113,42 @@ int do_merge(const SweepArgs& a) {
   const app::MergeReport r = app::merge_sweep(a.dir);
   std::cout << r.text << "  wrote " << a.dir << "/results.csv, results.jsonl, summary.json\n";
   if (r.missing > 0)
-    std::cerr << fmt::format("armctl: {} of {} tasks have no result yet (status 'missing'); run "
-                             "armctl sweep run {} to finish them\n", r.missing, r.tasks, a.dir);
+    std::cerr << fmt::format(
+        "armctl: {} of {} tasks have no result yet (status 'missing'); run "
+        "armctl sweep run {} to finish them\n",
+        r.missing, r.tasks, a.dir);
   return r.missing > 0 ? kExitCheckFailed : kExitOk;
 }
 
-Registration reg{"sweep", "Monte Carlo studies and grids over scenario keys: plan, run (shards, threads, MPI), merge",
-                 [](CLI::App& sub) {
-  auto a = std::make_shared<SweepArgs>();
-  sub.require_subcommand(1);
-  CLI::App* plan = sub.add_subcommand("plan", "Expand a sweep spec into DIR/tasks.jsonl");
-  plan->add_option("spec", a->spec, "sweep spec (YAML, docs/sweep.md)")->required();
-  plan->add_option("--out", a->out, "sweep directory to create")->required();
-  CLI::App* run = sub.add_subcommand("run", "Run the unfinished tasks of a planned sweep (resumable)");
-  run->add_option("dir", a->dir, "planned sweep directory")->required();
-  run->add_option("--shard", a->shard, "run only tasks with index % N == K (K/N, e.g. $SLURM_ARRAY_TASK_ID/8)");
-  run->add_option("--threads", a->threads, "worker threads (default: all cores; 1 per rank with --mpi)")
-      ->check(CLI::NonNegativeNumber);
-  run->add_flag("--mpi", a->mpi, "one shard per MPI rank (mpirun -n P armctl sweep run DIR --mpi)");
-  run->add_flag("--quiet", a->quiet, "no progress or report lines");
-  CLI::App* merge = sub.add_subcommand("merge", "Merge DIR/results/ into results.csv, results.jsonl, summary.json");
-  merge->add_option("dir", a->dir, "sweep directory")->required();
-  return Action([a, plan, run] {
-    if (plan->parsed()) return do_plan(*a);
-    if (run->parsed()) return do_run(*a);
-    return do_merge(*a);
-  });
-}};
+Registration reg{
+    "sweep",
+    "Monte Carlo studies and grids over scenario keys: plan, run (shards, threads, MPI), merge",
+    [](CLI::App& sub) {
+      auto a = std::make_shared<SweepArgs>();
+      sub.require_subcommand(1);
+      CLI::App* plan = sub.add_subcommand("plan", "Expand a sweep spec into DIR/tasks.jsonl");
+      plan->add_option("spec", a->spec, "sweep spec (YAML, docs/sweep.md)")->required();
+      plan->add_option("--out", a->out, "sweep directory to create")->required();
+      CLI::App* run =
+          sub.add_subcommand("run", "Run the unfinished tasks of a planned sweep (resumable)");
+      run->add_option("dir", a->dir, "planned sweep directory")->required();
+      run->add_option("--shard", a->shard,
+                      "run only tasks with index % N == K (K/N, e.g. $SLURM_ARRAY_TASK_ID/8)");
+      run->add_option("--threads", a->threads,
+                      "worker threads (default: all cores; 1 per rank with --mpi)")
+          ->check(CLI::NonNegativeNumber);
+      run->add_flag("--mpi", a->mpi,
+                    "one shard per MPI rank (mpirun -n P armctl sweep run DIR --mpi)");
+      run->add_flag("--quiet", a->quiet, "no progress or report lines");
+      CLI::App* merge = sub.add_subcommand(
+          "merge", "Merge DIR/results/ into results.csv, results.jsonl, summary.json");
+      merge->add_option("dir", a->dir, "sweep directory")->required();
+      return Action([a, plan, run] {
+        if (plan->parsed()) return do_plan(*a);
+        if (run->parsed()) return do_run(*a);
+        return do_merge(*a);
+      });
+    }};
 
 }  // namespace
 }  // namespace armctl::cli

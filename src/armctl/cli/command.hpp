@@ -46,7 +46,8 @@ inline CLI::Validator finite_in(double lo, double hi) {
         char* end = nullptr;
         const double v = std::strtod(text.c_str(), &end);
         if (text.empty() || *end != '\0' || !std::isfinite(v) || v < lo || v > hi)
-          return "expected a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + text + "'";
+          return "expected a number in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                 "], got '" + text + "'";
         return {};
       },
       "NUMBER in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");

@@ -53,7 +53,8 @@ int finish_output(int code) {
 
 int main(int argc, char** argv) {
   using namespace armctl;
-  CLI::App app{"armctl: adaptive output-feedback control of robot manipulators with bounded torque"};
+  CLI::App app{
+      "armctl: adaptive output-feedback control of robot manipulators with bounded torque"};
   app.set_version_flag("--version", std::string(kVersion) + " (" + kGitRevision + ")");
   app.require_subcommand(1);
   app.footer("Types a scenario can name: robot " + join(registry::robots().names(), ", ") +

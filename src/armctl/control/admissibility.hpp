@@ -19,11 +19,11 @@ struct Condition {
   std::string name, equation;
   std::optional<int> joint;  // 1-based; none for whole-arm conditions
   double value = 0, required = 0;
-  double margin = 0;          // > 0 exactly when the condition holds; NaN when it cannot be evaluated
-  std::string relation;       // how value must compare with required: ">", "<", ">=", "<=", "="
+  double margin = 0;     // > 0 exactly when the condition holds; NaN when it cannot be evaluated
+  std::string relation;  // how value must compare with required: ">", "<", ">=", "<=", "="
   bool pass = false;
-  std::string meaning;        // one line, for the table
-  std::string note;           // a reading of a garbled formula, a default used, why undefined
+  std::string meaning;  // one line, for the table
+  std::string note;     // a reading of a garbled formula, a default used, why undefined
 };
 
 // A condition "value REL required"; margin > 0 iff it holds (NaN: cannot be evaluated, fails).
@@ -37,9 +37,9 @@ struct AdmissibilityContext {
   const trajectory::Trajectory* desired = nullptr;
   Vec tau_max;
   std::optional<ParamVec> theta_max;  // the user's bound on |theta_i|
-  Vec q0, qdot0;                       // initial state
+  Vec q0, qdot0;                      // initial state
   double t0 = 0;
-  double d = 1.0;                      // bound on |vartheta_i| of the region considered (Section 5)
+  double d = 1.0;  // bound on |vartheta_i| of the region considered (Section 5)
   // Model constants (Section 2, (5)) and trajectory bounds ((3)-(4)) over the run.
   double lambda_min_M = 0, lambda_max_M = 0, kC1 = 0;
   double qd_dot_max = 0, qd_ddot_max = 0;

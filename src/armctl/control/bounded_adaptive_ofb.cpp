@@ -6,9 +6,10 @@
 namespace armctl::control {
 
 BoundedAdaptiveOFB::BoundedAdaptiveOFB(std::shared_ptr<const model::Manipulator> model,
-                                       std::shared_ptr<const trajectory::Trajectory> desired, BoundedAdaptiveOFBGains gains,
-                                       Vec tau_max)
-    : TrackingController("BoundedAdaptiveOFB", std::move(model), std::move(desired), std::move(tau_max)),
+                                       std::shared_ptr<const trajectory::Trajectory> desired,
+                                       BoundedAdaptiveOFBGains gains, Vec tau_max)
+    : TrackingController("BoundedAdaptiveOFB", std::move(model), std::move(desired),
+                         std::move(tau_max)),
       gains_(std::move(gains)) {
   require_per_joint({gains_.Kp.size(), gains_.Kv.size(), gains_.A.size(), gains_.B.size()});
   require_per_parameter({gains_.Gamma.size(), gains_.theta_hat0.size()});
@@ -61,14 +62,15 @@ void BoundedAdaptiveOFB::law(double t, const Vec& q, const Vec& /*qdot: never us
     }
     const double raw = gains_.theta_hat0(j) + gains_.Gamma(j) * (Yte + s(n_ + j));  // (13)
     theta_hat[j] = gains_.projection.clamp(j, raw);
-    s_dot(n_ + j) = gains_.projection.rate(j, raw, gains_.xi * Ytdrive - Ydte);  // z', projected when boxed
+    s_dot(n_ + j) =
+        gains_.projection.rate(j, raw, gains_.xi * Ytdrive - Ydte);  // z', projected when boxed
   }
   tau_cmd.resize(n_);
   for (int i = 0; i < n_; ++i) {
     double Ytheta = 0;
     for (int j = 0; j < r_; ++j) Ytheta += Yd(i, j) * theta_hat[j];
     tau_cmd(i) = Ytheta + gains_.Kv(i) * tanh_vartheta[i] + gains_.Kp(i) * tanh_sigma_e[i];  // (10)
-    s_dot(i) = -gains_.A(i) * tanh_vartheta[i];                                            // (11)
+    s_dot(i) = -gains_.A(i) * tanh_vartheta[i];                                              // (11)
   }
 }
 
@@ -80,7 +82,8 @@ void BoundedAdaptiveOFB::signals(double t, const Vec& q, const StateVec& s,
   Regressor Yd;
   model_->Y(d.q, d.qdot, d.qddot, md, Yd);
   out.resize(r_ + n_);
-  out.head(r_) = gains_.theta_hat0 + gains_.Gamma.cwiseProduct(Yd.transpose() * e + s.segment(n_, r_));
+  out.head(r_) =
+      gains_.theta_hat0 + gains_.Gamma.cwiseProduct(Yd.transpose() * e + s.segment(n_, r_));
   for (int j = 0; j < r_; ++j) out(j) = gains_.projection.clamp(j, out(j));
   out.segment(r_, n_) = s.head(n_) + gains_.B.cwiseProduct(e);
 }

@@ -22,12 +22,12 @@ namespace armctl::control {
 enum class UpdateLaw { closed_loop, printed };
 
 struct BoundedAdaptiveOFBGains {
-  Vec Kp, Kv, A, B;      // diagonals, one entry per joint
-  ParamVec Gamma;        // diagonal of the adaptation gain, one entry per parameter
-  double sigma = 6620;   // slope of the position term tanh(sigma e)
-  double xi = 0.04;      // update-law coupling, xi_min < xi < xi_max (19)
+  Vec Kp, Kv, A, B;     // diagonals, one entry per joint
+  ParamVec Gamma;       // diagonal of the adaptation gain, one entry per parameter
+  double sigma = 6620;  // slope of the position term tanh(sigma e)
+  double xi = 0.04;     // update-law coupling, xi_min < xi < xi_max (19)
   UpdateLaw update_law = UpdateLaw::closed_loop;
-  ParamVec theta_hat0;   // theta_hat(0)
+  ParamVec theta_hat0;      // theta_hat(0)
   ParameterBox projection;  // none unless the scenario gives a box (docs/controllers.md)
 };
 
@@ -44,14 +44,15 @@ class BoundedAdaptiveOFB final : public TrackingController {
   std::optional<VelocitySurrogate> velocity_surrogate() const override;
 
   void initial_state(double t0, const Vec& q0, StateVec& s) const override;
-  using Controller::law;      // the convenience forms without a workspace
+  using Controller::law;  // the convenience forms without a workspace
   using Controller::signals;
   void law(double t, const Vec& q, const Vec& qdot, const StateVec& s, model::ManipulatorData& md,
            Vec& tau_cmd, StateVec& s_dot) const override;
   void signals(double t, const Vec& q, const StateVec& s, model::ManipulatorData& md,
                SignalVec& out) const override;
 
-  // (18) gain part, and (17)-(19) with Section 5's constants (bounded_adaptive_ofb_admissibility.cpp).
+  // (18) gain part, and (17)-(19) with Section 5's constants
+  // (bounded_adaptive_ofb_admissibility.cpp).
   std::vector<Condition> gain_conditions(const Vec& tau_max) const override;
   bool admissibility(const AdmissibilityContext& ctx, AdmissibilityResult& out) const override;
 

@@ -24,12 +24,14 @@ Json vec_json(const Eigen::Ref<const Eigen::VectorXd>& v) {
 
 // Section 2: qd three times differentiable; (13) needs Yd' and hence qd'''.
 Condition smoothness(const AdmissibilityContext& ctx) {
-  Condition c = make_condition("trajectory_C3", "Sec. 2, (13)", std::nullopt, ctx.continuity, ">=", 3,
-                               "qd is three times continuously differentiable (the update law needs qd''')");
-  if (ctx.continuity == trajectory::Trajectory::kSmooth) c.note = "C-infinity (value 1000 stands for smooth)";
+  Condition c =
+      make_condition("trajectory_C3", "Sec. 2, (13)", std::nullopt, ctx.continuity, ">=", 3,
+                     "qd is three times continuously differentiable (the update law needs qd''')");
+  if (ctx.continuity == trajectory::Trajectory::kSmooth)
+    c.note = "C-infinity (value 1000 stands for smooth)";
   else if (ctx.continuity < 3)
-    c.note = fmt::format("{} trajectory is only C{}: qd''' jumps, so Yd' in (13) does", ctx.desired->type(),
-                         ctx.continuity);
+    c.note = fmt::format("{} trajectory is only C{}: qd''' jumps, so Yd' in (13) does",
+                         ctx.desired->type(), ctx.continuity);
   return c;
 }
 
@@ -42,20 +44,24 @@ double estimate_bound(const AdmissibilityContext& ctx, const BoundedAdaptiveOFBG
     theta_max = *ctx.theta_max;
   } else {
     theta_max = 2.0 * theta.cwiseAbs();
-    theta_note = "limits.theta_max not given: DEFAULT 2|theta_true| used (an assumption, not the user's bound)";
+    theta_note =
+        "limits.theta_max not given: DEFAULT 2|theta_true| used (an assumption, not the user's "
+        "bound)";
     out.notes.push_back(theta_note);
   }
   double worst = 0;
   for (Eigen::Index i = 0; i < theta.size(); ++i)
-    worst = std::max(worst, theta_max(i) > 0 ? std::abs(theta(i)) / theta_max(i)
-                                              : (theta(i) == 0 ? 0.0 : std::numeric_limits<double>::infinity()));
-  out.conditions.push_back(make_condition("theta_max_bounds_theta", "(17)", std::nullopt, worst, "<=", 1.0,
-                                          "max_i |theta_i| / theta_max_i: the bound holds for the true arm",
-                                          theta_note));
+    worst = std::max(worst, theta_max(i) > 0
+                                ? std::abs(theta(i)) / theta_max(i)
+                                : (theta(i) == 0 ? 0.0 : std::numeric_limits<double>::infinity()));
+  out.conditions.push_back(make_condition(
+      "theta_max_bounds_theta", "(17)", std::nullopt, worst, "<=", 1.0,
+      "max_i |theta_i| / theta_max_i: the bound holds for the true arm", theta_note));
   // lambda_max(Gamma^-1)/lambda_min(Gamma^-1); a zero gain (adaptation off) is outside the proof.
   const double kappa = g.Gamma.minCoeff() > 0 ? g.Gamma.maxCoeff() / g.Gamma.minCoeff()
                                               : std::numeric_limits<double>::infinity();
-  const double tilde0 = (theta_max + g.theta_hat0.cwiseAbs()).norm();  // >= ||theta - theta_hat(0)||
+  const double tilde0 =
+      (theta_max + g.theta_hat0.cwiseAbs()).norm();  // >= ||theta - theta_hat(0)||
   const double theta_hat_M = theta_max.norm() + std::sqrt(kappa) * tilde0;
   const double theta_hat_M_printed =
       std::sqrt(kappa) * ((theta_max - g.theta_hat0).norm() + theta_max.norm());
@@ -70,10 +76,11 @@ double estimate_bound(const AdmissibilityContext& ctx, const BoundedAdaptiveOFBG
       "|theta_i| <= theta_max_i (docs); the printed form is theta_hat_M_printed";
   trajectory::Desired d0 = ctx.desired->at(ctx.t0);
   const double e0 = std::max((d0.q - ctx.q0).norm(), (d0.qdot - ctx.qdot0).norm());
-  out.conditions.push_back(make_condition("zero_initial_error", "(17)", std::nullopt, e0, "<=", 1e-9,
-                                          "max(||e(0)||, ||e'(0)||): (17) assumes e(0) = e'(0) = vartheta(0) = 0",
-                                          // 1e-9 rad: only representation error of equal angles given in degrees
-                                          "vartheta(0) = 0 holds by the filter's start x(0) = -B e(0)"));
+  out.conditions.push_back(
+      make_condition("zero_initial_error", "(17)", std::nullopt, e0, "<=", 1e-9,
+                     "max(||e(0)||, ||e'(0)||): (17) assumes e(0) = e'(0) = vartheta(0) = 0",
+                     // 1e-9 rad: only representation error of equal angles given in degrees
+                     "vartheta(0) = 0 holds by the filter's start x(0) = -B e(0)"));
   return theta_hat_M;
 }
 
@@ -84,7 +91,8 @@ struct Section5 {
   bool lo_ok = false, hi_ok = false;
 };
 
-Section5 section5(const AdmissibilityContext& ctx, const BoundedAdaptiveOFBGains& g, AdmissibilityResult& out) {
+Section5 section5(const AdmissibilityContext& ctx, const BoundedAdaptiveOFBGains& g,
+                  AdmissibilityResult& out) {
   const int n = ctx.arm->dof();
   const double sigma = g.sigma;
   const double lmM = ctx.lambda_min_M, lMM = ctx.lambda_max_M;
@@ -107,7 +115,8 @@ Section5 section5(const AdmissibilityContext& ctx, const BoundedAdaptiveOFBGains
   const double X = r.X = lmM * B_min * sech2d;
   const double kp_gap = Kp_min - gamma1;
   double* xi = r.xi;
-  xi[0] = (kp_gap > 0 && X > 4 * gamma6) ? 2.0 * gamma1 / std::sqrt(kp_gap * (X - 4 * gamma6)) : kNaN;
+  xi[0] =
+      (kp_gap > 0 && X > 4 * gamma6) ? 2.0 * gamma1 / std::sqrt(kp_gap * (X - 4 * gamma6)) : kNaN;
   xi[1] = X > 4 * gamma2 * gamma2 ? 4.0 * std::abs(Fd_min - c1) / (X - 4 * gamma2 * gamma2) : kNaN;
   xi[2] = kp_gap > 0 ? kp_gap * KvBA_min / (kp_gap * Kv_max + gamma4 * gamma4) : kNaN;
   xi[3] = X * KvBA_min / (X * Kv_max + gamma5 * gamma5);
@@ -132,12 +141,16 @@ Section5 section5(const AdmissibilityContext& ctx, const BoundedAdaptiveOFBGains
   Json& notes = out.derived_notes;
   notes["gamma1"] = "delta alpha / tanh(alpha sigma), (9)";
   notes["X"] = "lambda_min(M) lambda_min(B) sech^2(d), the common term of xi1, xi2, xi4";
-  notes["xi1"] = "read as 2 gamma1 / sqrt((lambda_min(Kp) - gamma1)(X - 4 gamma6)) (two printed lines multiplied)";
+  notes["xi1"] =
+      "read as 2 gamma1 / sqrt((lambda_min(Kp) - gamma1)(X - 4 gamma6)) (two printed lines "
+      "multiplied)";
   notes["xi2"] = "as printed: 4 |lambda_min(Fd) - c1| / (X - 4 gamma2^2)";
-  notes["xi4"] = "printed lambda_min{kv} in the denominator read as lambda_max(Kv), as in xi3 (docs)";
+  notes["xi4"] =
+      "printed lambda_min{kv} in the denominator read as lambda_max(Kv), as in xi3 (docs)";
   if (!std::isfinite(xi[0]))
-    notes["xi1_undefined"] = fmt::format("needs lambda_min(Kp) > gamma1 and X > 4 gamma6: X = {:.4g}, 4 gamma6 = {:.4g}",
-                                         X, 4 * gamma6);
+    notes["xi1_undefined"] =
+        fmt::format("needs lambda_min(Kp) > gamma1 and X > 4 gamma6: X = {:.4g}, 4 gamma6 = {:.4g}",
+                    X, 4 * gamma6);
   if (!std::isfinite(xi[1]))
     notes["xi2_undefined"] = fmt::format("needs X > 4 gamma2^2: X = {:.4g}, 4 gamma2^2 = {:.4g}", X,
                                          4 * gamma2 * gamma2);
@@ -145,20 +158,23 @@ Section5 section5(const AdmissibilityContext& ctx, const BoundedAdaptiveOFBGains
 }
 
 // (19): lambda_min(Kp) > gamma1 and xi_min < xi < xi_max.
-void gain_interval_conditions(const BoundedAdaptiveOFBGains& g, const Section5& s5, AdmissibilityResult& out) {
-  out.conditions.push_back(make_condition("Kp_above_gamma1", "(19)", std::nullopt, g.Kp.minCoeff(), ">",
-                                          s5.gamma1, "lambda_min(Kp) dominates the residual-dynamics gain gamma1"));
-  Condition lo = make_condition("xi_above_xi_min", "(19)", std::nullopt, g.xi, ">", s5.lo_ok ? s5.xi_min : kNaN,
-                                "xi > xi_min = max(xi1, xi2)");
-  if (!s5.lo_ok) lo.note = "xi_min undefined (a denominator of xi1/xi2 is not positive, see derived.notes)";
+void gain_interval_conditions(const BoundedAdaptiveOFBGains& g, const Section5& s5,
+                              AdmissibilityResult& out) {
+  out.conditions.push_back(
+      make_condition("Kp_above_gamma1", "(19)", std::nullopt, g.Kp.minCoeff(), ">", s5.gamma1,
+                     "lambda_min(Kp) dominates the residual-dynamics gain gamma1"));
+  Condition lo = make_condition("xi_above_xi_min", "(19)", std::nullopt, g.xi, ">",
+                                s5.lo_ok ? s5.xi_min : kNaN, "xi > xi_min = max(xi1, xi2)");
+  if (!s5.lo_ok)
+    lo.note = "xi_min undefined (a denominator of xi1/xi2 is not positive, see derived.notes)";
   out.conditions.push_back(lo);
-  Condition hi = make_condition("xi_below_xi_max", "(19)", std::nullopt, g.xi, "<", s5.hi_ok ? s5.xi_max : kNaN,
-                                "xi < xi_max = min(xi3..xi6)");
+  Condition hi = make_condition("xi_below_xi_max", "(19)", std::nullopt, g.xi, "<",
+                                s5.hi_ok ? s5.xi_max : kNaN, "xi < xi_max = min(xi3..xi6)");
   if (!s5.hi_ok) hi.note = "xi_max undefined: xi3 needs lambda_min(Kp) > gamma1";
   out.conditions.push_back(hi);
-  out.conditions.push_back(make_condition("xi_interval_nonempty", "(19)", std::nullopt,
-                                          s5.lo_ok ? s5.xi_min : kNaN, "<", s5.hi_ok ? s5.xi_max : kNaN,
-                                          "some xi satisfies (19) with these gains"));
+  out.conditions.push_back(
+      make_condition("xi_interval_nonempty", "(19)", std::nullopt, s5.lo_ok ? s5.xi_min : kNaN, "<",
+                     s5.hi_ok ? s5.xi_max : kNaN, "some xi satisfies (19) with these gains"));
 }
 
 }  // namespace
@@ -167,12 +183,14 @@ void gain_interval_conditions(const BoundedAdaptiveOFBGains& g, const Section5& 
 std::vector<Condition> BoundedAdaptiveOFB::gain_conditions(const Vec& tau_max) const {
   std::vector<Condition> out;
   for (int i = 0; i < n_; ++i)
-    out.push_back(make_condition("torque_gains", "(18)", i + 1, gains_.Kv(i) + gains_.Kp(i), "<", tau_max(i),
-                                 "kv_i + kp_i below tau_max_i (necessary for (18) whatever theta_hat)"));
+    out.push_back(
+        make_condition("torque_gains", "(18)", i + 1, gains_.Kv(i) + gains_.Kp(i), "<", tau_max(i),
+                       "kv_i + kp_i below tau_max_i (necessary for (18) whatever theta_hat)"));
   return out;
 }
 
-bool BoundedAdaptiveOFB::admissibility(const AdmissibilityContext& ctx, AdmissibilityResult& out) const {
+bool BoundedAdaptiveOFB::admissibility(const AdmissibilityContext& ctx,
+                                       AdmissibilityResult& out) const {
   const BoundedAdaptiveOFBGains& g = gains_;
   out.conditions.push_back(smoothness(ctx));
   std::string theta_note;
@@ -180,19 +198,22 @@ bool BoundedAdaptiveOFB::admissibility(const AdmissibilityContext& ctx, Admissib
   for (auto& c : gain_conditions(ctx.tau_max)) out.conditions.push_back(std::move(c));
   for (int i = 0; i < n_; ++i) {  // (18)
     const double lhs = ctx.Yd_row_max(i) * theta_hat_M + g.Kv(i) + g.Kp(i);
-    out.conditions.push_back(make_condition("torque_bound", "(18)", i + 1, lhs, "<", ctx.tau_max(i),
-                                            "sup_t ||Yd_i|| ||theta_hat||_M + kv_i + kp_i below tau_max_i: tau never saturates",
-                                            theta_note.empty() ? "" : "uses the default theta_max"));
+    out.conditions.push_back(make_condition(
+        "torque_bound", "(18)", i + 1, lhs, "<", ctx.tau_max(i),
+        "sup_t ||Yd_i|| ||theta_hat||_M + kv_i + kp_i below tau_max_i: tau never saturates",
+        theta_note.empty() ? "" : "uses the default theta_max"));
   }
   gain_interval_conditions(g, section5(ctx, g, out), out);
   // (18) needs kp_i < tau_max_i and (19) needs kp_i >= lambda_min(Kp) > gamma1 >= delta alpha
   // (tanh <= 1): no gains satisfy both when some tau_max_i <= delta alpha.
   if (ctx.tau_max.minCoeff() <= ctx.delta_alpha)
-    out.notes.push_back(fmt::format(
-        "(18) and (19) are jointly infeasible here: they need tau_max_i > kp_i > gamma1 >= delta alpha = "
-        "2 (k1 + k2 ||qd''||_M + kC1 ||qd'||_M^2) = {:.5g} for every joint, and min tau_max = {:.5g}; "
-        "no choice of Kp, Kv, sigma helps",
-        ctx.delta_alpha, ctx.tau_max.minCoeff()));
+    out.notes.push_back(
+        fmt::format("(18) and (19) are jointly infeasible here: they need tau_max_i > kp_i > "
+                    "gamma1 >= delta alpha = "
+                    "2 (k1 + k2 ||qd''||_M + kC1 ||qd'||_M^2) = {:.5g} for every joint, and min "
+                    "tau_max = {:.5g}; "
+                    "no choice of Kp, Kv, sigma helps",
+                    ctx.delta_alpha, ctx.tau_max.minCoeff()));
   out.notes.push_back(fmt::format(
       "(19) is regional: it assumes |vartheta_i| <= d = {:g} along the motion (--d), which is not "
       "checked before the run",

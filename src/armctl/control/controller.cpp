@@ -30,8 +30,10 @@ Condition make_condition(std::string name, std::string eq, std::optional<int> jo
   c.value = value;
   c.required = required;
   c.relation = rel;
-  if (rel == ">" || rel == ">=") c.margin = value - required;
-  else c.margin = required - value;  // "<", "<="
+  if (rel == ">" || rel == ">=")
+    c.margin = value - required;
+  else
+    c.margin = required - value;  // "<", "<="
   c.pass = std::isfinite(c.margin) && (rel.size() == 2 ? c.margin >= 0 : c.margin > 0);
   c.meaning = std::move(meaning);
   c.note = std::move(note);

@@ -36,11 +36,11 @@ struct VelocitySurrogate {
 };
 
 struct ControllerData {
-  double t = 0.0;      // time of the last update
-  StateVec s;          // internal state at t
-  StateVec s_dot;      // its derivative at t (for the forward step to the next sample)
-  Vec tau_cmd;         // commanded torque, before saturation
-  Vec tau;             // applied torque, after saturation (16)
+  double t = 0.0;  // time of the last update
+  StateVec s;      // internal state at t
+  StateVec s_dot;  // its derivative at t (for the forward step to the next sample)
+  Vec tau_cmd;     // commanded torque, before saturation
+  Vec tau;         // applied torque, after saturation (16)
   bool started = false;
   // The model workspace the controller's law computes in: this data's own, so two threads
   // running the same controller never share scratch memory.

@@ -16,8 +16,9 @@ DcalOFB::DcalOFB(std::shared_ptr<const model::Manipulator> model,
 std::vector<Channel> DcalOFB::channels() const { return {{"theta_hat", r_}, {"e_f", n_}}; }
 
 std::optional<VelocitySurrogate> DcalOFB::velocity_surrogate() const {
-  return VelocitySurrogate{"e_f", Vec::Constant(n_, -1.0),
-                           "-e_f = (k e' + (k-1) e)/(s+k+1): e' + e low-passed at k+1 rad/s (D1, D4)"};
+  return VelocitySurrogate{
+      "e_f", Vec::Constant(n_, -1.0),
+      "-e_f = (k e' + (k-1) e)/(s+k+1): e' + e low-passed at k+1 rad/s (D1, D4)"};
 }
 
 void DcalOFB::initial_state(double t0, const Vec& q0, StateVec& s) const {
@@ -26,7 +27,7 @@ void DcalOFB::initial_state(double t0, const Vec& q0, StateVec& s) const {
   const Vec e = d.q - q0;
   const Regressor Yd = model_->Y(d.q, d.qdot, d.qddot);
   s.resize(n_ + r_);
-  s.head(n_) = gains_.K.cwiseProduct(e);        // (D1) p(0) = K e(0): e_f(0) = 0
+  s.head(n_) = gains_.K.cwiseProduct(e);    // (D1) p(0) = K e(0): e_f(0) = 0
   s.segment(n_, r_) = -Yd.transpose() * e;  // (D3) z(0): theta_hat(0) = theta_hat0
 }
 
@@ -41,17 +42,19 @@ void DcalOFB::law(double t, const Vec& q, const Vec& /*qdot: never used*/, const
   model_->Y_and_Y_dot(d.q, d.qdot, d.qddot, d.qdddot, md, Yd, Yd_dot);
   // lazyProduct: coefficient-wise products, no GEMV dispatch for these tiny sizes.
   const ParamVec theta_raw =
-      gains_.theta_hat0 + gains_.Gamma.cwiseProduct(Yd.transpose().lazyProduct(e) + s.segment(n_, r_));
+      gains_.theta_hat0 +
+      gains_.Gamma.cwiseProduct(Yd.transpose().lazyProduct(e) + s.segment(n_, r_));
   ParamVec theta_hat(r_);
   for (int j = 0; j < r_; ++j) theta_hat(j) = gains_.projection.clamp(j, theta_raw(j));
   tau_cmd = Yd.lazyProduct(theta_hat) - gains_.K.cwiseProduct(ef) + e;  // (D2)
   s_dot.resize(n_ + r_);
   const Vec ones = Vec::Ones(n_);
   s_dot.head(n_) = -(gains_.K + ones).cwiseProduct(p) +
-                   (gains_.K.cwiseProduct(gains_.K) + ones).cwiseProduct(e);          // (D1) p'
+                   (gains_.K.cwiseProduct(gains_.K) + ones).cwiseProduct(e);  // (D1) p'
   s_dot.segment(n_, r_) =
       Yd.transpose().lazyProduct(e + ef) - Yd_dot.transpose().lazyProduct(e);  // (D3) z'
-  for (int j = 0; j < r_; ++j) s_dot(n_ + j) = gains_.projection.rate(j, theta_raw(j), s_dot(n_ + j));
+  for (int j = 0; j < r_; ++j)
+    s_dot(n_ + j) = gains_.projection.rate(j, theta_raw(j), s_dot(n_ + j));
 }
 
 Vec DcalOFB::e_f(double t, const Vec& q, const StateVec& s) const {
@@ -69,7 +72,8 @@ ParamVec DcalOFB::theta_hat(double t, const Vec& q, const StateVec& s,
   desired_->evaluate(t, d);
   Regressor Yd;
   model_->Y(d.q, d.qdot, d.qddot, md, Yd);
-  ParamVec th = gains_.theta_hat0 + gains_.Gamma.cwiseProduct(Yd.transpose() * (d.q - q) + s.segment(n_, r_));
+  ParamVec th =
+      gains_.theta_hat0 + gains_.Gamma.cwiseProduct(Yd.transpose() * (d.q - q) + s.segment(n_, r_));
   for (int j = 0; j < r_; ++j) th(j) = gains_.projection.clamp(j, th(j));
   return th;
 }

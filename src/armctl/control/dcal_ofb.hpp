@@ -24,9 +24,9 @@
 namespace armctl::control {
 
 struct DcalOFBGains {
-  Vec K;                // diagonal of the filter/feedback gain K (D1, D2), k_i > 0
-  ParamVec Gamma;       // diagonal adaptation gain (0 = adaptation off)
-  ParamVec theta_hat0;  // theta_hat(0)
+  Vec K;                    // diagonal of the filter/feedback gain K (D1, D2), k_i > 0
+  ParamVec Gamma;           // diagonal adaptation gain (0 = adaptation off)
+  ParamVec theta_hat0;      // theta_hat(0)
   ParameterBox projection;  // none unless the scenario gives a box (docs/controllers.md)
 };
 
@@ -42,7 +42,7 @@ class DcalOFB final : public TrackingController {
   std::optional<VelocitySurrogate> velocity_surrogate() const override;
 
   void initial_state(double t0, const Vec& q0, StateVec& s) const override;
-  using Controller::law;      // the convenience forms without a workspace
+  using Controller::law;  // the convenience forms without a workspace
   using Controller::signals;
   void law(double t, const Vec& q, const Vec& qdot, const StateVec& s, model::ManipulatorData& md,
            Vec& tau_cmd, StateVec& s_dot) const override;

@@ -32,7 +32,7 @@ class PdGravity final : public TrackingController {
   std::vector<Channel> channels() const override;  // v (filtered e')
 
   void initial_state(double t0, const Vec& q0, StateVec& s) const override;
-  using Controller::law;      // the convenience forms without a workspace
+  using Controller::law;  // the convenience forms without a workspace
   using Controller::signals;
   void law(double t, const Vec& q, const Vec& qdot, const StateVec& s, model::ManipulatorData& md,
            Vec& tau_cmd, StateVec& s_dot) const override;

@@ -31,7 +31,8 @@ void SlotineLi::law(double t, const Vec& q, const Vec& qdot, const StateVec& s,
   for (int j = 0; j < r_; ++j) theta_hat(j) = gains_.projection.clamp(j, s(j));
   tau_cmd = Y.lazyProduct(theta_hat) + gains_.Kd.cwiseProduct(sv);
   s_dot = gains_.Gamma.cwiseProduct(Y.transpose().lazyProduct(sv));
-  for (int j = 0; j < r_; ++j) s_dot(j) = gains_.projection.rate(j, s(j), s_dot(j));  // Proj(theta_hat, .)
+  for (int j = 0; j < r_; ++j)
+    s_dot(j) = gains_.projection.rate(j, s(j), s_dot(j));  // Proj(theta_hat, .)
 }
 
 void SlotineLi::signals(double, const Vec&, const StateVec& s, model::ManipulatorData&,

@@ -20,9 +20,9 @@
 namespace armctl::control {
 
 struct SlotineLiGains {
-  Vec Lambda, Kd;       // per joint, > 0
-  ParamVec Gamma;       // diagonal adaptation gain (0 = adaptation off)
-  ParamVec theta_hat0;  // theta_hat(0)
+  Vec Lambda, Kd;           // per joint, > 0
+  ParamVec Gamma;           // diagonal adaptation gain (0 = adaptation off)
+  ParamVec theta_hat0;      // theta_hat(0)
   ParameterBox projection;  // none unless the scenario gives a box (docs/controllers.md)
 };
 
@@ -38,7 +38,7 @@ class SlotineLi final : public TrackingController {
   std::vector<Channel> channels() const override;  // theta_hat
 
   void initial_state(double t0, const Vec& q0, StateVec& s) const override;
-  using Controller::law;      // the convenience forms without a workspace
+  using Controller::law;  // the convenience forms without a workspace
   using Controller::signals;
   void law(double t, const Vec& q, const Vec& qdot, const StateVec& s, model::ManipulatorData& md,
            Vec& tau_cmd, StateVec& s_dot) const override;

@@ -20,7 +20,9 @@ TrackingController::TrackingController(const char* who,
 
 void TrackingController::require_per_joint(std::initializer_list<Eigen::Index> sizes) const {
   for (const auto s : sizes)
-    if (s != n_) throw std::invalid_argument(std::string(who_) + ": per-joint sizes differ from the arm's dof");
+    if (s != n_)
+      throw std::invalid_argument(std::string(who_) +
+                                  ": per-joint sizes differ from the arm's dof");
 }
 
 void TrackingController::require_per_parameter(std::initializer_list<Eigen::Index> sizes) const {

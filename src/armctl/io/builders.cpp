@@ -22,10 +22,10 @@ registry::ParameterSet::Value read_list(YamlReader& r, const registry::KeySpec& 
   const Sign sign = sign_of(k.sign);
   const std::string per = registry::size_meaning(k.size);
   if (k.required) return r.list(k.name, size, sign, k.degrees, per);
-  const Eigen::VectorXd fallback =
-      k.default_value.empty()
-          ? Eigen::VectorXd(Eigen::VectorXd::Zero(std::max(size, 0)))
-          : Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(k.default_value.data(), k.default_value.size()));
+  const Eigen::VectorXd fallback = k.default_value.empty()
+                                       ? Eigen::VectorXd(Eigen::VectorXd::Zero(std::max(size, 0)))
+                                       : Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(
+                                             k.default_value.data(), k.default_value.size()));
   return r.list(k.name, size, fallback, sign, k.degrees, per);
 }
 
@@ -43,19 +43,22 @@ registry::ParameterSet::Value read_box(YamlReader& r, const registry::KeySpec& k
   p.finish();
   for (int j = 0; j < size; ++j)
     if (!(b.lo(j) < b.hi(j)))
-      p.fail("theta_max", fmt::format("entry {}: {} is not above theta_min = {}", j + 1, b.hi(j), b.lo(j)));
+      p.fail("theta_max",
+             fmt::format("entry {}: {} is not above theta_min = {}", j + 1, b.hi(j), b.lo(j)));
   return b;
 }
 
 // A word; a file name is taken relative to the scenario file's directory (recorded as written).
 registry::ParameterSet::Value read_text(YamlReader& r, const registry::KeySpec& k) {
-  std::string v = r.text(k.name, k.required ? std::nullopt : std::optional<std::string>(k.default_choice));
+  std::string v =
+      r.text(k.name, k.required ? std::nullopt : std::optional<std::string>(k.default_choice));
   if (!k.file || v.empty() || v.front() == '/') return v;
   const auto slash = r.file().find_last_of('/');
   return slash == std::string::npos ? v : r.file().substr(0, slash + 1) + v;
 }
 
-registry::ParameterSet::Value read_key(YamlReader& r, const registry::KeySpec& k, int dof, int params) {
+registry::ParameterSet::Value read_key(YamlReader& r, const registry::KeySpec& k, int dof,
+                                       int params) {
   using registry::Kind;
   switch (k.kind) {
     case Kind::number:
@@ -95,7 +98,8 @@ namespace {
 // factory's cross-key check names it (other errors, e.g. a URDF file's, name their own file).
 bool names_a_key(const std::string& where, const std::vector<registry::KeySpec>& keys) {
   for (const auto& k : keys)
-    if (where.rfind(k.name, 0) == 0 && (where.size() == k.name.size() || where[k.name.size()] == '['))
+    if (where.rfind(k.name, 0) == 0 &&
+        (where.size() == k.name.size() || where[k.name.size()] == '['))
       return true;
   return false;
 }
@@ -115,8 +119,8 @@ std::shared_ptr<const model::Manipulator> build_robot(YamlReader& r) {
   }
 }
 
-std::shared_ptr<const trajectory::Trajectory> build_trajectory(YamlReader& r, int n,
-                                                               const model::Manipulator::PositionLimits* limits) {
+std::shared_ptr<const trajectory::Trajectory> build_trajectory(
+    YamlReader& r, int n, const model::Manipulator::PositionLimits* limits) {
   const auto& type = read_type(r, registry::trajectories());
   const auto p = read_parameters(r, type.keys, n, 0);
   r.finish();

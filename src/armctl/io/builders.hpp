@@ -13,17 +13,18 @@ namespace armctl::io {
 using registry::ControllerContext;
 
 std::shared_ptr<const model::Manipulator> build_robot(YamlReader& section);
-// With `limits` (the robot's), qd is checked to stay inside them (Trajectory::check_position_limits).
+// With `limits` (the robot's), qd is checked to stay inside them
+// (Trajectory::check_position_limits).
 std::shared_ptr<const trajectory::Trajectory> build_trajectory(
     YamlReader& section, int dof, const model::Manipulator::PositionLimits* limits = nullptr);
 // `type` and `parameters` (optional) receive what the controller was built from.
-std::shared_ptr<const control::Controller> build_controller(YamlReader& section,
-                                                            const ControllerContext& ctx,
-                                                            std::string* type = nullptr,
-                                                            registry::ParameterSet* parameters = nullptr);
+std::shared_ptr<const control::Controller> build_controller(
+    YamlReader& section, const ControllerContext& ctx, std::string* type = nullptr,
+    registry::ParameterSet* parameters = nullptr);
 
 // The keys of `keys` read from `section` (defaults filled in, recorded in the resolved tree).
-registry::ParameterSet read_parameters(YamlReader& section, const std::vector<registry::KeySpec>& keys,
-                                       int dof, int params);
+registry::ParameterSet read_parameters(YamlReader& section,
+                                       const std::vector<registry::KeySpec>& keys, int dof,
+                                       int params);
 
 }  // namespace armctl::io

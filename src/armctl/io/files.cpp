@@ -79,7 +79,8 @@ std::pair<int, fs::path> open_temporary(const fs::path& target) {
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
     if (fd >= 0) return {fd, tmp};
     if (errno != EEXIST)
-      throw InputError(target.string(), std::string("cannot create a file here: ") + std::strerror(errno));
+      throw InputError(target.string(),
+                       std::string("cannot create a file here: ") + std::strerror(errno));
   }
   throw InputError(target.string(), "cannot create a temporary file (16 names taken)");
 }
@@ -90,9 +91,10 @@ void check_replaceable(const fs::path& target) {
   struct stat st {};
   if (::lstat(target.c_str(), &st) != 0) return;
   if (!S_ISREG(st.st_mode) && !S_ISLNK(st.st_mode))
-    throw InputError(target.string(), S_ISDIR(st.st_mode)
-                                          ? "is a directory; give a file name"
-                                          : "exists and is not a regular file (a device or FIFO); not replaced");
+    throw InputError(target.string(),
+                     S_ISDIR(st.st_mode)
+                         ? "is a directory; give a file name"
+                         : "exists and is not a regular file (a device or FIFO); not replaced");
 }
 
 std::uint64_t fnv1a(const std::string& path, std::uint64_t& bytes) {
@@ -107,7 +109,8 @@ std::uint64_t fnv1a(const std::string& path, std::uint64_t& bytes) {
   while (in) {
     in.read(buf, sizeof buf);
     const auto got = in.gcount();
-    for (std::streamsize i = 0; i < got; ++i) h = (h ^ static_cast<unsigned char>(buf[i])) * 1099511628211ULL;
+    for (std::streamsize i = 0; i < got; ++i)
+      h = (h ^ static_cast<unsigned char>(buf[i])) * 1099511628211ULL;
     bytes += static_cast<std::uint64_t>(got);
   }
   return h;
@@ -115,7 +118,8 @@ std::uint64_t fnv1a(const std::string& path, std::uint64_t& bytes) {
 
 }  // namespace
 
-void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& body) {
+void write_file_atomically(const std::string& path,
+                           const std::function<void(std::ostream&)>& body) {
   const fs::path target(path);
   check_replaceable(target);
   auto [fd, tmp] = open_temporary(target);
@@ -135,13 +139,15 @@ void write_file_atomically(const std::string& path, const std::function<void(std
   if (::close(fd) != 0) ok = false;
   if (!ok) {
     ::unlink(tmp.c_str());
-    throw InputError(path, std::string("write failed: ") + (err ? std::strerror(err) : "stream error"));
+    throw InputError(path,
+                     std::string("write failed: ") + (err ? std::strerror(err) : "stream error"));
   }
   check_replaceable(target);
   if (::rename(tmp.c_str(), target.c_str()) != 0) {
     const int e = errno;
     ::unlink(tmp.c_str());
-    throw InputError(path, std::string("cannot move the finished file into place: ") + std::strerror(e));
+    throw InputError(path,
+                     std::string("cannot move the finished file into place: ") + std::strerror(e));
   }
 }
 
@@ -162,7 +168,8 @@ void move_into_place(const std::string& tmp, const std::string& target) {
   if (::rename(tmp.c_str(), target.c_str()) != 0) {
     const int e = errno;
     ::unlink(tmp.c_str());
-    throw InputError(target, std::string("cannot move the finished file into place: ") + std::strerror(e));
+    throw InputError(target,
+                     std::string("cannot move the finished file into place: ") + std::strerror(e));
   }
 }
 
@@ -177,21 +184,24 @@ void ensure_directory(const std::string& dir) {
 std::optional<std::string> unsafe_name_reason(const std::string& name) {
   const double max_len = limit_value(kMaxNameLength);
   if (name.empty()) return "empty name";
-  if (static_cast<double>(name.size()) > max_len) return limit_message(kMaxNameLength, static_cast<double>(name.size()));
+  if (static_cast<double>(name.size()) > max_len)
+    return limit_message(kMaxNameLength, static_cast<double>(name.size()));
   if (name[0] == '.' || name[0] == '-') return "a name must not start with '.' or '-'";
   for (unsigned char c : name)
     if (!(std::isalnum(c) || c == '.' || c == '_' || c == '-' || c == '+'))
-      return fmt::format("character {} is not allowed in a name (letters, digits, '.', '_', '+', '-')",
-                         c >= 0x20 && c < 0x7f ? "'" + std::string(1, static_cast<char>(c)) + "'"
-                                               : fmt::format("0x{:02x}", c));
+      return fmt::format(
+          "character {} is not allowed in a name (letters, digits, '.', '_', '+', '-')",
+          c >= 0x20 && c < 0x7f ? "'" + std::string(1, static_cast<char>(c)) + "'"
+                                : fmt::format("0x{:02x}", c));
   return std::nullopt;
 }
 
 AppendFile::AppendFile(const std::string& path, std::optional<std::uint64_t> keep_bytes) {
   fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
   if (fd_ < 0)
-    throw InputError(path, std::string("cannot open for appending: ") +
-                               (errno == ELOOP ? "a symbolic link (not followed)" : std::strerror(errno)));
+    throw InputError(
+        path, std::string("cannot open for appending: ") +
+                  (errno == ELOOP ? "a symbolic link (not followed)" : std::strerror(errno)));
   struct stat st {};
   if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
     ::close(fd_);
@@ -237,7 +247,7 @@ int AppendFile::append(const std::string& text) noexcept {
 int open_regular_for_reading(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0)
-    throw InputError(path, errno == ENOENT ? std::string("missing")
+    throw InputError(path, errno == ENOENT  ? std::string("missing")
                            : errno == ELOOP ? std::string("a symbolic link (not followed)")
                                             : std::string("cannot open: ") + std::strerror(errno));
   struct stat st {};
@@ -251,11 +261,15 @@ int open_regular_for_reading(const std::string& path) {
 DirLock::DirLock(const std::string& dir) {
   const std::string path = (fs::path(dir) / ".armctl.lock").string();
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw InputError(path, std::string("cannot open the directory's lock: ") + std::strerror(errno));
+  if (fd_ < 0)
+    throw InputError(path,
+                     std::string("cannot open the directory's lock: ") + std::strerror(errno));
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     ::close(fd_);
     fd_ = -1;
-    throw InputError(dir, "another armctl process is writing into this directory; wait for it or choose another --out");
+    throw InputError(dir,
+                     "another armctl process is writing into this directory; wait for it or choose "
+                     "another --out");
   }
 }
 
@@ -281,9 +295,11 @@ void write_manifest(const std::string& dir, const std::vector<std::string>& file
                         [&](std::ostream& o) { o << j.dump(2) << '\n'; });
 }
 
-void verify_manifest(const std::string& dir, const std::vector<std::string>& files, const std::string& what) {
+void verify_manifest(const std::string& dir, const std::vector<std::string>& files,
+                     const std::string& what) {
   const std::string mp = (fs::path(dir) / "manifest.json").string();
-  const std::string hint = "; the directory is incomplete or mixes two runs: write it again with " + what;
+  const std::string hint =
+      "; the directory is incomplete or mixes two runs: write it again with " + what;
   std::error_code ec;
   if (!fs::exists(fs::symlink_status(mp, ec))) return;  // made by hand or by an older armctl
   if (!fs::is_regular_file(mp, ec) || fs::file_size(mp, ec) > 1 << 20)
@@ -300,14 +316,15 @@ void verify_manifest(const std::string& dir, const std::vector<std::string>& fil
     throw InputError(mp, "says the outputs were never completed" + hint);
   for (const auto& f : files) {
     const std::string p = (fs::path(dir) / f).string();
-    if (!m.is_object() || !m.contains("files") || !m["files"].is_object() || !m["files"].contains(f) ||
-        !m["files"][f].is_object())
+    if (!m.is_object() || !m.contains("files") || !m["files"].is_object() ||
+        !m["files"].contains(f) || !m["files"][f].is_object())
       throw InputError(mp, "does not list " + f + hint);
     std::uint64_t bytes = 0;
     const std::string h = fmt::format("{:016x}", fnv1a(p, bytes));
     const Json& e = m["files"][f];
-    if (!e.contains("bytes") || !e["bytes"].is_number_unsigned() || e["bytes"].get<std::uint64_t>() != bytes ||
-        !e.contains("fnv1a64") || !e["fnv1a64"].is_string() || e["fnv1a64"].get<std::string>() != h)
+    if (!e.contains("bytes") || !e["bytes"].is_number_unsigned() ||
+        e["bytes"].get<std::uint64_t>() != bytes || !e.contains("fnv1a64") ||
+        !e["fnv1a64"].is_string() || e["fnv1a64"].get<std::string>() != h)
       throw InputError(p, "differs from what manifest.json records" + hint);
   }
 }

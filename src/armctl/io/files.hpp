@@ -71,6 +71,7 @@ class DirLock {
 void begin_outputs(const std::string& dir);
 void write_manifest(const std::string& dir, const std::vector<std::string>& files);
 // InputError naming the file that is missing or differs; `what` names the writer for the hint.
-void verify_manifest(const std::string& dir, const std::vector<std::string>& files, const std::string& what);
+void verify_manifest(const std::string& dir, const std::vector<std::string>& files,
+                     const std::string& what);
 
 }  // namespace armctl::io

@@ -33,17 +33,19 @@ std::string find_gnuplot() {
   const std::string hint = "figures need gnuplot: install it with `apt-get install gnuplot-nox`";
   if (const char* env = std::getenv("ARMCTL_GNUPLOT"); env && *env) {
     if (!executable(env))
-      throw InputError("ARMCTL_GNUPLOT", std::string("'") + env + "' is not an executable; " + hint);
+      throw InputError("ARMCTL_GNUPLOT",
+                       std::string("'") + env + "' is not an executable; " + hint);
     return env;
   }
   if (const char* path = std::getenv("PATH")) {
     std::istringstream dirs(path);
     std::string dir;
     while (std::getline(dirs, dir, ':'))
-      if (!dir.empty() && executable(fs::path(dir) / "gnuplot")) return (fs::path(dir) / "gnuplot").string();
+      if (!dir.empty() && executable(fs::path(dir) / "gnuplot"))
+        return (fs::path(dir) / "gnuplot").string();
   }
-  throw InputError("gnuplot", "not found on PATH; " + hint +
-                                  " (or set ARMCTL_GNUPLOT to its path)");
+  throw InputError("gnuplot",
+                   "not found on PATH; " + hint + " (or set ARMCTL_GNUPLOT to its path)");
 }
 
 std::string gnuplot_text(const std::string& text) {
@@ -96,7 +98,8 @@ void run_gnuplot_batch(const std::vector<GnuplotJob>& jobs, const std::string& w
   static std::atomic<unsigned> count{0};  // several gnuplots may run at once in one directory
   const fs::path err_path =
       dir / (".gnuplot-" + std::to_string(::getpid()) + "-" + std::to_string(count++) + ".err");
-  ::unlink(err_path.c_str());  // opened with O_EXCL | O_NOFOLLOW below: never through a planted link
+  ::unlink(
+      err_path.c_str());  // opened with O_EXCL | O_NOFOLLOW below: never through a planted link
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addchdir_np(&fa, dir.c_str());
@@ -108,10 +111,10 @@ void run_gnuplot_batch(const std::vector<GnuplotJob>& jobs, const std::string& w
   const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
   if (rc != 0)
-    throw InputError(exe, std::string("cannot start gnuplot in ") + dir.string() + ": " + std::strerror(rc));
+    throw InputError(
+        exe, std::string("cannot start gnuplot in ") + dir.string() + ": " + std::strerror(rc));
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
   std::string err;
   {
     std::ifstream in(err_path);
@@ -122,7 +125,8 @@ void run_gnuplot_batch(const std::vector<GnuplotJob>& jobs, const std::string& w
   std::error_code ec;
   fs::remove(err_path, ec);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw std::runtime_error("gnuplot failed on " + (fs::path(workdir) / script).string() + ":\n" + err);
+    throw std::runtime_error("gnuplot failed on " + (fs::path(workdir) / script).string() + ":\n" +
+                             err);
 }
 
 }  // namespace armctl::io

@@ -13,7 +13,8 @@ namespace armctl::io {
 namespace {
 std::string variable(const Limit& l) {
   std::string v = "ARMCTL_LIMIT_";
-  for (const char* p = l.name; *p; ++p) v += static_cast<char>(std::toupper(static_cast<unsigned char>(*p)));
+  for (const char* p = l.name; *p; ++p)
+    v += static_cast<char>(std::toupper(static_cast<unsigned char>(*p)));
   return v;
 }
 }  // namespace
@@ -30,8 +31,8 @@ double limit_value(const Limit& l) {
 }
 
 std::string limit_message(const Limit& l, double got) {
-  return fmt::format("{} = {:.6g} exceeds the limit {} = {:.6g} (raise it with {}=...)", l.what, got,
-                     l.name, limit_value(l), variable(l));
+  return fmt::format("{} = {:.6g} exceeds the limit {} = {:.6g} (raise it with {}=...)", l.what,
+                     got, l.name, limit_value(l), variable(l));
 }
 
 void enforce_limit(const Limit& l, double got, const std::string& where) {

@@ -8,27 +8,35 @@
 namespace armctl::io {
 
 struct Limit {
-  const char* name;       // lower-case; the variable is ARMCTL_LIMIT_<NAME upper-cased>
+  const char* name;  // lower-case; the variable is ARMCTL_LIMIT_<NAME upper-cased>
   double default_value;
-  const char* what;       // what it counts, for the message
+  const char* what;  // what it counts, for the message
 };
 
 // Input files (scenario, tuning, sweep YAML; summary.json; tune.json).
-inline constexpr Limit kMaxInputBytes{"max_input_bytes", 16.0 * 1024 * 1024, "bytes in one input file"};
+inline constexpr Limit kMaxInputBytes{"max_input_bytes", 16.0 * 1024 * 1024,
+                                      "bytes in one input file"};
 // A log.csv read back by plot/compare (rows are bounded separately).
-inline constexpr Limit kMaxLogBytes{"max_log_bytes", 4.0 * 1024 * 1024 * 1024, "bytes in one log.csv"};
-inline constexpr Limit kMaxYamlNodes{"max_yaml_nodes", 100'000, "YAML nodes (keys, values, list entries, aliases expanded)"};
+inline constexpr Limit kMaxLogBytes{"max_log_bytes", 4.0 * 1024 * 1024 * 1024,
+                                    "bytes in one log.csv"};
+inline constexpr Limit kMaxYamlNodes{"max_yaml_nodes", 100'000,
+                                     "YAML nodes (keys, values, list entries, aliases expanded)"};
 inline constexpr Limit kMaxYamlDepth{"max_yaml_depth", 32, "levels of YAML nesting"};
 inline constexpr Limit kMaxListLength{"max_list_length", 10'000, "entries in one YAML list"};
 inline constexpr Limit kMaxLogColumns{"max_log_columns", 10'000, "columns in log.csv"};
 // Rows of the log one run keeps (duration / log_dt, or samples / log_every): ~160 bytes each on
 // the 2-link arm, so the default bounds a run's log near 0.8 GB.
-inline constexpr Limit kMaxLogRows{"max_log_rows", 5'000'000, "log rows of one run (duration / log_dt)"};
+inline constexpr Limit kMaxLogRows{"max_log_rows", 5'000'000,
+                                   "log rows of one run (duration / log_dt)"};
 // Controller samples of one sampled-mode run (duration x rate_hz).
-inline constexpr Limit kMaxSamples{"max_samples", 100'000'000, "controller samples of one run (duration x rate_hz)"};
-inline constexpr Limit kMaxRobustVariations{"max_robust_variations", 10'000, "robust variations of a tuning run"};
-inline constexpr Limit kMaxTuneSamples{"max_tune_samples", 1'000'000, "tuning samples, starts or evaluations"};
-inline constexpr Limit kMaxNameLength{"max_name_length", 100, "characters in a scenario or run name"};
+inline constexpr Limit kMaxSamples{"max_samples", 100'000'000,
+                                   "controller samples of one run (duration x rate_hz)"};
+inline constexpr Limit kMaxRobustVariations{"max_robust_variations", 10'000,
+                                            "robust variations of a tuning run"};
+inline constexpr Limit kMaxTuneSamples{"max_tune_samples", 1'000'000,
+                                       "tuning samples, starts or evaluations"};
+inline constexpr Limit kMaxNameLength{"max_name_length", 100,
+                                      "characters in a scenario or run name"};
 
 // The limit's value: ARMCTL_LIMIT_<NAME> when set to a positive number, else the default.
 // A malformed variable is an InputError naming it.

@@ -2,14 +2,14 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <charconv>
 #include <filesystem>
 #include <fstream>
-#include <system_error>
 #include <sstream>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -22,9 +22,9 @@ namespace armctl::io {
 
 // The shortest decimal that reads back to x, laid out exactly as std::to_chars(first, last, x)
 // writes it (C++17 plain format: fixed or scientific, whichever is shorter, fixed on a tie;
-// exponent of at least two digits; integers of 2^53 or more exactly), from fmt's Dragonbox digits (faster than libstdc++'s). Zero,
-// infinities and NaN go to std::to_chars itself. Agreement with std::to_chars is tested on ~4.2 x 10^6
-// doubles (tests/io/log_csv_test.cpp).
+// exponent of at least two digits; integers of 2^53 or more exactly), from fmt's Dragonbox digits
+// (faster than libstdc++'s). Zero, infinities and NaN go to std::to_chars itself. Agreement with
+// std::to_chars is tested on ~4.2 x 10^6 doubles (tests/io/log_csv_test.cpp).
 namespace {
 constexpr char kPairs[] =
     "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
@@ -95,7 +95,8 @@ void write_log_csv(const simulation::Log& log, const std::string& path) {
     for (std::size_t i = 0; i < cols.size(); ++i) out << (i ? "," : "") << cols[i];
     out << '\n';
     // Shortest representation that reads back to the same double, in blocks of rows.
-    std::vector<char> buf(std::max<std::size_t>(1 << 16, static_cast<std::size_t>(log.width()) * 32 + 1));
+    std::vector<char> buf(
+        std::max<std::size_t>(1 << 16, static_cast<std::size_t>(log.width()) * 32 + 1));
     char* const end = buf.data() + buf.size();
     char* p = buf.data();
     const std::size_t row_bytes = static_cast<std::size_t>(log.width()) * 32 + 1;
@@ -144,7 +145,8 @@ simulation::Log log_of_header(const std::vector<std::string>& cols, const std::s
     for (int i = 0; i < n; ++i, ++c) {
       const std::string want = fmt::format("{}{}", block, i + 1);
       if (c >= static_cast<int>(cols.size()) || cols[c] != want)
-        throw InputError(path + ": header", fmt::format("missing column '{}' (column {})", want, c + 1));
+        throw InputError(path + ": header",
+                         fmt::format("missing column '{}' (column {})", want, c + 1));
     }
   // The ground-truth velocity blocks qdot1..n, qd_dot1..n close the header (absent in old logs).
   int end = static_cast<int>(cols.size());
@@ -192,9 +194,11 @@ double parse_cell(const std::string& cell, bool& ok) {
 
 simulation::Log read_log_csv(const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "is a directory, not a log file");
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path, "is a directory, not a log file");
   if (!std::filesystem::is_regular_file(path, ec))  // a device or FIFO would be read forever
-    throw InputError(path, std::filesystem::exists(path, ec) ? "not a regular file" : "cannot open the log file");
+    throw InputError(path, std::filesystem::exists(path, ec) ? "not a regular file"
+                                                             : "cannot open the log file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "cannot open the log file");
   const auto bytes = std::filesystem::file_size(path, ec);
@@ -229,7 +233,8 @@ simulation::Log read_log_csv(std::istream& in, const std::string& path) {
                          "expected a number, got '" + cells[k].substr(0, 40) + "'");
     }
     if (static_cast<double>(log.rows()) >= max_rows)
-      throw InputError(fmt::format("{}: line {}", path, line_no), limit_message(kMaxLogRows, max_rows + 1));
+      throw InputError(fmt::format("{}: line {}", path, line_no),
+                       limit_message(kMaxLogRows, max_rows + 1));
     log.append_raw(row);
   }
   if (log.rows() == 0) throw InputError(path, "no data rows");

@@ -25,7 +25,8 @@ model::Payload read_payload(YamlReader& r, int dof, double& t_attach) {
   p.com = r.list("com", 3, Eigen::VectorXd::Zero(3)).head<3>();
   p.inertia = r.list("inertia", 3, Eigen::VectorXd::Zero(3), Sign::non_negative).asDiagonal();
   p.link = static_cast<int>(r.integer("link", -1, -1));
-  if (p.link >= dof) r.fail("link", fmt::format("link {} does not exist: 0..{} or -1 (the last)", p.link, dof - 1));
+  if (p.link >= dof)
+    r.fail("link", fmt::format("link {} does not exist: 0..{} or -1 (the last)", p.link, dof - 1));
   t_attach = r.number("t_attach", 0.0, Sign::non_negative);
   r.finish();
   return p;
@@ -45,8 +46,9 @@ simulation::Friction read_friction(YamlReader& r, int dof) {
 Disturbance read_disturbance(YamlReader& r, int dof) {
   Disturbance d;
   const std::string type = r.choice("type", kDisturbances);
-  d.type = type == "step" ? Disturbance::Type::step
-           : type == "sine" ? Disturbance::Type::sine : Disturbance::Type::noise;
+  d.type = type == "step"   ? Disturbance::Type::step
+           : type == "sine" ? Disturbance::Type::sine
+                            : Disturbance::Type::noise;
   d.amplitude = r.list("amplitude", dof);
   d.t_start = r.number("t_start", 0.0, Sign::non_negative);
   if (d.type == Disturbance::Type::sine) d.frequency = r.number("frequency", Sign::positive);
@@ -67,7 +69,8 @@ std::string read_model_path(YamlReader& r, const Scenario& sc) {
   const YAML::Node chosen = model ? model : robot_file;
   if (!chosen || !chosen.IsScalar())
     r.fail("model", fmt::format("engine mujoco needs the plant's model file (MJCF or URDF); robot "
-                                "type {} names none", sc.robot->type()));
+                                "type {} names none",
+                                sc.robot->type()));
   const fs::path p(chosen.Scalar());
   const fs::path dir = fs::path(sc.file).parent_path();
   return (p.is_absolute() || dir.empty() ? p : dir / p).string();
@@ -79,7 +82,8 @@ int read_substeps(YamlReader& r, const Scenario& sc, int fallback) {
   const double dt = r.number("timestep", h / fallback, Sign::positive);
   const long k = std::lround(h / dt);
   if (k < 1 || std::abs(k * dt - h) > 1e-9 * h)
-    r.fail("timestep", fmt::format("{:g} s does not divide the control period 1/rate_hz = {:g} s", dt, h));
+    r.fail("timestep",
+           fmt::format("{:g} s does not divide the control period 1/rate_hz = {:g} s", dt, h));
   return static_cast<int>(k);
 }
 
@@ -88,13 +92,16 @@ int read_substeps(YamlReader& r, const Scenario& sc, int fallback) {
 std::shared_ptr<const simulation::Plant> read_plant(YamlReader& r, Scenario& sc) {
   const int n = sc.robot->dof();
   if (sc.simulation.mode != simulation::Mode::sampled)
-    throw InputError(sc.file + ": simulation.mode",
-                     "a plant section needs simulation.mode: sampled (the controller is digital: it "
-                     "samples the plant's positions at rate_hz and holds its torque)");
+    throw InputError(
+        sc.file + ": simulation.mode",
+        "a plant section needs simulation.mode: sampled (the controller is digital: it "
+        "samples the plant's positions at rate_hz and holds its torque)");
   const std::string engine = r.choice("engine", kEngines, "armctl");
   simulation::PlantEffects fx;
-  if (r.has("torque_rate_max")) fx.torque_rate_max = r.list("torque_rate_max", n, Sign::positive);
-  else r.skip("torque_rate_max");
+  if (r.has("torque_rate_max"))
+    fx.torque_rate_max = r.list("torque_rate_max", n, Sign::positive);
+  else
+    r.skip("torque_rate_max");
   if (auto f = r.optional_child("friction")) fx.friction = read_friction(*f, n);
   if (auto d = r.optional_child("disturbance")) fx.disturbance = read_disturbance(*d, n);
   std::shared_ptr<const model::Manipulator> loaded;  // also checks the payload against the robot
@@ -110,7 +117,9 @@ std::shared_ptr<const simulation::Plant> read_plant(YamlReader& r, Scenario& sc)
   }
   if (engine == "armctl") {
     r.skip("model");
-    if (r.has("model")) r.fail("model", "engine armctl simulates the robot section's arm; a model file needs engine mujoco");
+    if (r.has("model"))
+      r.fail("model",
+             "engine armctl simulates the robot section's arm; a model file needs engine mujoco");
     const int substeps = read_substeps(r, sc, sc.simulation.substeps);
     r.finish();
     return std::make_shared<simulation::ArmctlPlant>(sc.robot, substeps, fx, loaded, t_attach);
@@ -120,8 +129,8 @@ std::shared_ptr<const simulation::Plant> read_plant(YamlReader& r, Scenario& sc)
   const int substeps = read_substeps(r, sc, 10);
   r.finish();
   return std::make_shared<simulation::MujocoPlant>(file, sc.robot->joint_names(),
-                                                   1.0 / sc.simulation.rate_hz / substeps, substeps, fx,
-                                                   r.where("model"), payload, t_attach);
+                                                   1.0 / sc.simulation.rate_hz / substeps, substeps,
+                                                   fx, r.where("model"), payload, t_attach);
 }
 
 }  // namespace armctl::io

@@ -22,15 +22,17 @@ Json summary_json(const Scenario& sc, const RunResult& run) {
     j["message"] = run.log.message;
     j["t_failure"] = run.log.t_failure;
   }
-  j["metrics"] = run.log.rows() ? analysis::to_json(run.metrics, sc.robot->param_names()) : Json(nullptr);
+  j["metrics"] =
+      run.log.rows() ? analysis::to_json(run.metrics, sc.robot->param_names()) : Json(nullptr);
   const auto& th = sc.robot->theta();
   j["theta_true"] = std::vector<double>(th.data(), th.data() + th.size());
   j["settle_after"] = sc.metrics.settle_after;
   j["settle_band"] = sc.metrics.settle_band;
   if (const auto vs = sc.controller->velocity_surrogate())
-    j["velocity_surrogate"] = {{"channel", vs->channel},
-                               {"scale", std::vector<double>(vs->scale.data(), vs->scale.data() + vs->scale.size())},
-                               {"meaning", vs->meaning}};
+    j["velocity_surrogate"] = {
+        {"channel", vs->channel},
+        {"scale", std::vector<double>(vs->scale.data(), vs->scale.data() + vs->scale.size())},
+        {"meaning", vs->meaning}};
   j["stats"] = {{"wall_s", run.stats.wall_s},
                 {"rhs_evals", run.stats.rhs_evals},
                 {"steps", run.stats.steps},
@@ -47,7 +49,8 @@ void write_run_dir(const std::string& dir, const Scenario& sc, const RunResult& 
   begin_outputs(dir);
   write_log_csv(run.log, dir + "/log.csv");
   const Json s = summary_json(sc, run);
-  write_file_atomically(dir + "/summary.json", [&](std::ostream& out) { out << s.dump(2) << '\n'; });
+  write_file_atomically(dir + "/summary.json",
+                        [&](std::ostream& out) { out << s.dump(2) << '\n'; });
   write_manifest(dir, {"log.csv", "summary.json"});
 }
 
@@ -77,8 +80,9 @@ void read_summary(const Json& s, const std::string& sp, RunData& r) {
     if (sc.contains("limits") && sc["limits"].contains("tau_max")) {
       r.tau_max = numbers(sc["limits"]["tau_max"], sp + ": scenario.limits.tau_max");
       if (static_cast<int>(r.tau_max.size()) != n)
-        throw InputError(sp + ": scenario.limits.tau_max",
-                         fmt::format("has {} entries but log.csv has {} joints", r.tau_max.size(), n));
+        throw InputError(
+            sp + ": scenario.limits.tau_max",
+            fmt::format("has {} entries but log.csv has {} joints", r.tau_max.size(), n));
     }
   }
   if (s.contains("theta_true")) r.theta_true = numbers(s["theta_true"], sp + ": theta_true");
@@ -91,8 +95,9 @@ void read_summary(const Json& s, const std::string& sp, RunData& r) {
     const auto scale = numbers(v.value("scale", Json::array()), where + ".scale");
     if (static_cast<int>(scale.size()) == n && v.value("channel", "") != "" &&
         r.log.col_channel(v["channel"].get<std::string>()) >= 0)
-      r.velocity_surrogate = control::VelocitySurrogate{
-          v["channel"].get<std::string>(), Eigen::Map<const Vec>(scale.data(), n), v.value("meaning", "")};
+      r.velocity_surrogate = control::VelocitySurrogate{v["channel"].get<std::string>(),
+                                                        Eigen::Map<const Vec>(scale.data(), n),
+                                                        v.value("meaning", "")};
   }
   r.settle_band = optional_number(s, "settle_band");
   r.settle_after = optional_number(s, "settle_after");
@@ -107,7 +112,8 @@ RunData load_run_dir(const std::string& dir) {
   if (!fs::is_directory(dir, ec)) throw InputError(dir, "no such run directory");
   r.log_path = (fs::path(dir) / "log.csv").string();
   if (!fs::exists(r.log_path, ec))
-    throw InputError(r.log_path, "missing: a run directory holds log.csv (written by `armctl run`)");
+    throw InputError(r.log_path,
+                     "missing: a run directory holds log.csv (written by `armctl run`)");
   verify_manifest(dir, {"log.csv", "summary.json"}, "armctl run");
   r.log = read_log_csv(r.log_path);
   r.label = fs::path(dir).lexically_normal().filename().string();

@@ -30,8 +30,8 @@ struct RunData {
   std::string label;     // scenario name from summary.json, else the directory's name
   std::string log_path;  // dir/log.csv
   simulation::Log log;
-  std::vector<double> tau_max;      // scenario.limits.tau_max; empty: bounds not drawn
-  std::vector<double> theta_true;   // empty: true values not drawn
+  std::vector<double> tau_max;     // scenario.limits.tau_max; empty: bounds not drawn
+  std::vector<double> theta_true;  // empty: true values not drawn
   std::vector<std::string> theta_names;
   std::optional<double> settle_band, settle_after;
   std::optional<control::VelocitySurrogate> velocity_surrogate;  // when the controller has one

@@ -19,7 +19,8 @@ namespace armctl::io {
 
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
   YAML::Node doc = load_yaml_file(path);
-  if (!doc.IsMap()) throw InputError(path, "expected a mapping at the top level (robot:, controller:, ...)");
+  if (!doc.IsMap())
+    throw InputError(path, "expected a mapping at the top level (robot:, controller:, ...)");
   for (const auto& o : overrides) apply_override(doc, o);
   if (!overrides.empty()) check_yaml_tree(doc, path + " (with --set)");
   return build_scenario(doc, path);
@@ -31,7 +32,8 @@ namespace {
 std::string read_name(YamlReader& root, const YAML::Node& doc, const std::string& label) {
   root.skip("name");
   if (root.has("name")) {
-    if (!doc["name"].IsScalar()) root.fail("name", "expected a name (letters, digits, '.', '_', '-')");
+    if (!doc["name"].IsScalar())
+      root.fail("name", "expected a name (letters, digits, '.', '_', '-')");
     const std::string name = doc["name"].Scalar();
     if (const auto why = unsafe_name_reason(name)) root.fail("name", *why);
     return name;
@@ -40,7 +42,8 @@ std::string read_name(YamlReader& root, const YAML::Node& doc, const std::string
   std::string base = label.substr(slash == std::string::npos ? 0 : slash + 1);
   if (base.size() > 5 && base.substr(base.size() - 5) == ".yaml") base.resize(base.size() - 5);
   if (const auto why = unsafe_name_reason(base))
-    throw InputError(label, "the file name cannot serve as the run name (" + *why + "); give name: in the file");
+    throw InputError(
+        label, "the file name cannot serve as the run name (" + *why + "); give name: in the file");
   return base;
 }
 
@@ -54,8 +57,10 @@ void read_limits(YamlReader& limits, Scenario& sc) {
   } else {
     sc.tau_max = limits.list("tau_max", n, Sign::positive);
   }
-  if (limits.has("theta_max")) sc.theta_max = limits.list("theta_max", r, Sign::positive);
-  else limits.skip("theta_max");
+  if (limits.has("theta_max"))
+    sc.theta_max = limits.list("theta_max", r, Sign::positive);
+  else
+    limits.skip("theta_max");
   const Vec g_sup = sc.robot->gravity_bound();
   for (int i = 0; i < n; ++i)
     if (!(sc.tau_max(i) > g_sup(i)))
@@ -78,8 +83,9 @@ void read_initial(YamlReader& init, Scenario& sc) {
 void check_simulation_size(YamlReader& sim, simulation::SimulationOptions& o) {
   // Time resolution: t0 + k * log_dt must advance (doubles near duration resolve ~1e-16 relative).
   if (o.log_dt < 1e-12 * std::max(1.0, o.duration))
-    sim.fail("log_dt", fmt::format("{:g} s is below the time resolution of a {:g} s run (1e-12 of it)",
-                                   o.log_dt, o.duration));
+    sim.fail("log_dt",
+             fmt::format("{:g} s is below the time resolution of a {:g} s run (1e-12 of it)",
+                         o.log_dt, o.duration));
   if (o.mode == simulation::Mode::continuous) {
     enforce_limit(kMaxLogRows, o.duration / o.log_dt, sim.where("log_dt"));
     return;
@@ -87,12 +93,14 @@ void check_simulation_size(YamlReader& sim, simulation::SimulationOptions& o) {
   const double samples = o.duration * o.rate_hz;
   enforce_limit(kMaxSamples, samples, sim.where("rate_hz"));
   if (samples < 1)
-    sim.fail("rate_hz", fmt::format("{:g} Hz gives no controller sample in {:g} s", o.rate_hz, o.duration));
+    sim.fail("rate_hz",
+             fmt::format("{:g} Hz gives no controller sample in {:g} s", o.rate_hz, o.duration));
   const double steps = samples * o.substeps;
   if (steps > static_cast<double>(o.max_steps))
-    sim.fail("max_steps", fmt::format("the run needs duration x rate_hz x substeps = {:.6g} plant steps, "
-                                      "over the step budget simulation.max_steps = {} (raise it there)",
-                                      steps, o.max_steps));
+    sim.fail("max_steps",
+             fmt::format("the run needs duration x rate_hz x substeps = {:.6g} plant steps, "
+                         "over the step budget simulation.max_steps = {} (raise it there)",
+                         steps, o.max_steps));
   const double per = o.log_dt * o.rate_hz;
   o.log_every = per >= 2147483647.0 ? 2147483647 : std::max(1, static_cast<int>(std::lround(per)));
   enforce_limit(kMaxLogRows, samples / o.log_every, sim.where("log_dt"));
@@ -122,10 +130,11 @@ void read_sensor(YamlReader& sen, Scenario& sc) {
   sc.sensor.counts_per_rev = sen.number("counts_per_rev", 0.0, Sign::non_negative);
   sc.sensor.noise_std = sen.number("noise_std", 0.0, Sign::non_negative);
   sc.sensor.delay_samples = static_cast<int>(sen.integer("delay_samples", 0, 0, 1'000'000));
-  sc.sensor.seed = static_cast<std::uint64_t>(sen.integer("seed", 1, 0, std::numeric_limits<long>::max()));
+  sc.sensor.seed =
+      static_cast<std::uint64_t>(sen.integer("seed", 1, 0, std::numeric_limits<long>::max()));
   sen.finish();
-  const bool sensor_effects = sc.sensor.counts_per_rev > 0 || sc.sensor.noise_std > 0 ||
-                              sc.sensor.delay_samples > 0;
+  const bool sensor_effects =
+      sc.sensor.counts_per_rev > 0 || sc.sensor.noise_std > 0 || sc.sensor.delay_samples > 0;
   if (sensor_effects && sc.simulation.mode != simulation::Mode::sampled)
     throw InputError(sc.file + ": sensor", "sensor effects need simulation.mode: sampled");
 }

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
+#include <nlohmann/json.hpp>
 
 #include "armctl/analysis/metrics.hpp"
 #include "armctl/control/controller.hpp"
@@ -30,22 +30,24 @@ using Json = nlohmann::ordered_json;
 struct Scenario {
   std::string name;  ///< `name:` or the file's base name
   std::string file;  ///< where it was read from, for messages
-  std::shared_ptr<const model::Manipulator> robot;  ///< the true arm, also the controller's model structure
+  std::shared_ptr<const model::Manipulator>
+      robot;  ///< the true arm, also the controller's model structure
   std::shared_ptr<const trajectory::Trajectory> trajectory;  ///< the desired trajectory qd(t)
   std::shared_ptr<const control::Controller> controller;     ///< the control law with its gains
   /// The controller's registered type; with controller_parameters, what it was built from (the
   /// tuner rebuilds it with other values through registry::build_controller, no YAML).
   std::string controller_type;
   registry::ParameterSet controller_parameters;  ///< the controller section's values, by key
-  Vec tau_max;                        ///< torque limits per joint (N m), `limits.tau_max`
-  std::optional<ParamVec> theta_max;  ///< `limits.theta_max`: the user's bound on |theta_i| (for check)
+  Vec tau_max;  ///< torque limits per joint (N m), `limits.tau_max`
+  std::optional<ParamVec>
+      theta_max;  ///< `limits.theta_max`: the user's bound on |theta_i| (for check)
   simulation::InitialState initial;          ///< q(0), q'(0) (rad, rad/s)
   simulation::SimulationOptions simulation;  ///< mode, duration, solver settings
   simulation::SensorOptions sensor;          ///< quantisation, noise, delay (sampled mode)
   /// `plant:` the simulated robot when it differs from `robot` (simulation/plant.hpp); null when
   /// the section is absent (the plant is then the nominal robot).
   std::shared_ptr<const simulation::Plant> plant;
-  analysis::MetricsOptions metrics;          ///< claim window and band
+  analysis::MetricsOptions metrics;  ///< claim window and band
   Json resolved;      ///< every key with the value used, defaults filled in (angles in rad)
   YAML::Node source;  ///< the document after --set overrides (tune edits and rebuilds it)
 };

@@ -5,8 +5,8 @@
 #include <unistd.h>
 #include <algorithm>
 #include <cerrno>
-#include <cstring>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -79,7 +79,8 @@ double YamlReader::scalar(const YAML::Node& n, const std::string& key, Sign sign
     fail(key, "expected a number, got '" + n.Scalar() + "'");
   }
   if (!std::isfinite(v)) fail(key, "expected a finite number, got '" + n.Scalar() + "'");
-  if (sign == Sign::positive && !(v > 0)) fail(key, "expected a positive number, got " + n.Scalar());
+  if (sign == Sign::positive && !(v > 0))
+    fail(key, "expected a positive number, got " + n.Scalar());
   if (sign == Sign::non_negative && v < 0)
     fail(key, "expected a non-negative number, got " + n.Scalar());
   return v;
@@ -112,8 +113,10 @@ long YamlReader::integer(const std::string& key, long fallback, long min_value, 
     } catch (const YAML::Exception&) {
       fail(key, "expected " + range + (n.IsScalar() ? ", got '" + n.Scalar() + "'" : ""));
     }
-    if (v < min_value) fail(key, fmt::format("expected an integer >= {}, got {}", min_value, n.Scalar()));
-    if (v > max_value) fail(key, fmt::format("expected an integer <= {}, got {}", max_value, n.Scalar()));
+    if (v < min_value)
+      fail(key, fmt::format("expected an integer >= {}, got {}", min_value, n.Scalar()));
+    if (v > max_value)
+      fail(key, fmt::format("expected an integer <= {}, got {}", max_value, n.Scalar()));
   }
   resolved_[key] = v;
   return v;
@@ -127,14 +130,18 @@ struct TreeCheck {
   long nodes = 0;
 
   void visit(const YAML::Node& n, int depth, const std::string& at) {
-    if (++nodes > max_nodes) throw InputError(label, limit_message(kMaxYamlNodes, static_cast<double>(nodes)));
+    if (++nodes > max_nodes)
+      throw InputError(label, limit_message(kMaxYamlNodes, static_cast<double>(nodes)));
     if (depth > max_depth) throw InputError(label + at, limit_message(kMaxYamlDepth, depth));
     if (n.IsSequence()) {
-      if (n.size() > max_list) throw InputError(label + at, limit_message(kMaxListLength, static_cast<double>(n.size())));
+      if (n.size() > max_list)
+        throw InputError(label + at, limit_message(kMaxListLength, static_cast<double>(n.size())));
       std::size_t i = 0;
-      for (const auto& x : n) visit(x, depth + 1, fmt::format("{}[{}]", at.empty() ? ": " : at, i++));
+      for (const auto& x : n)
+        visit(x, depth + 1, fmt::format("{}[{}]", at.empty() ? ": " : at, i++));
     } else if (n.IsMap()) {
-      if (n.size() > max_list) throw InputError(label + at, limit_message(kMaxListLength, static_cast<double>(n.size())));
+      if (n.size() > max_list)
+        throw InputError(label + at, limit_message(kMaxListLength, static_cast<double>(n.size())));
       std::set<std::string> seen;
       for (const auto& kv : n) {
         if (!kv.first.IsScalar())
@@ -153,7 +160,8 @@ struct TreeCheck {
 }  // namespace
 
 void check_yaml_tree(const YAML::Node& root, const std::string& label) {
-  TreeCheck c{label, limit_value(kMaxYamlNodes), limit_value(kMaxYamlDepth), limit_value(kMaxListLength)};
+  TreeCheck c{label, limit_value(kMaxYamlNodes), limit_value(kMaxYamlDepth),
+              limit_value(kMaxListLength)};
   c.visit(root, 0, "");
 }
 
@@ -166,7 +174,8 @@ YAML::Node load_yaml_file(const std::string& path) {
   const bool ok = ::fstat(fd, &st) == 0;
   if (!ok || !S_ISREG(st.st_mode)) {
     ::close(fd);
-    throw InputError(path, S_ISDIR(st.st_mode) ? "is a directory, not a YAML file" : "not a regular file");
+    throw InputError(
+        path, S_ISDIR(st.st_mode) ? "is a directory, not a YAML file" : "not a regular file");
   }
   try {
     enforce_limit(kMaxInputBytes, static_cast<double>(st.st_size), path);
@@ -216,7 +225,8 @@ void refuse_parser_hangs(const std::string& text, const std::string& where) {
     pos = nl == std::string::npos ? text.size() + 1 : nl + 1;
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    const bool marker = line.rfind("---", 0) == 0 && (line.size() == 3 || line[3] == ' ' || line[3] == '\t');
+    const bool marker =
+        line.rfind("---", 0) == 0 && (line.size() == 3 || line[3] == ' ' || line[3] == '\t');
     if (marker || line.rfind("...", 0) == 0) {
       at_start = true;
       if (!marker) continue;
@@ -226,8 +236,9 @@ void refuse_parser_hangs(const std::string& text, const std::string& where) {
     const std::string rest = after_properties(line);
     if (rest.empty() || rest[0] == '#' || (rest[0] == '%' && line[0] == '%')) continue;
     if (rest[0] == ',')
-      throw InputError(where, fmt::format("not valid YAML (line {}): a document cannot start with ','",
-                                          line_no));
+      throw InputError(
+          where,
+          fmt::format("not valid YAML (line {}): a document cannot start with ','", line_no));
     at_start = false;
   }
 }
@@ -249,16 +260,15 @@ void parse_in_child_first(const std::string& text, const std::string& where) {
 #endif
     try {
       (void)YAML::LoadAll(text);
-    } catch (...) {
-    }
+    } catch (...) {}
     _exit(0);
   }
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
   if (WIFSIGNALED(status))
-    throw InputError(where, "not valid YAML: the parser did not finish within 2 s of CPU time and "
-                            "2 GiB (yaml-cpp loops on some malformed text)");
+    throw InputError(where,
+                     "not valid YAML: the parser did not finish within 2 s of CPU time and "
+                     "2 GiB (yaml-cpp loops on some malformed text)");
 }
 
 }  // namespace
@@ -275,7 +285,8 @@ YAML::Node parse_yaml_text(const std::string& text, const std::string& path) {
                                        e.mark.column + 1, e.msg));
   }
   if (docs.size() > 1)
-    throw InputError(path, fmt::format("holds {} YAML documents (separated by ---); expected one", docs.size()));
+    throw InputError(
+        path, fmt::format("holds {} YAML documents (separated by ---); expected one", docs.size()));
   YAML::Node doc = docs.empty() ? YAML::Node() : docs[0];
   check_yaml_tree(doc, path);
   return doc;
@@ -307,7 +318,8 @@ std::string YamlReader::choice(const std::string& key, const std::vector<std::st
     if (!node_[key].IsScalar()) fail(key, "expected one of: " + list);
     v = node_[key].Scalar();
     if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
-      fail(key, "unknown value '" + v + "'" + did_you_mean(v, allowed) + "; expected one of: " + list);
+      fail(key,
+           "unknown value '" + v + "'" + did_you_mean(v, allowed) + "; expected one of: " + list);
     }
   }
   resolved_[key] = v;
@@ -353,8 +365,7 @@ Eigen::VectorXd YamlReader::list(const std::string& key, int size, Sign sign, bo
   if (static_cast<int>(n.size()) != size)
     fail(k, "expected " + std::to_string(size) + " entries, got " + std::to_string(n.size()) + per);
   Eigen::VectorXd v(size);
-  for (int i = 0; i < size; ++i)
-    v(i) = scalar(n[i], k + "[" + std::to_string(i) + "]", sign);
+  for (int i = 0; i < size; ++i) v(i) = scalar(n[i], k + "[" + std::to_string(i) + "]", sign);
   if (in_deg) v *= M_PI / 180.0;
   resolved_[key] = std::vector<double>(v.data(), v.data() + size);
   return v;
@@ -374,7 +385,8 @@ Eigen::MatrixXd YamlReader::rows(const std::string& key, int size, int max_rows,
   const auto [k, in_deg] = angle_key(key, allow_deg, "list of lists");
   const YAML::Node n = node_[k];
   const std::string example = "[[1, 2], [3, 4]]";
-  if (!n.IsSequence() || n.size() == 0) fail(k, "expected a list of lists of numbers, e.g. " + example);
+  if (!n.IsSequence() || n.size() == 0)
+    fail(k, "expected a list of lists of numbers, e.g. " + example);
   if (n.size() > static_cast<std::size_t>(max_rows))
     fail(k, fmt::format("expected at most {} lists, got {}", max_rows, n.size()));
   const int count = static_cast<int>(n.size());
@@ -386,7 +398,8 @@ Eigen::MatrixXd YamlReader::rows(const std::string& key, int size, int max_rows,
     if (!row.IsSequence())
       fail(at, "expected a list of " + std::to_string(size) + " numbers, e.g. " + example);
     if (static_cast<int>(row.size()) != size)
-      fail(at, "expected " + std::to_string(size) + " entries, got " + std::to_string(row.size()) + per);
+      fail(at, "expected " + std::to_string(size) + " entries, got " + std::to_string(row.size()) +
+                   per);
     for (int i = 0; i < size; ++i) m(r, i) = scalar(row[i], fmt::format("{}[{}]", at, i), sign);
     if (in_deg) m.row(r) *= M_PI / 180.0;
     resolved.emplace_back();
@@ -405,7 +418,8 @@ void YamlReader::finish(const std::vector<std::string>& also_known) const {
   for (const auto& kv : node_) {
     if (!kv.first.IsScalar()) fail("", "a key must be a plain name, not a list or a mapping");
     const std::string key = kv.first.Scalar();
-    if (read_.count(key) || std::find(also_known.begin(), also_known.end(), key) != also_known.end())
+    if (read_.count(key) ||
+        std::find(also_known.begin(), also_known.end(), key) != also_known.end())
       continue;
     fail(key, "unknown key" + did_you_mean(key, known) + "; known keys here: " +
                   join(std::vector<std::string>(read_.begin(), read_.end())));
@@ -445,7 +459,8 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
   }
   const std::string& last = keys.back();
   const std::string suffix = "_deg";
-  if (last.size() > suffix.size() && last.compare(last.size() - suffix.size(), suffix.size(), suffix) == 0)
+  if (last.size() > suffix.size() &&
+      last.compare(last.size() - suffix.size(), suffix.size(), suffix) == 0)
     cur.remove(last.substr(0, last.size() - suffix.size()));
   else
     cur.remove(last + suffix);

@@ -4,13 +4,13 @@
 // keys nobody read, with a did-you-mean.
 #include <optional>
 #include <set>
+#include <string>
 #include <type_traits>
 #include <utility>
-#include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
+#include <nlohmann/json.hpp>
 
 #include "armctl/names.hpp"
 #include "armctl/types.hpp"
@@ -31,7 +31,7 @@ class YamlReader {
   // Both `key` and `key_deg` count as present.
   bool has_angle(const std::string& key) const;
 
-  YamlReader child(const std::string& key);                    // a required mapping
+  YamlReader child(const std::string& key);  // a required mapping
   std::optional<YamlReader> optional_child(const std::string& key);
   // An optional mapping, or an empty one when absent (so the defaults read are still recorded).
   YamlReader section(const std::string& key);
@@ -40,8 +40,7 @@ class YamlReader {
   double number(const std::string& key, double fallback, Sign sign = Sign::any);
   // An integer in [min_value, max_value], range-checked before any narrowing (the default
   // max_value keeps it inside an int).
-  long integer(const std::string& key, long fallback, long min_value,
-               long max_value = 2147483647L);
+  long integer(const std::string& key, long fallback, long min_value, long max_value = 2147483647L);
   bool boolean(const std::string& key, bool fallback);
   std::string choice(const std::string& key, const std::vector<std::string>& allowed,
                      std::optional<std::string> fallback = std::nullopt);
@@ -49,14 +48,15 @@ class YamlReader {
   template <typename E, std::size_t N>
   E choice(const std::string& key, const EnumTable<E, N>& table,
            std::type_identity_t<std::optional<E>> fallback = {}) {
-    const auto name = choice(key, enum_names(table),
-                             fallback ? std::optional<std::string>(enum_name(table, *fallback))
-                                      : std::nullopt);
+    const auto name =
+        choice(key, enum_names(table),
+               fallback ? std::optional<std::string>(enum_name(table, *fallback)) : std::nullopt);
     return *enum_value(table, name);
   }
   // A single word (a file or link name), or `fallback` when absent.
   std::string text(const std::string& key, std::optional<std::string> fallback = std::nullopt);
-  // Records a value the reader did not read (a default taken from elsewhere), for the resolved tree.
+  // Records a value the reader did not read (a default taken from elsewhere), for the resolved
+  // tree.
   void note(const std::string& key, const std::string& value) { mark(key), resolved_[key] = value; }
   // A list of exactly `size` numbers. With allow_deg, `key_deg` (degrees) may stand for `key`.
   // `per` says in a length error what the length follows, e.g. " (one per joint)". size < 0:
@@ -82,7 +82,8 @@ class YamlReader {
   void mark(const std::string& key) { read_.insert(key); }
   // The key a list of angles is given under: `key` (rad) or `key_deg` (degrees, when allowed),
   // exactly one of them; second: whether it is in degrees. `what` names the missing list.
-  std::pair<std::string, bool> angle_key(const std::string& key, bool allow_deg, const std::string& what);
+  std::pair<std::string, bool> angle_key(const std::string& key, bool allow_deg,
+                                         const std::string& what);
 
   YAML::Node node_;
   std::string file_, path_;

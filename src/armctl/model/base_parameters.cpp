@@ -4,8 +4,8 @@
 #include <cmath>
 #include <random>
 
-#include <Eigen/QR>
 #include <fmt/format.h>
+#include <Eigen/QR>
 
 #include "armctl/model/serial_chain_recursion.hpp"
 
@@ -66,12 +66,14 @@ Split split_columns(const Eigen::MatrixXd& W, const std::vector<int>& cols) {
       R.topLeftCorner(b, b).triangularView<Eigen::Upper>().solve(R.topRightCorner(b, m - b));
   std::vector<int> order(b);
   for (int k = 0; k < b; ++k) order[k] = k;
-  std::sort(order.begin(), order.end(), [&](int x, int y) { return cols[perm(x)] < cols[perm(y)]; });
+  std::sort(order.begin(), order.end(),
+            [&](int x, int y) { return cols[perm(x)] < cols[perm(y)]; });
   s.beta.resize(b, m - b);
   for (int r = 0; r < b; ++r) {
     const int kb = perm(order[r]);
     s.independent.push_back(cols[kb]);
-    for (int k = 0; k < m - b; ++k) s.beta(r, k) = beta_s(order[r], k) * scale(perm(b + k)) / scale(kb);
+    for (int k = 0; k < m - b; ++k)
+      s.beta(r, k) = beta_s(order[r], k) * scale(perm(b + k)) / scale(kb);
   }
   for (int k = 0; k < m - b; ++k) s.dependent.push_back(cols[perm(b + k)]);
   return s;
@@ -117,8 +119,10 @@ std::vector<std::string> BaseParameters::names(const std::vector<std::string>& f
       const double b = beta(r, k);
       if (std::abs(b) < 1e-9) continue;
       const std::string name = full[dependent[k]];
-      if (std::abs(std::abs(b) - 1.0) < 1e-9) s += fmt::format(" {} {}", b > 0 ? "+" : "-", name);
-      else s += fmt::format(" {} {:.6g}*{}", b > 0 ? "+" : "-", std::abs(b), name);
+      if (std::abs(std::abs(b) - 1.0) < 1e-9)
+        s += fmt::format(" {} {}", b > 0 ? "+" : "-", name);
+      else
+        s += fmt::format(" {} {:.6g}*{}", b > 0 ? "+" : "-", std::abs(b), name);
     }
     out.push_back(s);
   }

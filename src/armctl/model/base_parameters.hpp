@@ -16,9 +16,10 @@ namespace armctl::model {
 
 struct BaseParameters {
   std::vector<int> independent;  ///< full-parameter columns kept, ascending (P_b)
-  std::vector<int> dependent;    ///< full-parameter columns folded into them (P_d); zero columns are in neither
-  Eigen::MatrixXd beta;          ///< b x d
-  int rank_inertial = 0;         ///< base parameters among the 10 n inertial columns alone
+  std::vector<int>
+      dependent;  ///< full-parameter columns folded into them (P_d); zero columns are in neither
+  Eigen::MatrixXd beta;   ///< b x d
+  int rank_inertial = 0;  ///< base parameters among the 10 n inertial columns alone
   /// pi_b = P_b^T pi + beta P_d^T pi.
   Eigen::VectorXd map(const Eigen::VectorXd& pi_full) const;
   /// Readable combinations, e.g. "Izz2 + 0.1866 m3", from the full names.
@@ -26,6 +27,7 @@ struct BaseParameters {
 };
 
 /// `states` random states from `seed`, joint angles within the limits (or a full turn).
-BaseParameters compute_base_parameters(const ChainDescription& c, int states = 0, unsigned seed = 1);
+BaseParameters compute_base_parameters(const ChainDescription& c, int states = 0,
+                                       unsigned seed = 1);
 
 }  // namespace armctl::model

@@ -16,10 +16,25 @@ struct Dual {
   constexpr Dual(double value) : v(value) {}  // NOLINT: constants enter expressions as duals
   constexpr Dual(double value, double deriv) : v(value), d(deriv) {}
 
-  Dual& operator+=(const Dual& b) { v += b.v; d += b.d; return *this; }
-  Dual& operator-=(const Dual& b) { v -= b.v; d -= b.d; return *this; }
-  Dual& operator*=(const Dual& b) { d = d * b.v + v * b.d; v *= b.v; return *this; }
-  Dual& operator/=(const Dual& b) { *this = Dual(v / b.v, (d * b.v - v * b.d) / (b.v * b.v)); return *this; }
+  Dual& operator+=(const Dual& b) {
+    v += b.v;
+    d += b.d;
+    return *this;
+  }
+  Dual& operator-=(const Dual& b) {
+    v -= b.v;
+    d -= b.d;
+    return *this;
+  }
+  Dual& operator*=(const Dual& b) {
+    d = d * b.v + v * b.d;
+    v *= b.v;
+    return *this;
+  }
+  Dual& operator/=(const Dual& b) {
+    *this = Dual(v / b.v, (d * b.v - v * b.d) / (b.v * b.v));
+    return *this;
+  }
 };
 
 inline Dual operator+(Dual a, const Dual& b) { return a += b; }

@@ -97,9 +97,9 @@ class Manipulator {
 
   // --- Physical parameters: the perturbation hook for robust tuning and payloads.
   struct PhysicalParameter {
-    std::string name;  // e.g. "m1", "lc2"
-    double value;      // SI units
-    std::string unit;  // e.g. "kg", "m", "kg m^2"
+    std::string name;             // e.g. "m1", "lc2"
+    double value;                 // SI units
+    std::string unit;             // e.g. "kg", "m", "kg m^2"
     bool robust_default = false;  // perturbed by robust tuning when the scenario names none
   };
   // Named physical parameters; empty (the default) when the arm cannot be perturbed.

@@ -1,7 +1,7 @@
 #include "armctl/model/physical_validity.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
+#include <Eigen/Eigenvalues>
 
 namespace armctl::model {
 
@@ -19,11 +19,15 @@ std::optional<std::string> physical_violation(const Vector10d& pi) {
   // and still refuses any physically meaningful violation.
   const double tol = 1e-12 * std::max(scale, 1e-300);
   if (!(I(0) > tol))
-    return fmt::format("inertia about the centre of mass is not positive definite (principal "
-                       "moments {:.6g}, {:.6g}, {:.6g} kg m^2)", I(0), I(1), I(2));
+    return fmt::format(
+        "inertia about the centre of mass is not positive definite (principal "
+        "moments {:.6g}, {:.6g}, {:.6g} kg m^2)",
+        I(0), I(1), I(2));
   if (I(0) + I(1) < I(2) - tol)
-    return fmt::format("principal moments violate the triangle inequality: {:.6g} + {:.6g} = {:.6g} "
-                       "< {:.6g} kg m^2", I(0), I(1), I(0) + I(1), I(2));
+    return fmt::format(
+        "principal moments violate the triangle inequality: {:.6g} + {:.6g} = {:.6g} "
+        "< {:.6g} kg m^2",
+        I(0), I(1), I(0) + I(1), I(2));
   return std::nullopt;
 }
 

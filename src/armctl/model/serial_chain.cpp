@@ -3,8 +3,8 @@
 #include <cmath>
 #include <random>
 
-#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
+#include <Eigen/Eigenvalues>
 
 #include "armctl/error.hpp"
 #include "armctl/model/serial_chain_recursion.hpp"
@@ -78,8 +78,8 @@ void load(const Vec& v, const Vec& vdot, int n, rc::JointArray<Dual>& a) {
 }
 
 std::string full_name(int col, int n, const ExtraColumns& e) {
-  static const char* const kInertial[10] = {"m", "m*cx", "m*cy", "m*cz", "Ixx",
-                                            "Ixy", "Iyy", "Ixz", "Iyz", "Izz"};
+  static const char* const kInertial[10] = {"m",   "m*cx", "m*cy", "m*cz", "Ixx",
+                                            "Ixy", "Iyy",  "Ixz",  "Iyz",  "Izz"};
   if (col < 10 * n) {
     const int link = col / 10 + 1, k = col % 10;
     if (k == 0) return fmt::format("m{}", link);
@@ -99,11 +99,13 @@ std::string full_name(int col, int n, const ExtraColumns& e) {
 
 }  // namespace
 
-SerialChain::SerialChain(ChainDescription c, ParameterSetKind kind) : c_(std::move(c)), kind_(kind) {
+SerialChain::SerialChain(ChainDescription c, ParameterSetKind kind)
+    : c_(std::move(c)), kind_(kind) {
   const int n = c_.dof();
   if (n < 1) throw InputError(c_.source, "the chain has no moving joint between its base and tip");
   if (n > kMaxDof)
-    throw InputError(c_.source, fmt::format("{} moving joints; at most {} are supported", n, kMaxDof));
+    throw InputError(c_.source,
+                     fmt::format("{} moving joints; at most {} are supported", n, kMaxDof));
   if (c_.num_full_params() > kMaxParams)
     throw InputError(c_.source, fmt::format("{} parameters; at most {} are supported",
                                             c_.num_full_params(), kMaxParams));
@@ -202,10 +204,11 @@ void SerialChain::Y_and_Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot, c
   rc::forward_pass(c_, d.dq, d.dqdot, d.dqddot, true, d.kd);
   Y_out.setZero(n, r);
   Y_dot_out.setZero(n, r);
-  rc::regressor_to(c_, d.kd, d.dqdot, d.dqddot, d.col_map.data(), [&](int i, int oc, const Dual& x) {
-    Y_out(i, oc) = x.v;
-    Y_dot_out(i, oc) = x.d;
-  });
+  rc::regressor_to(c_, d.kd, d.dqdot, d.dqddot, d.col_map.data(),
+                   [&](int i, int oc, const Dual& x) {
+                     Y_out(i, oc) = x.v;
+                     Y_dot_out(i, oc) = x.d;
+                   });
   load(q, n, d.cq), load(qdot, n, d.cqdot), load(qddot, n, d.cqddot);
   d.Yc = Y_out;
   d.cached = true;
@@ -305,8 +308,10 @@ double SerialChain::potential_energy(const Vec& q) const {
     const ChainJoint& j = c_.joints[i];
     Eigen::Vector3d pi_local = j.p0;
     Eigen::Matrix3d Ri = j.R0;
-    if (j.kind == JointKind::revolute) Ri = j.R0 * rc::axis_rotation(j.axis, q(i));
-    else pi_local += j.R0 * j.axis * q(i);
+    if (j.kind == JointKind::revolute)
+      Ri = j.R0 * rc::axis_rotation(j.axis, q(i));
+    else
+      pi_local += j.R0 * j.axis * q(i);
     p += R * pi_local;
     R = R * Ri;
     // -g . (m p + R h): the centre of mass m c = m p + R h in the base frame.
@@ -347,7 +352,8 @@ Vec SerialChain::gravity_bound() const {
 std::shared_ptr<const Manipulator> SerialChain::with_payload(const Payload& payload) const {
   const int link = payload.link < 0 ? dof() - 1 : payload.link;
   if (link >= dof())
-    throw InputError("", fmt::format("payload link {} is not one of the {} moving links", link, dof()));
+    throw InputError("",
+                     fmt::format("payload link {} is not one of the {} moving links", link, dof()));
   if (!(payload.mass > 0) || !payload.com.allFinite() || !payload.inertia.allFinite())
     throw InputError("", "payload: mass must be positive and every number finite");
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(payload.inertia);

@@ -49,8 +49,8 @@ class SerialChain final : public Manipulator {
   void G(const Vec& q, ManipulatorData& d, Vec& G_out) const override;
   void Y(const Vec& q, const Vec& qdot, const Vec& qddot, ManipulatorData& d,
          Regressor& Y_out) const override;
-  void Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot, const Vec& qdddot,
-             ManipulatorData& d, Regressor& Y_dot_out) const override;
+  void Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot, const Vec& qdddot, ManipulatorData& d,
+             Regressor& Y_dot_out) const override;
   void Y_and_Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot, const Vec& qdddot,
                    ManipulatorData& d, Regressor& Y_out, Regressor& Y_dot_out) const override;
   // qddot = M^-1 (tau - rnea(q, qdot, 0) - friction); Coulomb friction included when modelled.
@@ -77,7 +77,6 @@ class SerialChain final : public Manipulator {
   std::vector<std::string> full_param_names() const;
 
  private:
-
   ChainDescription c_;
   ParameterSetKind kind_;
   BaseParameters base_;

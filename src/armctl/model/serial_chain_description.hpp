@@ -19,12 +19,13 @@ using Vector10d = Eigen::Matrix<double, 10, 1>;
 enum class JointKind { revolute, prismatic };
 
 struct ChainJoint {
-  std::string name;        ///< the joint's name (URDF)
-  std::string link;        ///< the moving link it carries
+  std::string name;  ///< the joint's name (URDF)
+  std::string link;  ///< the moving link it carries
   JointKind kind = JointKind::revolute;
-  Eigen::Matrix3d R0 = Eigen::Matrix3d::Identity();  ///< joint frame in the parent link frame, at q = 0
-  Eigen::Vector3d p0 = Eigen::Vector3d::Zero();      ///< joint origin in the parent link frame (m)
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();   ///< unit axis, in the joint (= link) frame
+  Eigen::Matrix3d R0 =
+      Eigen::Matrix3d::Identity();               ///< joint frame in the parent link frame, at q = 0
+  Eigen::Vector3d p0 = Eigen::Vector3d::Zero();  ///< joint origin in the parent link frame (m)
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit axis, in the joint (= link) frame
   double lower = -std::numeric_limits<double>::infinity();  ///< rad or m
   double upper = std::numeric_limits<double>::infinity();
   double effort = 0.0;    ///< N m or N; 0 = not given
@@ -48,7 +49,7 @@ struct ChainDescription {
   std::string base_link;  ///< the fixed link the chain starts from
   std::string tip_link;
   std::vector<ChainJoint> joints;
-  std::vector<Vector10d> pi;  ///< per moving link, as above
+  std::vector<Vector10d> pi;                 ///< per moving link, as above
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  ///< in the base frame (m/s^2)
   ExtraColumns extra;
   int dof() const { return static_cast<int>(joints.size()); }
@@ -62,10 +63,13 @@ void set_armature(ChainDescription& c, const Eigen::VectorXd& armature, const st
 
 /// pi of a body with mass m, centre of mass c and inertia Ic about c (all in the link frame):
 /// I_o = Ic + m (|c|^2 E - c c^T) (parallel-axis theorem).
-inline Vector10d inertial_parameters(double m, const Eigen::Vector3d& c, const Eigen::Matrix3d& Ic) {
-  const Eigen::Matrix3d Io = Ic + m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+inline Vector10d inertial_parameters(double m, const Eigen::Vector3d& c,
+                                     const Eigen::Matrix3d& Ic) {
+  const Eigen::Matrix3d Io =
+      Ic + m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
   Vector10d pi;
-  pi << m, m * c.x(), m * c.y(), m * c.z(), Io(0, 0), Io(0, 1), Io(1, 1), Io(0, 2), Io(1, 2), Io(2, 2);
+  pi << m, m * c.x(), m * c.y(), m * c.z(), Io(0, 0), Io(0, 1), Io(1, 1), Io(0, 2), Io(1, 2),
+      Io(2, 2);
   return pi;
 }
 

@@ -33,7 +33,8 @@ std::vector<Manipulator::PhysicalParameter> SerialChain::physical_parameters() c
     body_of(c_.pi[k], m, c, Ic);
     const int link = k + 1;
     out.push_back({fmt::format("m{}", link), m, "kg", true});
-    for (int a = 0; a < 3; ++a) out.push_back({fmt::format("c{}{}", "xyz"[a], link), c(a), "m", true});
+    for (int a = 0; a < 3; ++a)
+      out.push_back({fmt::format("c{}{}", "xyz"[a], link), c(a), "m", true});
     for (int e = 0; e < 6; ++e)
       out.push_back({fmt::format("{}{}", kInertiaNames[e], link), Ic(kRow[e], kCol[e]), "kg m^2"});
   }
@@ -47,8 +48,8 @@ std::shared_ptr<const Manipulator> SerialChain::with_physical_parameters(
   const int n = dof();
   const std::size_t expected = static_cast<std::size_t>((kPerLink + 1) * n);
   if (v.size() != expected)
-    throw InputError(c_.source, fmt::format("{} physical parameters expected, got {}", expected,
-                                            v.size()));
+    throw InputError(c_.source,
+                     fmt::format("{} physical parameters expected, got {}", expected, v.size()));
   ChainDescription c = c_;
   for (int k = 0; k < n; ++k) {
     const double* p = v.data() + kPerLink * k;
@@ -70,8 +71,8 @@ std::shared_ptr<const Manipulator> SerialChain::with_physical_parameters(
 
 void set_armature(ChainDescription& c, const Eigen::VectorXd& armature, const std::string& where) {
   if (armature.size() != c.dof())
-    throw InputError(where, fmt::format("expected {} entries, got {} (one per joint of {})", c.dof(),
-                                        armature.size(), c.source));
+    throw InputError(where, fmt::format("expected {} entries, got {} (one per joint of {})",
+                                        c.dof(), armature.size(), c.source));
   for (int i = 0; i < c.dof(); ++i) {
     if (!std::isfinite(armature(i)) || armature(i) < 0)
       throw InputError(fmt::format("{}[{}]", where, i),

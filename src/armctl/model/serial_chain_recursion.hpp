@@ -33,13 +33,14 @@ using M3 = Eigen::Matrix<S, 3, 3>;
 template <typename S>
 using JointArray = std::array<S, kMaxDof>;
 template <typename S>
-using RegressorOf = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxDof, kMaxParams>;
+using RegressorOf =
+    Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxDof, kMaxParams>;
 
 /// Per moving link, in its own frame: placement in the parent frame and the motion of the origin.
 template <typename S>
 struct Kinematics {
-  std::array<M3<S>, kMaxDof> R;  ///< parent-from-link rotation
-  std::array<V3<S>, kMaxDof> p;  ///< link origin in the parent frame
+  std::array<M3<S>, kMaxDof> R;         ///< parent-from-link rotation
+  std::array<V3<S>, kMaxDof> p;         ///< link origin in the parent frame
   std::array<V3<S>, kMaxDof> w, wd, a;  ///< angular velocity, acceleration, origin acceleration
 };
 
@@ -144,8 +145,8 @@ void body_row(const V3<S>& u, const V3<S>& v, const V3<S>& w, const V3<S>& wd, c
 /// entry by entry: emit(row, out_col, value) for every full column f with out_col = col_map[f] >= 0
 /// (the base-parameter selection Y P_b as a column map; the caller zeroes its output first).
 /// Joint j's torque is its axis' component of the wrench of every body k >= j about its origin;
-/// the selector (u, v) of joint j is carried out to body k's frame: u' = R^T (u + v x p), v' = R^T v.
-/// Bodies none of whose ten columns are mapped are skipped (their selector is still carried).
+/// the selector (u, v) of joint j is carried out to body k's frame: u' = R^T (u + v x p), v' = R^T
+/// v. Bodies none of whose ten columns are mapped are skipped (their selector is still carried).
 template <typename S, typename Emit>
 void regressor_to(const ChainDescription& c, const Kinematics<S>& k, const JointArray<S>& qdot,
                   const JointArray<S>& qddot, const int* col_map, Emit&& emit) {
@@ -191,7 +192,8 @@ void regressor(const ChainDescription& c, const Kinematics<S>& k, const JointArr
   std::array<int, kMaxParams> identity;
   for (int f = 0; f < p; ++f) identity[f] = f;
   Y.setZero(c.dof(), p);
-  regressor_to(c, k, qdot, qddot, identity.data(), [&](int i, int oc, const S& x) { Y(i, oc) = x; });
+  regressor_to(c, k, qdot, qddot, identity.data(),
+               [&](int i, int oc, const S& x) { Y(i, oc) = x; });
 }
 
 /// Inverse dynamics of the rigid bodies (no joint friction or armature) on placements already in
@@ -236,7 +238,8 @@ void mass_matrix_crba(const ChainDescription& c, const Kinematics<S>& k, Set&& s
     const Vector10d& pi = c.pi[i];
     m[i] = S(pi(0));
     h[i] = pi.segment<3>(1).template cast<S>();
-    I[i] << S(pi(4)), S(pi(5)), S(pi(7)), S(pi(5)), S(pi(6)), S(pi(8)), S(pi(7)), S(pi(8)), S(pi(9));
+    I[i] << S(pi(4)), S(pi(5)), S(pi(7)), S(pi(5)), S(pi(6)), S(pi(8)), S(pi(7)), S(pi(8)),
+        S(pi(9));
   }
   for (int i = n - 1; i > 0; --i) {  // composite i into frame i-1: x' = p + R x
     const M3<S>& R = k.R[i];

@@ -10,11 +10,11 @@ namespace armctl::model {
 
 TwoLinkPlanar::TwoLinkPlanar(const TwoLinkParams& p) : p_(p) {
   theta_.resize(num_params());
-  theta_(0) = p.m2 * p.lc2 * p.lc2 + p.I2;                           // theta1
-  theta_(1) = p.m2 * p.lc2 * p.l1;                                   // theta2
-  theta_(2) = p.m1 * p.lc1 * p.lc1 + p.m2 * p.l1 * p.l1 + p.I1;      // theta3
-  theta_(3) = p.m1 * p.lc1 + p.m2 * p.l1;                            // theta4
-  theta_(4) = p.m2 * p.lc2;                                          // theta5
+  theta_(0) = p.m2 * p.lc2 * p.lc2 + p.I2;                       // theta1
+  theta_(1) = p.m2 * p.lc2 * p.l1;                               // theta2
+  theta_(2) = p.m1 * p.lc1 * p.lc1 + p.m2 * p.l1 * p.l1 + p.I1;  // theta3
+  theta_(3) = p.m1 * p.lc1 + p.m2 * p.l1;                        // theta4
+  theta_(4) = p.m2 * p.lc2;                                      // theta5
   if (p.friction_in_regressor) {
     theta_(5) = p.fd1;
     theta_(6) = p.fd2;
@@ -38,9 +38,9 @@ void TwoLinkPlanar::M(const Vec& q, ManipulatorData&, Mat& Mq) const {
   const double c2 = std::cos(q(1));
   Mq.resize(2, 2);
   Mq(0, 0) = theta_(0) + theta_(2) + 2.0 * theta_(1) * c2;  // m_aa
-  Mq(0, 1) = theta_(0) + theta_(1) * c2;                     // m_au
-  Mq(1, 0) = Mq(0, 1);                                       // m_ua
-  Mq(1, 1) = theta_(0);                                      // m_uu
+  Mq(0, 1) = theta_(0) + theta_(1) * c2;                    // m_au
+  Mq(1, 0) = Mq(0, 1);                                      // m_ua
+  Mq(1, 1) = theta_(0);                                     // m_uu
 }
 
 void TwoLinkPlanar::Vm(const Vec& q, const Vec& qdot, ManipulatorData&, Mat& V) const {
@@ -57,7 +57,7 @@ void TwoLinkPlanar::G(const Vec& q, ManipulatorData&, Vec& g) const {
   const double c12 = std::cos(q(0) + q(1));
   g.resize(2);
   g(0) = theta_(3) * p_.g * c1 + theta_(4) * p_.g * c12;  // G_a
-  g(1) = theta_(4) * p_.g * c12;                           // G_u
+  g(1) = theta_(4) * p_.g * c12;                          // G_u
 }
 
 Vec TwoLinkPlanar::gravity_bound() const {
@@ -74,8 +74,12 @@ double TwoLinkPlanar::potential_energy(const Vec& q) const {
 struct TwoLinkPlanar::Trig {
   double s1, c1, s2, c2, s12, c12;
   explicit Trig(const Vec& q)
-      : s1(std::sin(q(0))), c1(std::cos(q(0))), s2(std::sin(q(1))), c2(std::cos(q(1))),
-        s12(s1 * c2 + c1 * s2), c12(c1 * c2 - s1 * s2) {}
+      : s1(std::sin(q(0))),
+        c1(std::cos(q(0))),
+        s2(std::sin(q(1))),
+        c2(std::cos(q(1))),
+        s12(s1 * c2 + c1 * s2),
+        c12(c1 * c2 - s1 * s2) {}
 };
 
 void TwoLinkPlanar::Y(const Vec& q, const Vec& qdot, const Vec& qddot, ManipulatorData&,
@@ -93,7 +97,8 @@ void TwoLinkPlanar::Y_sl(const Vec& q, const Vec& qdot, const Vec& qr_dot, const
   const Trig tr(q);
   const double s2 = tr.s2, c2 = tr.c2;
   y.setZero(2, num_params());
-  // Vm(q,qdot) qr_dot = theta2 sin(q2) [ -(qdot2 qr_dot1 + (qdot1 + qdot2) qr_dot2),  qdot1 qr_dot1 ]
+  // Vm(q,qdot) qr_dot = theta2 sin(q2) [ -(qdot2 qr_dot1 + (qdot1 + qdot2) qr_dot2),  qdot1 qr_dot1
+  // ]
   y(0, 0) = qr_ddot(0) + qr_ddot(1);
   y(0, 1) = (2.0 * qr_ddot(0) + qr_ddot(1)) * c2 -
             (qdot(1) * qr_dot(0) + (qdot(0) + qdot(1)) * qr_dot(1)) * s2;
@@ -109,9 +114,8 @@ void TwoLinkPlanar::Y_sl(const Vec& q, const Vec& qdot, const Vec& qr_dot, const
   }
 }
 
-void TwoLinkPlanar::Y_and_Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot,
-                                const Vec& qdddot, ManipulatorData&, Regressor& Y_out,
-                                Regressor& Y_dot_out) const {
+void TwoLinkPlanar::Y_and_Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot, const Vec& qdddot,
+                                ManipulatorData&, Regressor& Y_out, Regressor& Y_dot_out) const {
   const Trig tr(q);
   fill_Y(tr, qdot, qddot, Y_out);
   fill_Y_dot(tr, qdot, qddot, qdddot, Y_dot_out);
@@ -127,8 +131,7 @@ void TwoLinkPlanar::forward_dynamics(const Vec& q, const Vec& qdot, const Vec& t
   // tau - Vm qdot - G - Fd qdot
   const double r1 = tau(0) - h * (qdot(1) * qdot(0) + (qdot(0) + qdot(1)) * qdot(1)) -
                     p_.g * (theta_(3) * tr.c1 + theta_(4) * tr.c12) - Fd_(0) * qdot(0);
-  const double r2 =
-      tau(1) + h * qdot(0) * qdot(0) - p_.g * theta_(4) * tr.c12 - Fd_(1) * qdot(1);
+  const double r2 = tau(1) + h * qdot(0) * qdot(0) - p_.g * theta_(4) * tr.c12 - Fd_(1) * qdot(1);
   const double det = m11 * m22 - m12 * m12;
   qddot.resize(2);
   qddot << (m22 * r1 - m12 * r2) / det, (m11 * r2 - m12 * r1) / det;
@@ -137,14 +140,15 @@ void TwoLinkPlanar::forward_dynamics(const Vec& q, const Vec& qdot, const Vec& t
 void TwoLinkPlanar::fill_Y(const Trig& tr, const Vec& qdot, const Vec& qddot, Regressor& y) const {
   const double s2 = tr.s2, c2 = tr.c2, c1 = tr.c1, c12 = tr.c12;
   y.setZero(2, num_params());
-  y(0, 0) = qddot(0) + qddot(1);                                                     // a11
-  y(0, 1) = (2.0 * qddot(0) + qddot(1)) * c2 - (2.0 * qdot(0) * qdot(1) + qdot(1) * qdot(1)) * s2;  // a12
-  y(0, 2) = qddot(0);                                                              // a13
-  y(0, 3) = p_.g * c1;                                                           // a14
-  y(0, 4) = p_.g * c12;                                                          // a15
-  y(1, 0) = qddot(0) + qddot(1);                                                     // a21
-  y(1, 1) = qddot(0) * c2 + qdot(0) * qdot(0) * s2;                                    // a22
-  y(1, 4) = p_.g * c12;                                                          // a25
+  y(0, 0) = qddot(0) + qddot(1);  // a11
+  y(0, 1) =
+      (2.0 * qddot(0) + qddot(1)) * c2 - (2.0 * qdot(0) * qdot(1) + qdot(1) * qdot(1)) * s2;  // a12
+  y(0, 2) = qddot(0);                                                                         // a13
+  y(0, 3) = p_.g * c1;                                                                        // a14
+  y(0, 4) = p_.g * c12;                                                                       // a15
+  y(1, 0) = qddot(0) + qddot(1);                                                              // a21
+  y(1, 1) = qddot(0) * c2 + qdot(0) * qdot(0) * s2;                                           // a22
+  y(1, 4) = p_.g * c12;                                                                       // a25
   if (p_.friction_in_regressor) {
     y(0, 5) = qdot(0);
     y(1, 6) = qdot(1);
@@ -179,10 +183,17 @@ namespace armctl::model {
 
 std::vector<Manipulator::PhysicalParameter> TwoLinkPlanar::physical_parameters() const {
   // Robust tuning perturbs the mass distribution by default: masses, centres of mass, inertias.
-  return {{"m1", p_.m1, "kg", true},      {"m2", p_.m2, "kg", true},      {"l1", p_.l1, "m"},
-          {"l2", p_.l2, "m"},             {"lc1", p_.lc1, "m", true},     {"lc2", p_.lc2, "m", true},
-          {"I1", p_.I1, "kg m^2", true},  {"I2", p_.I2, "kg m^2", true},  {"g", p_.g, "m/s^2"},
-          {"fd1", p_.fd1, "N m s/rad"},   {"fd2", p_.fd2, "N m s/rad"}};
+  return {{"m1", p_.m1, "kg", true},
+          {"m2", p_.m2, "kg", true},
+          {"l1", p_.l1, "m"},
+          {"l2", p_.l2, "m"},
+          {"lc1", p_.lc1, "m", true},
+          {"lc2", p_.lc2, "m", true},
+          {"I1", p_.I1, "kg m^2", true},
+          {"I2", p_.I2, "kg m^2", true},
+          {"g", p_.g, "m/s^2"},
+          {"fd1", p_.fd1, "N m s/rad"},
+          {"fd2", p_.fd2, "N m s/rad"}};
 }
 
 std::shared_ptr<const Manipulator> TwoLinkPlanar::with_physical_parameters(
@@ -225,10 +236,12 @@ std::shared_ptr<const Manipulator> TwoLinkPlanar::with_payload(const Payload& pl
   const int link = pl.link < 0 ? 1 : pl.link;
   if (link > 1)
     throw InputError("", fmt::format("two_link_planar: payload link {} does not exist (0 or 1, "
-                                     "-1 = the last)", pl.link));
+                                     "-1 = the last)",
+                                     pl.link));
   if (!std::isfinite(pl.mass) || pl.mass < 0)
     throw InputError("", fmt::format("two_link_planar: payload mass {} kg is not a non-negative "
-                                     "number", pl.mass));
+                                     "number",
+                                     pl.mass));
   if (!pl.com.allFinite() || !pl.inertia.allFinite())
     throw InputError("", "two_link_planar: payload com and inertia must be finite");
   if (pl.com.y() != 0.0 || pl.com.z() != 0.0)
@@ -239,10 +252,13 @@ std::shared_ptr<const Manipulator> TwoLinkPlanar::with_payload(const Payload& pl
   const double Ip = pl.inertia(1, 1);
   if (Ip < 0)
     throw InputError("", fmt::format("two_link_planar: payload in-plane inertia (y y) = {:g} "
-                                     "kg m^2 is negative", Ip));
+                                     "kg m^2 is negative",
+                                     Ip));
   TwoLinkParams p = p_;
-  if (link == 0) merge(p.m1, p.lc1, p.I1, pl.mass, pl.com.x(), Ip);
-  else merge(p.m2, p.lc2, p.I2, pl.mass, pl.com.x(), Ip);
+  if (link == 0)
+    merge(p.m1, p.lc1, p.I1, pl.mass, pl.com.x(), Ip);
+  else
+    merge(p.m2, p.lc2, p.I2, pl.mass, pl.com.x(), Ip);
   return std::make_shared<TwoLinkPlanar>(p);
 }
 

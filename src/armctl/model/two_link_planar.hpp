@@ -6,13 +6,13 @@
 namespace armctl::model {
 
 struct TwoLinkParams {
-  double m1 = 10.0, m2 = 5.0;           // kg
-  double l1 = 1.0, l2 = 1.0;            // m (l2 does not enter the dynamics)
-  double lc1 = 0.5, lc2 = 0.5;          // m, joint to centre of mass
+  double m1 = 10.0, m2 = 5.0;                // kg
+  double l1 = 1.0, l2 = 1.0;                 // m (l2 does not enter the dynamics)
+  double lc1 = 0.5, lc2 = 0.5;               // m, joint to centre of mass
   double I1 = 10.0 / 12.0, I2 = 5.0 / 12.0;  // kg m^2 about the centre of mass
-  double g = 9.81;                      // m/s^2
-  double fd1 = 0.0, fd2 = 0.0;          // N m s/rad, viscous friction
-  bool friction_in_regressor = false;   // append Fd as parameters theta6, theta7
+  double g = 9.81;                           // m/s^2
+  double fd1 = 0.0, fd2 = 0.0;               // N m s/rad, viscous friction
+  bool friction_in_regressor = false;        // append Fd as parameters theta6, theta7
 };
 
 class TwoLinkPlanar final : public Manipulator {
@@ -41,8 +41,8 @@ class TwoLinkPlanar final : public Manipulator {
   const ParamVec& theta() const override { return theta_; }
   void Y(const Vec& q, const Vec& qdot, const Vec& qddot, ManipulatorData& d,
          Regressor& Y_out) const override;
-  void Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot, const Vec& qdddot,
-             ManipulatorData& d, Regressor& Y_dot_out) const override;
+  void Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot, const Vec& qdddot, ManipulatorData& d,
+             Regressor& Y_dot_out) const override;
   // Closed form of M qr_ddot + Vm(q,qdot) qr_dot + G (+ Fd qr_dot), with the Christoffel Vm below.
   void Y_sl(const Vec& q, const Vec& qdot, const Vec& qr_dot, const Vec& qr_ddot,
             ManipulatorData& d, Regressor& out) const override;

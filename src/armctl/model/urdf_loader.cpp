@@ -4,9 +4,9 @@
 #include <fstream>
 #include <sstream>
 
-#include <Eigen/Geometry>
 #include <fmt/format.h>
 #include <urdf_parser/urdf_parser.h>
+#include <Eigen/Geometry>
 
 #include "armctl/error.hpp"
 #include "armctl/model/physical_validity.hpp"
@@ -22,7 +22,8 @@ struct Pose {
 
 Pose pose_of(const urdf::Pose& u) {
   Pose t;
-  t.R = Eigen::Quaterniond(u.rotation.w, u.rotation.x, u.rotation.y, u.rotation.z).toRotationMatrix();
+  t.R =
+      Eigen::Quaterniond(u.rotation.w, u.rotation.x, u.rotation.y, u.rotation.z).toRotationMatrix();
   t.p = Eigen::Vector3d(u.position.x, u.position.y, u.position.z);
   return t;
 }
@@ -76,7 +77,8 @@ class ChainBuilder {
  private:
   urdf::LinkConstSharedPtr link(const std::string& name, const std::string& key) const {
     const auto l = m_.getLink(name);
-    if (!l) throw InputError(label_ + (key.empty() ? "" : ": " + key), "no link named '" + name + "'");
+    if (!l)
+      throw InputError(label_ + (key.empty() ? "" : ": " + key), "no link named '" + name + "'");
     return l;
   }
 
@@ -86,14 +88,16 @@ class ChainBuilder {
     if (l.child_links.size() > 1) {
       std::string names;
       for (const auto& c : l.child_links) names += (names.empty() ? "" : ", ") + c->name;
-      throw InputError(label_, fmt::format("link '{}' branches into {}: the chain is not serial; give "
-                                           "robot.tip (and robot.base) to choose one path",
-                                           l.name, names));
+      throw InputError(label_,
+                       fmt::format("link '{}' branches into {}: the chain is not serial; give "
+                                   "robot.tip (and robot.base) to choose one path",
+                                   l.name, names));
     }
     return single_leaf(*l.child_links[0]);
   }
 
-  std::vector<const urdf::Joint*> path_between(const std::string& base, const std::string& tip) const {
+  std::vector<const urdf::Joint*> path_between(const std::string& base,
+                                               const std::string& tip) const {
     std::vector<const urdf::Joint*> path;
     for (auto l = m_.getLink(tip); l->name != base;) {
       if (!l->parent_joint)
@@ -112,9 +116,10 @@ class ChainBuilder {
       if (std::find(path.begin(), path.end(), cj.get()) != path.end()) continue;
       const auto child = link(cj->child_link_name, "");
       if (cj->type != urdf::Joint::FIXED)
-        throw InputError(label_, fmt::format("link '{}' carries a moving joint '{}' off the chain to "
-                                             "'{}': only serial chains are supported",
-                                             l.name, cj->name, child->name));
+        throw InputError(label_,
+                         fmt::format("link '{}' carries a moving joint '{}' off the chain to "
+                                     "'{}': only serial chains are supported",
+                                     l.name, cj->name, child->name));
       pi += lump(*child, T * pose_of(cj->parent_to_joint_origin_transform), path);
     }
     return pi;
@@ -125,9 +130,11 @@ class ChainBuilder {
     cj.name = j.name;
     cj.link = j.child_link_name;
     const std::string where = fmt::format("{}: joint '{}'", label_, j.name);
-    if (j.type == urdf::Joint::PRISMATIC) cj.kind = JointKind::prismatic;
+    if (j.type == urdf::Joint::PRISMATIC)
+      cj.kind = JointKind::prismatic;
     else if (j.type != urdf::Joint::REVOLUTE && j.type != urdf::Joint::CONTINUOUS)
-      throw InputError(where, "only revolute, continuous, prismatic and fixed joints are supported");
+      throw InputError(where,
+                       "only revolute, continuous, prismatic and fixed joints are supported");
     cj.R0 = X.R;
     cj.p0 = X.p;
     const Eigen::Vector3d axis(j.axis.x, j.axis.y, j.axis.z);
@@ -138,7 +145,8 @@ class ChainBuilder {
       cj.effort = j.limits->effort;
       cj.velocity = j.limits->velocity;
       if (cj.limited() && !(cj.lower < cj.upper))
-        throw InputError(where, fmt::format("lower limit {} is not below upper limit {}", cj.lower, cj.upper));
+        throw InputError(
+            where, fmt::format("lower limit {} is not below upper limit {}", cj.lower, cj.upper));
     }
     if (j.dynamics) {
       cj.damping = j.dynamics->damping;
@@ -156,9 +164,10 @@ class ChainBuilder {
       const std::string& name = c_.joints[i].link;
       const auto l = m_.getLink(name);
       if (c_.pi[i](0) == 0 && !l->inertial)
-        throw InputError(fmt::format("{}: link '{}'", label_, name),
-                         fmt::format("moved by joint '{}' but has no <inertial> (nor any link fixed to it)",
-                                     c_.joints[i].name));
+        throw InputError(
+            fmt::format("{}: link '{}'", label_, name),
+            fmt::format("moved by joint '{}' but has no <inertial> (nor any link fixed to it)",
+                        c_.joints[i].name));
       if (!o_.validity_gate) continue;
       if (auto why = physical_violation(c_.pi[i]))
         throw InputError(fmt::format("{}: link '{}'", label_, name),
@@ -174,7 +183,8 @@ class ChainBuilder {
 
 }  // namespace
 
-ChainDescription parse_urdf(const std::string& xml, const std::string& label, const UrdfOptions& o) {
+ChainDescription parse_urdf(const std::string& xml, const std::string& label,
+                            const UrdfOptions& o) {
   if (xml.find('<') == std::string::npos) throw InputError(label, "not an XML document");
   const urdf::ModelInterfaceSharedPtr m = urdf::parseURDF(xml);
   if (!m) throw InputError(label, "not a valid URDF (the parser's reason is printed above)");

@@ -11,7 +11,7 @@
 namespace armctl::model {
 
 struct UrdfOptions {
-  std::string base, tip;  ///< empty: the root link, and the single leaf
+  std::string base, tip;                     ///< empty: the root link, and the single leaf
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  ///< in the base link's frame (m/s^2)
   double coulomb_eps = 0.01;                 ///< rad/s, the smooth Coulomb sign's width
   bool validity_gate = true;                 ///< refuse links that are not rigid bodies

@@ -38,7 +38,8 @@ Registry<ControllerType>& controllers() {
   return r;
 }
 
-std::shared_ptr<const model::Manipulator> build_robot(const std::string& type, const ParameterSet& p) {
+std::shared_ptr<const model::Manipulator> build_robot(const std::string& type,
+                                                      const ParameterSet& p) {
   const auto& e = robots().find(type, "robot.type");
   return e.build(complete(p, e.keys, 0, 0, "robot"));
 }
@@ -73,7 +74,8 @@ template <typename E>
 std::string describe(const char* section, const Registry<E>& reg) {
   std::string s;
   for (const auto& e : reg.entries())
-    s += fmt::format("{}.type: {}  -- {}\n", section, e.name, e.description) + describe_keys(e.keys);
+    s +=
+        fmt::format("{}.type: {}  -- {}\n", section, e.name, e.description) + describe_keys(e.keys);
   return s;
 }
 
@@ -85,11 +87,14 @@ std::string describe_keys(const std::vector<KeySpec>& keys) {
     std::string unit = k.unit.empty() ? "" : " " + k.unit;
     if (k.kind == Kind::choice) unit = " one of " + join(k.choices, "|");
     if (k.kind == Kind::box) unit = " none | {theta_min, theta_max, layer}";
-    const std::string size = k.kind == Kind::rows ? fmt::format(" [up to {} lists{}]", k.max_rows,
-                                                                k.size == Size::per_joint ? ", one entry per joint each" : "")
-                                                  : size_text(k);
-    s += fmt::format("    {}{}{}{}  (default: {}){}\n", k.name, k.degrees ? " (or " + k.name + "_deg)" : "",
-                     size, unit, k.default_text(), k.meaning.empty() ? "" : ": " + k.meaning);
+    const std::string size =
+        k.kind == Kind::rows
+            ? fmt::format(" [up to {} lists{}]", k.max_rows,
+                          k.size == Size::per_joint ? ", one entry per joint each" : "")
+            : size_text(k);
+    s += fmt::format("    {}{}{}{}  (default: {}){}\n", k.name,
+                     k.degrees ? " (or " + k.name + "_deg)" : "", size, unit, k.default_text(),
+                     k.meaning.empty() ? "" : ": " + k.meaning);
   }
   return s;
 }

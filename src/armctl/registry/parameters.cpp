@@ -69,7 +69,8 @@ KeySpec list(std::string name, Size size, Sign sign, std::string unit, std::stri
   return k;
 }
 
-KeySpec rows(std::string name, Size size, int max_rows, Sign sign, std::string unit, std::string meaning) {
+KeySpec rows(std::string name, Size size, int max_rows, Sign sign, std::string unit,
+             std::string meaning) {
   KeySpec k = list(std::move(name), size, sign, std::move(unit), std::move(meaning));
   k.kind = Kind::rows;
   k.max_rows = max_rows;
@@ -149,7 +150,9 @@ ParameterSet& ParameterSet::set(const std::string& name, Value v) {
   return *this;
 }
 
-double ParameterSet::number(const std::string& name) const { return std::get<double>(values_.at(name)); }
+double ParameterSet::number(const std::string& name) const {
+  return std::get<double>(values_.at(name));
+}
 const Eigen::VectorXd& ParameterSet::list(const std::string& name) const {
   return std::get<Eigen::VectorXd>(values_.at(name));
 }
@@ -157,7 +160,9 @@ const std::string& ParameterSet::text(const std::string& name) const {
   return std::get<std::string>(values_.at(name));
 }
 bool ParameterSet::flag(const std::string& name) const { return std::get<bool>(values_.at(name)); }
-const Box& ParameterSet::box(const std::string& name) const { return std::get<Box>(values_.at(name)); }
+const Box& ParameterSet::box(const std::string& name) const {
+  return std::get<Box>(values_.at(name));
+}
 const Eigen::MatrixXd& ParameterSet::rows(const std::string& name) const {
   return std::get<Eigen::MatrixXd>(values_.at(name));
 }
@@ -166,7 +171,8 @@ namespace {
 
 void check_sign(double v, Sign sign, const std::string& where) {
   if (!std::isfinite(v)) throw InputError(where, "expected a finite number");
-  if (sign == Sign::positive && !(v > 0)) throw InputError(where, fmt::format("expected a positive number, got {:g}", v));
+  if (sign == Sign::positive && !(v > 0))
+    throw InputError(where, fmt::format("expected a positive number, got {:g}", v));
   if (sign == Sign::non_negative && v < 0)
     throw InputError(where, fmt::format("expected a non-negative number, got {:g}", v));
 }
@@ -174,14 +180,16 @@ void check_sign(double v, Sign sign, const std::string& where) {
 void check_box(const Box& b, int size, const std::string& at) {
   if (!b.active()) return;
   if (b.lo.size() != size || b.hi.size() != size)
-    throw InputError(at, fmt::format("expected theta_min and theta_max of {} entries, got {} and {}", size,
-                                     b.lo.size(), b.hi.size()));
+    throw InputError(
+        at, fmt::format("expected theta_min and theta_max of {} entries, got {} and {}", size,
+                        b.lo.size(), b.hi.size()));
   check_sign(b.layer, Sign::non_negative, at + ".layer");
   for (int j = 0; j < size; ++j) {
     check_sign(b.lo(j), Sign::any, fmt::format("{}.theta_min[{}]", at, j));
     check_sign(b.hi(j), Sign::any, fmt::format("{}.theta_max[{}]", at, j));
     if (!(b.lo(j) < b.hi(j)))
-      throw InputError(at + ".theta_max", fmt::format("entry {}: {} is not above theta_min = {}", j + 1, b.hi(j), b.lo(j)));
+      throw InputError(at + ".theta_max", fmt::format("entry {}: {} is not above theta_min = {}",
+                                                      j + 1, b.hi(j), b.lo(j)));
   }
 }
 
@@ -196,7 +204,8 @@ ParameterSet::Value default_of(const KeySpec& k, int size) {
     case Kind::list: break;
   }
   if (k.default_value.empty()) return Eigen::VectorXd(Eigen::VectorXd::Zero(std::max(size, 0)));
-  return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(k.default_value.data(), k.default_value.size()));
+  return Eigen::VectorXd(
+      Eigen::Map<const Eigen::VectorXd>(k.default_value.data(), k.default_value.size()));
 }
 
 void check_value(const KeySpec& k, const ParameterSet::Value& v, int size, const std::string& at) {
@@ -221,7 +230,8 @@ void check_value(const KeySpec& k, const ParameterSet::Value& v, int size, const
           throw InputError(at + "[0]", fmt::format("expected {} entries, got {}{}", size, x.cols(),
                                                    size_meaning(k.size)));
         for (int r = 0; r < x.rows(); ++r)
-          for (int i = 0; i < x.cols(); ++i) check_sign(x(r, i), k.sign, fmt::format("{}[{}][{}]", at, r, i));
+          for (int i = 0; i < x.cols(); ++i)
+            check_sign(x(r, i), k.sign, fmt::format("{}[{}][{}]", at, r, i));
         break;
       }
       case Kind::list: {
@@ -240,7 +250,8 @@ void check_value(const KeySpec& k, const ParameterSet::Value& v, int size, const
                                          : k.kind == Kind::number ? "number"
                                          : k.kind == Kind::flag   ? "flag"
                                          : k.kind == Kind::box    ? "box"
-                                                                  : "word") + ")");
+                                                                  : "word") +
+                             ")");
   }
 }
 
@@ -265,7 +276,8 @@ ParameterSet complete(const ParameterSet& p, const std::vector<KeySpec>& keys, i
   }
   for (const auto& [name, _] : p.values())
     if (std::find(known.begin(), known.end(), name) == known.end())
-      throw InputError(where + "." + name, "unknown key" + did_you_mean(name, known) + "; known: " + join(known));
+      throw InputError(where + "." + name,
+                       "unknown key" + did_you_mean(name, known) + "; known: " + join(known));
   return out;
 }
 

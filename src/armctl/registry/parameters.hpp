@@ -24,20 +24,20 @@ struct KeySpec {
   std::string name;
   Kind kind = Kind::number;
   Size size = Size::scalar;
-  int fixed = 0;                             // entries when size == fixed
-  int max_rows = 0;                          // kind == rows: the most lists accepted
+  int fixed = 0;     // entries when size == fixed
+  int max_rows = 0;  // kind == rows: the most lists accepted
   Sign sign = Sign::any;
-  bool degrees = false;                      // `name_deg` (degrees) may stand for `name` (rad)
-  bool required = true;                      // else the default below is used
-  std::vector<double> default_value;         // number: one entry; list: every entry, or empty = zeros
-  std::vector<std::string> choices;          // kind == choice
-  std::string default_choice;                // kind == choice or text, and !required
-  bool file = false;                         // kind == text: a file name, relative to the scenario file
-  bool default_flag = false;                 // kind == flag
+  bool degrees = false;               // `name_deg` (degrees) may stand for `name` (rad)
+  bool required = true;               // else the default below is used
+  std::vector<double> default_value;  // number: one entry; list: every entry, or empty = zeros
+  std::vector<std::string> choices;   // kind == choice
+  std::string default_choice;         // kind == choice or text, and !required
+  bool file = false;                  // kind == text: a file name, relative to the scenario file
+  bool default_flag = false;          // kind == flag
   std::string unit, meaning;
   // Entries of a list key for an arm with `dof` joints and `params` parameters; -1 for Size::any.
   int entries(int dof, int params) const;
-  std::string default_text() const;          // "required", "0", "[10, 5]", "zeros", ...
+  std::string default_text() const;  // "required", "0", "[10, 5]", "zeros", ...
 };
 
 // What a list of this size follows, for length errors: " (one per joint)", "" for scalars.
@@ -47,7 +47,8 @@ std::string size_meaning(Size size);
 KeySpec number(std::string name, Sign sign, std::string unit, std::string meaning);
 KeySpec list(std::string name, Size size, Sign sign, std::string unit, std::string meaning);
 // A required list of 1 to max_rows lists, each of `size` entries.
-KeySpec rows(std::string name, Size size, int max_rows, Sign sign, std::string unit, std::string meaning);
+KeySpec rows(std::string name, Size size, int max_rows, Sign sign, std::string unit,
+             std::string meaning);
 KeySpec choice(std::string name, std::vector<std::string> choices, std::string meaning);
 KeySpec flag(std::string name, bool fallback, std::string meaning);
 // A free word; `fallback` empty and `required` false: the empty word stands for "not given".
@@ -56,7 +57,7 @@ KeySpec text(std::string name, bool required, std::string fallback, std::string 
 KeySpec file_name(std::string name, std::string meaning);
 // `none` (default) or {theta_min: [...], theta_max: [...], layer: 0.01}, one entry per parameter.
 KeySpec parameter_box(std::string name, std::string meaning);
-KeySpec with_default(KeySpec k, std::vector<double> value);     // value empty: zeros
+KeySpec with_default(KeySpec k, std::vector<double> value);  // value empty: zeros
 KeySpec with_default_choice(KeySpec k, std::string value);
 KeySpec fixed_size(KeySpec k, int entries);
 KeySpec in_degrees_too(KeySpec k);

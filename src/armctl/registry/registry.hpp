@@ -5,10 +5,13 @@
 // from a typed ParameterSet. The built-in types are registered in registry/builtin.cpp, one line
 // each; a library user or a test adds one with robots().add(...), controllers().add(...), ...
 //
-//   registry::ControllerType t{"my_law", "what it is", {registry::list("k", registry::Size::per_joint,
+//   registry::ControllerType t{"my_law", "what it is", {registry::list("k",
+//   registry::Size::per_joint,
 //                              registry::Sign::positive, "N m", "gain")},
-//                              [](const registry::ParameterSet& p, const registry::ControllerContext& c) {
-//                                return std::make_shared<MyLaw>(c.model, c.desired, p.list("k"), c.tau_max); }};
+//                              [](const registry::ParameterSet& p, const
+//                              registry::ControllerContext& c) {
+//                                return std::make_shared<MyLaw>(c.model, c.desired, p.list("k"),
+//                                c.tau_max); }};
 //   registry::controllers().add(t);
 #include <functional>
 #include <memory>
@@ -57,8 +60,8 @@ struct ControllerContext {
   std::shared_ptr<const trajectory::Trajectory> desired;
   Vec tau_max;
 };
-using ControllerFactory =
-    std::function<std::shared_ptr<const control::Controller>(const ParameterSet&, const ControllerContext&)>;
+using ControllerFactory = std::function<std::shared_ptr<const control::Controller>(
+    const ParameterSet&, const ControllerContext&)>;
 
 using RobotType = Entry<RobotFactory>;            // keys: sizes fixed (the type fixes the joints)
 using TrajectoryType = Entry<TrajectoryFactory>;  // per_joint sizes: the robot's joints
@@ -69,7 +72,8 @@ Registry<TrajectoryType>& trajectories();
 Registry<ControllerType>& controllers();
 
 // Builds from a ParameterSet made in C++ (defaults filled in, checked against the keys).
-std::shared_ptr<const model::Manipulator> build_robot(const std::string& type, const ParameterSet& p);
+std::shared_ptr<const model::Manipulator> build_robot(const std::string& type,
+                                                      const ParameterSet& p);
 std::shared_ptr<const trajectory::Trajectory> build_trajectory(const std::string& type,
                                                                const ParameterSet& p, int dof);
 std::shared_ptr<const control::Controller> build_controller(const std::string& type,

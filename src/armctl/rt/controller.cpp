@@ -3,8 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "armctl/io/builders.hpp"
 #include "armctl/app/check.hpp"
+#include "armctl/io/builders.hpp"
 #include "armctl/io/yaml_reader.hpp"
 
 namespace armctl::rt {
@@ -146,8 +146,10 @@ Status Controller::step(double t, const Vec& q, Vec& tau) noexcept {
 Status Controller::step(double t, const Vec& q, const trajectory::Desired& desired,
                         Vec& tau) noexcept {
   Status s;
-  if (!streamed_ || !sized(desired, n_)) s = hold(kHeldBadArgument);
-  else if (!finite(desired)) s = hold(kHeldNonFiniteInput);
+  if (!streamed_ || !sized(desired, n_))
+    s = hold(kHeldBadArgument);
+  else if (!finite(desired))
+    s = hold(kHeldNonFiniteInput);
   else {
     const trajectory::Desired previous = streamed_->current();
     streamed_->set(desired);

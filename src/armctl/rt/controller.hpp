@@ -31,14 +31,15 @@ namespace armctl::rt {
 /// Bits of Status::flags. The `held_*` bits mean the torque of the previous accepted sample
 /// (zero before the first one) was returned and the controller state was left unchanged.
 enum Flag : std::uint32_t {
-  kSaturated = 1u << 0,           ///< at least one joint's command exceeded its torque limit (16)
-  kHeldNonFiniteInput = 1u << 1,  ///< t, q_measured or the reference held a NaN or an infinity
-  kHeldNonFiniteOutput = 1u << 2, ///< the law produced a non-finite torque or state (rolled back)
+  kSaturated = 1u << 0,            ///< at least one joint's command exceeded its torque limit (16)
+  kHeldNonFiniteInput = 1u << 1,   ///< t, q_measured or the reference held a NaN or an infinity
+  kHeldNonFiniteOutput = 1u << 2,  ///< the law produced a non-finite torque or state (rolled back)
   kHeldTimeNotIncreasing = 1u << 3,  ///< t was not later than the last accepted sample
-  kHeldNotReset = 1u << 4,        ///< step() before a successful reset()
-  kHeldBadArgument = 1u << 5,     ///< a vector of the wrong size, or a reference without a streamed one
-  kHeldInternalError = 1u << 6,   ///< an exception inside the law (a bug): caught, never thrown
-  kLatePeriod = 1u << 7,          ///< measured period above Options::late_factor x nominal_period
+  kHeldNotReset = 1u << 4,           ///< step() before a successful reset()
+  kHeldBadArgument =
+      1u << 5,  ///< a vector of the wrong size, or a reference without a streamed one
+  kHeldInternalError = 1u << 6,  ///< an exception inside the law (a bug): caught, never thrown
+  kLatePeriod = 1u << 7,         ///< measured period above Options::late_factor x nominal_period
 };
 /// All `held_*` bits.
 inline constexpr std::uint32_t kHeldMask = kHeldNonFiniteInput | kHeldNonFiniteOutput |
@@ -103,10 +104,10 @@ class Controller {
   /// from zero initial error; with none, the reference is streamed and admissibility is not
   /// evaluated (it needs bounds on the trajectory).
   /// @throws std::invalid_argument when sizes disagree with the model.
-  static Controller bounded_adaptive_ofb(std::shared_ptr<const model::Manipulator> model,
-                                         control::BoundedAdaptiveOFBGains gains, Vec tau_max,
-                                         std::shared_ptr<const trajectory::Trajectory> desired = nullptr,
-                                         Options options = {});
+  static Controller bounded_adaptive_ofb(
+      std::shared_ptr<const model::Manipulator> model, control::BoundedAdaptiveOFBGains gains,
+      Vec tau_max, std::shared_ptr<const trajectory::Trajectory> desired = nullptr,
+      Options options = {});
 
   /// Moves the controller (its law, state and diagnostics); the source must not be used after.
   Controller(Controller&&) noexcept = default;

@@ -21,11 +21,11 @@ Log::Log(int dof, std::vector<control::Channel> channels, bool with_velocity)
 }
 
 void Log::append(double t, const Vec& q, const Vec& qd, const Vec& tau, const Vec& tau_cmd,
-                 const SignalVec& signals, const Vec& qdot, const Vec& qd_dot,
-                 const Vec& extra) {
+                 const SignalVec& signals, const Vec& qdot, const Vec& qd_dot, const Vec& extra) {
   if (with_velocity_ && (qdot.size() != n_ || qd_dot.size() != n_))
     throw std::logic_error("Log::append: this log records qdot and qd_dot");
-  const int w = 1 + 5 * n_ + static_cast<int>(signals.size() + extra.size()) + (with_velocity_ ? 2 * n_ : 0);
+  const int w =
+      1 + 5 * n_ + static_cast<int>(signals.size() + extra.size()) + (with_velocity_ ? 2 * n_ : 0);
   if (w != width()) throw std::logic_error("Log::append: row width mismatch");
   // The row is gathered on the stack and appended with one copy (the logged rows are the
   // sampled loop's largest per-row cost after the dynamics).

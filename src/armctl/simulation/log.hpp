@@ -22,11 +22,11 @@ inline const char* to_string(Status s) { return s == Status::ok ? "ok" : "diverg
 // every control sample. Saturation is time-weighted: the time during which |tau_cmd_i| > tau_max_i
 // (trapezoidal over accepted steps; sampled: the hold interval of each saturated sample).
 struct LoopTorque {
-  bool measured = false;   // false for logs read back from CSV
-  Vec peak_tau;            // max |tau_i| applied, per joint [N m]
-  Vec peak_tau_cmd;        // max |tau_cmd_i| commanded, per joint [N m]
-  Vec saturated_time;      // [s] per joint
-  double time = 0.0;       // [s] the span the above cover
+  bool measured = false;  // false for logs read back from CSV
+  Vec peak_tau;           // max |tau_i| applied, per joint [N m]
+  Vec peak_tau_cmd;       // max |tau_cmd_i| commanded, per joint [N m]
+  Vec saturated_time;     // [s] per joint
+  double time = 0.0;      // [s] the span the above cover
 };
 
 class Log {
@@ -66,9 +66,9 @@ class Log {
   int col(const std::string& name) const;  // by column name, -1 if absent
 
   Status status = Status::ok;
-  std::string message;       // why the run stopped early
-  double t_failure = 0.0;    // when it stopped (diverged runs)
-  LoopTorque loop_torque;    // filled by the simulator
+  std::string message;     // why the run stopped early
+  double t_failure = 0.0;  // when it stopped (diverged runs)
+  LoopTorque loop_torque;  // filled by the simulator
 
  private:
   int n_ = 0;

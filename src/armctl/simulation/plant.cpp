@@ -63,15 +63,19 @@ struct ArmctlData final : PlantData {
 ArmctlPlant::ArmctlPlant(std::shared_ptr<const model::Manipulator> arm, int substeps,
                          PlantEffects effects, std::shared_ptr<const model::Manipulator> loaded,
                          double t_attach)
-    : Plant(std::move(effects)), arm_(std::move(arm)), loaded_(std::move(loaded)),
-      t_attach_(t_attach), substeps_(substeps) {
+    : Plant(std::move(effects)),
+      arm_(std::move(arm)),
+      loaded_(std::move(loaded)),
+      t_attach_(t_attach),
+      substeps_(substeps) {
   if (!arm_ || substeps_ < 1) throw std::invalid_argument("ArmctlPlant: no arm or substeps < 1");
   if (loaded_ && loaded_->dof() != arm_->dof())
     throw std::invalid_argument("ArmctlPlant: the loaded arm's dof differs");
 }
 
 bool ArmctlPlant::nominal() const {
-  return !loaded_ && effects_.friction.empty() && effects_.disturbance.type == Disturbance::Type::none &&
+  return !loaded_ && effects_.friction.empty() &&
+         effects_.disturbance.type == Disturbance::Type::none &&
          effects_.torque_rate_max.size() == 0;
 }
 

@@ -24,11 +24,11 @@ namespace armctl::simulation {
 struct Disturbance {
   enum class Type { none, step, sine, noise };
   Type type = Type::none;
-  Vec amplitude;            ///< N m per joint
-  double t_start = 0.0;     ///< s
-  double frequency = 1.0;   ///< Hz (sine)
-  double hold = 1e-3;       ///< s (noise)
-  std::uint64_t seed = 1;   ///< noise
+  Vec amplitude;           ///< N m per joint
+  double t_start = 0.0;    ///< s
+  double frequency = 1.0;  ///< Hz (sine)
+  double hold = 1e-3;      ///< s (noise)
+  std::uint64_t seed = 1;  ///< noise
   /// The torque at time t (no allocation: a stateless hash of (seed, t / hold) for noise).
   void evaluate(double t, Vec& out) const;
 };
@@ -36,9 +36,9 @@ struct Disturbance {
 /// Unmodelled joint friction from `t_start` on: tau_f = -viscous qdot - coulomb tanh(qdot / v_c).
 /// The Coulomb part is smoothed over v_c = coulomb_velocity so that RK4 sees a Lipschitz force.
 struct Friction {
-  Vec viscous, coulomb;              ///< N m s/rad, N m; empty = none
-  double coulomb_velocity = 0.01;    ///< rad/s
-  double t_start = 0.0;              ///< s
+  Vec viscous, coulomb;            ///< N m s/rad, N m; empty = none
+  double coulomb_velocity = 0.01;  ///< rad/s
+  double t_start = 0.0;            ///< s
   bool empty() const { return viscous.size() == 0 && coulomb.size() == 0; }
   void evaluate(double t, const Vec& qdot, Vec& out) const;  // adds into out
 };
@@ -54,8 +54,8 @@ struct PlantEffects {
 struct PlantData {
   virtual ~PlantData() = default;
   Vec q, qdot;
-  Vec tau_ext;          ///< friction + disturbance at the last substep's start (logged)
-  long rhs_evals = 0;   ///< dynamics evaluations so far
+  Vec tau_ext;         ///< friction + disturbance at the last substep's start (logged)
+  long rhs_evals = 0;  ///< dynamics evaluations so far
 };
 
 class Plant {
@@ -91,8 +91,9 @@ class Plant {
 /// then on, plus the effects; RK4 (odeint runge_kutta4) with `substeps` steps per period.
 class ArmctlPlant final : public Plant {
  public:
-  ArmctlPlant(std::shared_ptr<const model::Manipulator> arm, int substeps, PlantEffects effects = {},
-              std::shared_ptr<const model::Manipulator> loaded = nullptr, double t_attach = 0.0);
+  ArmctlPlant(std::shared_ptr<const model::Manipulator> arm, int substeps,
+              PlantEffects effects = {}, std::shared_ptr<const model::Manipulator> loaded = nullptr,
+              double t_attach = 0.0);
   std::string engine() const override { return "armctl"; }
   int dof() const override { return arm_->dof(); }
   std::vector<std::string> joint_names() const override { return arm_->joint_names(); }

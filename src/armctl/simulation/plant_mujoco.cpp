@@ -71,7 +71,8 @@ void merge_payload(mjModel* m, int b, const model::Payload& p) {
   const Eigen::Matrix3d R0 = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
   const Eigen::Vector3d d0(m->body_inertia + 3 * b);
   auto shift = [](double mk, const Eigen::Vector3d& r) {  // parallel axis: m (|r|^2 1 - r r^T)
-    return Eigen::Matrix3d(mk * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose()));
+    return Eigen::Matrix3d(mk *
+                           (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose()));
   };
   const Eigen::Matrix3d I = R0 * d0.asDiagonal() * R0.transpose() + shift(m0, c0 - c) + p.inertia +
                             shift(p.mass, p.com - c);
@@ -80,7 +81,8 @@ void merge_payload(mjModel* m, int b, const model::Payload& p) {
   if (R.determinant() < 0) R.col(2) = -R.col(2);  // a rotation, not a reflection
   const Eigen::Quaterniond qn(R);
   m->body_mass[b] = mass;
-  for (int k = 0; k < 3; ++k) m->body_ipos[3 * b + k] = c(k), m->body_inertia[3 * b + k] = eig.eigenvalues()(k);
+  for (int k = 0; k < 3; ++k)
+    m->body_ipos[3 * b + k] = c(k), m->body_inertia[3 * b + k] = eig.eigenvalues()(k);
   m->body_iquat[4 * b] = qn.w(), m->body_iquat[4 * b + 1] = qn.x();
   m->body_iquat[4 * b + 2] = qn.y(), m->body_iquat[4 * b + 3] = qn.z();
   mjData* scratch = mj_makeData(m);
@@ -99,8 +101,9 @@ int warning_count(const mjData* d) {
 void MujocoPlant::ModelDeleter::operator()(mjModel_* m) const { mj_deleteModel(m); }
 
 MujocoPlant::MujocoPlant(const std::string& file, const std::vector<std::string>& joint_names,
-                         double timestep, int substeps, PlantEffects effects, const std::string& where,
-                         std::optional<model::Payload> payload, double t_attach)
+                         double timestep, int substeps, PlantEffects effects,
+                         const std::string& where, std::optional<model::Payload> payload,
+                         double t_attach)
     : Plant(std::move(effects)), t_attach_(t_attach), names_(joint_names), substeps_(substeps) {
   install_warning_hook();
   install_passive_hook();
@@ -108,8 +111,7 @@ MujocoPlant::MujocoPlant(const std::string& file, const std::vector<std::string>
     throw InputError(where, fmt::format("model file '{}' not found", file));
   char error[1000] = "";
   model_.reset(mj_loadXML(file.c_str(), nullptr, error, sizeof(error)));
-  if (!model_)
-    throw InputError(where, fmt::format("MuJoCo cannot load '{}': {}", file, error));
+  if (!model_) throw InputError(where, fmt::format("MuJoCo cannot load '{}': {}", file, error));
   check_joints(file, where);
   model_->opt.timestep = timestep;
   model_->opt.integrator = mjINT_RK4;

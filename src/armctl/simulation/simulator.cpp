@@ -10,11 +10,11 @@
 #include <stdexcept>
 #include <vector>
 
-#include <boost/numeric/odeint.hpp>
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <boost/numeric/odeint.hpp>
 
 #include <fmt/format.h>
 
@@ -55,7 +55,8 @@ class TorqueTracker {
     const double h = started_ ? t - t_prev_ : 0.0;
     for (int i = 0; i < tau_cmd.size(); ++i) {
       const bool sat = saturated(tau_cmd, i);
-      out_.saturated_time(i) += 0.5 * h * (static_cast<double>(sat) + static_cast<double>(prev_sat_[i]));
+      out_.saturated_time(i) +=
+          0.5 * h * (static_cast<double>(sat) + static_cast<double>(prev_sat_[i]));
       prev_sat_[i] = sat;
     }
     out_.time += h;
@@ -152,8 +153,8 @@ void check_state(double t, const Vec& q, const Vec& qdot, const StateVec& s, dou
   if (!finite(q) || !finite(qdot) || !s.allFinite()) throw Diverged{t, "state became NaN/Inf"};
   const double v = qdot.cwiseAbs().maxCoeff();
   if (v > max_qdot)
-    throw Diverged{t, fmt::format("|q'| = {:.4g} rad/s exceeds simulation.max_qdot = {:.4g}", v,
-                                  max_qdot)};
+    throw Diverged{
+        t, fmt::format("|q'| = {:.4g} rad/s exceeds simulation.max_qdot = {:.4g}", v, max_qdot)};
 }
 
 // Logs one row of the continuous loop at state x and time t.
@@ -198,11 +199,17 @@ class StepReporting {
     return r;
   }
   template <class S>
-  void initialize(const S& x0, time_type t0, time_type dt0) { st_->initialize(x0, t0, dt0); }
+  void initialize(const S& x0, time_type t0, time_type dt0) {
+    st_->initialize(x0, t0, dt0);
+  }
   template <class S>
-  void calc_state(time_type t, S& x) const { st_->calc_state(t, x); }
+  void calc_state(time_type t, S& x) const {
+    st_->calc_state(t, x);
+  }
   template <class S>
-  void calc_state(time_type t, const S& x) const { st_->calc_state(t, x); }
+  void calc_state(time_type t, const S& x) const {
+    st_->calc_state(t, x);
+  }
   const state_type& current_state() const { return st_->current_state(); }
   time_type current_time() const { return st_->current_time(); }
   const state_type& previous_state() const { return st_->previous_state(); }
@@ -233,7 +240,9 @@ class RunStepBudget {
 
 void run_dopri5(ClosedLoop& loop, Log& log, const trajectory::Trajectory& desired, State x,
                 const SimulationOptions& o, RunStats& st, TorqueTracker& tracker) {
-  auto system = [&](const State& xs, State& dxdt, double t) { loop.rhs(xs.data(), dxdt.data(), t); };
+  auto system = [&](const State& xs, State& dxdt, double t) {
+    loop.rhs(xs.data(), dxdt.data(), t);
+  };
   auto observer = [&](const State& xs, double t) {
     log_row(log, loop, desired, xs.data(), t, o.max_qdot, tracker);
   };
@@ -243,9 +252,9 @@ void run_dopri5(ClosedLoop& loop, Log& log, const trajectory::Trajectory& desire
   StepReporting<decltype(dense), decltype(on_step)> stepper(dense, on_step);
   loop.accepted_step(x.data(), o.t0, tracker);
   try {
-    st.steps = static_cast<long>(odeint::integrate_times(
-        stepper, system, x, times.begin(), times.end(), 1e-4, observer,
-        RunStepBudget(o.max_steps, &st.steps)));
+    st.steps = static_cast<long>(odeint::integrate_times(stepper, system, x, times.begin(),
+                                                         times.end(), 1e-4, observer,
+                                                         RunStepBudget(o.max_steps, &st.steps)));
   } catch (const odeint::step_adjustment_error& e) {
     throw Diverged{log.rows() ? log.t(log.rows() - 1) : o.t0, std::string("dopri5: ") + e.what()};
   } catch (const odeint::no_progress_error& e) {
@@ -274,7 +283,8 @@ int cvode_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
 // "CVODE failed with flag F (NAME)"; SUNDIALS mallocs the name, freed here.
 std::string cvode_failure(const char* what, int flag) {
   char* name = CVodeGetReturnFlagName(flag);
-  const std::string text = fmt::format("{} failed with flag {} ({})", what, flag, name ? name : "?");
+  const std::string text =
+      fmt::format("{} failed with flag {} ({})", what, flag, name ? name : "?");
   std::free(name);
   return text;
 }
@@ -289,7 +299,8 @@ void cvode_advance(void* mem, CvodeUser& user, ClosedLoop& loop, sunrealtype tou
   while (t < tout) {
     if (++steps > max_steps)
       throw Diverged{t, fmt::format("the run took more than simulation.max_steps = {} solver "
-                                    "steps (raise it there)", max_steps)};
+                                    "steps (raise it there)",
+                                    max_steps)};
     const int flag = CVode(mem, tout, y, &t, CV_ONE_STEP);
     if (user.failed) throw user.why;
     if (flag < 0) throw Diverged{t, cvode_failure("CVODE", flag)};
@@ -484,9 +495,9 @@ std::vector<control::Channel> log_channels(const Plant& plant, const control::Co
   return channels;
 }
 
-Log run_logged(const Plant& plant, const control::Controller& c, const trajectory::Trajectory& desired,
-               const InitialState& x0, const SimulationOptions& o, const SensorOptions& so,
-               RunStats* stats) {
+Log run_logged(const Plant& plant, const control::Controller& c,
+               const trajectory::Trajectory& desired, const InitialState& x0,
+               const SimulationOptions& o, const SensorOptions& so, RunStats* stats) {
   RunStats local;
   RunStats& st = stats ? *stats : local;
   st = {};
@@ -503,8 +514,9 @@ Log simulate(const model::Manipulator& plant, const control::Controller& control
   if (plant.dof() != controller.dof() || desired.dof() != plant.dof())
     throw std::invalid_argument("simulate: plant, controller and trajectory dof differ");
   if (options.mode == Mode::sampled) {  // the nominal arm as a plant with nothing added
-    const ArmctlPlant nominal(std::shared_ptr<const model::Manipulator>(std::shared_ptr<void>(), &plant),
-                              options.substeps);
+    const ArmctlPlant nominal(
+        std::shared_ptr<const model::Manipulator>(std::shared_ptr<void>(), &plant),
+        options.substeps);
     return run_logged(nominal, controller, desired, x0, options, sensor, stats);
   }
   RunStats local;

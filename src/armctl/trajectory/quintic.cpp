@@ -5,7 +5,9 @@
 namespace armctl::trajectory {
 
 Quintic::Quintic(Vec q_start, Vec q_end, double t_start, double duration)
-    : q_start_(std::move(q_start)), q_end_(std::move(q_end)), t_start_(t_start),
+    : q_start_(std::move(q_start)),
+      q_end_(std::move(q_end)),
+      t_start_(t_start),
       duration_(duration) {}
 
 void Quintic::evaluate(double t, Desired& out) const {

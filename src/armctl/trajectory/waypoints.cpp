@@ -12,24 +12,32 @@ namespace {
 
 void check_data(const Eigen::MatrixXd& p, const Eigen::VectorXd& t) {
   const auto rows = p.rows();
-  if (rows < 2) throw InputError("waypoints", fmt::format("expected at least 2 waypoints, got {}", rows));
+  if (rows < 2)
+    throw InputError("waypoints", fmt::format("expected at least 2 waypoints, got {}", rows));
   if (rows > Waypoints::kMaxWaypoints)
-    throw InputError("waypoints", fmt::format("expected at most {} waypoints (the limit of one trajectory), got {}",
-                                              Waypoints::kMaxWaypoints, rows));
+    throw InputError(
+        "waypoints",
+        fmt::format("expected at most {} waypoints (the limit of one trajectory), got {}",
+                    Waypoints::kMaxWaypoints, rows));
   if (p.cols() < 1 || p.cols() > kMaxDof)
-    throw InputError("waypoints", fmt::format("expected 1 to {} entries per waypoint, got {}", kMaxDof, p.cols()));
+    throw InputError("waypoints", fmt::format("expected 1 to {} entries per waypoint, got {}",
+                                              kMaxDof, p.cols()));
   if (t.size() != rows)
-    throw InputError("times", fmt::format("expected {} entries, got {} (one per waypoint)", rows, t.size()));
+    throw InputError("times",
+                     fmt::format("expected {} entries, got {} (one per waypoint)", rows, t.size()));
   for (Eigen::Index k = 0; k < rows; ++k) {
     for (Eigen::Index j = 0; j < p.cols(); ++j)
       if (!std::isfinite(p(k, j)))
         throw InputError(fmt::format("waypoints[{}][{}]", k, j), "expected a finite number");
     const std::string at = fmt::format("times[{}]", k);
     if (!std::isfinite(t(k))) throw InputError(at, "expected a finite number");
-    if (k == 0 && t(0) < 0) throw InputError(at, fmt::format("expected a non-negative start time, got {:g}", t(0)));
+    if (k == 0 && t(0) < 0)
+      throw InputError(at, fmt::format("expected a non-negative start time, got {:g}", t(0)));
     if (k > 0 && !(t(k) > t(k - 1)))
-      throw InputError(at, fmt::format("{:g} s is not after times[{}] = {:g} s; times must be strictly "
-                                       "increasing", t(k), k - 1, t(k - 1)));
+      throw InputError(at,
+                       fmt::format("{:g} s is not after times[{}] = {:g} s; times must be strictly "
+                                   "increasing",
+                                   t(k), k - 1, t(k - 1)));
   }
 }
 
@@ -88,7 +96,8 @@ void Waypoints::evaluate(double t, Desired& out) const {
     out.qdddot.setZero();
     return;
   }
-  const auto s = static_cast<std::size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin() - 1);
+  const auto s =
+      static_cast<std::size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin() - 1);
   const double h = t_[s + 1] - t_[s], tau = (t - t_[s]) / h;
   for (int j = 0; j < n_; ++j) {
     const double* c = &c_[(s * n_ + j) * 8];
@@ -112,11 +121,12 @@ void Waypoints::check_position_limits(const Vec& lower, const Vec& upper) const 
     if (!(upper(j) - lower(j) < 2.0 * M_PI)) continue;  // a full turn: no limit
     for (Eigen::Index k = 0; k < p_.rows(); ++k)
       if (p_(k, j) < lower(j) || p_(k, j) > upper(j))
-        throw InputError(fmt::format("waypoints[{}]", k),
-                         fmt::format("joint {}: {:g} rad ({:g} deg) is outside the joint's position limits "
-                                     "[{:g}, {:g}] rad ([{:g}, {:g}] deg)",
-                                     j + 1, p_(k, j), p_(k, j) * 180 / M_PI, lower(j), upper(j),
-                                     lower(j) * 180 / M_PI, upper(j) * 180 / M_PI));
+        throw InputError(
+            fmt::format("waypoints[{}]", k),
+            fmt::format("joint {}: {:g} rad ({:g} deg) is outside the joint's position limits "
+                        "[{:g}, {:g}] rad ([{:g}, {:g}] deg)",
+                        j + 1, p_(k, j), p_(k, j) * 180 / M_PI, lower(j), upper(j),
+                        lower(j) * 180 / M_PI, upper(j) * 180 / M_PI));
   }
 }
 

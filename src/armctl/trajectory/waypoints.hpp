@@ -46,9 +46,9 @@ class Waypoints final : public Trajectory {
 
  private:
   int n_ = 0;
-  Eigen::MatrixXd p_, v_;      // waypoints x joints
-  std::vector<double> t_;      // waypoint times
-  std::vector<double> c_;      // [segment][joint][k], qd = sum_k c_k tau^k, tau = (t - t_s) / h_s
+  Eigen::MatrixXd p_, v_;  // waypoints x joints
+  std::vector<double> t_;  // waypoint times
+  std::vector<double> c_;  // [segment][joint][k], qd = sum_k c_k tau^k, tau = (t - t_s) / h_s
 };
 
 }  // namespace armctl::trajectory

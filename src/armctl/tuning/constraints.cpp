@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "armctl/error.hpp"
 #include "armctl/app/check.hpp"
+#include "armctl/error.hpp"
 
 namespace armctl::tuning {
 
@@ -20,15 +20,16 @@ double gains_below_tau_max(const io::Scenario& sc) {
   if (conditions.empty())
     throw InputError(sc.file + ": tuning.constraints",
                      "gains_below_tau_max applies to controllers with gain conditions (such as "
-                     "bounded_adaptive_ofb); " + sc.controller->type() + " has none");
+                     "bounded_adaptive_ofb); " +
+                         sc.controller->type() + " has none");
   double v = 0;
   for (const auto& c : conditions) v = std::max(v, -c.margin / std::abs(c.required));
   return v;
 }
 
-// The admissibility conditions of `armctl check` (app::check_scenario, default options), all of them
-// or those of one equation. Violation: the sum over failed conditions of |margin| / max(|required|,
-// 1e-9), and 1 for a condition that cannot be evaluated (NaN margin).
+// The admissibility conditions of `armctl check` (app::check_scenario, default options), all of
+// them or those of one equation. Violation: the sum over failed conditions of |margin| /
+// max(|required|, 1e-9), and 1 for a condition that cannot be evaluated (NaN margin).
 double admissibility(const io::Scenario& sc, const std::string& equation) {
   const auto report = app::check_scenario(sc);
   double v = 0;
@@ -45,15 +46,23 @@ double admissibility(const io::Scenario& sc, const std::string& equation) {
 registry::Registry<ConstraintType>& constraints() {
   static registry::Registry<ConstraintType> r = [] {
     registry::Registry<ConstraintType> x("constraint");
-    x.add({"admissible", "every admissibility condition (16)-(19) of armctl check holds", {},
+    x.add({"admissible",
+           "every admissibility condition (16)-(19) of armctl check holds",
+           {},
            [](const io::Scenario& sc) { return admissibility(sc, ""); }});
-    x.add({"condition_18", "the torque conditions (18) of armctl check hold (no saturation by design)", {},
+    x.add({"condition_18",
+           "the torque conditions (18) of armctl check hold (no saturation by design)",
+           {},
            [](const io::Scenario& sc) { return admissibility(sc, "(18)"); }});
     x.add({"condition_19",
-           "the gain conditions (19) of armctl check hold (lambda_min(Kp) > gamma1, xi_min < xi < xi_max)", {},
+           "the gain conditions (19) of armctl check hold (lambda_min(Kp) > gamma1, xi_min < xi < "
+           "xi_max)",
+           {},
            [](const io::Scenario& sc) { return admissibility(sc, "(19)"); }});
-    x.add({"gains_below_tau_max", "kp_i + kv_i <= tau_max_i (the gain part of the torque condition (18))",
-           {}, gains_below_tau_max});
+    x.add({"gains_below_tau_max",
+           "kp_i + kv_i <= tau_max_i (the gain part of the torque condition (18))",
+           {},
+           gains_below_tau_max});
     return x;
   }();
   return r;

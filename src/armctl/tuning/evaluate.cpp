@@ -17,7 +17,8 @@ namespace armctl::tuning {
 namespace {
 
 // Per-joint metrics over the envelope's window, and the largest excess over the bound there.
-void score_joints(const io::Scenario& sc, const simulation::Log& log, const Envelope& env, Score& s) {
+void score_joints(const io::Scenario& sc, const simulation::Log& log, const Envelope& env,
+                  Score& s) {
   const int n = sc.robot->dof();
   s.joints.assign(n, JointScore{});
   if (log.rows() == 0) return;
@@ -32,7 +33,8 @@ void score_joints(const io::Scenario& sc, const simulation::Log& log, const Enve
     j.max_excess = -std::numeric_limits<double>::infinity();
     for (std::size_t r = 0; r < log.rows(); ++r)
       if (log.t(r) >= env.start())
-        j.max_excess = std::max(j.max_excess, std::abs(log.at(r, log.col_e(i))) - env.bound(log.t(r)));
+        j.max_excess =
+            std::max(j.max_excess, std::abs(log.at(r, log.col_e(i))) - env.bound(log.t(r)));
     if (!std::isfinite(j.max_excess)) j.max_excess = 0;  // no logged instant in the window
   }
 }
@@ -81,14 +83,16 @@ Excursions integrate_violations(const io::Scenario& sc, const simulation::Log& l
 }
 
 // The arm's settling time into the envelope's final bound (constrained joints) and peak ratio.
-void score_settling(const io::Scenario& sc, const simulation::Log& log, const Envelope& env, Score& s) {
+void score_settling(const io::Scenario& sc, const simulation::Log& log, const Envelope& env,
+                    Score& s) {
   s.settling_time = log.rows() ? log.t(0) : sc.simulation.t0;
   for (int i : env.joints) {
     const auto& ts = s.joints[i].metrics.settling_time;
     s.settling_time = std::max(s.settling_time, ts ? *ts : std::numeric_limits<double>::infinity());
   }
   for (int i = 0; i < sc.robot->dof(); ++i)
-    s.peak_torque_ratio = std::max(s.peak_torque_ratio, s.joints[i].metrics.peak_tau_cmd / sc.tau_max(i));
+    s.peak_torque_ratio =
+        std::max(s.peak_torque_ratio, s.joints[i].metrics.peak_tau_cmd / sc.tau_max(i));
 }
 
 // f inside the envelope: s / (1 + s) with s the secondary objective.
@@ -157,8 +161,9 @@ io::Json score_json(const Score& s) {
 }
 
 Score score_from_json(const io::Json& j) {
-  if (!j.is_object() || !j.contains("status") || !j["status"].is_string() || !j.contains("feasible") ||
-      !j["feasible"].is_boolean() || !j.contains("joints") || !j["joints"].is_array())
+  if (!j.is_object() || !j.contains("status") || !j["status"].is_string() ||
+      !j.contains("feasible") || !j["feasible"].is_boolean() || !j.contains("joints") ||
+      !j["joints"].is_array())
     throw std::invalid_argument("expected an object with status, feasible and joints");
   Score s;
   s.status = j["status"].get<std::string>();
@@ -192,9 +197,9 @@ std::size_t parameter_index(const std::vector<model::Manipulator::PhysicalParame
                             const std::string& name, const io::Scenario& base) {
   for (std::size_t i = 0; i < pp.size(); ++i)
     if (pp[i].name == name) return i;
-  throw InputError(base.file + ": tuning.robust.params",
-                   fmt::format("robot type {} has no physical parameter '{}'",
-                               base.robot->type(), name));
+  throw InputError(
+      base.file + ": tuning.robust.params",
+      fmt::format("robot type {} has no physical parameter '{}'", base.robot->type(), name));
 }
 
 double constraint_violation(const io::Scenario& sc, const TuningSpec& spec) {
@@ -262,8 +267,8 @@ Evaluator::Evaluator(const io::Scenario& base, const TuningSpec& spec) : base_(b
                        fmt::format("robust variations need an arm with named physical parameters; "
                                    "robot type {} has none",
                                    base.robot->type()));
-    const std::vector<std::string> names = rs.params.empty() ? default_robust_params(*base.robot)
-                                                             : rs.params;
+    const std::vector<std::string> names =
+        rs.params.empty() ? default_robust_params(*base.robot) : rs.params;
     std::vector<std::size_t> index;
     for (const auto& name : names) index.push_back(parameter_index(nominal, name, base));
     std::uint64_t state = rs.seed;

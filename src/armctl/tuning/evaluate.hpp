@@ -17,30 +17,32 @@ namespace armctl::tuning {
 // Objective values: inside the envelope f = s / (1 + s) in [0, 1) with s the secondary objective;
 // outside f = 1 + violation; a run that diverged or could not be built gets a large finite
 // penalty, never NaN.
-inline constexpr double kDivergedPenalty = 1e6;   // f = 1e6 (2 - t_failure / T)
-inline constexpr double kInvalidPenalty = 3e6;    // the trial's scenario could not be built/run
-inline constexpr double kMaxViolationScore = 1e5; // f of an infeasible run is capped below penalties
+inline constexpr double kDivergedPenalty = 1e6;  // f = 1e6 (2 - t_failure / T)
+inline constexpr double kInvalidPenalty = 3e6;   // the trial's scenario could not be built/run
+inline constexpr double kMaxViolationScore =
+    1e5;  // f of an infeasible run is capped below penalties
 
 // One joint: the per-joint metrics of the run with the envelope's window as the settling window
 // (settle_after = the envelope's first time, settle_band = its final bound), and the excess.
 struct JointScore {
   analysis::JointMetrics metrics;
-  double max_excess = 0;      // max (|e_i| - b(t)) in the window; > 0 means outside
+  double max_excess = 0;  // max (|e_i| - b(t)) in the window; > 0 means outside
 };
 
 struct Score {
   std::string status = "ok";  // ok, diverged, invalid
   std::string message;
-  double violation_envelope = 0;     // integral of sum_i max(0, |e_i| - b(t)) dt, rad s
-  double violation_saturation = 0;   // allow_saturation false: integral of sum_i max(0, |tau_cmd_i|/tau_max_i - 1) dt, s
+  double violation_envelope = 0;  // integral of sum_i max(0, |e_i| - b(t)) dt, rad s
+  double violation_saturation =
+      0;  // allow_saturation false: integral of sum_i max(0, |tau_cmd_i|/tau_max_i - 1) dt, s
   double violation_constraints = 0;  // sum of the constraints' violations
   double violation = 0;              // the sum of the three
   bool feasible = false;
-  double settling_time = 0;          // max over the envelope's joints; +inf if one never settles
-  double max_error_ratio = 0;        // max |e_i| / b(t) in the window
-  double rms_error_ratio = 0;        // RMS of |e_i| / b(t) in the window
-  double peak_torque_ratio = 0;      // max_i peak |tau_cmd_i| / tau_max_i
-  std::vector<JointScore> joints;    // all joints (the envelope may constrain fewer)
+  double settling_time = 0;        // max over the envelope's joints; +inf if one never settles
+  double max_error_ratio = 0;      // max |e_i| / b(t) in the window
+  double rms_error_ratio = 0;      // RMS of |e_i| / b(t) in the window
+  double peak_torque_ratio = 0;    // max_i peak |tau_cmd_i| / tau_max_i
+  std::vector<JointScore> joints;  // all joints (the envelope may constrain fewer)
   double f = 0;
 };
 
@@ -52,14 +54,14 @@ io::Json score_json(const Score& s);
 Score score_from_json(const io::Json& j);
 
 struct Plant {
-  std::string label;                              // "nominal" or "variation 3"
-  std::uint64_t seed = 0;                         // variations only
+  std::string label;                                   // "nominal" or "variation 3"
+  std::uint64_t seed = 0;                              // variations only
   std::vector<std::pair<std::string, double>> params;  // the perturbed values
   std::shared_ptr<const model::Manipulator> arm;
 };
 
 struct TrialResult {
-  Score worst;                 // the plant with the highest f (ties: the first)
+  Score worst;  // the plant with the highest f (ties: the first)
   int worst_plant = 0;
   std::vector<double> f_per_plant;
   double wall_s = 0;
@@ -69,7 +71,8 @@ class Evaluator {
  public:
   Evaluator(const io::Scenario& base, const TuningSpec& spec);
   const std::vector<Plant>& plants() const { return plants_; }
-  // Builds the design's controller in memory (with_design) and runs it on every plant (in parallel).
+  // Builds the design's controller in memory (with_design) and runs it on every plant (in
+  // parallel).
   TrialResult evaluate(const Design& d) const;
   // Runs an already-built scenario on every plant; `nominal_run` receives the run on the first.
   TrialResult evaluate_scenario(const io::Scenario& sc, io::RunResult* first_run = nullptr) const;

@@ -21,7 +21,9 @@ namespace {
 
 // One line of JSON text; bytes that are not UTF-8 (a string from an input) become U+FFFD rather
 // than an exception.
-std::string line_text(const io::Json& j) { return j.dump(-1, ' ', false, io::Json::error_handler_t::replace); }
+std::string line_text(const io::Json& j) {
+  return j.dump(-1, ' ', false, io::Json::error_handler_t::replace);
+}
 
 }  // namespace
 
@@ -46,8 +48,13 @@ std::string journal_hash(const io::Json& key) {
 io::Json journal_header(const io::Scenario& sc, const TuningSpec& spec, const io::Json& key) {
   io::Json names = io::Json::array();
   for (const auto& p : spec.free) names.push_back(p.name);
-  return {{"armctl_tune_journal", kJournalFormat}, {"version", kVersion}, {"git_revision", kGitRevision},
-          {"scenario_file", sc.file}, {"dim", spec.dim}, {"free", names}, {"hash", journal_hash(key)},
+  return {{"armctl_tune_journal", kJournalFormat},
+          {"version", kVersion},
+          {"git_revision", kGitRevision},
+          {"scenario_file", sc.file},
+          {"dim", spec.dim},
+          {"free", names},
+          {"hash", journal_hash(key)},
           {"key", key}};
 }
 
@@ -66,12 +73,18 @@ std::string key_name(const std::string& pointer) {
     i = j + 1;
   }
   if (parts.empty()) return "the journal's key";
-  std::string name = parts[0] == "arm" ? "the arm's physical parameter " : parts[0] == "tuning" ? "tuning" : "";
+  std::string name = parts[0] == "arm"      ? "the arm's physical parameter "
+                     : parts[0] == "tuning" ? "tuning"
+                                            : "";
   for (std::size_t k = 1; k < parts.size(); ++k) {
-    const bool index = !parts[k].empty() && std::all_of(parts[k].begin(), parts[k].end(), ::isdigit);
-    if (index) name += "[" + parts[k] + "]";
-    else if (parts[k] == "-") name += "[end]";
-    else name += (name.empty() || name.back() == ' ' ? "" : ".") + parts[k];
+    const bool index =
+        !parts[k].empty() && std::all_of(parts[k].begin(), parts[k].end(), ::isdigit);
+    if (index)
+      name += "[" + parts[k] + "]";
+    else if (parts[k] == "-")
+      name += "[end]";
+    else
+      name += (name.empty() || name.back() == ' ' ? "" : ".") + parts[k];
   }
   return name;
 }
@@ -90,7 +103,8 @@ std::string key_difference(const io::Json& recorded, const io::Json& now) {
   const io::Json& op = patch[0];
   const std::string path = op["path"].get<std::string>();
   const std::string name = key_name(path);
-  if (op["op"] == "add") return fmt::format("{} is {} now, absent in the journal", name, short_text(op["value"]));
+  if (op["op"] == "add")
+    return fmt::format("{} is {} now, absent in the journal", name, short_text(op["value"]));
   const std::string was = short_text(recorded.at(io::Json::json_pointer(path)));
   if (op["op"] == "remove") return fmt::format("{} is {} in the journal, absent now", name, was);
   return fmt::format("{} is {} in the journal, {} now", name, was, short_text(op["value"]));
@@ -118,10 +132,12 @@ namespace {
 long integer_at(const io::Json& j, const char* key, long lo, long hi) {
   if (!j.contains(key) || !j[key].is_number_integer())
     throw std::invalid_argument(fmt::format("key '{}': expected an integer", key));
-  const long v = j[key].is_number_unsigned() && j[key].get<std::uint64_t>() > static_cast<std::uint64_t>(hi)
-                     ? hi + 1
-                     : j[key].get<long>();
-  if (v < lo || v > hi) throw std::invalid_argument(fmt::format("key '{}': expected {} to {}", key, lo, hi));
+  const long v =
+      j[key].is_number_unsigned() && j[key].get<std::uint64_t>() > static_cast<std::uint64_t>(hi)
+          ? hi + 1
+          : j[key].get<long>();
+  if (v < lo || v > hi)
+    throw std::invalid_argument(fmt::format("key '{}': expected {} to {}", key, lo, hi));
   return v;
 }
 
@@ -130,7 +146,8 @@ std::vector<double> numbers_at(const io::Json& j, const char* key) {
     throw std::invalid_argument(fmt::format("key '{}': expected a list of numbers", key));
   std::vector<double> v;
   for (const auto& x : j[key]) {
-    if (!x.is_number()) throw std::invalid_argument(fmt::format("key '{}': expected a list of numbers", key));
+    if (!x.is_number())
+      throw std::invalid_argument(fmt::format("key '{}': expected a list of numbers", key));
     v.push_back(x.get<double>());
   }
   return v;
@@ -150,7 +167,8 @@ JournalTrial parse_trial(const io::Json& j, int dim) {
   t.u = numbers_at(j, "u");
   if (static_cast<int>(t.u.size()) != dim ||
       std::any_of(t.u.begin(), t.u.end(), [](double x) { return !(x >= 0 && x <= 1); }))
-    throw std::invalid_argument(fmt::format("key 'u': expected {} numbers in [0, 1] (the header's dim)", dim));
+    throw std::invalid_argument(
+        fmt::format("key 'u': expected {} numbers in [0, 1] (the header's dim)", dim));
   t.f = json_number(j, "f");
   if (!std::isfinite(t.f)) throw std::invalid_argument("key 'f': expected a finite number");
   if (!j.contains("metrics")) throw std::invalid_argument("key 'metrics': missing");
@@ -161,8 +179,8 @@ JournalTrial parse_trial(const io::Json& j, int dim) {
   }
   if (e.result.worst.f != t.f) throw std::invalid_argument("key 'f': differs from metrics.f");
   e.result.f_per_plant = numbers_at(j, "f_per_plant");
-  e.result.worst_plant = static_cast<int>(
-      integer_at(j, "worst_plant", 0, std::max<long>(0, static_cast<long>(e.result.f_per_plant.size()) - 1)));
+  e.result.worst_plant = static_cast<int>(integer_at(
+      j, "worst_plant", 0, std::max<long>(0, static_cast<long>(e.result.f_per_plant.size()) - 1)));
   e.result.wall_s = json_number(j, "wall_s");
   e.t_s = json_number(j, "t_s");
   if (!(e.t_s >= 0)) throw std::invalid_argument("key 't_s': expected a number >= 0");
@@ -176,7 +194,8 @@ void check_header(const io::Json& h) {
     throw std::invalid_argument(fmt::format("journal format {} (this armctl reads format {})",
                                             h["armctl_tune_journal"].dump(), kJournalFormat));
   integer_at(h, "dim", 1, INT_MAX);
-  if (!h.contains("key") || !h["key"].is_object()) throw std::invalid_argument("key 'key': expected an object");
+  if (!h.contains("key") || !h["key"].is_object())
+    throw std::invalid_argument("key 'key': expected an object");
 }
 
 struct Fd {
@@ -215,8 +234,10 @@ class Reader {
   JournalContents finish(const std::string& rest, std::uint64_t valid_bytes) {
     if (!rest.empty()) {
       if (line_no_ == 0) throw InputError(path_, "the header line is incomplete (no line break)");
-      c_.dropped = fmt::format("{}: ignored line {}, cut short (no line break): the search was killed "
-                               "while writing it; that trial runs again", path_, line_no_ + 1);
+      c_.dropped = fmt::format(
+          "{}: ignored line {}, cut short (no line break): the search was killed "
+          "while writing it; that trial runs again",
+          path_, line_no_ + 1);
     }
     if (line_no_ == 0) throw InputError(path_, "empty: no header line");
     end_segment();
@@ -258,8 +279,9 @@ JournalContents read_journal(const std::string& path) {
     }
     pending.erase(0, begin);
     if (pending.size() > max_line)
-      throw InputError(path, io::limit_message(io::kMaxInputBytes, static_cast<double>(pending.size())) +
-                                 " (one line of the journal)");
+      throw InputError(path,
+                       io::limit_message(io::kMaxInputBytes, static_cast<double>(pending.size())) +
+                           " (one line of the journal)");
   }
   return reader.finish(pending, valid);
 }
@@ -269,7 +291,8 @@ JournalWriter::JournalWriter(const std::string& path, const io::Json& header) : 
   file_ = io::AppendFile(path, std::nullopt);
 }
 
-JournalWriter::JournalWriter(const std::string& path, std::uint64_t valid_bytes, const io::Json& resume_line)
+JournalWriter::JournalWriter(const std::string& path, std::uint64_t valid_bytes,
+                             const io::Json& resume_line)
     : path_(path), file_(path, valid_bytes) {
   append(resume_line);
   if (!error_.empty()) throw InputError(path, error_);

@@ -35,24 +35,24 @@ std::string key_difference(const io::Json& recorded, const io::Json& now);
 
 // One trial as its line records it.
 struct JournalTrial {
-  Trial trial;           // id, u, f, stage, round, start as the search that ran it numbered them
-  TrialResult result;    // worst plant's score, f per plant, wall time
-  double t_s = 0;        // seconds from the start of its search (segment) to its end
+  Trial trial;         // id, u, f, stage, round, start as the search that ran it numbered them
+  TrialResult result;  // worst plant's score, f per plant, wall time
+  double t_s = 0;      // seconds from the start of its search (segment) to its end
 };
 io::Json journal_line(const Trial& t, const io::Json& params, const TrialResult& r, double t_s);
 
 struct JournalContents {
   io::Json header;
   std::vector<JournalTrial> trials;
-  int segments = 1;             // searches that wrote it: the first and one per resume
-  double spent_s = 0;           // their wall time: the sum over segments of the last trial's t_s
+  int segments = 1;               // searches that wrote it: the first and one per resume
+  double spent_s = 0;             // their wall time: the sum over segments of the last trial's t_s
   std::uint64_t valid_bytes = 0;  // the length up to the end of the last complete line
-  std::string dropped;          // set when an incomplete last line was ignored: why
+  std::string dropped;            // set when an incomplete last line was ignored: why
 };
 
-// Reads a journal (its trials' points have the header's `dim` coordinates). A last line without its line break (the writer was
-// killed while writing it) is ignored and described in `dropped`; any other malformed line is an
-// InputError naming the file and line.
+// Reads a journal (its trials' points have the header's `dim` coordinates). A last line without its
+// line break (the writer was killed while writing it) is ignored and described in `dropped`; any
+// other malformed line is an InputError naming the file and line.
 JournalContents read_journal(const std::string& path);
 
 // Appends lines to a journal. A write error is kept, not thrown (appends happen inside the

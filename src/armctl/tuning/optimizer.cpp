@@ -8,10 +8,10 @@
 #include <mutex>
 #include <stdexcept>
 
-#include <nlopt.hpp>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+#include <nlopt.hpp>
 
 namespace armctl::tuning {
 
@@ -67,7 +67,11 @@ class Search {
  public:
   Search(int dim, const std::vector<double>& u0, const Objective& f, const OptimizerOptions& o,
          const TrialCallback& on_trial)
-      : dim_(dim), u0_(u0), f_(f), o_(o), on_trial_(on_trial),
+      : dim_(dim),
+        u0_(u0),
+        f_(f),
+        o_(o),
+        on_trial_(on_trial),
         max_evals_(o.max_evals > 0 ? o.max_evals : std::numeric_limits<long>::max() / 4),
         samples_(o.samples > 0 ? o.samples : std::max(16, 8 * dim)),
         starts_(std::max(1, o.starts)),
@@ -97,7 +101,8 @@ class Search {
   }
 
   void record(Trial t) {
-    if (!std::isfinite(t.f)) throw std::logic_error("minimise: objective returned a non-finite value");
+    if (!std::isfinite(t.f))
+      throw std::logic_error("minimise: objective returned a non-finite value");
     std::lock_guard<std::mutex> lock(mu_);
     res_.trials.push_back(std::move(t));
     if (on_trial_) on_trial_(res_.trials.back(), static_cast<long>(res_.trials.size()));
@@ -229,9 +234,12 @@ class Search {
     for (std::size_t i = 1; i < res_.trials.size(); ++i)
       if (better(res_.trials[i], res_.trials[res_.best])) res_.best = i;
     res_.wall_s = elapsed();
-    if (o_.stop && o_.stop->load()) res_.stop = StopReason::interrupted;
-    else if (timed_out_) res_.stop = StopReason::budget;
-    else res_.stop = StopReason::evals;
+    if (o_.stop && o_.stop->load())
+      res_.stop = StopReason::interrupted;
+    else if (timed_out_)
+      res_.stop = StopReason::budget;
+    else
+      res_.stop = StopReason::evals;
     return std::move(res_);
   }
 

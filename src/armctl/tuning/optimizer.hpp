@@ -27,25 +27,25 @@ inline constexpr EnumTable<LocalAlgorithm, 4> kLocalAlgorithmNames{
 inline const char* to_string(LocalAlgorithm a) { return enum_name(kLocalAlgorithmNames, a); }
 
 struct OptimizerOptions {
-  long max_evals = 200;        // total trials; <= 0: unlimited (then budget_s must be set)
-  double budget_s = 0.0;       // wall-clock budget; 0: none
+  long max_evals = 200;   // total trials; <= 0: unlimited (then budget_s must be set)
+  double budget_s = 0.0;  // wall-clock budget; 0: none
   std::uint64_t seed = 1;
-  int threads = 0;             // 0: all cores
-  int samples = 0;             // global candidates per round; 0: max(16, 8 d)
-  int starts = 4;              // local runs per round
-  int local_evals = 0;         // trials per local run; 0: max(30, 25 d)
+  int threads = 0;      // 0: all cores
+  int samples = 0;      // global candidates per round; 0: max(16, 8 d)
+  int starts = 4;       // local runs per round
+  int local_evals = 0;  // trials per local run; 0: max(30, 25 d)
   LocalAlgorithm local = LocalAlgorithm::sbplx;
-  double initial_step = 0.1;   // local runs' first step, in unit-box coordinates
-  double xtol = 1e-4;          // local runs stop when steps fall below this (unit box)
+  double initial_step = 0.1;                // local runs' first step, in unit-box coordinates
+  double xtol = 1e-4;                       // local runs stop when steps fall below this (unit box)
   const std::atomic<bool>* stop = nullptr;  // set from outside (Ctrl-C): finish and return
 };
 
 struct Trial {
-  long id = 0;                 // deterministic: order of generation within the plan
-  std::vector<double> u;       // unit-box coordinates
+  long id = 0;            // deterministic: order of generation within the plan
+  std::vector<double> u;  // unit-box coordinates
   double f = 0.0;
-  std::string stage;           // "baseline", "global" or "local"
-  int round = 0, start = -1;   // start: index of the local run within its round
+  std::string stage;          // "baseline", "global" or "local"
+  int round = 0, start = -1;  // start: index of the local run within its round
 };
 
 enum class StopReason { evals, budget, interrupted };
@@ -56,8 +56,8 @@ inline constexpr EnumTable<StopReason, 3> kStopReasonNames{
 inline const char* to_string(StopReason r) { return enum_name(kStopReasonNames, r); }
 
 struct OptimizerResult {
-  std::vector<Trial> trials;   // sorted by id; empty when stopped before the first trial finished
-  std::size_t best = 0;        // index into trials: lowest f, ties to the lowest id
+  std::vector<Trial> trials;  // sorted by id; empty when stopped before the first trial finished
+  std::size_t best = 0;       // index into trials: lowest f, ties to the lowest id
   StopReason stop = StopReason::evals;
   double wall_s = 0.0;
 };

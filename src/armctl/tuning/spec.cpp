@@ -69,8 +69,11 @@ FreeParam read_free(io::YamlReader& e, const YAML::Node& node, const std::string
   const bool scale = e.boolean("scale", false);
   if (shared && scale) e.fail("scale", "give either shared: true or scale: true, not both");
   if (!p.is_list && (shared || scale))
-    e.fail(shared ? "shared" : "scale", "'" + name + "' is a single number; shared/scale apply to lists");
-  p.mode = shared ? FreeParam::Mode::shared : scale ? FreeParam::Mode::scale : FreeParam::Mode::per_entry;
+    e.fail(shared ? "shared" : "scale",
+           "'" + name + "' is a single number; shared/scale apply to lists");
+  p.mode = shared  ? FreeParam::Mode::shared
+           : scale ? FreeParam::Mode::scale
+                   : FreeParam::Mode::per_entry;
   const bool single = p.mode != FreeParam::Mode::per_entry;
   p.lo = read_bound(e, node, "min", p.size, single);
   p.hi = read_bound(e, node, "max", p.size, single);
@@ -80,8 +83,10 @@ FreeParam read_free(io::YamlReader& e, const YAML::Node& node, const std::string
       e.fail("min", fmt::format("lower end {} is above the upper end {}{}", format_value(p.lo[c]),
                                 format_value(p.hi[c]), at));
     if (!(p.lo[c] < p.hi[c]))
-      e.fail("max", fmt::format("empty range: min = max = {}{}; to fix a value, leave the parameter "
-                                "out of tuning.free", format_value(p.lo[c]), at));
+      e.fail("max",
+             fmt::format("empty range: min = max = {}{}; to fix a value, leave the parameter "
+                         "out of tuning.free",
+                         format_value(p.lo[c]), at));
   }
   // log: default on where the range spans a decade or more and is positive.
   if (e.has("log")) {
@@ -189,7 +194,8 @@ void read_free_section(io::YamlReader& t, const YAML::Node& tnode, const io::Sce
   const auto keys = tunable_keys(sc);
   std::vector<std::string> names;
   for (const auto& kv : fnode) names.push_back(kv.first.as<std::string>());
-  if (names.empty()) t.fail("free", "no free parameters; name at least one, e.g. Kp: {min: 10, max: 1000}");
+  if (names.empty())
+    t.fail("free", "no free parameters; name at least one, e.g. Kp: {min: 10, max: 1000}");
   for (const auto& name : names) {
     if (std::find(keys.begin(), keys.end(), name) == keys.end()) {
       free.fail(name, "not a tunable parameter of the '" +
@@ -211,10 +217,12 @@ void read_envelope_points(io::YamlReader& env, const YAML::Node& enode, double t
   const YAML::Node pts = enode["points"];
   const std::string where = env.where("points");
   if (!pts.IsSequence() || pts.size() == 0)
-    throw InputError(where, "expected a list of [time, bound] pairs, e.g. [[6, 0.001], [20, 0.001]]");
+    throw InputError(where,
+                     "expected a list of [time, bound] pairs, e.g. [[6, 0.001], [20, 0.001]]");
   for (std::size_t k = 0; k < pts.size(); ++k) {
     const std::string at = fmt::format("{}[{}]", where, k);
-    if (!pts[k].IsSequence() || pts[k].size() != 2) throw InputError(at, "expected a [time, bound] pair");
+    if (!pts[k].IsSequence() || pts[k].size() != 2)
+      throw InputError(at, "expected a [time, bound] pair");
     double tk = 0, bk = 0;
     try {
       tk = pts[k][0].as<double>();
@@ -225,7 +233,8 @@ void read_envelope_points(io::YamlReader& env, const YAML::Node& enode, double t
     if (!std::isfinite(tk) || !std::isfinite(bk)) throw InputError(at, "expected finite numbers");
     if (!(bk > 0)) throw InputError(at, "the bound must be positive (rad)");
     if (tk < t0) throw InputError(at, "the time must not be before the start of the run");
-    if (k > 0 && !(tk > out.points.back().first)) throw InputError(at, "times must increase strictly");
+    if (k > 0 && !(tk > out.points.back().first))
+      throw InputError(at, "times must increase strictly");
     out.points.emplace_back(tk, bk);
   }
 }
@@ -263,8 +272,10 @@ void read_envelope(io::YamlReader& t, const YAML::Node& tnode, const io::Scenari
     spec.envelope.points = {{sc.metrics.settle_after, sc.metrics.settle_band},
                             {t0 + duration, sc.metrics.settle_band}};
   if (spec.envelope.start() >= t0 + duration)
-    env.fail("points", fmt::format("the envelope starts at t = {:g} s, not before the end of the run "
-                                   "({:g} s)", spec.envelope.start(), t0 + duration));
+    env.fail("points",
+             fmt::format("the envelope starts at t = {:g} s, not before the end of the run "
+                         "({:g} s)",
+                         spec.envelope.start(), t0 + duration));
   io::Json pts = io::Json::array();
   for (const auto& [tk, bk] : spec.envelope.points) pts.push_back({tk, bk});
   spec.resolved["envelope"]["points"] = pts;
@@ -305,9 +316,11 @@ void read_optimizer(io::YamlReader& t, TuningSpec& spec) {
   o.local = opt.choice("local", kLocalAlgorithmNames, LocalAlgorithm::sbplx);
   o.samples = static_cast<int>(opt.integer("samples", std::max(16, 8 * spec.dim), 1, max_n));
   o.starts = static_cast<int>(opt.integer("starts", 4, 1, max_n));
-  o.local_evals = static_cast<int>(opt.integer("local_evals", std::max(30, 25 * spec.dim), 1, max_n));
+  o.local_evals =
+      static_cast<int>(opt.integer("local_evals", std::max(30, 25 * spec.dim), 1, max_n));
   o.initial_step = opt.number("initial_step", 0.1, io::Sign::positive);
-  if (o.initial_step > 1) opt.fail("initial_step", "expected a step in unit-box coordinates, at most 1");
+  if (o.initial_step > 1)
+    opt.fail("initial_step", "expected a step in unit-box coordinates, at most 1");
   o.xtol = opt.number("xtol", 1e-4, io::Sign::positive);
   opt.finish();
 }
@@ -340,10 +353,12 @@ void read_robust(io::YamlReader& t, const YAML::Node& tnode, const io::Scenario&
                  TuningSpec& spec) {
   io::YamlReader rob = t.section("robust");
   RobustSpec& rs = spec.robust;
-  rs.variations = static_cast<int>(rob.integer("variations", 0, 0, static_cast<long>(io::limit_value(io::kMaxRobustVariations))));
+  rs.variations = static_cast<int>(rob.integer(
+      "variations", 0, 0, static_cast<long>(io::limit_value(io::kMaxRobustVariations))));
   rs.percent = rob.number("percent", 10.0, io::Sign::positive);
   if (rs.percent >= 100) rob.fail("percent", "expected a percentage below 100");
-  rs.seed = static_cast<std::uint64_t>(rob.integer("seed", static_cast<long>(spec.optimizer.seed), 0, std::numeric_limits<long>::max()));
+  rs.seed = static_cast<std::uint64_t>(rob.integer("seed", static_cast<long>(spec.optimizer.seed),
+                                                   0, std::numeric_limits<long>::max()));
   rs.include_nominal = rob.boolean("include_nominal", true);
   rs.payload_mass = rob.number("payload_mass", 0.0, io::Sign::non_negative);
   rs.payload_com = rob.list("payload_com", 3, Eigen::VectorXd::Zero(3));
@@ -383,8 +398,9 @@ TuningSpec read_tuning_spec(const io::Scenario& sc) {
   io::Json scratch = io::Json::object();
   io::YamlReader root(sc.source, sc.file, "", scratch);
   if (!root.has("tuning"))
-    root.fail("tuning", "missing section; armctl tune needs tuning.free (which controller "
-                        "parameters to tune, with ranges): see docs/tuning.md");
+    root.fail("tuning",
+              "missing section; armctl tune needs tuning.free (which controller "
+              "parameters to tune, with ranges): see docs/tuning.md");
   const YAML::Node tnode = sc.source["tuning"];
   if (!tnode.IsMap()) root.fail("tuning", "expected a mapping (free:, envelope:, ...)");
   io::YamlReader t(tnode, sc.file, "tuning", spec.resolved);

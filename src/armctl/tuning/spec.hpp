@@ -22,8 +22,8 @@ struct FreeParam {
   static constexpr EnumTable<Mode, 3> kModeNames{
       {{Mode::per_entry, "per_entry"}, {Mode::shared, "shared"}, {Mode::scale, "scale"}}};
   std::string name;
-  bool is_list = false;        // the scenario gives it as a list (else a single number)
-  int size = 1;                // entries
+  bool is_list = false;  // the scenario gives it as a list (else a single number)
+  int size = 1;          // entries
   Mode mode = Mode::per_entry;
   std::vector<double> base;    // the scenario's value (scale multiplies it; also the baseline)
   std::vector<double> lo, hi;  // per coordinate (a multiplier in scale mode)
@@ -44,19 +44,21 @@ struct Envelope {
 
 // The objective after the violation: minimised among designs inside the envelope.
 enum class Secondary { settling_time, max_error, rms_error, peak_torque };
-inline constexpr EnumTable<Secondary, 4> kSecondaryNames{{{Secondary::settling_time, "settling_time"},
-                                                         {Secondary::max_error, "max_error"},
-                                                         {Secondary::rms_error, "rms_error"},
-                                                         {Secondary::peak_torque, "peak_torque"}}};
+inline constexpr EnumTable<Secondary, 4> kSecondaryNames{
+    {{Secondary::settling_time, "settling_time"},
+     {Secondary::max_error, "max_error"},
+     {Secondary::rms_error, "rms_error"},
+     {Secondary::peak_torque, "peak_torque"}}};
 inline const char* to_string(Secondary s) { return enum_name(kSecondaryNames, s); }
 
 struct RobustSpec {
-  int variations = 0;            // 0: off; --robust N sets it
-  double percent = 10.0;         // each parameter scaled by 1 + U(-p, p)/100
-  std::vector<std::string> params;  // physical parameters of the arm; default: its robust_default ones
-  std::uint64_t seed = 1;        // default: the optimiser's seed
-  bool include_nominal = true;   // the scenario's own arm is one of the plants scored
-  double payload_mass = 0.0;     // kg; > 0: each variation also carries U(0, payload_mass) on its tip
+  int variations = 0;     // 0: off; --robust N sets it
+  double percent = 10.0;  // each parameter scaled by 1 + U(-p, p)/100
+  std::vector<std::string>
+      params;                   // physical parameters of the arm; default: its robust_default ones
+  std::uint64_t seed = 1;       // default: the optimiser's seed
+  bool include_nominal = true;  // the scenario's own arm is one of the plants scored
+  double payload_mass = 0.0;  // kg; > 0: each variation also carries U(0, payload_mass) on its tip
   Eigen::Vector3d payload_com = Eigen::Vector3d::Zero();  // m, in the tip link's frame
 };
 
@@ -64,12 +66,13 @@ struct TuningSpec {
   std::vector<FreeParam> free;
   int dim = 0;
   Envelope envelope;
-  bool allow_saturation = true;  // false: |tau_cmd_i| <= tau_max_i at every instant, (16) never acts
+  bool allow_saturation =
+      true;  // false: |tau_cmd_i| <= tau_max_i at every instant, (16) never acts
   Secondary secondary = Secondary::settling_time;
   std::vector<std::string> constraints;  // names in constraints()
   RobustSpec robust;
   OptimizerOptions optimizer;
-  io::Json resolved;              // the section with defaults filled in
+  io::Json resolved;  // the section with defaults filled in
 };
 
 // Reads sc.source["tuning"]; checks each free range by building the scenario at its corners.

@@ -11,10 +11,10 @@
 #include <fmt/format.h>
 #include <tbb/task_arena.h>
 
+#include "armctl/app/run.hpp"
 #include "armctl/error.hpp"
 #include "armctl/io/files.hpp"
 #include "armctl/io/scenario.hpp"
-#include "armctl/app/run.hpp"
 #include "armctl/tuning/journal.hpp"
 #include "armctl/version.hpp"
 
@@ -34,11 +34,14 @@ std::string clock_text(double s) {
                    : fmt::format("{:02}:{:02}", t / 60, t % 60);
 }
 
-std::string settle_text(double t) { return std::isfinite(t) ? fmt::format("{:.3f} s", t) : "never"; }
+std::string settle_text(double t) {
+  return std::isfinite(t) ? fmt::format("{:.3f} s", t) : "never";
+}
 
 io::Json design_json(const Design& d) {
   io::Json j = io::Json::object();
-  for (const auto& [name, vals] : d.values) j[name] = vals.size() == 1 ? io::Json(vals[0]) : io::Json(vals);
+  for (const auto& [name, vals] : d.values)
+    j[name] = vals.size() == 1 ? io::Json(vals[0]) : io::Json(vals);
   return j;
 }
 
@@ -47,7 +50,8 @@ std::string design_text(const Design& d) {
   for (const auto& [name, vals] : d.values) {
     std::string v;
     for (double x : vals) v += (v.empty() ? "" : ", ") + format_value(x);
-    s += fmt::format("{}{} = {}", s.empty() ? "" : ", ", name, vals.size() == 1 ? v : "[" + v + "]");
+    s +=
+        fmt::format("{}{} = {}", s.empty() ? "" : ", ", name, vals.size() == 1 ? v : "[" + v + "]");
   }
   return s;
 }
@@ -79,7 +83,8 @@ class Progress {
   void finish(const OptimizerResult& res) {
     if (!opt_.progress) return;
     if (opt_.tty) *opt_.progress << "\r\033[K";
-    *opt_.progress << line(static_cast<long>(res.trials.size())) << " (" << to_string(res.stop) << ")\n";
+    *opt_.progress << line(static_cast<long>(res.trials.size())) << " (" << to_string(res.stop)
+                   << ")\n";
   }
 
  private:
@@ -87,17 +92,20 @@ class Progress {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start_).count();
   }
   std::string line(long done) const {
-    const std::string evals = oo_.max_evals > 0 ? fmt::format("{}/{}", done, oo_.max_evals) : fmt::format("{}", done);
-    const std::string viol = std::isfinite(best_violation_) ? fmt::format("{:.3e}", best_violation_) : "-";
+    const std::string evals =
+        oo_.max_evals > 0 ? fmt::format("{}/{}", done, oo_.max_evals) : fmt::format("{}", done);
+    const std::string viol =
+        std::isfinite(best_violation_) ? fmt::format("{:.3e}", best_violation_) : "-";
     const double left = oo_.budget_s > 0 ? oo_.budget_s - elapsed() : std::nan("");
-    return fmt::format("tune: {} evals | best violation {} | best settling {} | {} elapsed{}", evals,
-                       viol, settle_text(best_settle_), clock_text(elapsed()),
+    return fmt::format("tune: {} evals | best violation {} | best settling {} | {} elapsed{}",
+                       evals, viol, settle_text(best_settle_), clock_text(elapsed()),
                        oo_.budget_s > 0 ? ", " + clock_text(std::max(0.0, left)) + " left" : "");
   }
 
   const OptimizerOptions& oo_;
   const TuneOptions& opt_;
-  double best_f_ = std::numeric_limits<double>::infinity(), best_violation_ = best_f_, best_settle_ = best_f_;
+  double best_f_ = std::numeric_limits<double>::infinity(), best_violation_ = best_f_,
+         best_settle_ = best_f_;
   const std::chrono::steady_clock::time_point t_start_ = std::chrono::steady_clock::now();
   double last_print_ = -1e9;
 };
@@ -131,7 +139,8 @@ struct Journal {
 };
 
 // A fresh search: a new journal holding only its header.
-void start_journal(Journal& j, const io::Scenario& sc, const TuningSpec& spec, const TuneOptions& opt) {
+void start_journal(Journal& j, const io::Scenario& sc, const TuningSpec& spec,
+                   const TuneOptions& opt) {
   std::error_code ec;
   if (std::filesystem::exists(std::filesystem::symlink_status(j.path, ec)))
     j.note(opt, j.path + " replaced by a new journal (--resume continues the search it recorded)");
@@ -141,27 +150,33 @@ void start_journal(Journal& j, const io::Scenario& sc, const TuningSpec& spec, c
 
 // --resume: the journal's trials, if it was written for this problem; the time it already used
 // comes off the time budget.
-void resume_journal(Journal& j, const io::Scenario& sc, const TuningSpec& spec, const TuneOptions& opt,
-                    OptimizerOptions& oo) {
+void resume_journal(Journal& j, const io::Scenario& sc, const TuningSpec& spec,
+                    const TuneOptions& opt, OptimizerOptions& oo) {
   std::error_code ec;
   if (!std::filesystem::exists(std::filesystem::symlink_status(j.path, ec)))
     throw InputError(j.path, "missing: nothing to resume (run without --resume to start a search)");
   JournalContents c = read_journal(j.path);
   const std::string diff = key_difference(c.header["key"], journal_key(sc, spec));
   if (!diff.empty())
-    throw InputError(j.path, "written for another tuning problem: " + diff +
-                                 "; resume with the scenario, --set and --seed that wrote it, or start "
-                                 "afresh without --resume");
-  if (c.header.value("git_revision", "") != kGitRevision || c.header.value("version", "") != kVersion)
-    j.note(opt, fmt::format("{} was written by armctl {} ({}), this is {} ({}): its trials keep the "
-                            "results that build computed", j.path, c.header.value("version", "?"),
-                            c.header.value("git_revision", "?"), kVersion, kGitRevision));
+    throw InputError(j.path,
+                     "written for another tuning problem: " + diff +
+                         "; resume with the scenario, --set and --seed that wrote it, or start "
+                         "afresh without --resume");
+  if (c.header.value("git_revision", "") != kGitRevision ||
+      c.header.value("version", "") != kVersion)
+    j.note(opt,
+           fmt::format("{} was written by armctl {} ({}), this is {} ({}): its trials keep the "
+                       "results that build computed",
+                       j.path, c.header.value("version", "?"), c.header.value("git_revision", "?"),
+                       kVersion, kGitRevision));
   if (!c.dropped.empty()) j.note(opt, c.dropped);
   if (oo.budget_s > 0) {
     if (c.spent_s >= oo.budget_s)
-      throw InputError(j.path, fmt::format("its searches already used {:.1f} s of the time budget of {:g} s "
-                                           "(--budget-s or tuning.optimizer.budget_s): give a larger budget to continue",
-                                           c.spent_s, oo.budget_s));
+      throw InputError(
+          j.path,
+          fmt::format("its searches already used {:.1f} s of the time budget of {:g} s "
+                      "(--budget-s or tuning.optimizer.budget_s): give a larger budget to continue",
+                      c.spent_s, oo.budget_s));
     oo.budget_s -= c.spent_s;
   }
   j.resumed = true;
@@ -169,9 +184,12 @@ void resume_journal(Journal& j, const io::Scenario& sc, const TuningSpec& spec, 
   j.spent_s = c.spent_s;
   for (auto& t : c.trials) j.done.emplace(std::move(t.trial.u), std::move(t.result));
   io::begin_outputs(opt.out_dir);
-  const io::Json line = {{"resume", {{"segment", c.segments}, {"journal_trials", j.journal_trials},
-                                     {"spent_s", c.spent_s}, {"evals", oo.max_evals},
-                                     {"budget_s", spec.optimizer.budget_s}}}};
+  const io::Json line = {{"resume",
+                          {{"segment", c.segments},
+                           {"journal_trials", j.journal_trials},
+                           {"spent_s", c.spent_s},
+                           {"evals", oo.max_evals},
+                           {"budget_s", spec.optimizer.budget_s}}}};
   j.writer.emplace(j.path, c.valid_bytes, line);
 }
 
@@ -208,9 +226,11 @@ OptimizerResult search(const TuningSpec& spec, const Evaluator& ev, const Optimi
 
 // tuned.yaml: the scenario with the best design written in, headed by where it came from.
 void write_tuned_yaml(const std::string& path, const io::Scenario& sc, const TuningSpec& spec,
-                      const OptimizerOptions& oo, const OptimizerResult& res, const Record& best_rec) {
+                      const OptimizerOptions& oo, const OptimizerResult& res,
+                      const Record& best_rec) {
   YAML::Emitter em;
-  // Written next to the run's outputs: file references follow (a URDF named relative to the scenario).
+  // Written next to the run's outputs: file references follow (a URDF named relative to the
+  // scenario).
   const std::string dir = std::filesystem::path(path).parent_path().string();
   em << io::rebase_file_references(apply_design(sc.source, spec, best_rec.design), sc.file, dir);
   const Score& bs = best_rec.result.worst;
@@ -223,17 +243,20 @@ void write_tuned_yaml(const std::string& path, const io::Scenario& sc, const Tun
 }
 
 // One line: did the rerun of tuned.yaml stay inside the envelope, and if not, why.
-std::string verdict_text(const Evaluator& ev, const TrialResult& check, const std::string& tuned_path) {
+std::string verdict_text(const Evaluator& ev, const TrialResult& check,
+                         const std::string& tuned_path) {
   const Score& w = check.worst;
-  const std::string plant_note =
-      ev.plants().size() > 1 ? fmt::format(" (worst of {} plants: {})", ev.plants().size(),
-                                           ev.plants()[check.worst_plant].label)
-                             : "";
+  const std::string plant_note = ev.plants().size() > 1
+                                     ? fmt::format(" (worst of {} plants: {})", ev.plants().size(),
+                                                   ev.plants()[check.worst_plant].label)
+                                     : "";
   if (w.feasible)
-    return fmt::format("feasible: rerun of {} stays inside the envelope{}; settling {}, max |e|/bound {:.3g}",
-                       tuned_path, plant_note, settle_text(w.settling_time), w.max_error_ratio);
+    return fmt::format(
+        "feasible: rerun of {} stays inside the envelope{}; settling {}, max |e|/bound {:.3g}",
+        tuned_path, plant_note, settle_text(w.settling_time), w.max_error_ratio);
   if (w.status != "ok")
-    return fmt::format("best infeasible: rerun of {} {}{}: {}", tuned_path, w.status, plant_note, w.message);
+    return fmt::format("best infeasible: rerun of {} {}{}: {}", tuned_path, w.status, plant_note,
+                       w.message);
   return fmt::format(
       "best infeasible: rerun of {} leaves the envelope{}; remaining violation {:.4g} "
       "(envelope {:.4g} rad s, saturation {:.4g} s, constraints {:.4g})",
@@ -242,18 +265,22 @@ std::string verdict_text(const Evaluator& ev, const TrialResult& check, const st
 }
 
 // The human summary: the best trial, the rerun's summary and the per-joint envelope figures.
-std::string summary_text(const OptimizerResult& res, const Record& best_rec, const io::Scenario& again,
-                         const io::RunResult& run, const Score& w, bool reproduced) {
+std::string summary_text(const OptimizerResult& res, const Record& best_rec,
+                         const io::Scenario& again, const io::RunResult& run, const Score& w,
+                         bool reproduced) {
   const Trial& best = res.trials[res.best];
-  std::string s = fmt::format("best trial {} of {} ({}, {:.1f} s wall): {}\n", best.id, res.trials.size(),
-                              to_string(res.stop), res.wall_s, design_text(best_rec.design));
+  std::string s =
+      fmt::format("best trial {} of {} ({}, {:.1f} s wall): {}\n", best.id, res.trials.size(),
+                  to_string(res.stop), res.wall_s, design_text(best_rec.design));
   s += app::human_summary(again, run);
   for (std::size_t i = 0; i < w.joints.size(); ++i)
-    s += fmt::format("  joint {}: max |e| in envelope window {:.4e} rad, settling {}, peak |tau| {:.2f} / {:g} N m\n",
-                     i + 1, w.joints[i].metrics.max_abs_e_after,
-                     settle_text(w.joints[i].metrics.settling_time.value_or(
-                         std::numeric_limits<double>::infinity())),
-                     w.joints[i].metrics.peak_tau, again.tau_max(i));
+    s += fmt::format(
+        "  joint {}: max |e| in envelope window {:.4e} rad, settling {}, peak |tau| {:.2f} / {:g} "
+        "N m\n",
+        i + 1, w.joints[i].metrics.max_abs_e_after,
+        settle_text(
+            w.joints[i].metrics.settling_time.value_or(std::numeric_limits<double>::infinity())),
+        w.joints[i].metrics.peak_tau, again.tau_max(i));
   if (!reproduced)
     s += fmt::format("  note: the rerun scored f = {:.6g}, the trial f = {:.6g}\n", w.f,
                      best_rec.result.worst.f);
@@ -319,23 +346,28 @@ io::Json journal_json(const Journal& j, long replayed) {
 }
 
 // No trial finished: a time budget too short (bad input), or a signal before the first one ended.
-TuneOutcome nothing_finished(const OptimizerResult& res, const Journal& journal, const TuneOptions& opt) {
+TuneOutcome nothing_finished(const OptimizerResult& res, const Journal& journal,
+                             const TuneOptions& opt) {
   if (res.stop != StopReason::interrupted)
-    throw InputError(opt.out_dir, "no trial finished within the budget (--budget-s or tuning.optimizer.budget_s); "
-                                  "give it more time");
+    throw InputError(
+        opt.out_dir,
+        "no trial finished within the budget (--budget-s or tuning.optimizer.budget_s); "
+        "give it more time");
   TuneOutcome out;
   out.stop = res.stop;
   out.verdict = "interrupted before the first trial finished";
-  out.summary = "interrupted before the first trial finished: nothing written but " + journal.path + "\n";
+  out.summary =
+      "interrupted before the first trial finished: nothing written but " + journal.path + "\n";
   return out;
 }
 
-// DIR/baseline/: the run of the baseline trial (the scenario's own design, clamped into the ranges),
-// so the tuning view (`armctl plot DIR`) shows what the search started from beside verify/ without
-// simulating again, and without the source scenario (which may have changed since). "" when written,
-// else why not (no baseline trial, or it could not be run).
-std::string write_baseline_run(const std::string& dir, const io::Scenario& sc, const TuningSpec& spec,
-                               const Evaluator& ev, const OptimizerResult& res, const Records& records) {
+// DIR/baseline/: the run of the baseline trial (the scenario's own design, clamped into the
+// ranges), so the tuning view (`armctl plot DIR`) shows what the search started from beside verify/
+// without simulating again, and without the source scenario (which may have changed since). "" when
+// written, else why not (no baseline trial, or it could not be run).
+std::string write_baseline_run(const std::string& dir, const io::Scenario& sc,
+                               const TuningSpec& spec, const Evaluator& ev,
+                               const OptimizerResult& res, const Records& records) {
   const auto t = std::find_if(res.trials.begin(), res.trials.end(),
                               [](const Trial& x) { return x.stage == "baseline"; });
   if (t == res.trials.end()) return "no baseline trial finished";
@@ -362,14 +394,18 @@ TuneOutcome tune(const io::Scenario& sc, const TuningSpec& spec, const TuneOptio
 
   Journal journal;
   journal.path = opt.out_dir + "/" + kJournalFile;
-  if (opt.resume) resume_journal(journal, sc, spec, opt, oo);
-  else start_journal(journal, sc, spec, opt);
+  if (opt.resume)
+    resume_journal(journal, sc, spec, opt, oo);
+  else
+    start_journal(journal, sc, spec, opt);
   journal.t0 = std::chrono::steady_clock::now();
   Records records;
   const OptimizerResult res = search(spec, ev, oo, opt, records, journal);
   if (!journal.writer->error().empty())
-    journal.note(opt, fmt::format("{}: {}; later trials are in tune.json only, and a --resume from it "
-                                  "simulates them again", journal.path, journal.writer->error()));
+    journal.note(opt,
+                 fmt::format("{}: {}; later trials are in tune.json only, and a --resume from it "
+                             "simulates them again",
+                             journal.path, journal.writer->error()));
   if (res.trials.empty()) return nothing_finished(res, journal, opt);
   long replayed = 0;
   for (const auto& t : res.trials) replayed += records.by_id.at(t.id).replayed ? 1 : 0;
@@ -387,7 +423,8 @@ TuneOutcome tune(const io::Scenario& sc, const TuningSpec& spec, const TuneOptio
   const TrialResult check = ev.evaluate_scenario(again, &run);
   io::write_run_dir(opt.out_dir + "/verify", again, run);
   const bool reproduced = check.worst.f == best_rec.result.worst.f;
-  const std::string no_baseline = write_baseline_run(opt.out_dir + "/baseline", sc, spec, ev, res, records);
+  const std::string no_baseline =
+      write_baseline_run(opt.out_dir + "/baseline", sc, spec, ev, res, records);
 
   TuneOutcome out;
   out.evaluations = static_cast<long>(res.trials.size());
@@ -398,8 +435,9 @@ TuneOutcome tune(const io::Scenario& sc, const TuningSpec& spec, const TuneOptio
   out.verdict = verdict_text(ev, check, tuned_path);
   out.summary = summary_text(res, best_rec, again, run, check.worst, reproduced);
   if (journal.resumed)
-    out.summary += fmt::format("  resumed: {} trials answered from {} ({} recorded, {:.1f} s spent before)\n",
-                               replayed, journal.path, journal.journal_trials, journal.spent_s);
+    out.summary +=
+        fmt::format("  resumed: {} trials answered from {} ({} recorded, {:.1f} s spent before)\n",
+                    replayed, journal.path, journal.journal_trials, journal.spent_s);
   for (const auto& n : journal.notes) out.summary += "  note: " + n + "\n";
 
   io::Json j = io::Json::object();
@@ -420,18 +458,19 @@ TuneOutcome tune(const io::Scenario& sc, const TuningSpec& spec, const TuneOptio
   j["journal"] = journal_json(journal, replayed);
   j["trials"] = trials_json(res, records, oo.seed);
   j["best"] = {{"id", best.id}, {"params", design_json(best_rec.design)}, {"f", best.f}};
-  j["verification"] = {{"scenario", tuned_path},
-                       {"reproduced_trial", reproduced},
-                       {"worst_plant", check.worst_plant},
-                       {"f_per_plant", check.f_per_plant},
-                       {"score", score_json(check.worst)},
-                       {"run", io::summary_json(again, run)["metrics"]}};
-  if (no_baseline.empty()) j["baseline_run"] = "baseline";  // the run directory, relative to DIR
-  else j["baseline_run_error"] = no_baseline;
+  j["verification"] = {
+      {"scenario", tuned_path},           {"reproduced_trial", reproduced},
+      {"worst_plant", check.worst_plant}, {"f_per_plant", check.f_per_plant},
+      {"score", score_json(check.worst)}, {"run", io::summary_json(again, run)["metrics"]}};
+  if (no_baseline.empty())
+    j["baseline_run"] = "baseline";  // the run directory, relative to DIR
+  else
+    j["baseline_run_error"] = no_baseline;
   j["feasible"] = out.feasible;
   j["verdict"] = out.verdict;
   out.json = j;
-  io::write_file_atomically(opt.out_dir + "/tune.json", [&](std::ostream& o) { o << j.dump(1) << '\n'; });
+  io::write_file_atomically(opt.out_dir + "/tune.json",
+                            [&](std::ostream& o) { o << j.dump(1) << '\n'; });
   io::write_manifest(opt.out_dir, {"tuned.yaml", "tune.json", kJournalFile});
   return out;
 }

@@ -1,6 +1,7 @@
-// trajectory: {type: cosine, offset, amplitude, omega}: qd_i = offset_i + amplitude_i (1 - cos(omega_i t))
-#include "armctl/registry/builtin.hpp"
+// trajectory: {type: cosine, offset, amplitude, omega}: qd_i = offset_i + amplitude_i (1 -
+// cos(omega_i t))
 #include "armctl/trajectory/cosine.hpp"
+#include "armctl/registry/builtin.hpp"
 
 namespace armctl::registry::types {
 

@@ -1,6 +1,6 @@
 // trajectory: {type: quintic, q_start, q_end, t_start, duration}: rest-to-rest quintic
-#include "armctl/registry/builtin.hpp"
 #include "armctl/trajectory/quintic.hpp"
+#include "armctl/registry/builtin.hpp"
 
 namespace armctl::registry::types {
 

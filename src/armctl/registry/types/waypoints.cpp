@@ -1,6 +1,7 @@
-// trajectory: {type: waypoints, waypoints, times}: C^3 septic segments through joint-space waypoints
-#include "armctl/registry/builtin.hpp"
+// trajectory: {type: waypoints, waypoints, times}: C^3 septic segments through joint-space
+// waypoints
 #include "armctl/trajectory/waypoints.hpp"
+#include "armctl/registry/builtin.hpp"
 
 namespace armctl::registry::types {
 
@@ -9,8 +10,8 @@ TrajectoryType waypoints() {
   return {"waypoints",
           "septic (C^3) segments through waypoints[k] at times[k], at rest at both ends, "
           "monotone between waypoints (no overshoot); holds the last waypoint",
-          {in_degrees_too(rows("waypoints", Size::per_joint, Waypoints::kMaxWaypoints, Sign::any, "rad",
-                               "joint positions, one list per waypoint")),
+          {in_degrees_too(rows("waypoints", Size::per_joint, Waypoints::kMaxWaypoints, Sign::any,
+                               "rad", "joint positions, one list per waypoint")),
            list("times", Size::any, Sign::non_negative, "s",
                 "time of each waypoint, strictly increasing (one per waypoint)")},
           [](const ParameterSet& p, int) {

@@ -1,6 +1,6 @@
 /* The real-time controller through the C interface: a 1 kHz loop (simulated time) against a
- * crude plant (a double integrator with inertia 10 kg m^2 per joint), to show the calls and the
- * status bits. c_controller [SCENARIO.yaml] */
+ * crude plant (a double integrator with inertia 10 kg m^2 per joint), to show the calls and the status bits.
+ *   c_controller [SCENARIO.yaml]                                                              */
 #include <math.h>
 #include <stdio.h>
 

@@ -54,8 +54,8 @@ int main(int argc, char** argv) {
   const double seconds = argc > 2 ? std::atof(argv[2]) : 8.0;
   const double period = 1e-3;
   try {
-    const armctl::io::Scenario sc =
-        armctl::io::load_scenario(path);  // set-up: may allocate, throws
+    // set-up: may allocate, throws
+    const armctl::io::Scenario sc = armctl::io::load_scenario(path);
     armctl::rt::Options options;
     options.nominal_period = period;
     auto controller = armctl::rt::Controller::from_scenario(sc, options);

@@ -3,8 +3,7 @@
 // a 1 kHz loop against a plant that carries a payload the model does not know.
 //   urdf_arm [ARM.urdf] [seconds] [payload_kg]
 // Defaults: the installed models/panda.urdf, 20 s, 1 kg at the flange. The gains are those of
-// scenarios/panda-paper-tuned.yaml (tuned for the Panda by `armctl tune`); another arm needs its
-// own.
+// scenarios/panda-paper-tuned.yaml (tuned for the Panda by `armctl tune`); another arm needs its own.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

@@ -1,7 +1,7 @@
 // Condition (18) against simulation: scenarios that satisfy (18), with the premises of the bound
 // (17) (theta_max >= |theta|, e(0) = e'(0) = 0), never command a torque above tau_max.
-// Randomised (fixed seed) over trajectories, gains, Gamma and theta_hat(0); tau_max is set 5 %
-// above the (18) bound. (19) is not imposed: scenarios satisfying it need gains of ~1e5 (see
+// Randomised (fixed seed) over trajectories, gains, Gamma and theta_hat(0); tau_max is set 5 % above
+// the (18) bound. (19) is not imposed: scenarios satisfying it need gains of ~1e5 (see
 // scenarios/admissible-example.yaml) and are too stiff for a fast test; so this also tests whether
 // the (17) bound on ||theta_hat(t)|| holds outside (19) on these runs.
 // Catches: a (18) bound that forgets kv + kp, uses the wrong row or norm of Yd, under-estimates
@@ -67,8 +67,7 @@ TEST(AdmissibilitySimulation, Condition18MeansNoSaturation) {
   int checked = 0;
   for (int k = 0; k < 10; ++k) {
     std::mt19937 rng_copy = rng;
-    // The (18) bound does not depend on tau_max: read it with a huge limit, then set tau_max above
-    // it.
+    // The (18) bound does not depend on tau_max: read it with a huge limit, then set tau_max above it.
     const io::Scenario probe = io::build_scenario(random_scenario(rng, {1e6, 1e6}), "probe");
     const auto pr = app::check_scenario(probe);
     std::vector<double> tau_max;

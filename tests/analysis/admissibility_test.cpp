@@ -1,5 +1,4 @@
-// armctl check: conditions (16)-(19) on built scenarios and the printed one, JSON format, exit
-// codes.
+// armctl check: conditions (16)-(19) on built scenarios and the printed one, JSON format, exit codes.
 #include <sys/wait.h>
 
 #include <cmath>
@@ -84,8 +83,8 @@ TEST(Admissibility, PrintedScenarioFailsTorqueCondition18) {
   EXPECT_DOUBLE_EQ(find(r, "torque_gains", 1)->required, 150.0);
   EXPECT_DOUBLE_EQ(find(r, "torque_gains", 2)->required, 35.0);
   EXPECT_TRUE(find(r, "gravity", 1)->pass);
-  EXPECT_FALSE(
-      find(r, "zero_initial_error")->pass);  // q(0) = (-90, 30) deg, qd(0) = (-90, -90) deg
+  // q(0) = (-90, 30) deg, qd(0) = (-90, -90) deg
+  EXPECT_FALSE(find(r, "zero_initial_error")->pass);
   EXPECT_FALSE(r.all_pass());
   // Started on the trajectory, the premise of (17) holds.
   const auto z = app::check_scenario(io::load_scenario(kSrc + "/scenarios/paper-zero-error.yaml"));
@@ -177,14 +176,13 @@ TEST(CheckCli, BadInputExits2) {
   EXPECT_EQ(run_cli("check " + kSrc + "/scenarios/does-not-exist.yaml"), 2);
   EXPECT_EQ(run_cli("check " + kPaper + " --d -1"), 2);
   EXPECT_EQ(run_cli("check " + kPaper + " --set controller.Kpp=[1,1]"), 2);
-  EXPECT_EQ(run_cli("check " + kPaper + " --set limits.theta_max=[1,2]"),
-            2);  // needs r = 5 entries
+  // needs r = 5 entries
+  EXPECT_EQ(run_cli("check " + kPaper + " --set limits.theta_max=[1,2]"), 2);
   EXPECT_EQ(run_cli("check"), 2);
 }
 
-// Property 4 / (9): ||res(e, e')|| <= c1 ||e'|| + gamma1 ||tanh(sigma e)|| for all e, e' along qd,
-// with the constants check derives. Catches a wrong delta, alpha or c1 (e.g. ||qd'|| where ||qd''||
-// belongs).
+// Property 4 / (9): ||res(e, e')|| <= c1 ||e'|| + gamma1 ||tanh(sigma e)|| for all e, e' along qd, with
+// the constants check derives. Catches a wrong delta, alpha or c1 (e.g. ||qd'|| where ||qd''|| belongs).
 TEST(Admissibility, ResidualBound9HoldsOnSamples) {
   for (const char* sigma : {"0.3", "3", "6620"}) {
     const io::Scenario sc = io::load_scenario(kPaper, {std::string("controller.sigma=") + sigma});

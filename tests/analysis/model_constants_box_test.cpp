@@ -239,8 +239,8 @@ TEST(ModelConstantsBox, EstimatesAreMarkedAndOnTheirSide) {
         << e->method;
   }
   // On their side of the true extremum, which lies within the brute force's ~1e-7 miss (above):
-  // lambda(M) depends on cos q2 only, so its extremes are at the q2 limits, on the brute-force
-  // grid. Round-off of M and its eigenvalues: 1e-12 relative.
+  // lambda(M) depends on cos q2 only, so its extremes are at the q2 limits, on the brute-force grid.
+  // Round-off of M and its eigenvalues: 1e-12 relative.
   EXPECT_LE(c.k1.value, bf.normG * (1 + 1e-6));
   EXPECT_LE(c.lambda_max_M.value, bf.lmax * (1 + 1e-12));
   EXPECT_GE(c.lambda_min_M.value, bf.lmin * (1 - 1e-12));

@@ -79,8 +79,7 @@ TEST(ModelConstants, TwoLinkClosedForms) {
       expect_rel(c.kG.value, g * (0.5 * (a + d) + std::sqrt(0.25 * (a - d) * (a - d) + b * b)),
                  kRel, "kG");
     }
-    // d/dq (M z) = [0, -theta2 sin q2 [[2,1],[1,0]] z]: kM = theta2 ||[[2,1],[1,0]]|| = theta2 (1 +
-    // sqrt 2).
+    // d/dq (M z) = [0, -theta2 sin q2 [[2,1],[1,0]] z]: kM = theta2 ||[[2,1],[1,0]]|| = theta2 (1 + sqrt 2).
     expect_rel(c.kM.value, th(1) * (1.0 + std::sqrt(2.0)), kRel, "kM");
     // Vm(q,x) = -theta2 sin q2 N(x): kC1 = theta2 nu; d/dq2 swaps sin for cos, so kC2 = kC1.
     expect_rel(c.kC1.value, th(1) * nu(), kRel, "kC1");

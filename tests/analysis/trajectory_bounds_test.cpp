@@ -20,8 +20,7 @@ Vec v2(double a, double b) {
 }  // namespace
 
 TEST(TrajectoryBounds, CosineInPhase) {
-  // Same omega on both joints: qd^(k) = a omega^k (sin or cos)(omega t), so the sup is ||a||
-  // omega^k.
+  // Same omega on both joints: qd^(k) = a omega^k (sin or cos)(omega t), so the sup is ||a|| omega^k.
   const double w = 1.26;
   const Vec a = v2(0.9, -0.4);
   const trajectory::Cosine qd(v2(-1.5, 0.2), a, v2(w, w));
@@ -38,8 +37,7 @@ TEST(TrajectoryBounds, CosineInPhase) {
 }
 
 TEST(TrajectoryBounds, QuinticPeaksAndContinuity) {
-  // s = 10 u^3 - 15 u^4 + 6 u^5: peak s' = 15/8, peak |s''| = 10/sqrt(3), peak |s'''| = 60 (at the
-  // ends).
+  // s = 10 u^3 - 15 u^4 + 6 u^5: peak s' = 15/8, peak |s''| = 10/sqrt(3), peak |s'''| = 60 (at the ends).
   const Vec q0 = v2(0.0, 0.5), q1 = v2(1.0, -0.3);
   const double T = 2.0, D = (q1 - q0).norm();
   const trajectory::Quintic qd(q0, q1, 0.5, T);

@@ -37,8 +37,8 @@ TEST(CheckCache, MissAndHitGiveTheFreshReport) {
   CacheDir dir;
   const io::Scenario sc = io::load_scenario(fixture::scenario_path("paper-zero-error.yaml"));
   const std::string fresh = report_text(app::check_scenario(sc));
-  EXPECT_EQ(report_text(app::check_scenario_cached(sc, dir.path)),
-            fresh);  // miss: computes, stores
+  // miss: computes, stores
+  EXPECT_EQ(report_text(app::check_scenario_cached(sc, dir.path)), fresh);
   ASSERT_EQ(dir.entries().size(), 1u);
   EXPECT_EQ(report_text(app::check_scenario_cached(sc, dir.path)), fresh);  // hit
 }

@@ -31,8 +31,8 @@ simulation::Log chattering_log() {
     for (int i = 0; i < 2; ++i) {
       row[log.col_q(i)] = std::sin(t + i);
       row[log.col_qd(i)] = std::sin(t + i) + 1e-3 * u(rng);
-      row[log.col_e(i)] =
-          1e-3 * std::sin(37 * t + i) + (k == 12345 + i ? 5.0 : 0.0);  // a one-row peak
+      // a one-row peak
+      row[log.col_e(i)] = 1e-3 * std::sin(37 * t + i) + (k == 12345 + i ? 5.0 : 0.0);
       row[log.col_tau(i)] = 30 * u(rng);
       row[log.col_tau_cmd(i)] = 100 * u(rng) - (k == 777 ? 1e4 : 0.0);
     }

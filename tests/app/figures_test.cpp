@@ -189,9 +189,14 @@ TEST(Figures, RunFiguresHaveTheExpectedPanelsAndArePngFiles) {
   const auto figs = app::plot_run(io::load_run_dir(run.string()), (run / "figures").string());
   // id -> (panels, layout) for the 2-link arm with the bounded adaptive OFB controller.
   const std::map<std::string, std::pair<int, std::string>> want{
-      {"positions", {2, "2,1"}}, {"errors", {4, "2,2"}},    {"torque1", {2, "2,1"}},
-      {"torque2", {2, "2,1"}},   {"theta_hat", {5, "3,2"}}, {"vartheta", {2, "2,1"}},
-      {"velocity", {2, "2,1"}}};  // e' against the surrogate (A/B) vartheta, one panel per joint
+      {"positions", {2, "2,1"}},
+      {"errors", {4, "2,2"}},
+      {"torque1", {2, "2,1"}},
+      {"torque2", {2, "2,1"}},
+      {"theta_hat", {5, "3,2"}},
+      {"vartheta", {2, "2,1"}},
+      // e' against the surrogate (A/B) vartheta, one panel per joint
+      {"velocity", {2, "2,1"}}};
   ASSERT_EQ(figs.size(), want.size());
   for (const auto& f : figs) {
     SCOPED_TRACE(f.id);

@@ -119,8 +119,7 @@ TEST(TuneView, BoundsAreThoseOfTheBestTrialWithinTheTolerance) {
   EXPECT_EQ(hits[0].name, "Kp[1]");
   EXPECT_TRUE(hits[0].at_max);
   EXPECT_DOUBLE_EQ(hits[0].bound, 2000);
-  // Log coordinate 0.995 of [10, 2000]: 10 * 200^0.995 (2 % below the max, but 0.5 % of the log
-  // range).
+  // Log coordinate 0.995 of [10, 2000]: 10 * 200^0.995 (2 % below the max, but 0.5 % of the log range).
   EXPECT_NEAR(hits[0].value, 10 * std::pow(200.0, 0.995), 1e-9 * 2000);
   EXPECT_NEAR(hits[0].distance, 0.005, 1e-12);
   EXPECT_EQ(hits[1].name, "sigma");

@@ -99,8 +99,7 @@ TEST(SweepPlan, TaskValuesDependOnlyOnSeedAndIndex) {
   std::set<std::uint64_t> seeds;
   for (const auto& t : large) seeds.insert(t.seed);
   EXPECT_EQ(seeds.size(), large.size());  // distinct tasks get distinct seeds
-  // The relative mass stays inside +-20 % of the scenario's 5 kg; the truncated normal inside its
-  // bounds.
+  // The relative mass stays inside +-20 % of the scenario's 5 kg; the truncated normal inside its bounds.
   for (const auto& t : large) {
     EXPECT_GE(t.values[0], 4.0);
     EXPECT_LE(t.values[0], 6.0);

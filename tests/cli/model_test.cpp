@@ -26,10 +26,9 @@ nlohmann::json report(const std::string& args, const std::string& name) {
   return nlohmann::json::parse(in);
 }
 
-// The 2-link URDF through the scenario: M, G and tau at a state equal the closed-form arm's
-// (catches a report that evaluates another state or gravity, or a wrong relative path), and the
-// gravity bound is the closed form's g (theta4 + theta5), g theta5 (122.625, 24.525 N m) from
-// below.
+// The 2-link URDF through the scenario: M, G and tau at a state equal the closed-form arm's (catches
+// a report that evaluates another state or gravity, or a wrong relative path), and the gravity
+// bound is the closed form's g (theta4 + theta5), g theta5 (122.625, 24.525 N m) from below.
 TEST(CliModel, TwoLinkFromScenarioMatchesClosedForm) {
   const auto j = report(src("scenarios/urdf-two-link-pd-gravity.yaml") +
                             " --q '[0.3, -0.2]' --qdot '[0.1, 0.2]' --qddot '[1, 2]'",

@@ -43,8 +43,8 @@ TEST(CliRun, WritesLogAndSummary) {
   const auto j = nlohmann::json::parse(js);
   EXPECT_EQ(j["status"], "ok");
   EXPECT_EQ(j["scenario"]["controller"]["sigma"], 6620.0);
-  EXPECT_EQ(j["scenario"]["simulation"]["duration"],
-            2.0);  // the override is in the resolved scenario
+  // the override is in the resolved scenario
+  EXPECT_EQ(j["scenario"]["simulation"]["duration"], 2.0);
   EXPECT_TRUE(j.contains("git_revision"));
   EXPECT_EQ(j["metrics"]["joints"].size(), 2u);
   for (const auto& entry : fs::directory_iterator(dir))

@@ -73,10 +73,9 @@ TEST(BoundedAdaptiveOfbUrdf, ThreeJointArmFromZeroErrorStaysInTheBand) {
 
 // On the URDF arms, theta_hat from the velocity-free form (13) (integrated by parts, using Yd')
 // equals the derivative form theta_hat' = Gamma Yd^T (e' + xi (...)) integrated with the true
-// velocity, as BoundedAdaptiveOFB.IntegratedUpdateLawMatchesDerivativeForm checks on the
-// closed-form arm. Catches a wrong Y_dot of the serial chain (the dual-number pass) or a wrong
-// base-parameter selection of Y_dot: the two integrals then drift apart by far more than the
-// tolerance.
+// velocity, as BoundedAdaptiveOFB.IntegratedUpdateLawMatchesDerivativeForm checks on the closed-form
+// arm. Catches a wrong Y_dot of the serial chain (the dual-number pass) or a wrong base-parameter
+// selection of Y_dot: the two integrals then drift apart by far more than the tolerance.
 TEST(BoundedAdaptiveOfbUrdf, IntegratedUpdateLawMatchesDerivativeForm) {
   for (const char* law : {"closed_loop", "printed"}) {
     // Off the trajectory (e(0) != 0), faster adaptation, a softer position term: theta_hat moves.

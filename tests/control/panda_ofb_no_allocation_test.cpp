@@ -1,8 +1,7 @@
 // The paper's controller on the 7-joint Panda (models/panda.urdf, 43 base parameters): update()
 // and signals() touch no heap after make_data(), as on the 2-link arm (bounded_adaptive_ofb_test).
 // Catches a dynamic-size temporary in the serial chain's regressor pass, its base-column map or the
-// regressor cache that only shows at 7 joints / 43 parameters (sizes the 2-link test never
-// reaches).
+// regressor cache that only shows at 7 joints / 43 parameters (sizes the 2-link test never reaches).
 #include <gtest/gtest.h>
 
 #include "armctl/control/bounded_adaptive_ofb.hpp"

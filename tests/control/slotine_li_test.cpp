@@ -55,9 +55,9 @@ TEST(SlotineLi, RecoversFromSmallOffsetWithKnownParameters) {
 }
 
 // Lyapunov identity of the adaptive loop while unsaturated:
-// V = 1/2 s^T M s + 1/2 theta_tilde^T Gamma^-1 theta_tilde satisfies V(T) + int_0^T s^T Kd s =
-// V(0). It needs the Christoffel Vm inside Y_sl and the update law's sign; a regressor with the
-// wrong Coriolis term or theta_hat' = -Gamma Y^T s breaks it at O(1).
+// V = 1/2 s^T M s + 1/2 theta_tilde^T Gamma^-1 theta_tilde satisfies V(T) + int_0^T s^T Kd s = V(0).
+// It needs the Christoffel Vm inside Y_sl and the update law's sign; a regressor with the wrong
+// Coriolis term or theta_hat' = -Gamma Y^T s breaks it at O(1).
 TEST(SlotineLi, LyapunovIdentityWithAdaptation) {
   const auto arm = paper_arm();
   const auto qd = paper_trajectory();

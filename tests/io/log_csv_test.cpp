@@ -1,8 +1,8 @@
 // log.csv's number writer (io::write_shortest) against std::to_chars, the writer it replaced and
-// the definition of the format (shortest round-trip, fixed or scientific whichever is shorter,
-// fixed on a tie). Catches a layout rule that differs (the tie rule, the exponent's digits, the
-// place of the point, a lost sign), which would change the bytes of every log.csv, and digits that
-// are not the shortest round-trip ones.
+// the definition of the format (shortest round-trip, fixed or scientific whichever is shorter, fixed
+// on a tie). Catches a layout rule that differs (the tie rule, the exponent's digits, the place of
+// the point, a lost sign), which would change the bytes of every log.csv, and digits that are not
+// the shortest round-trip ones.
 #include <charconv>
 #include <cmath>
 #include <cstdint>

@@ -1,6 +1,5 @@
 #pragma once
-// Shared by the MuJoCo and KDL cross-checks of TwoLinkPlanar: tolerance, random states, error
-// measure.
+// Shared by the MuJoCo and KDL cross-checks of TwoLinkPlanar: tolerance, random states, error measure.
 #include <cmath>
 #include <random>
 
@@ -16,9 +15,8 @@ using armctl::model::TwoLinkPlanar;
 
 // Both sides evaluate the same rigid-body equations in double precision (closed form in the model;
 // composite inertia and recursive Newton-Euler in MuJoCo/KDL), so they differ by round-off, ~1e-15
-// relative to the magnitude of the quantity. 1e-9 relative keeps six orders of margin and is far
-// below any modelling error (a wrong inertia axis, lc, sign or angle convention changes results by
-// >= 1e-2).
+// relative to the magnitude of the quantity. 1e-9 relative keeps six orders of margin and is far below
+// any modelling error (a wrong inertia axis, lc, sign or angle convention changes results by >= 1e-2).
 inline constexpr double kRelTol = 1e-9;
 
 inline constexpr int kStates = 200;
@@ -28,8 +26,8 @@ struct State {
   Vec q, qdot, qddot, tau;
 };
 
-// Random states: angles over the whole circle, speeds and accelerations well beyond the paper's
-// run, torques within tau_max = (150, 35).
+// Random states: angles over the whole circle, speeds and accelerations well beyond the paper's run,
+// torques within tau_max = (150, 35).
 class StateGenerator {
  public:
   explicit StateGenerator(unsigned seed) : rng_(seed) {}
@@ -48,8 +46,7 @@ class StateGenerator {
   std::mt19937_64 rng_;
 };
 
-// max |a - b| / (1 + max |b|): relative for large entries, absolute near zero (e.g. G at cos q =
-// 0).
+// max |a - b| / (1 + max |b|): relative for large entries, absolute near zero (e.g. G at cos q = 0).
 template <typename A, typename B>
 double scaled_error(const A& a, const B& b) {
   return (a - b).cwiseAbs().maxCoeff() / (1.0 + b.cwiseAbs().maxCoeff());

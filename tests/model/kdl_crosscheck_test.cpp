@@ -1,6 +1,6 @@
-// Cross-check of TwoLinkPlanar (eq. 26, docs/model.md) against Orocos KDL 1.5 on a KDL::Chain of
-// the same arm: M(q) vs ChainDynParam::JntToMass, Vm(q,q') q' vs JntToCoriolis (which returns
-// C(q,q') q'), G vs JntToGravity, and Y theta vs ChainIdSolver_RNE (full inverse dynamics).
+// Cross-check of TwoLinkPlanar (eq. 26, docs/model.md) against Orocos KDL 1.5 on a KDL::Chain of the
+// same arm: M(q) vs ChainDynParam::JntToMass, Vm(q,q') q' vs JntToCoriolis (which returns C(q,q') q'),
+// G vs JntToGravity, and Y theta vs ChainIdSolver_RNE (full inverse dynamics).
 #include <gtest/gtest.h>
 
 #include <kdl/chain.hpp>
@@ -25,14 +25,13 @@ namespace {
 
 using namespace armctl::crosscheck;
 
-// The arm as a KDL chain in the x-y plane, gravity -y, joints about +z, zero configuration along
-// +x: a positive angle lifts the link (angles from the horizontal), joint 2 is in link 1's tip
-// frame (q2 relative to link 1). KDL expresses a segment's inertia in its tip frame (the RNE and
-// CRB solvers use X = joint.pose(q) * f_tip), so the COM sits at lc - l along x.
-// KDL::RigidBodyInertia(m, oc, Ic) takes Ic about the COM (rigidbodyinertia.hpp: "the rotational
-// inertia in the cog") and shifts it to the reference point itself (parallel axis). In-plane
-// rotation is about z, so Izz = I; a thin rod along x has Iyy = Izz and a small Ixx (off-plane
-// moments do not enter planar motion).
+// The arm as a KDL chain in the x-y plane, gravity -y, joints about +z, zero configuration along +x:
+// a positive angle lifts the link (angles from the horizontal), joint 2 is in link 1's tip frame (q2
+// relative to link 1). KDL expresses a segment's inertia in its tip frame (the RNE and CRB solvers use
+// X = joint.pose(q) * f_tip), so the COM sits at lc - l along x. KDL::RigidBodyInertia(m, oc, Ic)
+// takes Ic about the COM (rigidbodyinertia.hpp: "the rotational inertia in the cog") and shifts it to
+// the reference point itself (parallel axis). In-plane rotation is about z, so Izz = I; a thin rod
+// along x has Iyy = Izz and a small Ixx (off-plane moments do not enter planar motion).
 KDL::Chain arm_chain(const TwoLinkParams& p) {
   auto segment = [](double l, double m, double lc, double I) {
     return KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame(KDL::Vector(l, 0.0, 0.0)),

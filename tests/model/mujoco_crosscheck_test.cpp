@@ -1,7 +1,6 @@
-// Cross-check of TwoLinkPlanar (eq. 26, docs/model.md) against MuJoCo 2.2 on an MJCF of the same
-// arm, built here as a string: M(q) vs mj_fullM, Vm q' + G vs qfrc_bias, forward dynamics vs
-// mj_forward's qacc, and the regressor Y theta vs M q'' + qfrc_bias (and mj_inverse's
-// qfrc_inverse).
+// Cross-check of TwoLinkPlanar (eq. 26, docs/model.md) against MuJoCo 2.2 on an MJCF of the same arm,
+// built here as a string: M(q) vs mj_fullM, Vm q' + G vs qfrc_bias, forward dynamics vs mj_forward's
+// qacc, and the regressor Y theta vs M q'' + qfrc_bias (and mj_inverse's qfrc_inverse).
 #include <gtest/gtest.h>
 
 #include <mujoco/mujoco.h>
@@ -21,14 +20,13 @@ namespace {
 
 using namespace armctl::crosscheck;
 
-// The paper's arm in MJCF. Vertical plane = x-z, gravity -z. Zero configuration: both links along
-// +x (horizontal). The hinge axis is -y so that a positive angle lifts the link (R about -y maps x
-// to (cos q, 0, sin q)), i.e. angles are measured from the horizontal, counter-clockwise seen from
-// -y, as in the model's potential energy g (theta4 sin q1 + theta5 sin(q1 + q2)). Joint 2 sits in
-// link 1's frame, so q2 is relative to link 1. In-plane rotation is about the body's y axis, hence
+// The paper's arm in MJCF. Vertical plane = x-z, gravity -z. Zero configuration: both links along +x
+// (horizontal). The hinge axis is -y so that a positive angle lifts the link (R about -y maps x to
+// (cos q, 0, sin q)), i.e. angles are measured from the horizontal, counter-clockwise seen from -y, as
+// in the model's potential energy g (theta4 sin q1 + theta5 sin(q1 + q2)). Joint 2 sits in link 1's
+// frame, so q2 is relative to link 1. In-plane rotation is about the body's y axis, hence
 // diaginertia = (Ixx, Iyy, Izz) with Iyy = I; a thin rod along x has Izz = Iyy and a small Ixx (the
-// off-plane moments never enter planar motion; they only have to satisfy MuJoCo's triangle
-// inequality).
+// off-plane moments never enter planar motion; they only have to satisfy MuJoCo's triangle inequality).
 std::string arm_mjcf(const TwoLinkParams& p) {
   std::ostringstream x;
   x.precision(17);
@@ -122,9 +120,9 @@ TEST_F(MujocoCrosscheck, ModelHasNoFrictionDampingOrArmature) {
   EXPECT_EQ(arm_.Fd().cwiseAbs().maxCoeff(), 0.0);
 }
 
-// The angle convention on its own: at q = 0 both links are horizontal and gravity's moment is
-// largest and holding the arm needs positive torque, G = g (theta4 + theta5, theta5); at q1 = pi/2
-// link 1 is vertical up and only link 2 (horizontal when q2 = -pi/2) loads joint 1.
+// The angle convention on its own: at q = 0 both links are horizontal and gravity's moment is largest
+// and holding the arm needs positive torque, G = g (theta4 + theta5, theta5); at q1 = pi/2 link 1 is
+// vertical up and only link 2 (horizontal when q2 = -pi/2) loads joint 1.
 TEST_F(MujocoCrosscheck, GravityAtReferenceConfigurations) {
   State s{Vec::Zero(2), Vec::Zero(2), Vec::Zero(2), Vec::Zero(2)};
   forward(s);
@@ -195,8 +193,8 @@ TEST_F(MujocoCrosscheck, RegressorTimesThetaMatchesMujocoInverseDynamics) {
   RecordProperty("max_err_Ytheta_inverse", std::to_string(max_inv));
 }
 
-// The comparison can fail: a 2% change of one physical parameter of the MJCF arm (I2; lc2; m1) must
-// be detected at the tolerance above, in M or in the bias forces.
+// The comparison can fail: a 2% change of one physical parameter of the MJCF arm (I2; lc2; m1) must be
+// detected at the tolerance above, in M or in the bias forces.
 TEST_F(MujocoCrosscheck, DetectsSmallParameterChanges) {
   for (int which = 0; which < 3; ++which) {
     TwoLinkParams p;

@@ -1,7 +1,7 @@
 // Cross-check of SerialChain on every URDF of models/ against Orocos KDL: the URDF is turned into a
 // KDL chain here, from urdfdom's objects (not from our loader), fixed joints as KDL's Joint::None
-// segments (KDL lumps them itself); then ChainIdSolver_RNE vs Y theta and ChainDynParam vs M, Vm
-// qdot, G; and a 2 % change of one link's mass is detected.
+// segments (KDL lumps them itself); then ChainIdSolver_RNE vs Y theta and ChainDynParam vs M, Vm qdot,
+// G; and a 2 % change of one link's mass is detected.
 #include <gtest/gtest.h>
 
 #include <urdf_parser/urdf_parser.h>

@@ -1,6 +1,6 @@
-// Cross-check of SerialChain on every URDF of models/ against MuJoCo 2.2.2, which loads the same
-// URDF with its own parser and computes the dynamics with its own algorithms (composite rigid body
-// for M, recursive Newton-Euler for the bias): M vs mj_fullM, Vm qdot + G vs qfrc_bias, Y theta vs
+// Cross-check of SerialChain on every URDF of models/ against MuJoCo 2.2.2, which loads the same URDF
+// with its own parser and computes the dynamics with its own algorithms (composite rigid body for M,
+// recursive Newton-Euler for the bias): M vs mj_fullM, Vm qdot + G vs qfrc_bias, Y theta vs
 // mj_inverse's qfrc_inverse; and a 2 % change of one link's mass is detected.
 #include <gtest/gtest.h>
 
@@ -46,8 +46,8 @@ ModelPtr load(const std::string& path) {
 // are round-off, ~1e-14 relative; 1e-9 keeps orders of margin while a 2 % parameter change moves
 // results by ~1e-3 (tested below). But MuJoCo stores each body's inertia in principal axes found by
 // its own iterative eigensolver, which for a non-diagonal inertia (the Panda's) reproduces the URDF
-// tensor only to ~1e-6 relative (measured below as `inertia_error`); the dynamics then differ by up
-// to that much, so the tolerance is 1e-9 plus the measured reconstruction error (KDL, which keeps
+// tensor only to ~1e-6 relative (measured below as `inertia_error`); the dynamics then differ by up to
+// that much, so the tolerance is 1e-9 plus the measured reconstruction error (KDL, which keeps
 // the tensor as given, agrees with the Panda to 1e-14: serial_chain_kdl_test.cpp).
 constexpr double kRelTol = 1e-9;
 

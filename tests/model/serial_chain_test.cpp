@@ -131,8 +131,8 @@ TEST_P(EveryModel, YDotIsTheCentralDifferenceOfY) {
   }
 }
 
-// Property 3 and Property 1. Catches: a Vm that is not Christoffel-consistent (e.g. the transpose
-// of D, or Vm from the RNEA's C qdot only), an asymmetric or indefinite M. M' by central difference
+// Property 3 and Property 1. Catches: a Vm that is not Christoffel-consistent (e.g. the transpose of
+// D, or Vm from the RNEA's C qdot only), an asymmetric or indefinite M. M' by central difference
 // (h = 1e-6; error ~1e-10 relative), so the skew test tolerates 1e-7 relative to |M'|.
 TEST_P(EveryModel, InertiaIsSymmetricPositiveDefiniteAndMdotMinusTwoVmSkew) {
   const auto arm = load_model(GetParam());
@@ -239,8 +239,7 @@ TEST_P(EveryModel, BaseParameterCountIsStable) {
 }
 
 // Perturbing a dependent parameter together with the base map leaves every torque unchanged: moving
-// pi along the null space (pi_d += e, pi_b -= beta e) changes no torque. Catches a wrong sign of
-// beta.
+// pi along the null space (pi_d += e, pi_b -= beta e) changes no torque. Catches a wrong sign of beta.
 TEST_P(EveryModel, NullSpaceDirectionChangesNoTorque) {
   const auto arm = load_model(GetParam(), model::ParameterSetKind::full);
   const auto& bp = arm->base();
@@ -289,8 +288,7 @@ TEST(FixedJointLumping, MatchesHandMergedLink) {
       <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.02"/></inertial></link>
     <joint name="j2" type="continuous"><parent link="l1"/><child link="l2"/>
       <origin xyz="0.4 0 0" rpy="1.5707963267948966 0 0"/><axis xyz="0 0 1"/></joint>)";
-  // Point mass 3 kg at (0.3, 0, 0.1) in l2 (fixed joint at xyz 0.3 0 0.1, rpy 0 0 0.5, body at its
-  // origin).
+  // Point mass 3 kg at (0.3, 0, 0.1) in l2 (fixed joint at xyz 0.3 0 0.1, rpy 0 0 0.5, body at its origin).
   const std::string with_fixed = head + R"(
     <link name="l2"><inertial><origin xyz="0.1 0 0"/><mass value="1"/>
       <inertia ixx="0.005" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
@@ -298,8 +296,7 @@ TEST(FixedJointLumping, MatchesHandMergedLink) {
     <link name="tool"><inertial><origin xyz="0 0 0"/><mass value="3"/>
       <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial></link></robot>)";
   // By hand: total mass 4, COM (1*0.1 + 3*0.3)/4 = 0.25 in x, 3*0.1/4 = 0.075 in z; inertia about
-  // the COM by the parallel-axis theorem (the tool's isotropic inertia is unchanged by its
-  // rotation).
+  // the COM by the parallel-axis theorem (the tool's isotropic inertia is unchanged by its rotation).
   const double m = 4.0, cx = 0.25, cz = 0.075;
   const double ixx = 0.005 + 0.001 + 1 * (cz * cz) + 3 * ((0.1 - cz) * (0.1 - cz));
   const double iyy = 0.01 + 0.001 + 1 * ((0.1 - cx) * (0.1 - cx) + cz * cz) +

@@ -1,6 +1,6 @@
 #pragma once
-// The URDF models of models/ and random states within their joint limits, shared by the
-// serial-chain tests and the MuJoCo/KDL cross-checks.
+// The URDF models of models/ and random states within their joint limits, shared by the serial-chain
+// tests and the MuJoCo/KDL cross-checks.
 #include <memory>
 #include <random>
 #include <string>

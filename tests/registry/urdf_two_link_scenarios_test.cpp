@@ -61,15 +61,14 @@ YAML::Node with_urdf_arm(YAML::Node doc, int base_params) {
 
 }  // namespace
 
-// The two arm types agree to ~1e-15 relative in their dynamics
-// (TwoLinkUrdf.EqualsClosedFormTwoLinkPlanar); through a closed loop the difference grows only by
-// the loop's sensitivity. Continuous runs are tightened to rtol = 1e-12, atol = 1e-14 (at the
-// scenarios' 1e-8 the adaptive step sequence reacts to round-off and the runs differ by the
-// integration error, 3e-7 rad); sampled runs take the same fixed steps. 1e-9 rad then separates
-// round-off from a modelling difference (a 1e-6 relative change of one link parameter moves q by
-// more than 1e-9 rad). Catches: a URDF arm that is not the paper's arm (frames, angle origin,
-// centre of mass, inertia about the wrong point, gravity direction), a `urdf` robot that drops a
-// scenario key (limits, sensor, simulation settings) the closed form keeps.
+// The two arm types agree to ~1e-15 relative in their dynamics (TwoLinkUrdf.EqualsClosedFormTwoLinkPlanar);
+// through a closed loop the difference grows only by the loop's sensitivity. Continuous runs are
+// tightened to rtol = 1e-12, atol = 1e-14 (at the scenarios' 1e-8 the adaptive step sequence reacts
+// to round-off and the runs differ by the integration error, 3e-7 rad); sampled runs take the same
+// fixed steps. 1e-9 rad then separates round-off from a modelling difference (a 1e-6 relative change
+// of one link parameter moves q by more than 1e-9 rad). Catches: a URDF arm that is not the paper's
+// arm (frames, angle origin, centre of mass, inertia about the wrong point, gravity direction), a
+// `urdf` robot that drops a scenario key (limits, sensor, simulation settings) the closed form keeps.
 TEST(UrdfTwoLinkScenarios, NonAdaptingScenariosGiveTheSameClosedLoopOnTheUrdfArm) {
   const int base_params =
       io::load_scenario(fixture::scenario_path("urdf-two-link-paper.yaml")).robot->num_params();

@@ -36,8 +36,8 @@ std::string model_file(const std::string& name) {
 // The serial-chain model of the same arm gives the same closed loop as the closed form. The two
 // dynamics agree to ~1e-15 relative, but the adaptive integrator's step sequence reacts to
 // round-off, so the runs differ by the integration error: 3e-7 rad at the scenarios' rtol = 1e-8.
-// With rtol = 1e-12, atol = 1e-14 that error is ~1e-11 rad and 1e-9 rad is a sharp test. Catches
-// any modelling difference (a 1e-6 relative change of a parameter moves q by more than 1e-9 rad).
+// With rtol = 1e-12, atol = 1e-14 that error is ~1e-11 rad and 1e-9 rad is a sharp test. Catches any
+// modelling difference (a 1e-6 relative change of a parameter moves q by more than 1e-9 rad).
 TEST(UrdfType, PdGravityClosedLoopEqualsClosedFormArm) {
   const std::vector<std::string> tight = {"simulation.rtol=1e-12", "simulation.atol=1e-14"};
   const auto a = io::load_scenario(fixture::scenario_path("urdf-two-link-pd-gravity.yaml"), tight);
@@ -162,8 +162,8 @@ TEST(UrdfType, RunWithBadUrdfExitsTwoAndWritesNothing) {
 
 // A 7-joint arm's scenario with lists of the wrong length: exit 2 naming the key, the expected and
 // the given length and what the length follows, nothing written. Catches a list silently truncated
-// or padded to the joint count, or a Gamma of the full parameter count (70) accepted for an arm
-// that adapts its 43 base parameters.
+// or padded to the joint count, or a Gamma of the full parameter count (70) accepted for an arm that
+// adapts its 43 base parameters.
 TEST(UrdfType, ListLengthsOfASevenJointArmAreChecked) {
   const fs::path dir = fs::temp_directory_path() / "armctl-urdf-sizes-test";
   fs::remove_all(dir);

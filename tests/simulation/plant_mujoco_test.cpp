@@ -163,8 +163,8 @@ TEST(MujocoPlant, BadInputExitsTwoNamingFileAndKeyWithNothingWritten) {
 }
 
 // Catches: a MuJoCo failure (it resets the state and carries on) passed off as a good run. An arm
-// of 1e-9 kg links with 1e-10 kg m^2 driven by 150 N m has |qacc| > 1e10, MuJoCo's bad-qacc
-// threshold: the run must stop as diverged (exit 3) with MuJoCo's own words.
+// of 1e-9 kg links with 1e-10 kg m^2 driven by 150 N m has |qacc| > 1e10, MuJoCo's bad-qacc threshold:
+// the run must stop as diverged (exit 3) with MuJoCo's own words.
 TEST(MujocoPlant, MujocoWarningEndsTheRunAsDiverged) {
   std::string x = test::slurp(kModel);
   for (const char* from : {"mass=\"10\"", "mass=\"5\""})

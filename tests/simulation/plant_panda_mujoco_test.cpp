@@ -107,8 +107,7 @@ TEST(MujocoPanda, OpenLoopAgreesWithArmctlAndSeesAOnePercentMassChange) {
   EXPECT_GT(heavy.q, 1e3 * 1e-6);  // the comparison can fail: far outside the tolerance
 }
 
-// max |q_mj - q_ours| and max |qdot_mj - qdot_ours| over two runs' logs (rows at the same
-// instants).
+// max |q_mj - q_ours| and max |qdot_mj - qdot_ours| over two runs' logs (rows at the same instants).
 std::pair<double, double> log_difference(const app::RunResult& a, const app::RunResult& b) {
   EXPECT_EQ(a.log.rows(), b.log.rows());
   double dq = 0, dv = 0;
@@ -126,10 +125,10 @@ std::pair<double, double> log_difference(const app::RunResult& a, const app::Run
 // loop then amplifies it (the 20 s runs differ by ~1e-3 rad: docs/simulation.md). Without it the
 // loop is smooth and stable, so the ~1e-6 relative dynamics difference gives q differences of about
 // 1e-6 times the tracking error's sensitivity to the plant; 1e-6 rad and 1e-4 rad/s (measured:
-// 4.9e-8 rad, 1.1e-5 rad/s) sit below the 1 % mass change's effect (1.3e-3 rad, asserted). Also
-// catches the controller reading the wrong MuJoCo state (a joint permutation, qvel for qpos), the
-// torque applied a period late, and the log's qdot columns not being MuJoCo's qvel (zeros, the
-// desired velocity, or a finite difference of q would differ by far more than 1e-4 rad/s).
+// 4.9e-8 rad, 1.1e-5 rad/s) sit below the 1 % mass change's effect (1.3e-3 rad, asserted). Also catches the
+// controller reading the wrong MuJoCo state (a joint permutation, qvel for qpos), the torque
+// applied a period late, and the log's qdot columns not being MuJoCo's qvel (zeros, the desired
+// velocity, or a finite difference of q would differ by far more than 1e-4 rad/s).
 TEST(MujocoPanda, ClosedLoopAgreesWithArmctlAndSeesAOnePercentMassChange) {
   const std::vector<std::string> sets{"sensor.counts_per_rev=0", "simulation.duration=2"};
   auto with = [&](std::vector<std::string> more) {

@@ -230,10 +230,10 @@ TEST(Simulator, VelocityColumnsAgreeWithFiniteDifferenceOfPositions) {
 
 // Peak torques and the saturated fraction are measured in the loop, so logging every 10 ms or
 // every 1 ms gives the same figures. Catches computing them from logged rows: on the paper's gains
-// from q(0) = qd(0) (3 s), the rows at 10 ms give a peak commanded torque of 118.3 / 42.7 N m
-// against 121.3 / 45.5 N m at 1 ms (2.5 % / 6 %: the relay-like spikes last under 10 ms); in the
-// loop both give 121.7 / 46.2 N m. 1 %: the agreement required of the in-loop figures (dopri5's
-// steps do not depend on log_dt, the sampled loop runs the same samples, so they agree far closer).
+// from q(0) = qd(0) (3 s), the rows at 10 ms give a peak commanded torque of 118.3 / 42.7 N m against
+// 121.3 / 45.5 N m at 1 ms (2.5 % / 6 %: the relay-like spikes last under 10 ms); in the loop both
+// give 121.7 / 46.2 N m. 1 %: the agreement required of the in-loop figures (dopri5's steps do not
+// depend on log_dt, the sampled loop runs the same samples, so they agree far closer).
 TEST(Simulator, PeaksAndSaturationDoNotDependOnLogDt) {
   const auto doc = fixture::paper_doc("paper-zero-error.yaml");
   for (const std::string mode : {"continuous", "sampled"}) {

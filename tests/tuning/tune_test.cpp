@@ -232,8 +232,8 @@ TEST(Tune, FeasibleVerdictHoldsWhenTheTunedScenarioIsRunAgain) {
 
 // tuned.yaml is written into --out but read the robot's URDF relative to the scenario's directory:
 // the reference must be rewritten relative to --out. Catches the verification rerun (and any later
-// `armctl run` of tuned.yaml) failing with "cannot open the URDF file" for a scenario naming its
-// URDF relatively (every committed urdf scenario: `file: ../models/...`).
+// `armctl run` of tuned.yaml) failing with "cannot open the URDF file" for a scenario naming its URDF
+// relatively (every committed urdf scenario: `file: ../models/...`).
 TEST(Tune, TunedYamlOfAUrdfScenarioFindsItsModelFromTheOutputDirectory) {
   const std::string dir = tmp_dir("urdf_relative") + "/nested";
   const auto r = run_cli("tune " + std::string(ARMCTL_SOURCE_DIR) +

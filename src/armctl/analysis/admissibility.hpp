@@ -1,13 +1,13 @@
 #pragma once
 // The paper's admissibility conditions (Sections 4-5) for a scenario, before it runs:
 //   (16)  tau_max_i > sup_q |G_i(q)|
-//   (17)  ||theta_hat(t)|| <= ||theta_hat||_M from Gamma, theta_max, theta_hat(0), given e(0) =
-//   e'(0) = 0 (18)  sup_t ||Yd_i|| ||theta_hat||_M + kv_i + kp_i < tau_max_i            (no
-//   saturation) (19)  lambda_min(Kp) > gamma1,  xi_min < xi < xi_max
-// with delta, alpha, c1, gamma1..6, xi1..6 of Sections 2 and 5. Readings of the garbled formulas
-// and every output field: docs/admissibility.md. (16) and the constants are the
-// controller-independent part; (17)-(19) are the conditions the controller states through
-// Controller::admissibility (bounded_adaptive_ofb's; the other controllers state none).
+//   (17)  ||theta_hat(t)|| <= ||theta_hat||_M from Gamma, theta_max, theta_hat(0), given e(0) = e'(0) = 0
+//   (18)  sup_t ||Yd_i|| ||theta_hat||_M + kv_i + kp_i < tau_max_i            (no saturation)
+//   (19)  lambda_min(Kp) > gamma1,  xi_min < xi < xi_max
+// with delta, alpha, c1, gamma1..6, xi1..6 of Sections 2 and 5. Readings of the garbled formulas and
+// every output field: docs/admissibility.md. (16) and the constants are the controller-independent
+// part; (17)-(19) are the conditions the controller states through Controller::admissibility
+// (bounded_adaptive_ofb's; the other controllers state none).
 #include <optional>
 #include <string>
 #include <vector>
@@ -72,8 +72,7 @@ AdmissibilityReport check_admissibility(const AdmissibilityInput& in,
                                         const AdmissibilityOptions& options,
                                         const AdmissibilityModel& model);
 
-// The --json document: {"constants", "trajectory", "derived", "conditions"}
-// (docs/admissibility.md).
+// The --json document: {"constants", "trajectory", "derived", "conditions"} (docs/admissibility.md).
 nlohmann::ordered_json to_json(const AdmissibilityReport& r);
 // The terminal table, one row per condition.
 std::string format_report(const AdmissibilityReport& r);

@@ -26,8 +26,8 @@ struct JointMetrics {
   // solver step / every control sample), else from the logged rows.
   double peak_tau = 0;      // max |tau_i| applied
   double peak_tau_cmd = 0;  // max |tau_cmd_i| commanded
-  double saturated_fraction =
-      0;  // fraction of time with |tau_cmd_i| > tau_max_i (rows: of instants)
+  // fraction of time with |tau_cmd_i| > tau_max_i (rows: of instants)
+  double saturated_fraction = 0;
 };
 
 struct Metrics {

@@ -41,10 +41,11 @@ struct ModelConstants {
 struct ConstantsOptions {
   int q_budget = 2500;   // q grid points at most (per axis: largest multiple of 4 fitting it, >= 4)
   int angle_points = 6;  // per hyperspherical angle in [0, pi]; the last angle gets 2x on [0, 2pi)
-  int max_directions =
-      24;  // per sphere; above it (n >= 3) seeded random directions instead of the grid
-  long eval_budget = 400000;  // q samples x direction tuples per constant; the q grid shrinks to
-                              // fit, and below 4 per axis becomes Sobol points
+  // per sphere; above it (n >= 3) seeded random directions instead of the grid
+  int max_directions = 24;
+  // q samples x direction tuples per constant; the q grid shrinks to fit,
+  // and below 4 per axis becomes Sobol points
+  long eval_budget = 400000;
   // n >= 3 (or a grid that does not fit): Sobol points in the box, the largest power of 2 within
   // eval_budget / direction tuples, between 64 and sobol_max.
   long sobol_max = 8192;

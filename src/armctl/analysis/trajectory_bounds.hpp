@@ -1,7 +1,7 @@
 #pragma once
 // Bounds (3)-(4) on the desired trajectory over [t0, t1] and the regressor rows along it:
-//   ||qd'||_M = sup_t ||qd'(t)||,  ||qd''||_M = sup_t ||qd''(t)||,  ||qd'''||_M = sup_t
-//   ||qd'''(t)||, Yd_row_max_i = sup_t ||Y_i(qd(t), qd'(t), qd''(t))||   (the row norm in (18)).
+//   ||qd'||_M = sup_t ||qd'(t)||,  ||qd''||_M = sup_t ||qd''(t)||,  ||qd'''||_M = sup_t ||qd'''(t)||,
+//   Yd_row_max_i = sup_t ||Y_i(qd(t), qd'(t), qd''(t))||   (the row norm in (18)).
 // Dense sampling, then NLopt refinement (1-D, LN_COBYLA) around the best samples of each quantity:
 // the values are lower estimates of the suprema over [t0, t1].
 #include <string>

@@ -56,8 +56,8 @@ std::string key_material(const io::Scenario& sc, const analysis::AdmissibilityOp
   const auto& arm = *sc.robot;
   const auto& c = o.constants;
   const auto& t = o.trajectory;
-  const model::Manipulator::PositionLimits arm_limits =
-      arm.position_limits();  // the box of the suprema
+  // the box of the suprema
+  const model::Manipulator::PositionLimits arm_limits = arm.position_limits();
   Json k = {{"version", kVersion},
             {"robot", sc.resolved.value("robot", Json())},
             {"trajectory", sc.resolved.value("trajectory", Json())},

@@ -281,8 +281,7 @@ void claim_torque(const Reproduction& rep, std::vector<Claim>& out) {
 
 }  // namespace
 
-// The proposed run from the same initial state as `comp`, else the paper's; `same_start` says
-// which.
+// The proposed run from the same initial state as `comp`, else the paper's; `same_start` says which.
 const ReproRun* proposed_for(const Reproduction& rep, const ReproRun& comp, bool& same_start) {
   const ReproRun* prop = nullptr;
   for (const char* f : {"paper.yaml", "paper-zero-error.yaml"}) {

@@ -262,8 +262,7 @@ Script channel_script(const RunData& r, const control::Channel& ch) {
 }
 
 // The true error rate e' = qd_dot - qdot (ground truth the controller never sees) against the
-// controller's velocity surrogate scaled to rad/s, one panel per joint. The paper has no such
-// figure.
+// controller's velocity surrogate scaled to rad/s, one panel per joint. The paper has no such figure.
 Script velocity_script(const RunData& r) {
   const int n = r.log.dof();
   const auto& vs = *r.velocity_surrogate;
@@ -393,9 +392,9 @@ Script errors_stack(const RunData& r, const FigureOptions& o) {
 }
 
 // Where the applied torque switches most: for each joint, the window of `width` logged rows with
-// the most reversals of sign of tau_i's increments larger than 2 % of its scale (tau_max_i, else
-// its peak). A window in which one joint reverses at least every 5th row counts as chattering; then
-// the torque figure gets a zoom column on it (at full scale a chattering torque is a solid band).
+// the most reversals of sign of tau_i's increments larger than 2 % of its scale (tau_max_i, else its
+// peak). A window in which one joint reverses at least every 5th row counts as chattering; then the
+// torque figure gets a zoom column on it (at full scale a chattering torque is a solid band).
 struct ChatterWindow {
   double t0 = 0, t1 = 0;
   int reversals = 0, joint = 0;  // joint from 1
@@ -978,10 +977,9 @@ Script compare_grid_script(const std::vector<RunData>& runs, const CompareMarks&
   return s;
 }
 
-// The gnuplot arrays logs[k], names[k] (labels: scenario names, made unique); `source` lists the
-// logs. Each run's data once for both compare figures (unless drafts thin log.csv):
-// out_dir/run<k>.csv with t, e_i and tau_i, the rows that keep every extremum per pixel column.
-// Returns the files.
+// The gnuplot arrays logs[k], names[k] (labels: scenario names, made unique); `source` lists the logs.
+// Each run's data once for both compare figures (unless drafts thin log.csv): out_dir/run<k>.csv
+// with t, e_i and tau_i, the rows that keep every extremum per pixel column. Returns the files.
 std::vector<std::string> compare_data(const std::vector<RunData>& runs, const std::string& out_dir,
                                       const FigureOptions& o) {
   std::vector<std::string> files;

@@ -2,11 +2,10 @@
 // Figures of runs, drawn by gnuplot from log.csv: for each figure a .gp script that reads the CSV
 // directly (kept next to the image, so a user can restyle and re-run it) and the image it makes.
 //   one run : positions (paper Fig. 4), errors (Fig. 5), torque<i> (Figs. 6-7),
-//             theta_hat (Fig. 8), one figure per other controller channel (vartheta, ...),
-//             velocity; arms of 3 or more joints get small multiples instead (one panel per joint,
-//             shared time axis): positions, errors, torques (all joints, zoom where it chatters),
-//             ..., and theta_hat of more than 8 parameters shows ||theta - theta_hat|| and a
-//             selection
+//             theta_hat (Fig. 8), one figure per other controller channel (vartheta, ...), velocity;
+//             arms of 3 or more joints get small multiples instead (one panel per joint, shared
+//             time axis): positions, errors, torques (all joints, zoom where it chatters), ...,
+//             and theta_hat of more than 8 parameters shows ||theta - theta_hat|| and a selection
 //   compare : compare_errors, compare_torques (Figs. 9-10 style): up to overlay_max runs
 //             overlaid, more as a grid of small multiples (joints x runs)
 #include <functional>
@@ -85,8 +84,8 @@ io::Json read_tune_json(const std::string& path);  // InputError (exit 2) if mis
 // From tune.json's free ranges and the best trial's unit-box point u; InputError naming the key.
 std::vector<BoundHit> bounds_reached(const io::Json& tune, const std::string& file,
                                      double tolerance = kBoundTolerance);
-std::string bound_text(
-    const BoundHit& hit);  // "Kp[2] = 398 at its max 400 (0.2 % of the log range from it)"
+// "Kp[2] = 398 at its max 400 (0.2 % of the log range from it)"
+std::string bound_text(const BoundHit& hit);
 
 struct TuneView {
   std::vector<Figure> figures;

@@ -1,8 +1,7 @@
 #pragma once
-// The pieces the figure builders share (app/figures.cpp: runs and comparisons;
-// app/figures_tune.cpp: the tuning view): a figure's gnuplot script before its preamble, the
-// small-multiples layout (one panel per row, one shared time axis, one legend above), and rendering
-// scripts to images.
+// The pieces the figure builders share (app/figures.cpp: runs and comparisons; app/figures_tune.cpp:
+// the tuning view): a figure's gnuplot script before its preamble, the small-multiples layout
+// (one panel per row, one shared time axis, one legend above), and rendering scripts to images.
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -17,8 +16,8 @@ struct Script {
   std::string id, caption, paper_ref, body;
   int rows = 1, cols = 1, panels = 0;
   int height = 0, width = 0;  // px; 0: from rows (row_height each) and FigureOptions::width
-  std::string hint =
-      {};  // preamble's line on reusing the script; "" : the run figures' logfile hint
+  // preamble's line on reusing the script; "" : the run figures' logfile hint
+  std::string hint = {};
   std::string data_vars = {};  // this figure's data variables; "": render()'s common ones
   // For the figure's data file (app/figures_data.hpp): derived values whose extrema must survive
   // (e.g. qd_dot - qdot), and time windows kept row by row (a zoom panel).

@@ -246,8 +246,7 @@ std::vector<TrialRow> trial_rows(const io::Json& tune, const std::string& file) 
   return rows;
 }
 
-// trials.csv beside the figure: per trial its objective and violation, and those of the best so
-// far.
+// trials.csv beside the figure: per trial its objective and violation, and those of the best so far.
 void write_trials_csv(const std::string& path, const std::vector<TrialRow>& rows) {
   io::write_file_atomically(path, [&](std::ostream& os) {
     os << "id,f,best_f,violation,best_violation,feasible\n";
@@ -310,8 +309,7 @@ Script convergence_script(const std::vector<TrialRow>& rows, const std::string& 
                    : "set xlabel 'trial id'\nset format x '% h'\n");
       };
   // Log axes over the positive values; a value of 0 (f of a design settled at once, V inside the
-  // envelope) is drawn on the bottom edge, so every trial shows. Fixed ranges: no autoscale
-  // failure.
+  // envelope) is drawn on the bottom edge, so every trial shows. Fixed ranges: no autoscale failure.
   const auto [f_lo, f_hi] = log_range(rows, &TrialRow::f);
   const auto [v_lo, v_hi] = log_range(rows, &TrialRow::violation);
   s.body +=
@@ -367,8 +365,8 @@ TuneView plot_tune(const std::string& tune_dir, const std::string& out_dir,
                    const FigureOptions& o) {
   const std::string file = (fs::path(tune_dir) / "tune.json").string();
   const io::Json tune = read_tune_json(file);
-  io::verify_manifest(tune_dir, {"tuned.yaml", "tune.json"},
-                      "armctl tune");  // not one cut short or mixed
+  // not one cut short or mixed
+  io::verify_manifest(tune_dir, {"tuned.yaml", "tune.json"}, "armctl tune");
   TuneView v;
   v.violation_unit = violation_unit_of(tune);
   v.at_bounds = bounds_reached(tune, file);

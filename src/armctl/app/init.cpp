@@ -180,8 +180,7 @@ std::string init_scenario(const InitRequest& rq) {
                     list_text(n == 2 ? std::vector<double>{150, 35} : std::vector<double>{100}, n));
   else
     s += "# limits: tau_max defaults to the URDF's joint efforts (the resolved scenario says so)\n";
-  // cosine: qd(0) = offset (qd = offset + amplitude (1 - cos)), so q(0) = offset is zero initial
-  // error.
+  // cosine: qd(0) = offset (qd = offset + amplitude (1 - cos)), so q(0) = offset is zero initial error.
   const std::vector<double>& q0 = ex.at("cosine.offset");
   s += fmt::format(
       "initial:\n  q_deg: {}          # [deg] q(0); here = qd(0), zero initial error\n"

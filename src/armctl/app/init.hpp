@@ -14,8 +14,7 @@ struct InitRequest {
 // required key that has no example value here.
 std::string init_scenario(const InitRequest& rq);
 
-// Every registered type, one line each, by section (robots, trajectories, controllers,
-// constraints).
+// Every registered type, one line each, by section (robots, trajectories, controllers, constraints).
 std::string list_types();
 // One type's keys: unit, default, meaning. InputError with a did-you-mean for an unknown name.
 std::string describe_type(const std::string& name);

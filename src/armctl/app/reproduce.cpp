@@ -370,8 +370,7 @@ std::string mismatch_section(const Reproduction& rep) {
   return s + rows + "\n";
 }
 
-// --arms: per arm run the claims' numbers at a glance (the rows themselves are in the claims
-// table).
+// --arms: per arm run the claims' numbers at a glance (the rows themselves are in the claims table).
 std::string arms_section(const Reproduction& rep) {
   if (!rep.options.arms) return "";
   std::string s = "## Arms from URDF (`--arms`)\n\n";

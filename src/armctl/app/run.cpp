@@ -76,8 +76,8 @@ RunOutcome run_file(const RunRequest& rq, std::ostream* warnings) {
   if (warnings && !o.admissibility_failures.empty())
     *warnings << "armctl: warning: outside the paper's guarantees, fails "
               << o.admissibility_failures << " (see armctl check)\n";
-  o.out_dir =
-      rq.out_dir.empty() ? "runs/" + o.scenario.name : rq.out_dir;  // name: a safe path component
+  // name: a safe path component
+  o.out_dir = rq.out_dir.empty() ? "runs/" + o.scenario.name : rq.out_dir;
   io::ensure_directory(o.out_dir);    // fail on a bad --out before spending the simulation
   const io::DirLock lock(o.out_dir);  // a second writer is refused until this run has written
   o.result = run_scenario(o.scenario);

@@ -125,8 +125,8 @@ Json quantiles(std::vector<double> v) {
   q["n"] = v.size();
   for (double p : {0.0, 0.05, 0.25, 0.5, 0.75, 0.95, 1.0}) {
     const double x = quantile_sorted(v, p);
-    q[fmt::format("p{:g}", p * 100)] =
-        std::isfinite(x) ? Json(x) : Json(nullptr);  // null: never / none
+    // null: never / none
+    q[fmt::format("p{:g}", p * 100)] = std::isfinite(x) ? Json(x) : Json(nullptr);
   }
   return q;
 }
@@ -162,8 +162,8 @@ Json group_summary(const std::string& dir, const Planned& plan,
   s["status_counts"] = by_status;
   const double n = static_cast<double>(rows.size());
   s["ok_rate"] = n > 0 ? static_cast<double>(ok) / n : 0.0;
-  s["success_rate"] =
-      n > 0 ? static_cast<double>(band) / n : 0.0;  // ok and inside the band after settle_after
+  // ok and inside the band after settle_after
+  s["success_rate"] = n > 0 ? static_cast<double>(band) / n : 0.0;
   s["max_abs_e_after"] = quantiles(max_e);
   s["settling_time"] = quantiles(settle);
   std::vector<const Row*> order = rows;

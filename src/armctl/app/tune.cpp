@@ -51,8 +51,8 @@ TuneFileOutcome tune_file(const TuneRequest& a) {
   tuning::TuningSpec spec = tuning::read_tuning_spec(sc);
   apply_request(a, sc, spec);
   tuning::TuneOptions opt;
-  opt.out_dir =
-      a.out_dir.empty() ? "runs/" + sc.name + "-tune" : a.out_dir;  // name: a safe path component
+  // name: a safe path component
+  opt.out_dir = a.out_dir.empty() ? "runs/" + sc.name + "-tune" : a.out_dir;
   opt.command = command_line(a, opt.out_dir);
   opt.progress = a.progress;
   opt.tty = a.tty;

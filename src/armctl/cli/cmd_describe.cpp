@@ -1,5 +1,4 @@
-// armctl describe TYPE: a type's scenario keys with units, defaults and meaning (from the
-// registry).
+// armctl describe TYPE: a type's scenario keys with units, defaults and meaning (from the registry).
 #include <iostream>
 
 #include "armctl/app/init.hpp"

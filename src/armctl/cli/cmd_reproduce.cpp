@@ -1,5 +1,4 @@
-// armctl reproduce [--out DIR] [--quick] [--scenarios DIR] [--arms [--arms-scenarios DIR]]
-// [--format png|svg|pdf]
+// armctl reproduce [--out DIR] [--quick] [--scenarios DIR] [--arms [--arms-scenarios DIR]] [--format png|svg|pdf]
 #include <filesystem>
 #include <iostream>
 

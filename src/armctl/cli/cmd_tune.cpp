@@ -14,8 +14,7 @@ namespace armctl::cli {
 namespace {
 
 std::atomic<bool> g_interrupted{false};
-// First Ctrl-C or SIGTERM: finish the running trials and write the best so far; a second one
-// aborts.
+// First Ctrl-C or SIGTERM: finish the running trials and write the best so far; a second one aborts.
 extern "C" void on_sigint(int) {
   g_interrupted = true;
   std::signal(SIGINT, SIG_DFL);

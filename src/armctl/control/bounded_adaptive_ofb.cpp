@@ -62,8 +62,8 @@ void BoundedAdaptiveOFB::law(double t, const Vec& q, const Vec& /*qdot: never us
     }
     const double raw = gains_.theta_hat0(j) + gains_.Gamma(j) * (Yte + s(n_ + j));  // (13)
     theta_hat[j] = gains_.projection.clamp(j, raw);
-    s_dot(n_ + j) =
-        gains_.projection.rate(j, raw, gains_.xi * Ytdrive - Ydte);  // z', projected when boxed
+    // z', projected when boxed
+    s_dot(n_ + j) = gains_.projection.rate(j, raw, gains_.xi * Ytdrive - Ydte);
   }
   tau_cmd.resize(n_);
   for (int i = 0; i < n_; ++i) {

@@ -51,8 +51,7 @@ class BoundedAdaptiveOFB final : public TrackingController {
   void signals(double t, const Vec& q, const StateVec& s, model::ManipulatorData& md,
                SignalVec& out) const override;
 
-  // (18) gain part, and (17)-(19) with Section 5's constants
-  // (bounded_adaptive_ofb_admissibility.cpp).
+  // (18) gain part, and (17)-(19) with Section 5's constants (bounded_adaptive_ofb_admissibility.cpp).
   std::vector<Condition> gain_conditions(const Vec& tau_max) const override;
   bool admissibility(const AdmissibilityContext& ctx, AdmissibilityResult& out) const override;
 

@@ -60,8 +60,8 @@ double estimate_bound(const AdmissibilityContext& ctx, const BoundedAdaptiveOFBG
   // lambda_max(Gamma^-1)/lambda_min(Gamma^-1); a zero gain (adaptation off) is outside the proof.
   const double kappa = g.Gamma.minCoeff() > 0 ? g.Gamma.maxCoeff() / g.Gamma.minCoeff()
                                               : std::numeric_limits<double>::infinity();
-  const double tilde0 =
-      (theta_max + g.theta_hat0.cwiseAbs()).norm();  // >= ||theta - theta_hat(0)||
+  // >= ||theta - theta_hat(0)||
+  const double tilde0 = (theta_max + g.theta_hat0.cwiseAbs()).norm();
   const double theta_hat_M = theta_max.norm() + std::sqrt(kappa) * tilde0;
   const double theta_hat_M_printed =
       std::sqrt(kappa) * ((theta_max - g.theta_hat0).norm() + theta_max.norm());

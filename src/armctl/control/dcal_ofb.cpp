@@ -51,8 +51,8 @@ void DcalOFB::law(double t, const Vec& q, const Vec& /*qdot: never used*/, const
   const Vec ones = Vec::Ones(n_);
   s_dot.head(n_) = -(gains_.K + ones).cwiseProduct(p) +
                    (gains_.K.cwiseProduct(gains_.K) + ones).cwiseProduct(e);  // (D1) p'
-  s_dot.segment(n_, r_) =
-      Yd.transpose().lazyProduct(e + ef) - Yd_dot.transpose().lazyProduct(e);  // (D3) z'
+  // (D3) z'
+  s_dot.segment(n_, r_) = Yd.transpose().lazyProduct(e + ef) - Yd_dot.transpose().lazyProduct(e);
   for (int j = 0; j < r_; ++j)
     s_dot(n_ + j) = gains_.projection.rate(j, theta_raw(j), s_dot(n_ + j));
 }

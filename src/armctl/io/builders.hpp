@@ -13,8 +13,7 @@ namespace armctl::io {
 using registry::ControllerContext;
 
 std::shared_ptr<const model::Manipulator> build_robot(YamlReader& section);
-// With `limits` (the robot's), qd is checked to stay inside them
-// (Trajectory::check_position_limits).
+// With `limits` (the robot's), qd is checked to stay inside them (Trajectory::check_position_limits).
 std::shared_ptr<const trajectory::Trajectory> build_trajectory(
     YamlReader& section, int dof, const model::Manipulator::PositionLimits* limits = nullptr);
 // `type` and `parameters` (optional) receive what the controller was built from.

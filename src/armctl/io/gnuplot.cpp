@@ -98,8 +98,8 @@ void run_gnuplot_batch(const std::vector<GnuplotJob>& jobs, const std::string& w
   static std::atomic<unsigned> count{0};  // several gnuplots may run at once in one directory
   const fs::path err_path =
       dir / (".gnuplot-" + std::to_string(::getpid()) + "-" + std::to_string(count++) + ".err");
-  ::unlink(
-      err_path.c_str());  // opened with O_EXCL | O_NOFOLLOW below: never through a planted link
+  // opened with O_EXCL | O_NOFOLLOW below: never through a planted link
+  ::unlink(err_path.c_str());
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addchdir_np(&fa, dir.c_str());

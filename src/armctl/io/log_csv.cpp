@@ -22,9 +22,9 @@ namespace armctl::io {
 
 // The shortest decimal that reads back to x, laid out exactly as std::to_chars(first, last, x)
 // writes it (C++17 plain format: fixed or scientific, whichever is shorter, fixed on a tie;
-// exponent of at least two digits; integers of 2^53 or more exactly), from fmt's Dragonbox digits
-// (faster than libstdc++'s). Zero, infinities and NaN go to std::to_chars itself. Agreement with
-// std::to_chars is tested on ~4.2 x 10^6 doubles (tests/io/log_csv_test.cpp).
+// exponent of at least two digits; integers of 2^53 or more exactly), from fmt's Dragonbox digits (faster than libstdc++'s). Zero,
+// infinities and NaN go to std::to_chars itself. Agreement with std::to_chars is tested on ~4.2 x 10^6
+// doubles (tests/io/log_csv_test.cpp).
 namespace {
 constexpr char kPairs[] =
     "00010203040506070809101112131415161718192021222324252627282930313233343536373839"

@@ -6,8 +6,8 @@
 namespace armctl::model {
 
 /// A rigid body fixed to a link. `com` is expressed in the link's frame (the frame the arm uses for
-/// that link's inertial parameters); `inertia` is about the payload's own centre of mass, in the
-/// same frame's orientation.
+/// that link's inertial parameters); `inertia` is about the payload's own centre of mass, in the same
+/// frame's orientation.
 struct Payload {
   double mass = 0.0;                                  ///< kg
   Eigen::Vector3d com = Eigen::Vector3d::Zero();      ///< m, in the link frame

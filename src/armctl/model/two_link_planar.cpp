@@ -97,8 +97,7 @@ void TwoLinkPlanar::Y_sl(const Vec& q, const Vec& qdot, const Vec& qr_dot, const
   const Trig tr(q);
   const double s2 = tr.s2, c2 = tr.c2;
   y.setZero(2, num_params());
-  // Vm(q,qdot) qr_dot = theta2 sin(q2) [ -(qdot2 qr_dot1 + (qdot1 + qdot2) qr_dot2),  qdot1 qr_dot1
-  // ]
+  // Vm(q,qdot) qr_dot = theta2 sin(q2) [ -(qdot2 qr_dot1 + (qdot1 + qdot2) qr_dot2),  qdot1 qr_dot1 ]
   y(0, 0) = qr_ddot(0) + qr_ddot(1);
   y(0, 1) = (2.0 * qr_ddot(0) + qr_ddot(1)) * c2 -
             (qdot(1) * qr_dot(0) + (qdot(0) + qdot(1)) * qr_dot(1)) * s2;
@@ -141,14 +140,14 @@ void TwoLinkPlanar::fill_Y(const Trig& tr, const Vec& qdot, const Vec& qddot, Re
   const double s2 = tr.s2, c2 = tr.c2, c1 = tr.c1, c12 = tr.c12;
   y.setZero(2, num_params());
   y(0, 0) = qddot(0) + qddot(1);  // a11
-  y(0, 1) =
-      (2.0 * qddot(0) + qddot(1)) * c2 - (2.0 * qdot(0) * qdot(1) + qdot(1) * qdot(1)) * s2;  // a12
-  y(0, 2) = qddot(0);                                                                         // a13
-  y(0, 3) = p_.g * c1;                                                                        // a14
-  y(0, 4) = p_.g * c12;                                                                       // a15
-  y(1, 0) = qddot(0) + qddot(1);                                                              // a21
-  y(1, 1) = qddot(0) * c2 + qdot(0) * qdot(0) * s2;                                           // a22
-  y(1, 4) = p_.g * c12;                                                                       // a25
+  // a12
+  y(0, 1) = (2.0 * qddot(0) + qddot(1)) * c2 - (2.0 * qdot(0) * qdot(1) + qdot(1) * qdot(1)) * s2;
+  y(0, 2) = qddot(0);                                // a13
+  y(0, 3) = p_.g * c1;                               // a14
+  y(0, 4) = p_.g * c12;                              // a15
+  y(1, 0) = qddot(0) + qddot(1);                     // a21
+  y(1, 1) = qddot(0) * c2 + qdot(0) * qdot(0) * s2;  // a22
+  y(1, 4) = p_.g * c12;                              // a25
   if (p_.friction_in_regressor) {
     y(0, 5) = qdot(0);
     y(1, 6) = qdot(1);

@@ -5,13 +5,10 @@
 // from a typed ParameterSet. The built-in types are registered in registry/builtin.cpp, one line
 // each; a library user or a test adds one with robots().add(...), controllers().add(...), ...
 //
-//   registry::ControllerType t{"my_law", "what it is", {registry::list("k",
-//   registry::Size::per_joint,
+//   registry::ControllerType t{"my_law", "what it is", {registry::list("k", registry::Size::per_joint,
 //                              registry::Sign::positive, "N m", "gain")},
-//                              [](const registry::ParameterSet& p, const
-//                              registry::ControllerContext& c) {
-//                                return std::make_shared<MyLaw>(c.model, c.desired, p.list("k"),
-//                                c.tau_max); }};
+//                              [](const registry::ParameterSet& p, const registry::ControllerContext& c) {
+//                                return std::make_shared<MyLaw>(c.model, c.desired, p.list("k"), c.tau_max); }};
 //   registry::controllers().add(t);
 #include <functional>
 #include <memory>

@@ -25,8 +25,7 @@ class Trajectory {
   virtual std::string type() const = 0;
   /// Number of joints.
   virtual int dof() const = 0;
-  /// Fills all four derivatives at time t (s); no allocation (Desired holds fixed-capacity
-  /// vectors).
+  /// Fills all four derivatives at time t (s); no allocation (Desired holds fixed-capacity vectors).
   virtual void evaluate(double t, Desired& out) const = 0;
   /// How many derivatives are continuous everywhere (C^k); kSmooth for C-infinity.
   virtual int continuity() const = 0;

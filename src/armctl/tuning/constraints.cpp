@@ -27,9 +27,9 @@ double gains_below_tau_max(const io::Scenario& sc) {
   return v;
 }
 
-// The admissibility conditions of `armctl check` (app::check_scenario, default options), all of
-// them or those of one equation. Violation: the sum over failed conditions of |margin| /
-// max(|required|, 1e-9), and 1 for a condition that cannot be evaluated (NaN margin).
+// The admissibility conditions of `armctl check` (app::check_scenario, default options), all of them
+// or those of one equation. Violation: the sum over failed conditions of |margin| / max(|required|,
+// 1e-9), and 1 for a condition that cannot be evaluated (NaN margin).
 double admissibility(const io::Scenario& sc, const std::string& equation) {
   const auto report = app::check_scenario(sc);
   double v = 0;

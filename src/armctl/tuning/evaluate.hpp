@@ -19,8 +19,8 @@ namespace armctl::tuning {
 // penalty, never NaN.
 inline constexpr double kDivergedPenalty = 1e6;  // f = 1e6 (2 - t_failure / T)
 inline constexpr double kInvalidPenalty = 3e6;   // the trial's scenario could not be built/run
-inline constexpr double kMaxViolationScore =
-    1e5;  // f of an infeasible run is capped below penalties
+// f of an infeasible run is capped below penalties
+inline constexpr double kMaxViolationScore = 1e5;
 
 // One joint: the per-joint metrics of the run with the envelope's window as the settling window
 // (settle_after = the envelope's first time, settle_band = its final bound), and the excess.
@@ -33,8 +33,8 @@ struct Score {
   std::string status = "ok";  // ok, diverged, invalid
   std::string message;
   double violation_envelope = 0;  // integral of sum_i max(0, |e_i| - b(t)) dt, rad s
-  double violation_saturation =
-      0;  // allow_saturation false: integral of sum_i max(0, |tau_cmd_i|/tau_max_i - 1) dt, s
+  // allow_saturation false: integral of sum_i max(0, |tau_cmd_i|/tau_max_i - 1) dt, s
+  double violation_saturation = 0;
   double violation_constraints = 0;  // sum of the constraints' violations
   double violation = 0;              // the sum of the three
   bool feasible = false;
@@ -71,8 +71,7 @@ class Evaluator {
  public:
   Evaluator(const io::Scenario& base, const TuningSpec& spec);
   const std::vector<Plant>& plants() const { return plants_; }
-  // Builds the design's controller in memory (with_design) and runs it on every plant (in
-  // parallel).
+  // Builds the design's controller in memory (with_design) and runs it on every plant (in parallel).
   TrialResult evaluate(const Design& d) const;
   // Runs an already-built scenario on every plant; `nominal_run` receives the run on the first.
   TrialResult evaluate_scenario(const io::Scenario& sc, io::RunResult* first_run = nullptr) const;

@@ -66,8 +66,8 @@ struct TuningSpec {
   std::vector<FreeParam> free;
   int dim = 0;
   Envelope envelope;
-  bool allow_saturation =
-      true;  // false: |tau_cmd_i| <= tau_max_i at every instant, (16) never acts
+  // false: |tau_cmd_i| <= tau_max_i at every instant, (16) never acts
+  bool allow_saturation = true;
   Secondary secondary = Secondary::settling_time;
   std::vector<std::string> constraints;  // names in constraints()
   RobustSpec robust;

@@ -229,8 +229,7 @@ void write_tuned_yaml(const std::string& path, const io::Scenario& sc, const Tun
                       const OptimizerOptions& oo, const OptimizerResult& res,
                       const Record& best_rec) {
   YAML::Emitter em;
-  // Written next to the run's outputs: file references follow (a URDF named relative to the
-  // scenario).
+  // Written next to the run's outputs: file references follow (a URDF named relative to the scenario).
   const std::string dir = std::filesystem::path(path).parent_path().string();
   em << io::rebase_file_references(apply_design(sc.source, spec, best_rec.design), sc.file, dir);
   const Score& bs = best_rec.result.worst;
@@ -361,10 +360,10 @@ TuneOutcome nothing_finished(const OptimizerResult& res, const Journal& journal,
   return out;
 }
 
-// DIR/baseline/: the run of the baseline trial (the scenario's own design, clamped into the
-// ranges), so the tuning view (`armctl plot DIR`) shows what the search started from beside verify/
-// without simulating again, and without the source scenario (which may have changed since). "" when
-// written, else why not (no baseline trial, or it could not be run).
+// DIR/baseline/: the run of the baseline trial (the scenario's own design, clamped into the ranges),
+// so the tuning view (`armctl plot DIR`) shows what the search started from beside verify/ without
+// simulating again, and without the source scenario (which may have changed since). "" when written,
+// else why not (no baseline trial, or it could not be run).
 std::string write_baseline_run(const std::string& dir, const io::Scenario& sc,
                                const TuningSpec& spec, const Evaluator& ev,
                                const OptimizerResult& res, const Records& records) {

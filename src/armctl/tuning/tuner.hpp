@@ -21,8 +21,7 @@ struct TuneOptions {
   bool tty = false;                  // redraw one progress line; else sparse lines
   const std::atomic<bool>* interrupt = nullptr;
   // Continue the search recorded in out_dir/trials.jsonl (tuning/journal.hpp): its trials are
-  // replayed, not simulated; a journal of another tuning problem is an InputError naming what
-  // differs.
+  // replayed, not simulated; a journal of another tuning problem is an InputError naming what differs.
   bool resume = false;
 };
 

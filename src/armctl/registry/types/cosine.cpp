@@ -1,5 +1,4 @@
-// trajectory: {type: cosine, offset, amplitude, omega}: qd_i = offset_i + amplitude_i (1 -
-// cos(omega_i t))
+// trajectory: {type: cosine, offset, amplitude, omega}: qd_i = offset_i + amplitude_i (1 - cos(omega_i t))
 #include "armctl/trajectory/cosine.hpp"
 #include "armctl/registry/builtin.hpp"
 

@@ -1,5 +1,4 @@
-// robot: {type: urdf, file, base, tip, gravity, parameters, coulomb_eps, armature} (docs/model.md,
-// docs/scenario.md)
+// robot: {type: urdf, file, base, tip, gravity, parameters, coulomb_eps, armature} (docs/model.md, docs/scenario.md)
 #include "armctl/model/serial_chain.hpp"
 #include "armctl/model/urdf_loader.hpp"
 #include "armctl/registry/builtin.hpp"

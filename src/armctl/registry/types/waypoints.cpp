@@ -1,5 +1,4 @@
-// trajectory: {type: waypoints, waypoints, times}: C^3 septic segments through joint-space
-// waypoints
+// trajectory: {type: waypoints, waypoints, times}: C^3 septic segments through joint-space waypoints
 #include "armctl/trajectory/waypoints.hpp"
 #include "armctl/registry/builtin.hpp"
 

@@ -13,7 +13,10 @@ set(ARMCTL_DOCUMENTED_HEADERS
   ${PROJECT_SOURCE_DIR}/src/armctl/trajectory/streamed.hpp
   ${PROJECT_SOURCE_DIR}/src/armctl/trajectory/trajectory.hpp
   ${PROJECT_SOURCE_DIR}/src/armctl/io/scenario.hpp
-  ${PROJECT_SOURCE_DIR}/src/armctl/types.hpp)
+  ${PROJECT_SOURCE_DIR}/src/armctl/types.hpp
+  ${PROJECT_SOURCE_DIR}/src/armctl/model/manipulator.hpp
+  ${PROJECT_SOURCE_DIR}/src/armctl/model/payload.hpp
+  ${PROJECT_SOURCE_DIR}/src/armctl/control/controller.hpp)
 list(JOIN ARMCTL_DOCUMENTED_HEADERS " " ARMCTL_DOXYGEN_INPUT)
 configure_file(${CMAKE_CURRENT_LIST_DIR}/Doxyfile.in ${PROJECT_BINARY_DIR}/Doxyfile @ONLY)
 add_custom_target(docs

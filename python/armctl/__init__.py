@@ -111,7 +111,8 @@ def check(scenario):
     return _core._check(scenario)
 
 
-def tune(scenario, budget_s=None, evals=None, seed=None, robust=None, out=None, threads=0):
+def tune(scenario, budget_s=None, evals=None, seed=None, robust=None, out=None, threads=0,
+         resume=False):
     """Tune the scenario's free controller parameters (its `tuning` section), as `armctl tune`.
 
     budget_s  wall-clock budget in s (alone: evaluations unlimited)
@@ -120,6 +121,9 @@ def tune(scenario, budget_s=None, evals=None, seed=None, robust=None, out=None, 
     robust    score on the worst of N perturbed arms
     out       output directory for tuned.yaml and tune.json (default runs/<name>-tune)
     threads   worker threads, 0 = all cores
+    resume    continue the search journaled in out/trials.jsonl (as `armctl tune --resume`): its
+              trials are replayed, not rerun; the journal must come from the same scenario,
+              overrides, seed and robust setting (else InputError naming the differing key)
 
     Returns a dict: feasible, verdict, summary, evaluations, wall_s, stop, out, json (tune.json).
     Releases the GIL; Ctrl-C stops the search cleanly (files of the best design so far are
@@ -127,4 +131,4 @@ def tune(scenario, budget_s=None, evals=None, seed=None, robust=None, out=None, 
     """
     path, overrides = scenario._source
     return _core._tune(path, overrides, budget_s=budget_s, evals=evals, seed=seed, robust=robust,
-                       out=None if out is None else str(out), threads=threads)
+                       out=None if out is None else str(out), threads=threads, resume=resume)

@@ -109,6 +109,22 @@ def test_tune_equals_cli(source, binary, tmp_path):
     assert (tmp_path / "py" / "tuned.yaml").exists()
 
 
+# Catches a tune(resume=True) that reruns the journaled trials or starts a fresh search: 8
+# trials resumed to 16 must take the path of one 16-trial search (same best and same trials), and
+# a resume under another seed is refused naming the key.
+def test_tune_resume_continues_the_journal(source, tmp_path):
+    sc = armctl.load_scenario(source / "tests/tuning/small-tune.yaml")
+    whole = armctl.tune(sc, evals=16, seed=3, out=tmp_path / "whole", threads=2)
+    armctl.tune(sc, evals=8, seed=3, out=tmp_path / "split", threads=2)
+    resumed = armctl.tune(sc, evals=16, seed=3, out=tmp_path / "split", threads=2, resume=True)
+    assert resumed["evaluations"] == whole["evaluations"] == 16
+    assert resumed["json"]["best"] == whole["json"]["best"]
+    strip = lambda trials: [{k: v for k, v in t.items() if k != "wall_s"} for t in trials]
+    assert strip(resumed["json"]["trials"]) == strip(whole["json"]["trials"])
+    with pytest.raises(armctl.InputError, match="seed"):
+        armctl.tune(sc, evals=16, seed=4, out=tmp_path / "split", threads=2, resume=True)
+
+
 # Catches a tune() that holds the GIL or never looks at signals: Ctrl-C must end a 20 s search
 # within seconds, with KeyboardInterrupt and the best-so-far files written.
 def test_tune_is_interrupted_by_ctrl_c(source, tmp_path):

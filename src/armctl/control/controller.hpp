@@ -1,14 +1,15 @@
 #pragma once
-// A digital tracking controller that measures joint positions only.
-//
-// What a controller *is* (its gains, its model structure, its desired trajectory, the torque
-// limits) lives in a const Controller; what it *holds while running* (its internal state, the
-// last torque) lives in a ControllerData, as Pinocchio separates Model and Data.
-//
-// Every controller is written once, in continuous time, as
-//     tau_cmd = law(t, q, s)      and      s' = f(t, q, s),
-// with s its internal state (filters, integrals). The simulator integrates s together with the
-// plant in `continuous` mode; `update()` discretises it for a real sampled loop.
+/// @file
+/// A digital tracking controller that measures joint positions only.
+///
+/// What a controller *is* (its gains, its model structure, its desired trajectory, the torque
+/// limits) lives in a const Controller; what it *holds while running* (its internal state, the
+/// last torque) lives in a ControllerData, as Pinocchio separates Model and Data.
+///
+/// Every controller is written once, in continuous time, as
+///     tau_cmd = law(t, q, s)      and      s' = f(t, q, s),
+/// with s its internal state (filters, integrals). The simulator integrates s together with the
+/// plant in `continuous` mode; `update()` discretises it for a real sampled loop.
 #include <memory>
 #include <optional>
 #include <string>
@@ -20,85 +21,102 @@
 
 namespace armctl::control {
 
-// A block of logged signals, e.g. {"theta_hat", 5} gives columns theta_hat1..theta_hat5.
+/// A block of logged signals, e.g. {"theta_hat", 5} gives columns theta_hat1..theta_hat5.
 struct Channel {
-  std::string name;
-  int size;
+  std::string name;  ///< column prefix
+  int size;          ///< number of columns
 };
 
-// What a velocity-free controller uses in place of the error rate e' = qd' - q': one of its
-// logged channels times a per-joint scale that puts it in rad/s, so that it can be drawn against
-// the true e' (which only the simulation knows).
+/// What a velocity-free controller uses in place of the error rate e' = qd' - q': one of its
+/// logged channels times a per-joint scale that puts it in rad/s, so that it can be drawn against
+/// the true e' (which only the simulation knows).
 struct VelocitySurrogate {
-  std::string channel;  // a name from channels(), one component per joint
-  Vec scale;            // per joint: e'_i ~ scale_i * channel_i
-  std::string meaning;  // how it stands in for e', for captions
+  std::string channel;  ///< a name from channels(), one component per joint
+  Vec scale;            ///< per joint: e'_i ~ scale_i * channel_i
+  std::string meaning;  ///< how it stands in for e', for captions
 };
 
+/// What a controller holds while running (one per loop or thread; made by make_data()).
 struct ControllerData {
-  double t = 0.0;  // time of the last update
-  StateVec s;      // internal state at t
-  StateVec s_dot;  // its derivative at t (for the forward step to the next sample)
-  Vec tau_cmd;     // commanded torque, before saturation
-  Vec tau;         // applied torque, after saturation (16)
-  bool started = false;
-  // The model workspace the controller's law computes in: this data's own, so two threads
-  // running the same controller never share scratch memory.
+  double t = 0.0;        ///< time of the last update
+  StateVec s;            ///< internal state at t
+  StateVec s_dot;        ///< its derivative at t (for the forward step to the next sample)
+  Vec tau_cmd;           ///< commanded torque, before saturation
+  Vec tau;               ///< applied torque, after saturation (16)
+  bool started = false;  ///< reset() was called
+  /// The model workspace the controller's law computes in: this data's own, so two threads
+  /// running the same controller never share scratch memory.
   std::unique_ptr<model::ManipulatorData> model_data;
 };
 
+/// The controller interface: a continuous-time law plus its digital use. Concrete laws
+/// (`bounded_adaptive_ofb`, `dcal_ofb`, `slotine_li`, `pd_gravity`) are found through the registry.
 class Controller {
  public:
+  /// `tau_max`: the per-joint torque bound of (16).
   explicit Controller(Vec tau_max) : tau_max_(std::move(tau_max)) {}
   virtual ~Controller() = default;
 
+  /// The registry name of the law, e.g. "bounded_adaptive_ofb".
   virtual std::string type() const = 0;
+  /// Number of joints n.
   virtual int dof() const = 0;
+  /// Size of the internal state s.
   virtual int state_size() const = 0;
-  // Only controllers that declare it receive a measured velocity; others are handed NaN.
+  /// Only controllers that declare it receive a measured velocity; others are handed NaN.
   virtual bool needs_velocity() const { return false; }
+  /// The logged signal blocks, in the order signals() writes them.
   virtual std::vector<Channel> channels() const = 0;
-  // The signal standing in for e' (see VelocitySurrogate); none by default.
+  /// The signal standing in for e' (see VelocitySurrogate); none by default.
   virtual std::optional<VelocitySurrogate> velocity_surrogate() const { return std::nullopt; }
 
-  // The model workspace law() and signals() compute in (ControllerData::model_data); the
-  // default is an empty one, for controllers without a model.
+  /// The model workspace law() and signals() compute in (ControllerData::model_data); the
+  /// default is an empty one, for controllers without a model.
   virtual std::unique_ptr<model::ManipulatorData> make_model_data() const;
 
-  // Internal state at the first sample, from the first measurement.
+  /// Internal state at the first sample, from the first measurement.
   virtual void initial_state(double t0, const Vec& q0, StateVec& s) const = 0;
-  // Continuous-time law: commanded torque and internal-state derivative. `md` comes from
-  // make_model_data() (one per thread); no heap allocation.
+  /// Continuous-time law: commanded torque and internal-state derivative. `md` comes from
+  /// make_model_data() (one per thread); no heap allocation.
   virtual void law(double t, const Vec& q, const Vec& qdot, const StateVec& s,
                    model::ManipulatorData& md, Vec& tau_cmd, StateVec& s_dot) const = 0;
-  // Logged signals (sizes as channels()) at a state; `md` as for law().
+  /// Logged signals (sizes as channels()) at a state; `md` as for law().
   virtual void signals(double t, const Vec& q, const StateVec& s, model::ManipulatorData& md,
                        SignalVec& out) const = 0;
-  // Convenience forms with a temporary workspace: for tests and set-up, never in a loop.
+  /// law() with a temporary workspace: for tests and set-up, never in a loop.
   void law(double t, const Vec& q, const Vec& qdot, const StateVec& s, Vec& tau_cmd,
            StateVec& s_dot) const;
+  /// signals() with a temporary workspace: for tests and set-up, never in a loop.
   void signals(double t, const Vec& q, const StateVec& s, SignalVec& out) const;
+  /// Total size of the channels.
   int num_signals() const;
 
-  // Admissibility hooks (control/admissibility.hpp). Conditions on the gains and torque limits
-  // alone (cheap: the tuner checks them before each trial); none by default.
+  /// Admissibility hook (control/admissibility.hpp): conditions on the gains and torque limits
+  /// alone (cheap: the tuner checks them before each trial); none by default.
   virtual std::vector<Condition> gain_conditions(const Vec& tau_max) const;
-  // The controller's own conditions given what is known before a run; false (the default) when
-  // it states none beyond the controller-independent (16).
+  /// The controller's own conditions given what is known before a run; false (the default) when
+  /// it states none beyond the controller-independent (16).
   virtual bool admissibility(const AdmissibilityContext& ctx, AdmissibilityResult& out) const;
 
-  // Saturation (16): tau_i = tau_max_i sat(tau_cmd_i / tau_max_i).
+  /// Saturation (16): tau_i = tau_max_i sat(tau_cmd_i / tau_max_i).
   void saturate(const Vec& tau_cmd, Vec& tau) const;
+  /// The per-joint torque bound of (16).
   const Vec& tau_max() const { return tau_max_; }
 
-  // Digital use: reset at the first sample, then one update per sample. The internal state is
-  // advanced from the previous sample by a forward (explicit Euler) step, so tau_k depends on
-  // measurements up to k only. No heap allocation.
-  ControllerData make_data() const;
-  void reset(double t0, const Vec& q0, ControllerData& d) const;
+  /// @name Digital use
+  /// Reset at the first sample, then one update per sample. The internal state is advanced from
+  /// the previous sample by a forward (explicit Euler) step, so tau_k depends on measurements up
+  /// to k only. No heap allocation in update().
+  ///@{
+
+  ControllerData make_data() const;                               ///< a fresh running state
+  void reset(double t0, const Vec& q0, ControllerData& d) const;  ///< first sample at t0
+  /// One sample: returns the applied (saturated) torque, also in d.tau.
   const Vec& update(double t, const Vec& q_measured, ControllerData& d) const;
+  /// The same for a controller that needs_velocity().
   const Vec& update(double t, const Vec& q_measured, const Vec& qdot_measured,
                     ControllerData& d) const;
+  ///@}
 
  private:
   Vec tau_max_;

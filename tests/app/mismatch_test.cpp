@@ -64,4 +64,28 @@ TEST(Mismatch, NotBackByTheEndIsNotReconverged) {
   EXPECT_FALSE(app::measure_mismatch(plain, synthetic(bump)));
 }
 
+// Commanded torque above tau_max (150 N m on joint 1 of the paper's arm) on every other sample
+// from t = 10 s, never before; the applied torque is clipped at tau_max, as the loop does.
+// Catches: saturation counted over the wrong window, from the applied torque (never above
+// tau_max), or as a count instead of a fraction.
+TEST(Mismatch, SaturationSharesBeforeAndAfterTheChange) {
+  const auto sc =
+      fixture::build_with(fixture::paper_doc("paper-tuned-sampled.yaml"),
+                          {"plant.disturbance={type: step, amplitude: [1, 1], t_start: 8}"});
+  simulation::Log log(2, {}, /*with_velocity=*/false);
+  const SignalVec none;
+  for (int k = 0; k <= 2000; ++k) {  // 20 s every 10 ms
+    const double t = k * 0.01;
+    Vec q = Vec::Zero(2), qd = Vec::Zero(2), tau = Vec::Zero(2), tau_cmd = Vec::Zero(2);
+    if (t >= 10.0 && k % 2 == 0) tau_cmd(0) = 200, tau(0) = 150;
+    log.append(t, q, qd, tau, tau_cmd, none, Vec(), Vec());
+  }
+  const auto m = app::measure_mismatch(sc, log);
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->joints[0].saturated_before, 0.0);
+  // After 8 s: rows 800..2000 (1201 rows), of which the even ones from row 1000 (501) saturate.
+  EXPECT_DOUBLE_EQ(m->joints[0].saturated_after, 501.0 / 1201.0);
+  EXPECT_EQ(m->joints[1].saturated_after, 0.0);
+}
+
 }  // namespace

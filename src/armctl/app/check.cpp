@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -162,19 +163,86 @@ std::optional<analysis::AdmissibilityModel> read_entry(const std::string& path,
 
 }  // namespace
 
+namespace {
+
+std::string number(const Json& v) {
+  return v.is_number() ? fmt::format("{:g}", v.get<double>()) : v.dump();
+}
+
+std::string numbers(const Json& v) {  // a number or a list of numbers, as the scenario gives it
+  if (!v.is_array()) return number(v);
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + number(x);
+  return "[" + s + "]";
+}
+
+std::string from_time(const Json& section, const char* key) {
+  return section.contains(key) ? " from t = " + number(section[key]) + " s" : "";
+}
+
+// The note of check_scenario: the verdicts are the model's, not the plant's.
+analysis::AdmissibilityReport with_plant_note(const io::Scenario& sc,
+                                              analysis::AdmissibilityReport r) {
+  const auto diffs = plant_differences(sc);
+  if (diffs.empty()) return r;
+  std::string list;
+  for (const auto& d : diffs) list += (list.empty() ? "" : "; ") + d;
+  r.notes.push_back(
+      "the simulated plant differs from the controller's model (the robot section) "
+      "that these conditions are judged on: " +
+      list);
+  return r;
+}
+
+}  // namespace
+
+std::vector<std::string> plant_differences(const io::Scenario& sc) {
+  std::vector<std::string> out;
+  if (!sc.plant || sc.plant->nominal() || !sc.resolved.contains("plant")) return out;
+  const Json& p = sc.resolved["plant"];
+  if (sc.plant->engine() != "armctl")
+    out.push_back(fmt::format(
+        "engine {} (its own dynamics of {})", sc.plant->engine(),
+        p.contains("model")
+            ? std::filesystem::path(p["model"].get<std::string>()).lexically_normal().string()
+            : "its model"));
+  if (p.contains("payload")) {
+    const Json& l = p["payload"];
+    out.push_back(fmt::format("payload {} kg on link {}, com {} m{}",
+                              number(l.value("mass", Json(0))), number(l.value("link", Json(-1))),
+                              numbers(l.value("com", Json(0))), from_time(l, "t_attach")));
+  }
+  if (p.contains("friction")) {
+    const Json& f = p["friction"];
+    out.push_back(fmt::format("unmodelled friction (viscous {} N m s/rad, coulomb {} N m){}",
+                              numbers(f.value("viscous", Json(0))),
+                              numbers(f.value("coulomb", Json(0))), from_time(f, "t_start")));
+  }
+  if (p.contains("disturbance")) {
+    const Json& d = p["disturbance"];
+    out.push_back(fmt::format("disturbance torque ({}, amplitude {} N m){}",
+                              d.value("type", std::string("?")),
+                              numbers(d.value("amplitude", Json(0))), from_time(d, "t_start")));
+  }
+  if (p.contains("torque_rate_max"))
+    out.push_back("torque rate limit " + numbers(p["torque_rate_max"]) + " N m/s");
+  return out;
+}
+
 analysis::AdmissibilityReport check_scenario(const io::Scenario& sc,
                                              const analysis::AdmissibilityOptions& options) {
-  return analysis::check_admissibility(input_of(sc), options);
+  return with_plant_note(sc, analysis::check_admissibility(input_of(sc), options));
 }
 
 analysis::AdmissibilityReport check_scenario_cached(const io::Scenario& sc,
                                                     const std::string& cache_dir,
                                                     const analysis::AdmissibilityOptions& options) {
   const analysis::AdmissibilityInput in = input_of(sc);
-  if (cache_dir.empty()) return analysis::check_admissibility(in, options);
+  if (cache_dir.empty()) return with_plant_note(sc, analysis::check_admissibility(in, options));
   const std::string key = key_material(sc, options);
   const std::string path = fmt::format("{}/admissibility-{:016x}.json", cache_dir, fnv1a(key));
-  if (auto m = read_entry(path, key)) return analysis::check_admissibility(in, options, *m);
+  if (auto m = read_entry(path, key))
+    return with_plant_note(sc, analysis::check_admissibility(in, options, *m));
   const analysis::AdmissibilityModel m = analysis::admissibility_model(in, options);
   try {
     io::ensure_directory(cache_dir);
@@ -183,7 +251,7 @@ analysis::AdmissibilityReport check_scenario_cached(const io::Scenario& sc,
   } catch (const std::exception&) {
     // a read-only or missing home: the cache is an optimisation only
   }
-  return analysis::check_admissibility(in, options, m);
+  return with_plant_note(sc, analysis::check_admissibility(in, options, m));
 }
 
 std::string default_cache_dir() {

@@ -2,14 +2,23 @@
 // A scenario's admissibility report (armctl check, the warning of armctl run, and the tuning
 // constraints built on it): the scenario's objects handed to analysis::check_admissibility.
 #include <string>
+#include <vector>
 
 #include "armctl/analysis/admissibility.hpp"
 #include "armctl/io/scenario.hpp"
 
 namespace armctl::app {
 
+// The conditions are the controller's, judged on its model (the `robot` section). When the
+// scenario's plant differs from that model, the report carries a note naming how (see
+// plant_differences); the verdicts are still the model's.
 analysis::AdmissibilityReport check_scenario(const io::Scenario& sc,
                                              const analysis::AdmissibilityOptions& options = {});
+
+// How the simulated plant differs from the controller's model, one item per part of the plant
+// section that changes it: the engine (mujoco and its model file), payload, friction,
+// disturbance, torque_rate_max. Empty without a plant section or when it only sets the step.
+std::vector<std::string> plant_differences(const io::Scenario& sc);
 
 // The same report, with the controller-independent model part (model constants, sup|G_i|,
 // trajectory bounds: ~all of the cost) kept in a file of `cache_dir` keyed by everything it

@@ -57,6 +57,24 @@ const std::vector<ReproScenario>& reproduction_scenarios() {
       {"mismatch-disturbance-fixed.yaml", "mismatch",
        "step disturbance of 10 % of tau_max from t = 8 s, adaptation off", false,
        "a mismatch scenario"},
+      // The same study on the tuned Panda design (0.4 s of CPU per 20 s run: not kept for --arms).
+      {"panda-mismatch-payload.yaml", "mismatch",
+       "Panda: 2 kg at the flange from t = 8 s, adaptation on", false, "a mismatch scenario"},
+      {"panda-mismatch-payload-fixed.yaml", "mismatch",
+       "Panda: 2 kg at the flange from t = 8 s, adaptation off (Gamma = 0, nominal theta_hat)",
+       false, "a mismatch scenario"},
+      {"panda-mismatch-friction.yaml", "mismatch",
+       "Panda: unmodelled friction (20 % of Gaz et al. 2019) from t = 8 s, adaptation on", false,
+       "a mismatch scenario"},
+      {"panda-mismatch-friction-fixed.yaml", "mismatch",
+       "Panda: unmodelled friction (20 % of Gaz et al. 2019) from t = 8 s, adaptation off", false,
+       "a mismatch scenario"},
+      {"panda-mismatch-disturbance.yaml", "mismatch",
+       "Panda: step disturbance of 10 % of tau_max from t = 8 s, adaptation on", false,
+       "a mismatch scenario"},
+      {"panda-mismatch-disturbance-fixed.yaml", "mismatch",
+       "Panda: step disturbance of 10 % of tau_max from t = 8 s, adaptation off", false,
+       "a mismatch scenario"},
   };
   return list;
 }
@@ -84,6 +102,18 @@ std::vector<ReproScenario> arm_scenarios() {
       out.push_back(s);
     }
   return out;
+}
+
+const std::vector<ReproScenario>& arm_plant_scenarios() {
+  using P = ReproScenario::PaperFigures;
+  auto row = [](const char* file, const char* role, const char* what) {
+    return ReproScenario{file, role, what, false, "a Panda plant scenario", P::none, "panda"};
+  };
+  static const std::vector<ReproScenario> list{
+      row("panda-paper-tuned-mujoco.yaml", "cross-engine",
+          "panda arm (URDF): the tuned paper design with MuJoCo 2.2 as the simulated arm"),
+  };
+  return list;
 }
 
 const std::vector<ProposedRun>& proposed_runs() {
@@ -421,7 +451,10 @@ void claim_admissible(const Reproduction& rep, std::vector<Claim>& out) {
 // The arms of --arms: C1-C3b on each arm run, the id suffixed with the file's stem.
 void claim_arms(const Reproduction& rep, std::vector<Claim>& out) {
   if (!rep.options.arms) return;
-  for (const auto& spec : arm_scenarios()) {
+  std::vector<ReproScenario> judged = arm_scenarios();
+  for (const auto& s : arm_plant_scenarios())
+    if (s.role != "mismatch") judged.push_back(s);
+  for (const auto& spec : judged) {
     const std::string stem = spec.file.substr(0, spec.file.size() - 5), file = spec.file;
     const std::string tau = "torque within the arm's limits tau_max";
     Claim c1{"C1-" + stem, "tracking error within 0.001 rad in steady state",

@@ -23,6 +23,11 @@ const std::vector<ReproScenario>& reproduction_scenarios();
 // controllers below (paper first, the proposed one; then the comparisons), all required.
 const std::vector<std::string>& reproduction_arms();
 std::vector<ReproScenario> arm_scenarios();
+// `--arms` also runs these files of the arms' directory when present (optional, like the 2-link
+// plant rows): the Panda design with MuJoCo as the plant (role "cross-engine"), judged by the same
+// C1-C3b rows as the tuned files. (The Panda mismatch runs are cheap and in
+// reproduction_scenarios(), role "mismatch": reported in the mismatch table, no claim rows.)
+const std::vector<ReproScenario>& arm_plant_scenarios();
 
 // The runs of the paper's controller each claim C1-C3, C6 is judged on, with their id suffix.
 struct ProposedRun {

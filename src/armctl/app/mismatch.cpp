@@ -51,16 +51,24 @@ std::optional<MismatchResult> measure_mismatch(const io::Scenario& sc, const sim
   m.band = sc.metrics.settle_band;
   const int n = log.dof();
   m.joints.resize(n);
-  std::size_t first_after = log.rows();
+  std::size_t first_after = log.rows(), rows_before = 0;
+  const bool limits = static_cast<int>(sc.tau_max.size()) == n;
   for (std::size_t r = 0; r < log.rows(); ++r) {
     const double t = log.t(r);
     if (t >= m.t_change && first_after == log.rows()) first_after = r;
+    const bool before = t < m.t_change && t >= m.t_change - m.window;
+    rows_before += before;
     for (int i = 0; i < n; ++i) {
+      auto& j = m.joints[i];
       const double e = std::abs(log.at(r, log.col_e(i)));
-      if (t < m.t_change && t >= m.t_change - m.window)
-        m.joints[i].error_before = std::max(m.joints[i].error_before, e);
-      if (t >= m.t_change) m.joints[i].peak_after = std::max(m.joints[i].peak_after, e);
+      const bool sat = limits && std::abs(log.at(r, log.col_tau_cmd(i))) > sc.tau_max(i);
+      if (before) j.error_before = std::max(j.error_before, e), j.saturated_before += sat;
+      if (t >= m.t_change) j.peak_after = std::max(j.peak_after, e), j.saturated_after += sat;
     }
+  }
+  for (auto& j : m.joints) {  // counts to fractions
+    j.saturated_before /= std::max<std::size_t>(rows_before, 1);
+    j.saturated_after /= std::max<std::size_t>(log.rows() - first_after, 1);
   }
   const double t_end = log.t(log.rows() - 1);
   for (int i = 0; i < n; ++i) {

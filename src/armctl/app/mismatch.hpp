@@ -19,6 +19,10 @@ struct MismatchJoint {
   // s after t_change from which |e_i| <= 2 error_before to the end (back to the accuracy it had)
   std::optional<double> recovered;
   double error_end = 0.0;  // max |e_i| over the last `window` s of the run, rad
+  // Fraction of the logged samples with |tau_cmd_i| > tau_max_i (the saturation clips the
+  // command) over the `window` s before the change and over [t_change, T]: a change that drives
+  // the loop into saturation shows as after >> before.
+  double saturated_before = 0.0, saturated_after = 0.0;
 };
 
 struct MismatchResult {

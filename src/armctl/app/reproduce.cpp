@@ -74,7 +74,8 @@ bool load_run(const ReproduceOptions& o, ReproRun& r) {
   r.present = fs::exists(r.path);
   if (!r.present) {
     if (r.spec.required) throw InputError(r.path, "missing: the reproduction needs it");
-    r.skipped = "not present in " + shown_path(o.scenarios_dir) + " (" + r.spec.if_absent + ")";
+    r.skipped = "not present in " + shown_path(fs::path(r.path).parent_path().string()) + " (" +
+                r.spec.if_absent + ")";
     return false;
   }
   try {
@@ -165,8 +166,10 @@ void compare_figures(Reproduction& rep) {
     rep.compare_all_figures = compare_runs(rep, all, "compare-all");
   for (const auto& arm : reproduction_arms()) {
     std::vector<const ReproRun*> runs;
-    for (const auto& r : rep.runs)
-      if (r.ran() && r.spec.arm == arm) runs.push_back(&r);
+    for (const auto& r : rep.runs)  // the arm's controllers, not its plant variants
+      if (r.ran() && r.spec.arm == arm &&
+          (r.spec.role == "proposed" || r.spec.role == "comparison"))
+        runs.push_back(&r);
     if (auto figs = compare_runs(rep, runs, "compare-" + arm); !figs.empty())
       rep.arm_compare_figures.push_back({arm, std::move(figs)});
   }
@@ -193,8 +196,10 @@ Reproduction reproduce(const ReproduceOptions& o) {
   if (o.arms) require_arm_files(o);
   io::ensure_directory(o.out_dir);
   std::vector<ReproScenario> specs = reproduction_scenarios();
-  if (o.arms)
+  if (o.arms) {
     for (auto& s : arm_scenarios()) specs.push_back(std::move(s));
+    for (const auto& s : arm_plant_scenarios()) specs.push_back(s);
+  }
   for (const auto& spec : specs) {
     ReproRun r;
     r.spec = spec;
@@ -332,6 +337,27 @@ std::string number_list(const std::vector<double>& v) {
   return v.empty() ? "-" : s;
 }
 
+// The worst joint's saturated fraction before and after the change.
+std::string saturation_cell(const MismatchResult& m) {
+  double before = 0, after = 0;
+  for (const auto& j : m.joints)
+    before = std::max(before, j.saturated_before), after = std::max(after, j.saturated_after);
+  return fmt::format("{:.1f} % / {:.1f} %", 100 * before, 100 * after);
+}
+
+// A parameter vector in a table cell: its values when short, else only how many.
+std::string theta_cell(const std::vector<double>& v) {
+  return v.size() <= 10 ? number_list(v) : fmt::format("({} values, in summary.json)", v.size());
+}
+
+// ||theta_plant - theta_hat|| (the metrics' param_error), "-" when either is unknown.
+std::string theta_distance(const std::vector<double>& plant, const std::vector<double>& hat) {
+  if (plant.empty() || plant.size() != hat.size()) return "-";
+  using Map = Eigen::Map<const Eigen::VectorXd>;
+  const auto n = static_cast<Eigen::Index>(plant.size());
+  return fmt::format("{:.3g}", (Map(plant.data(), n) - Map(hat.data(), n)).norm());
+}
+
 std::string seconds_or_never(const std::optional<double>& t) {
   return t ? fmt::format("{:.2f} s", *t) : std::string("not by the end");
 }
@@ -345,14 +371,17 @@ std::string mismatch_section(const Reproduction& rep) {
     if (!m) continue;
     const int n = static_cast<int>(m->joints.size());
     rows += fmt::format(
-        "| {} | {} | {:g} s | {} | {} | {} | {} | {} | {} | {} |\n", r.scenario->name,
-        md(r.spec.what), m->t_change,
+        "| {} | {} | {:g} s | {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.3g} |\n",
+        r.scenario->name, md(r.spec.what), m->t_change,
         per_joint(n, [&](int i) { return fmt::format("{:.3g}", m->joints[i].error_before); }),
         per_joint(n, [&](int i) { return fmt::format("{:.3g}", m->joints[i].peak_after); }),
         per_joint(n, [&](int i) { return fmt::format("{:.3g}", m->joints[i].error_end); }),
         per_joint(n, [&](int i) { return seconds_or_never(m->joints[i].reconverged); }),
         per_joint(n, [&](int i) { return seconds_or_never(m->joints[i].recovered); }),
-        number_list(m->theta_hat_end), number_list(m->theta_plant));
+        saturation_cell(*m), theta_cell(m->theta_hat_end), theta_cell(m->theta_plant),
+        theta_distance(m->theta_plant, m->theta_hat_before) + " / " +
+            theta_distance(m->theta_plant, m->theta_hat_end),
+        r.result.stats.wall_s);
   }
   if (rows.empty()) return "";
   std::string s = "## Model mismatch\n\n";
@@ -362,11 +391,17 @@ std::string mismatch_section(const Reproduction& rep) {
        "band: time after "
        "the change from which |e_i| stays within settle_band to the end (0 = it never left); back "
        "to 2x before: "
-       "the same for twice the error before the change. Joint 1 / joint 2.\n\n";
+       "the same for twice the error before the change. Per joint, joint 1 first. Saturated: "
+       "the share of logged samples with \\|tau_cmd_i\\| > tau_max_i, over the 2 s before the "
+       "change and from it to the end, worst joint. \\|\\|theta - theta_hat\\|\\|: the plant's "
+       "theta after the change against the estimate just before the "
+       "change and at the end (- when the plant's theta is not known).\n\n";
   s += "| scenario | change | t_change | max \\|e\\| before [rad] | peak \\|e\\| after [rad] | max "
        "\\|e\\| end [rad] | "
-       "back in band | back to 2x before | theta_hat(T) | plant theta after |\n";
-  s += "|---|---|---|---|---|---|---|---|---|---|\n";
+       "back in band | back to 2x before | saturated before / after (worst joint) | "
+       "theta_hat(T) | plant theta after | \\|\\|theta - "
+       "theta_hat\\|\\|, before / end | wall [s] |\n";
+  s += "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   return s + rows + "\n";
 }
 

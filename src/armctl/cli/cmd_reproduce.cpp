@@ -32,8 +32,8 @@ Registration reg{
                      "the source tree's)");
       sub.add_flag("--arms", a->arms,
                    "also the arms from URDF: <arm>-{paper,dcal,slotine-li,pd-gravity}-tuned.yaml "
-                   "for panda and puma560 "
-                   "(all required)");
+                   "for panda and puma560 (all required), and panda-paper-tuned-mujoco.yaml "
+                   "when present");
       sub.add_option("--arms-scenarios", a->arms_scenarios,
                      "directory with the arm files (default: the --scenarios one)");
       sub.add_option("--format", a->format, "figure format: png (default), svg or pdf");

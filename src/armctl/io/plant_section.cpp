@@ -128,9 +128,9 @@ std::shared_ptr<const simulation::Plant> read_plant(YamlReader& r, Scenario& sc)
   sc.resolved["plant"]["model"] = file;
   const int substeps = read_substeps(r, sc, 10);
   r.finish();
-  return std::make_shared<simulation::MujocoPlant>(file, sc.robot->joint_names(),
-                                                   1.0 / sc.simulation.rate_hz / substeps, substeps,
-                                                   fx, r.where("model"), payload, t_attach);
+  return std::make_shared<simulation::MujocoPlant>(
+      file, sc.robot->joint_names(), 1.0 / sc.simulation.rate_hz / substeps, substeps, fx,
+      r.where("model"), payload, t_attach, sc.robot.get());
 }
 
 }  // namespace armctl::io

@@ -148,4 +148,9 @@ std::shared_ptr<const Manipulator> Manipulator::with_payload(const Payload&) con
   throw InputError("", "robot type " + type() + " cannot carry a payload");
 }
 
+std::shared_ptr<const Manipulator> Manipulator::with_link_bodies(
+    const std::vector<Payload>&) const {
+  return nullptr;
+}
+
 }  // namespace armctl::model

@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "armctl/error.hpp"
+#include "armctl/model/physical_validity.hpp"
 #include "armctl/model/serial_chain_recursion.hpp"
 
 namespace armctl::model {
@@ -362,6 +363,21 @@ std::shared_ptr<const Manipulator> SerialChain::with_payload(const Payload& payl
   ChainDescription c = c_;
   c.pi[link] += inertial_parameters(payload.mass, payload.com, payload.inertia);
   return std::make_shared<SerialChain>(c, kind_);
+}
+
+std::shared_ptr<const Manipulator> SerialChain::with_link_bodies(
+    const std::vector<Payload>& bodies) const {
+  if (static_cast<int>(bodies.size()) != dof())
+    throw InputError(c_.source,
+                     fmt::format("{} link bodies expected, got {}", dof(), bodies.size()));
+  ChainDescription c = c_;
+  for (int k = 0; k < dof(); ++k) {
+    c.pi[k] = inertial_parameters(bodies[k].mass, bodies[k].com, bodies[k].inertia);
+    if (const auto why = physical_violation(c.pi[k]))
+      throw InputError(c_.source, fmt::format("link {} ({}) is not a rigid body: {}", k + 1,
+                                              c.joints[k].link, *why));
+  }
+  return std::make_shared<SerialChain>(std::move(c), kind_);
 }
 
 }  // namespace armctl::model

@@ -60,6 +60,10 @@ class SerialChain final : public Manipulator {
   // Sampled over the joint limits (a full turn for unlimited joints): a lower estimate.
   Vec gravity_bound() const override;
   std::shared_ptr<const Manipulator> with_payload(const Payload& payload) const override;
+  /// pi_k = inertial_parameters(bodies[k]) in the link frame of the description; InputError when
+  /// a body is not rigid (physical_validity).
+  std::shared_ptr<const Manipulator> with_link_bodies(
+      const std::vector<Payload>& bodies) const override;
   /// Per link m, cx cy cz, Ixx Iyy Izz Ixy Ixz Iyz (about the centre of mass, link frame), then
   /// per joint fv (viscous friction): model/serial_chain_physical.cpp.
   std::vector<PhysicalParameter> physical_parameters() const override;

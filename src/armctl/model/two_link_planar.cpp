@@ -262,4 +262,19 @@ std::shared_ptr<const Manipulator> TwoLinkPlanar::with_payload(const Payload& pl
   return std::make_shared<TwoLinkPlanar>(p);
 }
 
+std::shared_ptr<const Manipulator> TwoLinkPlanar::with_link_bodies(
+    const std::vector<Payload>& b) const {
+  if (b.size() != 2)
+    throw InputError("", fmt::format("two_link_planar: 2 link bodies expected, got {}", b.size()));
+  for (std::size_t k = 0; k < 2; ++k)
+    if (std::abs(b[k].com.y()) > 1e-12 || std::abs(b[k].com.z()) > 1e-12 || !(b[k].mass > 0))
+      throw InputError("", fmt::format("two_link_planar: link {} body (mass {:g} kg, com ({:g}, "
+                                       "{:g}, {:g}) m) is not a positive mass on the link's x axis",
+                                       k + 1, b[k].mass, b[k].com.x(), b[k].com.y(), b[k].com.z()));
+  TwoLinkParams p = p_;
+  p.m1 = b[0].mass, p.lc1 = b[0].com.x(), p.I1 = b[0].inertia(1, 1);
+  p.m2 = b[1].mass, p.lc2 = b[1].com.x(), p.I2 = b[1].inertia(1, 1);
+  return std::make_shared<TwoLinkPlanar>(p);
+}
+
 }  // namespace armctl::model

@@ -65,6 +65,10 @@ class TwoLinkPlanar final : public Manipulator {
   // The model keeps each centre of mass on its link's axis, so a payload off the axis (com y or
   // z not zero) is an InputError, with the numbers.
   std::shared_ptr<const Manipulator> with_payload(const Payload& payload) const override;
+  // m_k, lc_k = com x and I_k = inertia(1,1) (the in-plane moment) of each body, in the frame
+  // above; l_k, g and friction stay this arm's. InputError when a body is off its link's axis.
+  std::shared_ptr<const Manipulator> with_link_bodies(
+      const std::vector<Payload>& bodies) const override;
 
   const TwoLinkParams& params() const { return p_; }
 

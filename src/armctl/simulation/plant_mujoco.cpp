@@ -90,6 +90,33 @@ void merge_payload(mjModel* m, int b, const model::Payload& p) {
   mj_deleteData(scratch);
 }
 
+// The rigid body of each joint's body of `m`, in the body frame: mass, centre of mass
+// (body_ipos) and inertia about it (R diag(body_inertia) R^T, R from body_iquat).
+std::vector<model::Payload> joint_bodies(const mjModel* m) {
+  std::vector<model::Payload> out;
+  for (int j = 0; j < m->njnt; ++j) {
+    const int b = m->jnt_bodyid[j];
+    const mjtNum* q = m->body_iquat + 4 * b;
+    const Eigen::Matrix3d R = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
+    model::Payload body;
+    body.mass = m->body_mass[b];
+    body.com = Eigen::Vector3d(m->body_ipos + 3 * b);
+    body.inertia = R * Eigen::Vector3d(m->body_inertia + 3 * b).asDiagonal() * R.transpose();
+    body.link = j;
+    out.push_back(body);
+  }
+  return out;
+}
+
+// The bodies of `m` in the robot's theta; nullopt when the robot's type takes no bodies or they do
+// not fit it (a body off a planar link's axis): the parameter error is then not reported.
+std::optional<ParamVec> theta_of(const model::Manipulator& robot, const mjModel* m) {
+  try {
+    if (const auto arm = robot.with_link_bodies(joint_bodies(m))) return arm->theta();
+  } catch (const InputError&) {}
+  return std::nullopt;
+}
+
 int warning_count(const mjData* d) {
   int total = 0;
   for (int i = 0; i < mjNWARNING; ++i) total += d->warning[i].number;
@@ -103,7 +130,7 @@ void MujocoPlant::ModelDeleter::operator()(mjModel_* m) const { mj_deleteModel(m
 MujocoPlant::MujocoPlant(const std::string& file, const std::vector<std::string>& joint_names,
                          double timestep, int substeps, PlantEffects effects,
                          const std::string& where, std::optional<model::Payload> payload,
-                         double t_attach)
+                         double t_attach, const model::Manipulator* robot)
     : Plant(std::move(effects)), t_attach_(t_attach), names_(joint_names), substeps_(substeps) {
   install_warning_hook();
   install_passive_hook();
@@ -120,6 +147,7 @@ MujocoPlant::MujocoPlant(const std::string& file, const std::vector<std::string>
     loaded_.reset(mj_copyModel(nullptr, model_.get()));
     merge_payload(loaded_.get(), loaded_->jnt_bodyid[link], *payload);
   }
+  if (robot) theta_ = theta_of(*robot, loaded_ ? loaded_.get() : model_.get());
 }
 
 void MujocoPlant::check_joints(const std::string& file, const std::string& where) {

@@ -27,10 +27,12 @@ class MujocoPlant final : public Plant {
   /// joint mismatch. `payload` (com and inertia in the frame of the body of joint `link`, which
   /// for a URDF is the URDF link's frame) is merged into that body from the first substep
   /// starting at or after `t_attach` on. Friction in `effects` is added to the model file's own
-  /// (joint damping, frictionloss).
+  /// (joint damping, frictionloss). With `robot` (the controller's model of the arm),
+  /// final_theta() is this plant's own bodies, payload merged, in the robot's theta.
   MujocoPlant(const std::string& file, const std::vector<std::string>& joint_names, double timestep,
               int substeps, PlantEffects effects, const std::string& where,
-              std::optional<model::Payload> payload = std::nullopt, double t_attach = 0.0);
+              std::optional<model::Payload> payload = std::nullopt, double t_attach = 0.0,
+              const model::Manipulator* robot = nullptr);
   ~MujocoPlant() override;
   std::string engine() const override { return "mujoco"; }
   int dof() const override { return static_cast<int>(names_.size()); }
@@ -39,6 +41,12 @@ class MujocoPlant final : public Plant {
   void reset(double t0, const Vec& q, const Vec& qdot, PlantData& d) const override;
   std::string step(double t, double h, const Vec& tau, PlantData& d) const override;
   int substeps() const override { return substeps_; }
+  /// The mjModel's bodies at the end of the run (with the payload, when there is one): each
+  /// joint's body (mass, body_ipos, inertia from body_iquat and body_inertia, in the body frame)
+  /// given to robot->with_link_bodies(). This assumes the body frames are the robot's link frames:
+  /// true for a URDF through MuJoCo's importer (body = URDF link) and for
+  /// models/two_link_planar.xml. nullopt without a robot or when its type takes no bodies.
+  std::optional<ParamVec> final_theta() const override { return theta_; }
 
  private:
   struct ModelDeleter {
@@ -50,6 +58,7 @@ class MujocoPlant final : public Plant {
   std::vector<std::string> names_;
   std::vector<int> qpos_adr_, dof_adr_;
   int substeps_;
+  std::optional<ParamVec> theta_;
 };
 
 }  // namespace armctl::simulation

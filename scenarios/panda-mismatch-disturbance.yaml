@@ -1,0 +1,46 @@
+# Model mismatch on the tuned Panda design (panda-paper-tuned.yaml: bounded_adaptive_ofb, 1 kHz sampled
+# loop, 16-bit encoder, torque clipped at the URDF efforts): the controller keeps its nominal model (robot),
+# the simulated arm (plant) changes at t = 8 s, after the 6 s settling window.
+# A constant joint torque of 10 % of tau_max (8.7 N m on joints 1-4, 1.2 N m on joints 5-7) acts from t = 8 s.
+# Adaptation ON: the tuned Gamma, theta_hat(0) = 0 as in panda-paper-tuned.yaml.
+# armctl reproduce --arms runs it; docs/reproduction.md reports the error before, the peak after, the
+# re-convergence time and the estimates. Run with: armctl run scenarios/panda-mismatch-disturbance.yaml
+name: panda-mismatch-disturbance
+description: panda-paper-tuned with step disturbance of 10 % of tau_max at t = 8 s, adaptation on
+robot:
+  type: urdf
+  file: ../models/panda.urdf
+trajectory:
+  type: cosine
+  offset_deg: [-15, -60, -15, -150, -15, 75, 30]
+  amplitude_deg: [15, 15, 15, 15, 15, 15, 15]
+  omega: [1.0, 0.8, 1.2, 0.9, 1.5, 1.1, 1.3]
+controller:
+  type: bounded_adaptive_ofb
+  Kp: [348.084, 348.084, 174.042, 174.042, 10.4425, 6.96167, 1.74042]
+  Kv: [436.783, 436.783, 218.391, 218.391, 13.1035, 8.73565, 2.18391]
+  A: [976.294, 976.294, 976.294, 976.294, 976.294, 976.294, 976.294]
+  B: [361.617, 361.617, 361.617, 361.617, 361.617, 361.617, 361.617]
+  Gamma: [0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573, 0.000360573]
+  sigma: 320.933
+  xi: 8.09622
+  update_law: closed_loop
+  theta_hat0: [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+limits: {}
+initial:
+  q_deg: [-10, -55, -10, -145, -10, 80, 35]
+  qdot: [0, 0, 0, 0, 0, 0, 0]
+simulation:
+  mode: sampled
+  rate_hz: 1000
+  duration: 20
+  settle_after: 6
+  settle_band: 0.001
+sensor:
+  counts_per_rev: 65536
+plant:
+  engine: armctl
+  disturbance:
+    type: step
+    amplitude: [8.7, 8.7, 8.7, 8.7, 1.2, 1.2, 1.2]
+    t_start: 8

@@ -205,14 +205,20 @@ fs::path arm_standins(const fs::path& dir) {
         text.replace(text.find(from), from.size(), to);
       std::ofstream(file) << text;
     }
+  // The optional MuJoCo row: the Panda PD stand-in, sampled at 1 kHz, with MuJoCo as the plant
+  // (its model is the robot's URDF).
+  std::string mj = slurp(dir / "panda-pd-gravity-tuned.yaml");
+  mj.replace(mj.find("mode: continuous"), 16, "mode: sampled");
+  std::ofstream(dir / "panda-paper-tuned-mujoco.yaml") << mj << "plant:\n  engine: mujoco\n";
   return dir;
 }
 
 }  // namespace
 
 // --arms: every arm file gets its C1, C2, C3, C3b rows with a verdict, its run and figures next to
-// the 2-link ones, one comparison per arm in report.html. Catches arm rows that are dropped or
-// judged on the wrong run, and arm figures missing from the report.
+// the 2-link ones, one comparison per arm in report.html; so does the optional MuJoCo Panda row
+// when its file is there. Catches arm rows that are dropped or judged on the wrong run, the MuJoCo
+// row skipped though present, and arm figures missing from the report.
 TEST(Reproduce, ArmsAddTheirClaimRowsAndFigures) {
   const fs::path dir = armctl::test::scratch_dir("reproduce-test-arms");
   fs::remove_all(dir);
@@ -231,7 +237,9 @@ TEST(Reproduce, ArmsAddTheirClaimRowsAndFigures) {
   std::map<std::string, std::vector<std::string>> rows;
   for (const auto& r : claim_rows(report)) rows[r[0].substr(1, r[0].size() - 2)] = r;
   std::string ids;
-  for (const auto& spec : app::arm_scenarios()) {
+  std::vector<app::ReproScenario> judged = app::arm_scenarios();
+  for (const auto& spec : app::arm_plant_scenarios()) judged.push_back(spec);
+  for (const auto& spec : judged) {
     const std::string stem = fs::path(spec.file).stem().string();
     for (const std::string c : {"C1-", "C2-", "C3-", "C3b-"}) {
       SCOPED_TRACE(c + stem);

@@ -347,7 +347,7 @@ std::string saturation_cell(const MismatchResult& m) {
 
 // A parameter vector in a table cell: its values when short, else only how many.
 std::string theta_cell(const std::vector<double>& v) {
-  return v.size() <= 10 ? number_list(v) : fmt::format("({} values, in summary.json)", v.size());
+  return v.size() <= 10 ? number_list(v) : fmt::format("({} values)", v.size());
 }
 
 // ||theta_plant - theta_hat|| (the metrics' param_error), "-" when either is unknown.

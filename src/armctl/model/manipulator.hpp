@@ -135,12 +135,12 @@ class Manipulator {
   /// The same arm carrying `payload` rigidly on link `payload.link` (the plant's payload change);
   /// throws InputError when this arm type cannot carry one or the payload is not physical.
   virtual std::shared_ptr<const Manipulator> with_payload(const Payload& payload) const;
-  // The same arm with the rigid body of each moving link (in joint order) replaced by bodies[k]:
-  // mass, centre of mass and inertia about it, in the frame this arm uses for that link (a
-  // Payload's convention; its `link` is unused). How another engine's model of the same arm (the
-  // MuJoCo plant) is expressed in this arm's theta; joint friction and armature stay this arm's.
-  // nullptr (the default) when this arm type's links cannot be given so; throws InputError when a
-  // body does not fit the arm type (e.g. off a planar link's axis) or is not physical.
+  /// The same arm with the rigid body of each moving link (in joint order) replaced by bodies[k]:
+  /// mass, centre of mass and inertia about it, in the frame this arm uses for that link (a
+  /// Payload's convention; its `link` is unused). How another engine's model of the same arm (the
+  /// MuJoCo plant) is expressed in this arm's theta; joint friction and armature stay this arm's.
+  /// nullptr (the default) when this arm type's links cannot be given so; throws InputError when a
+  /// body does not fit the arm type (e.g. off a planar link's axis) or is not physical.
   virtual std::shared_ptr<const Manipulator> with_link_bodies(
       const std::vector<Payload>& bodies) const;
 };

@@ -1,6 +1,7 @@
 // The serial-chain model through its workspace (no allocation): the 7-joint Panda's Y + Y_dot
-// (target <= 3 us), M + G (<= 1.5 us) and forward dynamics (<= 3 us); the 2-link URDF arm beside
-// the closed-form TwoLinkPlanar (target: within 3x). Results: docs/performance.md.
+// (target <= 3 us), M + G (<= 1.5 us) and forward dynamics (<= 3 us; also the 6-joint PUMA 560);
+// the 2-link URDF arm beside the closed-form TwoLinkPlanar (target: within 3x). Results:
+// docs/performance.md.
 #include <benchmark/benchmark.h>
 
 #include "armctl/model/serial_chain.hpp"
@@ -18,11 +19,13 @@ std::shared_ptr<const model::Manipulator> urdf_arm(const std::string& file) {
 
 std::shared_ptr<const model::Manipulator> arm_of(int which) {
   if (which == 0) return std::make_shared<model::TwoLinkPlanar>();
-  return urdf_arm(which == 1 ? "two_link_planar.urdf" : "panda.urdf");
+  return urdf_arm(which == 1 ? "two_link_planar.urdf" : which == 2 ? "panda.urdf" : "puma560.urdf");
 }
 
 const char* label(int which) {
-  return which == 0 ? "two_link_closed_form" : which == 1 ? "two_link_urdf" : "panda_urdf";
+  const char* const labels[] = {"two_link_closed_form", "two_link_urdf", "panda_urdf",
+                                "puma560_urdf"};
+  return labels[which];
 }
 
 void YAndYDot(benchmark::State& state) {
@@ -89,4 +92,4 @@ void ForwardDynamics(benchmark::State& state) {
 BENCHMARK(YAndYDot)->Arg(0)->Arg(1)->Arg(2);
 BENCHMARK(Y)->Arg(0)->Arg(1)->Arg(2);
 BENCHMARK(MAndG)->Arg(0)->Arg(1)->Arg(2);
-BENCHMARK(ForwardDynamics)->Arg(0)->Arg(1)->Arg(2);
+BENCHMARK(ForwardDynamics)->Arg(0)->Arg(1)->Arg(2)->Arg(3);

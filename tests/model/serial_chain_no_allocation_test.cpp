@@ -1,6 +1,7 @@
 // The workspace forms of SerialChain touch no heap once make_data() has run (controllers call Y,
 // Y_dot and the plant calls forward_dynamics every step). Catches a dynamic-size temporary (a
-// MatrixXd, a std::vector) slipped into the recursion, the base-parameter selection or Vm.
+// MatrixXd, a std::vector) slipped into the recursion, the base-parameter selection, Vm or the
+// articulated-body passes (their workspace lives in the data object).
 #include <gtest/gtest.h>
 
 #include "malloc_counter.hpp"
@@ -10,10 +11,22 @@ namespace {
 
 using namespace armctl;
 
+// Every arm of models/, and the test arm with prismatic joints, friction and armature (every branch
+// of the articulated-body passes and of the friction terms).
+std::shared_ptr<const model::SerialChain> arm_of(const std::string& file,
+                                                 model::ParameterSetKind kind) {
+  if (file != "prismatic") return test::load_model(file, kind);
+  auto c = model::parse_urdf(test::prismatic_arm_urdf(), "prismatic test arm");
+  model::set_armature(c, Eigen::VectorXd::Constant(c.dof(), 0.01), "armature");
+  return std::make_shared<model::SerialChain>(c, kind);
+}
+
 TEST(SerialChainNoAllocation, WorkspaceFormsAllocateNothing) {
-  for (const auto& file : test::model_files()) {
+  auto files = test::model_files();
+  files.push_back("prismatic");
+  for (const auto& file : files) {
     for (auto kind : {model::ParameterSetKind::base, model::ParameterSetKind::full}) {
-      const auto arm = test::load_model(file, kind);
+      const auto arm = arm_of(file, kind);
       const auto d = arm->make_data();
       test::ChainStates states(arm->description(), 3);
       const auto s = states.next();

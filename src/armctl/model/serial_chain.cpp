@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "armctl/error.hpp"
+#include "armctl/model/serial_chain_articulated.hpp"
 #include "armctl/model/serial_chain_recursion.hpp"
 
 namespace armctl::model {
@@ -18,6 +19,7 @@ namespace rc = recursion;
 struct SerialChainData final : ManipulatorData {
   rc::Kinematics<double> k;
   rc::Kinematics<Dual> kd;
+  articulated::Workspace aba;
   rc::RegressorOf<double> Yf;
   rc::JointArray<double> q, qdot, qddot, tau;
   rc::JointArray<Dual> dq, dqdot, dqddot, dtau;
@@ -35,33 +37,6 @@ bool same(const Vec& v, int n, const rc::JointArray<double>& a) {
   for (int i = 0; i < n; ++i)
     if (!(v(i) == a[i]) || std::signbit(v(i)) != std::signbit(a[i])) return false;
   return true;
-}
-
-// x = A^-1 x for a symmetric positive-definite A (the mass matrix) by Cholesky, in place on the
-// lower triangle: plain loops, as Eigen's dynamic-size LLT costs more in dispatch than a 7x7
-// factorisation in arithmetic. A matrix that is not positive definite gives NaN (the simulator then
-// reports a divergence).
-void solve_spd(Mat& A, int n, Vec& x) {
-  for (int j = 0; j < n; ++j) {
-    double djj = A(j, j);
-    for (int k = 0; k < j; ++k) djj -= A(j, k) * A(j, k);
-    A(j, j) = std::sqrt(djj);
-    for (int i = j + 1; i < n; ++i) {
-      double lij = A(i, j);
-      for (int k = 0; k < j; ++k) lij -= A(i, k) * A(j, k);
-      A(i, j) = lij / A(j, j);
-    }
-  }
-  for (int i = 0; i < n; ++i) {  // L y = x
-    double yi = x(i);
-    for (int k = 0; k < i; ++k) yi -= A(i, k) * x(k);
-    x(i) = yi / A(i, i);
-  }
-  for (int i = n - 1; i >= 0; --i) {  // L^T x = y
-    double xi = x(i);
-    for (int k = i + 1; k < n; ++k) xi -= A(k, i) * x(k);
-    x(i) = xi / A(i, i);
-  }
 }
 
 SerialChainData& data_of(ManipulatorData& d) { return static_cast<SerialChainData&>(d); }
@@ -280,24 +255,21 @@ void SerialChain::Vm(const Vec& q, const Vec& qdot, ManipulatorData& dd, Mat& V)
   V = 0.5 * (Mdot + D - D.transpose());
 }
 
+// The articulated-body algorithm (model/serial_chain_articulated.hpp) on the joint forces less
+// friction: O(n), no M and no factorisation.
 void SerialChain::forward_dynamics(const Vec& q, const Vec& qdot, const Vec& tau,
                                    ManipulatorData& dd, Vec& qddot_out) const {
   auto& d = data_of(dd);
   const int n = dof();
-  Mat Mq(n, n);
-  load(q, n, d.q);
-  rc::placements(c_, d.q, d.k);  // shared by the bias and M
-  rc::mass_matrix_crba(c_, d.k, [&](int i, int j, double m) { Mq(i, j) = Mq(j, i) = m; });
-  for (int i = 0; i < n; ++i) Mq(i, i) += c_.joints[i].armature;
-  load(qdot, n, d.qdot), load_zero(n, d.qddot);
-  rc::rnea_placed(c_, d.qdot, d.qddot, true, d.k, d.tau);
-  qddot_out.resize(n);
+  load(q, n, d.q), load(qdot, n, d.qdot);
   for (int i = 0; i < n; ++i) {
     const ChainJoint& j = c_.joints[i];
-    qddot_out(i) = tau(i) - d.tau[i] - j.damping * qdot(i);
-    if (c_.extra.coulomb) qddot_out(i) -= j.friction * std::tanh(qdot(i) / c_.extra.coulomb_eps);
+    d.tau[i] = tau(i) - j.damping * qdot(i);
+    if (c_.extra.coulomb) d.tau[i] -= j.friction * std::tanh(qdot(i) / c_.extra.coulomb_eps);
   }
-  solve_spd(Mq, n, qddot_out);
+  rc::placements(c_, d.q, d.k);
+  qddot_out.resize(n);
+  articulated::forward_dynamics(c_, d.k, d.qdot, d.tau, d.aba, qddot_out);
 }
 
 double SerialChain::potential_energy(const Vec& q) const {

@@ -1,0 +1,204 @@
+#pragma once
+/// @file
+/// Forward dynamics of a serial chain by the articulated-body algorithm (Featherstone, Rigid Body
+/// Dynamics Algorithms, Springer 2008, ch. 7, Table 7.1): O(n), no mass matrix, no factorisation.
+/// Spatial vectors are (angular; linear) pairs of 3-vectors in each link's frame about its origin
+/// (motion: w, and v the velocity of the origin; force: moment n about the origin, force f); a
+/// spatial inertia is [A B; B^T C] in 3x3 blocks (A, C symmetric; a rigid body's is
+/// [I_o, h x; (h x)^T, m E] with h = m c). Joint armature adds to D_i = S_i^T I^A_i S_i (it is
+/// diag(armature) in M). Runs on placements from recursion::placements; docs/model.md.
+#include <array>
+
+#include <Eigen/Core>
+
+#include "armctl/model/serial_chain_recursion.hpp"
+
+namespace armctl::model::articulated {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+/// A symmetric 3x3 block by its upper triangle: xx, xy, xz, yy, yz, zz.
+struct Sym3 {
+  double v[6];
+  double operator()(int i, int j) const {
+    static constexpr int kIndex[3][3] = {{0, 1, 2}, {1, 3, 4}, {2, 4, 5}};
+    return v[kIndex[i][j]];
+  }
+};
+
+/// The passes' scratch (in the arm's ManipulatorData: nothing allocated per call).
+struct Workspace {
+  std::array<Sym3, kMaxDof> A, C;  ///< articulated-body inertia I^A_i = [A B; B^T C]
+  std::array<Matrix3d, kMaxDof> B;
+  std::array<Vector3d, kMaxDof> cw, cv;  ///< velocity-product acceleration c_i = v_i x S_i qdot_i
+  std::array<Vector3d, kMaxDof> pn, pf;  ///< articulated bias force p^A_i
+  std::array<Vector3d, kMaxDof> Uw, Uv;  ///< U_i = I^A_i S_i
+  std::array<double, kMaxDof> D_inv, u;  ///< 1 / D_i, u_i = tau_i - S_i^T p^A_i
+};
+
+// Small products written out: Eigen's fixed-size product kernels are not always inlined here, and
+// these run 50-odd times per call.
+inline Vector3d mul(const Matrix3d& M, const Vector3d& x) {
+  return {M(0, 0) * x[0] + M(0, 1) * x[1] + M(0, 2) * x[2],
+          M(1, 0) * x[0] + M(1, 1) * x[1] + M(1, 2) * x[2],
+          M(2, 0) * x[0] + M(2, 1) * x[1] + M(2, 2) * x[2]};
+}
+inline Vector3d mul_t(const Matrix3d& M, const Vector3d& x) {  // M^T x
+  return {M(0, 0) * x[0] + M(1, 0) * x[1] + M(2, 0) * x[2],
+          M(0, 1) * x[0] + M(1, 1) * x[1] + M(2, 1) * x[2],
+          M(0, 2) * x[0] + M(1, 2) * x[1] + M(2, 2) * x[2]};
+}
+inline Vector3d mul(const Sym3& S, const Vector3d& x) {
+  const double* e = S.v;
+  return {e[0] * x[0] + e[1] * x[1] + e[2] * x[2], e[1] * x[0] + e[3] * x[1] + e[4] * x[2],
+          e[2] * x[0] + e[4] * x[1] + e[5] * x[2]};
+}
+inline Vector3d cross(const Vector3d& a, const Vector3d& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+inline double dot(const Vector3d& a, const Vector3d& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+// S - d x x^T and B - d x y^T
+inline Sym3 minus_outer(const Sym3& S, double d, const Vector3d& x) {
+  const Vector3d dx = d * x;
+  const double* e = S.v;
+  return {{e[0] - dx[0] * x[0], e[1] - dx[0] * x[1], e[2] - dx[0] * x[2], e[3] - dx[1] * x[1],
+           e[4] - dx[1] * x[2], e[5] - dx[2] * x[2]}};
+}
+// R S R^T (symmetric S)
+inline Sym3 congruence(const Matrix3d& R, const Sym3& S) {
+  Matrix3d RS;
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k)
+      RS(i, k) = R(i, 0) * S(0, k) + R(i, 1) * S(1, k) + R(i, 2) * S(2, k);
+  auto e = [&](int i, int j) {
+    return RS(i, 0) * R(j, 0) + RS(i, 1) * R(j, 1) + RS(i, 2) * R(j, 2);
+  };
+  return {{e(0, 0), e(0, 1), e(0, 2), e(1, 1), e(1, 2), e(2, 2)}};
+}
+// R B R^T
+inline Matrix3d congruence(const Matrix3d& R, const Matrix3d& B) {
+  Matrix3d RB, out;
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k)
+      RB(i, k) = R(i, 0) * B(0, k) + R(i, 1) * B(1, k) + R(i, 2) * B(2, k);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      out(i, j) = RB(i, 0) * R(j, 0) + RB(i, 1) * R(j, 1) + RB(i, 2) * R(j, 2);
+  return out;
+}
+
+/// Pass 1 (Table 7.1, first loop): velocities v_i = X_i v_parent + S_i qdot_i, c_i, and each link's
+/// rigid-body inertia and bias force v_i x* I_i v_i as the start of its articulated ones.
+inline void velocities(const ChainDescription& c, const recursion::Kinematics<double>& k,
+                       const recursion::JointArray<double>& qdot, Workspace& ws) {
+  Vector3d w_par = Vector3d::Zero(), v_par = Vector3d::Zero();
+  for (int i = 0; i < c.dof(); ++i) {
+    const ChainJoint& j = c.joints[i];
+    Vector3d w = mul_t(k.R[i], w_par), v = mul_t(k.R[i], v_par + cross(w_par, k.p[i]));
+    const Vector3d sq = j.axis * qdot[i];
+    if (j.kind == JointKind::revolute) {
+      w += sq;
+      ws.cw[i] = cross(w, sq), ws.cv[i] = cross(v, sq);
+    } else {
+      v += sq;
+      ws.cw[i].setZero(), ws.cv[i] = cross(w, sq);
+    }
+    const Vector10d& pi = c.pi[i];
+    const Vector3d h = pi.segment<3>(1);
+    ws.A[i] = {{pi(4), pi(5), pi(7), pi(6), pi(8), pi(9)}};
+    ws.B[i] << 0.0, -h.z(), h.y(), h.z(), 0.0, -h.x(), -h.y(), h.x(), 0.0;  // h x
+    ws.C[i] = {{pi(0), 0.0, 0.0, pi(0), 0.0, pi(0)}};
+    const Vector3d L = mul(ws.A[i], w) + cross(h, v), P = pi(0) * v + cross(w, h);  // I_i v_i
+    ws.pn[i] = cross(w, L) + cross(v, P), ws.pf[i] = cross(w, P);
+    w_par = w, v_par = v;
+  }
+}
+
+/// Adds link i's articulated inertia and bias, less what its joint absorbs, to its parent's
+/// (Table 7.1, second loop): I^a = I^A - U D^-1 U^T, p^a = p^A + I^a c + U D^-1 u, moved by
+/// X_i^T: rotated by R, then shifted to the parent's origin (with P = p x,
+/// X^T [A B; B^T C] X = [A - B P + P B^T - P C P, B + P C; ., C]).
+inline void add_to_parent(const recursion::Kinematics<double>& k, int i, Workspace& ws) {
+  const Vector3d &Uw = ws.Uw[i], &Uv = ws.Uv[i];
+  const double Di = ws.D_inv[i];
+  const Sym3 A = minus_outer(ws.A[i], Di, Uw), C = minus_outer(ws.C[i], Di, Uv);
+  Matrix3d B = ws.B[i];
+  for (int r = 0; r < 3; ++r)
+    for (int s = 0; s < 3; ++s) B(r, s) -= Di * Uw[r] * Uv[s];
+  const double Du = Di * ws.u[i];
+  const Vector3d n = ws.pn[i] + mul(A, ws.cw[i]) + mul(B, ws.cv[i]) + Du * Uw;
+  const Vector3d f = ws.pf[i] + mul_t(B, ws.cw[i]) + mul(C, ws.cv[i]) + Du * Uv;
+  const Matrix3d& R = k.R[i];
+  const Vector3d& p = k.p[i];
+  const Sym3 Ar = congruence(R, A), Cr = congruence(R, C);
+  const Matrix3d Br = congruence(R, B);
+  Matrix3d T, Q, QP;  // T = Br P (rows: Br_r x p), Q = P Cr (columns: p x Cr_k), QP = Q P
+  for (int r = 0; r < 3; ++r) {
+    T.row(r) = cross(Br.row(r).transpose(), p).transpose();
+    Q.col(r) = cross(p, Vector3d(Cr(0, r), Cr(1, r), Cr(2, r)));
+  }
+  for (int r = 0; r < 3; ++r) QP.row(r) = cross(Q.row(r).transpose(), p).transpose();
+  static constexpr int kRow[6] = {0, 0, 0, 1, 1, 2}, kCol[6] = {0, 1, 2, 1, 2, 2};
+  for (int e = 0; e < 6; ++e) {
+    const int r = kRow[e], s = kCol[e];
+    ws.A[i - 1].v[e] += Ar.v[e] - T(r, s) - T(s, r) - QP(r, s);
+    ws.C[i - 1].v[e] += Cr.v[e];
+  }
+  ws.B[i - 1] += Br + Q;
+  const Vector3d fr = mul(R, f);
+  ws.pn[i - 1] += mul(R, n) + cross(p, fr);
+  ws.pf[i - 1] += fr;
+}
+
+/// Pass 2 (Table 7.1, second loop), tip to base: U_i, D_i (+ armature), u_i from the joint force
+/// tau_i (friction already subtracted), and the articulated inertias.
+inline void articulated_inertias(const ChainDescription& c, const recursion::Kinematics<double>& k,
+                                 const recursion::JointArray<double>& tau, Workspace& ws) {
+  for (int i = c.dof() - 1; i >= 0; --i) {
+    const ChainJoint& j = c.joints[i];
+    const Vector3d& s = j.axis;
+    double D;
+    if (j.kind == JointKind::revolute) {  // S = (s; 0)
+      ws.Uw[i] = mul(ws.A[i], s), ws.Uv[i] = mul_t(ws.B[i], s);
+      D = dot(s, ws.Uw[i]), ws.u[i] = tau[i] - dot(s, ws.pn[i]);
+    } else {  // S = (0; s)
+      ws.Uw[i] = mul(ws.B[i], s), ws.Uv[i] = mul(ws.C[i], s);
+      D = dot(s, ws.Uv[i]), ws.u[i] = tau[i] - dot(s, ws.pf[i]);
+    }
+    ws.D_inv[i] = 1.0 / (D + j.armature);
+    if (i > 0) add_to_parent(k, i, ws);
+  }
+}
+
+/// Pass 3 (Table 7.1, third loop), base to tip, gravity as the base's acceleration a_0 = -g:
+/// a'_i = X_i a_parent + c_i, qddot_i = D_i^-1 (u_i - U_i^T a'_i), a_i = a'_i + S_i qddot_i.
+template <typename Out>
+void accelerations(const ChainDescription& c, const recursion::Kinematics<double>& k,
+                   const Workspace& ws, Out& qddot) {
+  Vector3d aw = Vector3d::Zero(), av = -c.gravity;
+  for (int i = 0; i < c.dof(); ++i) {
+    const ChainJoint& j = c.joints[i];
+    const Vector3d aw_i = mul_t(k.R[i], aw) + ws.cw[i];
+    const Vector3d av_i = mul_t(k.R[i], av + cross(aw, k.p[i])) + ws.cv[i];
+    const double qdd = ws.D_inv[i] * (ws.u[i] - dot(ws.Uw[i], aw_i) - dot(ws.Uv[i], av_i));
+    qddot(i) = qdd;
+    aw = aw_i, av = av_i;
+    (j.kind == JointKind::revolute ? aw : av) += j.axis * qdd;
+  }
+}
+
+/// qddot of the chain at the placements in `k`, velocities qdot and joint forces tau (friction
+/// already subtracted): the three passes.
+template <typename Out>
+void forward_dynamics(const ChainDescription& c, const recursion::Kinematics<double>& k,
+                      const recursion::JointArray<double>& qdot,
+                      const recursion::JointArray<double>& tau, Workspace& ws, Out& qddot) {
+  velocities(c, k, qdot, ws);
+  articulated_inertias(c, k, tau, ws);
+  accelerations(c, k, ws, qddot);
+}
+
+}  // namespace armctl::model::articulated

@@ -42,9 +42,6 @@ inline Dual operator-(Dual a, const Dual& b) { return a -= b; }
 inline Dual operator*(Dual a, const Dual& b) { return a *= b; }
 inline Dual operator/(Dual a, const Dual& b) { return a /= b; }
 inline Dual operator-(const Dual& a) { return {-a.v, -a.d}; }
-// A constant times a dual: two products, not a dual product with a zero part.
-inline Dual operator*(double a, const Dual& b) { return {a * b.v, a * b.d}; }
-inline Dual operator*(const Dual& a, double b) { return {a.v * b, a.d * b}; }
 inline Dual operator+(const Dual& a) { return a; }
 inline bool operator==(const Dual& a, const Dual& b) { return a.v == b.v && a.d == b.d; }
 inline bool operator!=(const Dual& a, const Dual& b) { return !(a == b); }

@@ -44,23 +44,6 @@ struct Kinematics {
   std::array<V3<S>, kMaxDof> w, wd, a;  ///< angular velocity, acceleration, origin acceleration
 };
 
-/// a x b and R^T x written out: Eigen's kernels for these tiny products on Dual are not inlined
-/// (a call each, the largest cost of the dual regressor pass before).
-template <typename S>
-inline V3<S> cross(const V3<S>& a, const V3<S>& b) {
-  V3<S> r;
-  r(0) = a(1) * b(2) - a(2) * b(1);
-  r(1) = a(2) * b(0) - a(0) * b(2);
-  r(2) = a(0) * b(1) - a(1) * b(0);
-  return r;
-}
-template <typename S>
-inline V3<S> mul_t(const M3<S>& R, const V3<S>& x) {
-  V3<S> r;
-  for (int i = 0; i < 3; ++i) r(i) = R(0, i) * x(0) + R(1, i) * x(1) + R(2, i) * x(2);
-  return r;
-}
-
 /// Rotation by angle q about the unit axis k (Rodrigues).
 template <typename S>
 M3<S> axis_rotation(const Eigen::Vector3d& k, const S& q) {
@@ -115,18 +98,18 @@ void motion(const ChainDescription& c, const JointArray<S>& qdot, const JointArr
   if (gravity) a_par = (-c.gravity).template cast<S>();
   for (int i = 0; i < c.dof(); ++i) {
     const ChainJoint& j = c.joints[i];
-    const Eigen::Vector3d& s = j.axis;  // constant: products with it are double x dual
-    const M3<S>& R = k.R[i];
+    const V3<S> s = j.axis.template cast<S>();
+    const M3<S> Rt = k.R[i].transpose();
     const V3<S>& p = k.p[i];
-    const V3<S> wi = mul_t(R, w_par);
-    k.a[i] = mul_t(R, V3<S>(a_par + cross(wd_par, p) + cross(w_par, cross(w_par, p))));
-    k.wd[i] = mul_t(R, wd_par);
+    const V3<S> wi = Rt * w_par;
+    k.a[i] = Rt * (a_par + wd_par.cross(p) + w_par.cross(w_par.cross(p)));
+    k.wd[i] = Rt * wd_par;
     k.w[i] = wi;
     if (j.kind == JointKind::revolute) {
       k.w[i] += s * qdot[i];
-      k.wd[i] += s * qddot[i] + cross(wi, V3<S>(s * qdot[i]));
+      k.wd[i] += s * qddot[i] + wi.cross(s * qdot[i]);
     } else {
-      k.a[i] += S(2.0) * cross(wi, V3<S>(s * qdot[i])) + s * qddot[i];
+      k.a[i] += S(2.0) * wi.cross(s * qdot[i]) + s * qddot[i];
     }
     w_par = k.w[i], wd_par = k.wd[i], a_par = k.a[i];
   }
@@ -147,8 +130,8 @@ template <typename S, typename Row>
 void body_row(const V3<S>& u, const V3<S>& v, const V3<S>& w, const V3<S>& wd, const V3<S>& a,
               Row&& row) {
   row(0) = u.dot(a);
-  row.template segment<3>(1) = cross(u, wd) + cross(cross(u, w), w) + cross(a, v);
-  const V3<S> x = cross(v, w);  // (skew(w)^T v)
+  row.template segment<3>(1) = u.cross(wd) + u.cross(w).cross(w) + a.cross(v);
+  const V3<S> x = v.cross(w);  // (skew(w)^T v)
   // v^T L(wd) + x^T L(w), with I y = L(y) [Ixx, Ixy, Iyy, Ixz, Iyz, Izz]
   row(4) = v(0) * wd(0) + x(0) * w(0);
   row(5) = v(0) * wd(1) + v(1) * wd(0) + x(0) * w(1) + x(1) * w(0);
@@ -178,8 +161,9 @@ void regressor_to(const ChainDescription& c, const Kinematics<S>& k, const Joint
     (c.joints[j].kind == JointKind::revolute ? v : u) = s;
     for (int b = j; b < n; ++b) {
       if (b > j) {
-        const V3<S> u_new = mul_t(k.R[b], V3<S>(u + cross(v, k.p[b])));
-        v = mul_t(k.R[b], v);
+        const M3<S> Rt = k.R[b].transpose();
+        const V3<S> u_new = Rt * (u + v.cross(k.p[b]));
+        v = Rt * v;
         u = u_new;
       }
       if (!used[b]) continue;

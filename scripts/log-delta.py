@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """How far two runs of the same scenario differ: max |delta q| (rad or m) over every logged sample
-and joint, max |delta| over all shared log columns, and the largest relative difference of a
-summary.json metric. For arithmetic changes that move a log in its last bits (docs/performance.md).
+and joint (and the first time it exceeds 1e-12), max |delta| over all shared log columns, and the
+largest relative difference of a summary.json metric. For arithmetic changes that move a log in its last bits (docs/performance.md).
 
 Usage: scripts/log-delta.py RUN_DIR_A RUN_DIR_B [more pairs ...]
 Each RUN_DIR holds log.csv and summary.json (as written by `armctl run --out`).
@@ -40,7 +40,7 @@ def compare(a, b):
     shared = [(i, hb.index(h)) for i, h in enumerate(ha) if h in hb]
     qcols = {i for i, h in enumerate(ha) if h[:1] == "q" and h[1:].isdigit()}
     dq = dall = 0.0
-    worst_col = ""
+    worst_col, t_first = "", None  # first time |dq| exceeds 1e-12
     for x, y in zip(ra, rb):
         for i, j in shared:
             if x[i] == y[j]:
@@ -50,6 +50,8 @@ def compare(a, b):
                 d = math.inf
             if i in qcols:
                 dq = max(dq, d)
+                if d > 1e-12 and t_first is None:
+                    t_first = x[0]
             if d > dall:
                 dall, worst_col = d, ha[i]
     ma = flat(json.load(open(os.path.join(a, "summary.json"))).get("metrics", {}))
@@ -61,7 +63,8 @@ def compare(a, b):
             r = abs(v - w) / max(abs(v), abs(w))
             if r > rel:
                 rel, worst_metric = r, k
-    return (f"max |dq| {dq:.3g}, max |d| {dall:.3g} ({worst_col or '-'}), "
+    return (f"max |dq| {dq:.3g} (> 1e-12 from t = {t_first or '-'}), "
+            f"max |d| {dall:.3g} ({worst_col or '-'}), "
             f"max rel metric diff {rel:.3g} ({worst_metric or '-'})")
 
 

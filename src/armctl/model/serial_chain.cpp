@@ -255,8 +255,9 @@ void SerialChain::Vm(const Vec& q, const Vec& qdot, ManipulatorData& dd, Mat& V)
   V = 0.5 * (Mdot + D - D.transpose());
 }
 
-// The articulated-body algorithm (model/serial_chain_articulated.hpp) on the joint forces less
-// friction: O(n), no M and no factorisation.
+// qddot = M^-1 (tau - rnea(q, qdot, 0) - friction) by the articulated-body algorithm
+// (model/serial_chain_articulated.hpp) on the joint forces less friction: O(n), no M and no
+// factorisation; the armature enters each joint's D_i.
 void SerialChain::forward_dynamics(const Vec& q, const Vec& qdot, const Vec& tau,
                                    ManipulatorData& dd, Vec& qddot_out) const {
   auto& d = data_of(dd);

@@ -53,8 +53,7 @@ class SerialChain final : public Manipulator {
              Regressor& Y_dot_out) const override;
   void Y_and_Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot, const Vec& qdddot,
                    ManipulatorData& d, Regressor& Y_out, Regressor& Y_dot_out) const override;
-  // qddot = M^-1 (tau - rnea(q, qdot, 0) - friction) by articulated bodies (O(n), no M); Coulomb
-  // friction included when modelled, armature in each joint's D_i.
+  // qddot = M^-1 (tau - rnea(q, qdot, 0) - friction); Coulomb friction included when modelled.
   void forward_dynamics(const Vec& q, const Vec& qdot, const Vec& tau, ManipulatorData& d,
                         Vec& qddot_out) const override;
   double potential_energy(const Vec& q) const override;

@@ -30,21 +30,6 @@ std::vector<std::string> run_names(const std::vector<io::Scenario>& scs) {
 
 namespace {
 
-void require_comparable(const std::vector<io::Scenario>& scs, bool allow_different,
-                        std::ostream* warnings) {
-  for (std::size_t i = 1; i < scs.size(); ++i) {
-    const auto m = analysis::find_mismatch(scs[0].resolved, scs[i].resolved);
-    if (!m) continue;
-    const std::string what = fmt::format(
-        "section '{}' differs from {} ({}); a comparison needs the same robot, trajectory, "
-        "limits, initial state and simulation duration/settle_after/settle_band "
-        "(pass --allow-different to compare anyway)",
-        m->section, scs[0].file, m->detail);
-    if (!allow_different) throw InputError(scs[i].file, what);
-    if (warnings) *warnings << "armctl: warning: " << scs[i].file << ": " << what << "\n";
-  }
-}
-
 analysis::CompareEntry entry(const std::string& name, const io::Scenario& sc,
                              const RunResult& run) {
   analysis::CompareEntry e;
@@ -61,11 +46,32 @@ analysis::CompareEntry entry(const std::string& name, const io::Scenario& sc,
 
 }  // namespace
 
+void require_comparable(const std::vector<io::Scenario>& scs, bool allow_different,
+                        std::ostream* warnings) {
+  for (std::size_t i = 1; i < scs.size(); ++i) {
+    const auto m = analysis::find_mismatch(scs[0].resolved, scs[i].resolved);
+    if (!m) continue;
+    const std::string what = fmt::format(
+        "section '{}' differs from {} ({}); a comparison needs the same robot, trajectory, "
+        "limits, initial state and simulation duration/settle_after/settle_band "
+        "(pass --allow-different to compare anyway)",
+        m->section, scs[0].file, m->detail);
+    if (!allow_different) throw InputError(scs[i].file, what);
+    if (warnings) *warnings << "armctl: warning: " << scs[i].file << ": " << what << "\n";
+  }
+}
+
 CompareOutcome compare_files(const CompareRequest& rq, std::ostream* warnings) {
-  CompareOutcome out;
-  for (const auto& f : rq.scenarios) out.scenarios.push_back(io::load_scenario(f, rq.overrides));
-  const auto& scs = out.scenarios;
+  std::vector<io::Scenario> scs;
+  for (const auto& f : rq.scenarios) scs.push_back(io::load_scenario(f, rq.overrides));
   require_comparable(scs, rq.allow_different, warnings);
+  return compare_scenarios(std::move(scs), rq);
+}
+
+CompareOutcome compare_scenarios(std::vector<io::Scenario> scenarios, const CompareRequest& rq) {
+  CompareOutcome out;
+  out.scenarios = std::move(scenarios);
+  const auto& scs = out.scenarios;
   const auto names = run_names(scs);
   out.runs.resize(scs.size());
   tbb::task_arena arena(rq.jobs);

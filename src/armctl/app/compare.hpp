@@ -34,4 +34,13 @@ std::vector<std::string> run_names(const std::vector<io::Scenario>& scenarios);
 // line per difference goes to `warnings`.
 CompareOutcome compare_files(const CompareRequest& request, std::ostream* warnings = nullptr);
 
+// The two halves of compare_files, for scenarios read elsewhere (compare --tune-each checks its
+// scenarios before tuning and compares the tuned ones): the same-problem check (InputError or
+// warnings as above), and running + writing the comparison of checked scenarios into out_dir
+// (request.scenarios and overrides are not used).
+void require_comparable(const std::vector<io::Scenario>& scenarios, bool allow_different,
+                        std::ostream* warnings);
+CompareOutcome compare_scenarios(std::vector<io::Scenario> scenarios,
+                                 const CompareRequest& request);
+
 }  // namespace armctl::app

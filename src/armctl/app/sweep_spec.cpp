@@ -198,19 +198,6 @@ std::vector<SweepParam> read_params(YamlReader& root, const YAML::Node& doc, Swe
   return out;
 }
 
-std::vector<std::string> string_list(YamlReader& r, const YAML::Node& doc, const std::string& key) {
-  r.skip(key);
-  std::vector<std::string> out;
-  const YAML::Node n = doc[key];
-  if (!n || n.IsNull()) return out;
-  if (!n.IsSequence()) r.fail(key, "expected a list of key.path=value overrides");
-  for (const auto& e : n) {
-    if (!e.IsScalar()) r.fail(key, "expected a list of key.path=value overrides");
-    out.push_back(e.Scalar());
-  }
-  return out;
-}
-
 // `scenario: FILE` or `scenarios: [FILE, ...]`, relative to the spec's folder.
 std::vector<std::string> read_scenarios(YamlReader& r, const YAML::Node& doc,
                                         const std::string& path) {
@@ -223,7 +210,7 @@ std::vector<std::string> read_scenarios(YamlReader& r, const YAML::Node& doc,
     if (!doc["scenario"].IsScalar()) r.fail("scenario", "expected a file name");
     files.push_back(doc["scenario"].Scalar());
   } else {
-    files = string_list(r, doc, "scenarios");
+    files = io::string_list(r, doc, "scenarios");
     if (files.empty()) r.fail("scenarios", "expected a non-empty list of scenario files");
   }
   for (auto& f : files) {
@@ -267,7 +254,7 @@ SweepSpec read_sweep_spec(const std::string& path) {
   }
   s.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0));
   s.seed_sensor = r.boolean("seed_sensor", true);
-  s.set = string_list(r, doc, "set");
+  s.set = io::string_list(r, doc, "set");
   s.params = read_params(r, doc, s.method, s.resolved["parameters"]);
   r.finish();
   return s;

@@ -46,14 +46,23 @@ std::string command_line(const TuneRequest& a, const std::string& out_dir) {
 
 }  // namespace
 
+tuning::TuningSpec apply_tune_request(const TuneRequest& a, const io::Scenario& sc,
+                                      tuning::TuningSpec spec) {
+  apply_request(a, sc, spec);
+  return spec;
+}
+
 TuneFileOutcome tune_file(const TuneRequest& a) {
   const io::Scenario sc = io::load_scenario(a.scenario, a.overrides);
-  tuning::TuningSpec spec = tuning::read_tuning_spec(sc);
-  apply_request(a, sc, spec);
+  return tune_scenario(a, sc, apply_tune_request(a, sc, tuning::read_tuning_spec(sc)));
+}
+
+TuneFileOutcome tune_scenario(const TuneRequest& a, const io::Scenario& sc,
+                              const tuning::TuningSpec& spec) {
   tuning::TuneOptions opt;
   opt.out_dir =
       a.out_dir.empty() ? "runs/" + sc.name + "-tune" : a.out_dir;  // name: a safe path component
-  opt.command = command_line(a, opt.out_dir);
+  opt.command = a.command.empty() ? command_line(a, opt.out_dir) : a.command;
   opt.progress = a.progress;
   opt.tty = a.tty;
   opt.interrupt = a.interrupt;

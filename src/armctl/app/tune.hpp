@@ -24,6 +24,7 @@ struct TuneRequest {
   bool tty = false;                    // redraw one progress line
   const std::atomic<bool>* interrupt = nullptr;  // set: finish running trials, write the best
   bool resume = false;  // continue the search journaled in out_dir/trials.jsonl
+  std::string command = {};  // recorded in tune.json; empty: this request as an `armctl tune` line
 };
 
 struct TuneFileOutcome {
@@ -32,5 +33,14 @@ struct TuneFileOutcome {
 };
 
 TuneFileOutcome tune_file(const TuneRequest& request);
+
+// The two halves of tune_file, for a scenario already read (compare --tune-each reads its
+// scenarios and specs itself): the spec with the request's budget, seed, threads and robustness
+// applied (InputError on a value over its limit), then the search into request.out_dir (or the
+// default runs/<name>-tune).
+tuning::TuningSpec apply_tune_request(const TuneRequest& request, const io::Scenario& sc,
+                                      tuning::TuningSpec spec);
+TuneFileOutcome tune_scenario(const TuneRequest& request, const io::Scenario& sc,
+                              const tuning::TuningSpec& spec);
 
 }  // namespace armctl::app

@@ -2,25 +2,15 @@
 //                            [--robust N] [--set key.path=value ...] [--resume]
 #include <unistd.h>
 
-#include <atomic>
-#include <csignal>
 #include <iostream>
 
 #include "armctl/app/tune.hpp"
 #include "armctl/cli/command.hpp"
+#include "armctl/cli/interrupt.hpp"
 #include "armctl/error.hpp"
 
 namespace armctl::cli {
 namespace {
-
-std::atomic<bool> g_interrupted{false};
-// First Ctrl-C or SIGTERM: finish the running trials and write the best so far; a second one
-// aborts.
-extern "C" void on_sigint(int) {
-  g_interrupted = true;
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-}
 
 struct TuneArgs {
   std::string scenario, out;
@@ -67,20 +57,12 @@ Registration reg{
         if (!a->quiet) rq.progress = &std::cerr;
         rq.tty = isatty(STDERR_FILENO) != 0;
         rq.resume = a->resume;
-        g_interrupted = false;
-        rq.interrupt = &g_interrupted;
-        auto previous = std::signal(SIGINT, on_sigint);
-        auto previous_term = std::signal(SIGTERM, on_sigint);
         app::TuneFileOutcome r;
-        try {
+        {
+          const InterruptGuard guard;  // Ctrl-C: finish the running trials, write the best
+          rq.interrupt = guard.flag();
           r = app::tune_file(rq);
-        } catch (...) {
-          std::signal(SIGINT, previous);
-          std::signal(SIGTERM, previous_term);
-          throw;
         }
-        std::signal(SIGINT, previous);
-        std::signal(SIGTERM, previous_term);
         const std::string& out = r.out_dir;
         if (r.outcome.evaluations == 0) {  // interrupted before the first trial finished
           std::cerr << "armctl tune: " << r.outcome.summary;

@@ -495,4 +495,17 @@ std::string emit_yaml(const nlohmann::ordered_json& j) {
   return std::string(out.c_str()) + "\n";
 }
 
+std::vector<std::string> string_list(YamlReader& r, const YAML::Node& doc, const std::string& key) {
+  r.skip(key);
+  std::vector<std::string> out;
+  const YAML::Node n = doc[key];
+  if (!n || n.IsNull()) return out;
+  if (!n.IsSequence()) r.fail(key, "expected a list of key.path=value overrides");
+  for (const auto& e : n) {
+    if (!e.IsScalar()) r.fail(key, "expected a list of key.path=value overrides");
+    out.push_back(e.Scalar());
+  }
+  return out;
+}
+
 }  // namespace armctl::io

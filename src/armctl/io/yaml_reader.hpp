@@ -103,6 +103,9 @@ void refuse_parser_hangs(const std::string& text, const std::string& where);
 // The same checks on an already parsed tree (`label` names it in errors).
 void check_yaml_tree(const YAML::Node& root, const std::string& label);
 
+// `key: [a.b=1, ...]` of doc (r's node): a list of words, e.g. --set overrides; empty when absent.
+std::vector<std::string> string_list(YamlReader& r, const YAML::Node& doc, const std::string& key);
+
 // Parses "a.b.c=value" (value as YAML) and writes it into root. Setting `key` removes a sibling
 // `key_deg` and vice versa, so an override always wins.
 void apply_override(YAML::Node& root, const std::string& assignment);

@@ -187,15 +187,14 @@ io::Scenario with_design(const io::Scenario& base, const TuningSpec& spec, const
 namespace {
 
 // tuning.free: which controller parameters are searched, with their ranges.
-void read_free_section(io::YamlReader& t, const YAML::Node& tnode, const io::Scenario& sc,
+void read_free_section(io::YamlReader& free, const YAML::Node& fnode, const io::Scenario& sc,
                        TuningSpec& spec) {
-  auto free = t.child("free");
-  const YAML::Node fnode = tnode["free"];
   const auto keys = tunable_keys(sc);
   std::vector<std::string> names;
-  for (const auto& kv : fnode) names.push_back(kv.first.as<std::string>());
+  if (fnode.IsMap())
+    for (const auto& kv : fnode) names.push_back(kv.first.as<std::string>());
   if (names.empty())
-    t.fail("free", "no free parameters; name at least one, e.g. Kp: {min: 10, max: 1000}");
+    free.fail("", "no free parameters; name at least one, e.g. Kp: {min: 10, max: 1000}");
   for (const auto& name : names) {
     if (std::find(keys.begin(), keys.end(), name) == keys.end()) {
       free.fail(name, "not a tunable parameter of the '" +
@@ -370,13 +369,13 @@ void read_robust(io::YamlReader& t, const YAML::Node& tnode, const io::Scenario&
 }
 
 // The ranges must give valid controllers: build the controller at both corners of the box.
-void check_corners(const io::Scenario& sc, const TuningSpec& spec) {
+void check_corners(const io::Scenario& sc, const TuningSpec& spec, const std::string& where) {
   for (double corner : {0.0, 1.0}) {
     const std::vector<double> u(spec.dim, corner);
     try {
       with_design(sc, spec, design_at(spec, u));
     } catch (const InputError& e) {
-      throw InputError(sc.file + ": tuning.free",
+      throw InputError(where,
                        fmt::format("at the {} ends of the ranges the controller is invalid: {}",
                                    corner == 0 ? "lower" : "upper", e.what()));
     }
@@ -393,8 +392,6 @@ std::vector<std::string> default_robust_params(const model::Manipulator& arm) {
 }
 
 TuningSpec read_tuning_spec(const io::Scenario& sc) {
-  TuningSpec spec;
-  spec.resolved = io::Json::object();
   io::Json scratch = io::Json::object();
   io::YamlReader root(sc.source, sc.file, "", scratch);
   if (!root.has("tuning"))
@@ -403,8 +400,23 @@ TuningSpec read_tuning_spec(const io::Scenario& sc) {
               "parameters to tune, with ranges): see docs/tuning.md");
   const YAML::Node tnode = sc.source["tuning"];
   if (!tnode.IsMap()) root.fail("tuning", "expected a mapping (free:, envelope:, ...)");
-  io::YamlReader t(tnode, sc.file, "tuning", spec.resolved);
-  read_free_section(t, tnode, sc, spec);
+  io::YamlReader t(tnode, sc.file, "tuning", scratch);
+  if (!t.has("free")) t.fail("free", "missing required section");
+  if (!tnode["free"].IsMap()) t.fail("free", "expected a mapping (a section of key: value lines)");
+  return read_tuning_spec(sc, {tnode, sc.file, "tuning", tnode["free"], sc.file, "tuning.free"});
+}
+
+TuningSpec read_tuning_spec(const io::Scenario& sc, const TuningSource& src) {
+  TuningSpec spec;
+  spec.resolved = io::Json::object();
+  spec.resolved["free"] = io::Json::object();
+  {
+    io::YamlReader free(src.free, src.free_file, src.free_path, spec.resolved["free"]);
+    read_free_section(free, src.free, sc, spec);
+  }
+  const YAML::Node& tnode = src.settings;
+  io::YamlReader t(tnode, src.file, src.path, spec.resolved);
+  if (src.free_file == src.file && src.free_path == src.path + ".free") t.skip("free");
   read_envelope(t, tnode, sc, spec);
   spec.allow_saturation = t.boolean("allow_saturation", true);
   spec.secondary = t.choice("objective", kSecondaryNames, Secondary::settling_time);
@@ -412,7 +424,7 @@ TuningSpec read_tuning_spec(const io::Scenario& sc) {
   read_optimizer(t, spec);
   read_robust(t, tnode, sc, spec);
   t.finish();
-  check_corners(sc, spec);
+  check_corners(sc, spec, src.free_file + ": " + src.free_path);
   return spec;
 }
 

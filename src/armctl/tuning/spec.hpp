@@ -77,6 +77,17 @@ struct TuningSpec {
 
 // Reads sc.source["tuning"]; checks each free range by building the scenario at its corners.
 TuningSpec read_tuning_spec(const io::Scenario& sc);
+
+// Where a tuning section is read from when it is not the scenario's own: the settings (every key
+// but `free`) and the free ranges may sit in another file, at other key paths (compare
+// --tune-each: shared settings once, free ranges per controller). Errors name that file and path.
+struct TuningSource {
+  YAML::Node settings;  // a mapping: envelope, objective, optimizer, ... (no free)
+  std::string file, path;
+  YAML::Node free;  // a mapping: controller key -> range
+  std::string free_file, free_path;
+};
+TuningSpec read_tuning_spec(const io::Scenario& sc, const TuningSource& source);
 // The physical parameters robust tuning perturbs when none are named: those the arm marks
 // robust_default (for the 2-link arm: masses, centres of mass and inertias).
 std::vector<std::string> default_robust_params(const model::Manipulator& arm);

@@ -7,6 +7,7 @@ the time limit a hang); for exit 2 the message names the input; no sanitizer rep
 written outside the output directory; no injected command ran (no file PWNED anywhere).
 Usage: scripts/hostile.py [ARMCTL]  (default build/armctl, or $ARMCTL). Exit 1 on any failure."""
 import concurrent.futures
+import json
 import os
 import resource
 import shutil
@@ -51,8 +52,12 @@ def jobs():
         out.append((f, "check", ["check", s, "--quiet"], [s]))
         out.append((f, "compare", ["compare", s, base, "--out", "OUT", "--quiet"], [s, base]))
         out.append((f, "tune", ["tune", s, "--evals", "2", "--threads", "1", "--quiet", "--out", "OUT"], [s]))
+        out.append((f, "tune-each", ["compare", "--tune-each", "SPEC", "--threads", "1", "--quiet", "--out", "OUT"], [s, base]))
         if f.startswith("name-"):  # the default output directory comes from the name
             out.append((f, "run-default-out", ["run", s, "--quiet"], [s]))
+    for f in sorted(os.listdir(os.path.join(corpus, "tune-each"))):
+        s = os.path.join(corpus, "tune-each", f)
+        out.append((f, "tune-each-spec", ["compare", "--tune-each", s, "--threads", "1", "--quiet", "--out", "OUT"], [s]))
     for d in sorted(os.listdir(os.path.join(corpus, "rundirs"))):
         r = os.path.join(corpus, "rundirs", d)
         out.append((d, "plot", ["plot", r, "--out", "OUT"], [r]))
@@ -66,6 +71,17 @@ def one(job):
     cwd = os.path.join(work, "a", "b")  # names with ../ would land in work/a or work
     os.makedirs(cwd)
     out = os.path.join(cwd, "out")
+    spec_dir = None
+    if "SPEC" in args:  # a tune-each spec comparing the scenario with the base, outside `work`
+        spec_dir = tempfile.mkdtemp(prefix="armctl-hostile-spec-")
+        spec = os.path.join(spec_dir, "spec.yaml")
+        with open(spec, "w") as f:
+            f.write("tuning: {optimizer: {evals: 2, samples: 2, starts: 1, local_evals: 1}}\n"
+                    "controllers:\n")
+            for s in inputs:
+                f.write("  - scenario: %s\n    free: {Kp: {shared: true, min: 1, max: 1000}}\n" % json.dumps(s))
+        args = [spec if a == "SPEC" else a for a in args]
+        inputs = inputs + [spec]
     argv = [armctl] + [out if a == "OUT" else a for a in args]
     env = dict(os.environ, ARMCTL_CACHE_DIR="off", HOME=os.path.join(cwd, "home"))
     env["ASAN_OPTIONS"] = "halt_on_error=1:detect_leaks=1:hard_rss_limit_mb=2048:exitcode=86"
@@ -99,6 +115,8 @@ def one(job):
     if os.path.exists(os.path.join(corpus, "PWNED")) or os.path.exists("/tmp/armctl-hostile-escape"):
         problems.append("wrote into the corpus or /tmp")
     shutil.rmtree(work, ignore_errors=True)
+    if spec_dir:
+        shutil.rmtree(spec_dir, ignore_errors=True)
     return name, cmd, code, wall, problems, err
 
 

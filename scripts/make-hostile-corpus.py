@@ -13,6 +13,7 @@ import sys
 root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "hostile")
 sc_dir = os.path.join(root, "scenarios")
 rd_dir = os.path.join(root, "rundirs")
+te_dir = os.path.join(root, "tune-each")
 
 # A quick base scenario (0.05 s simulated) with a tiny tuning section, so that every command
 # (run, check, compare, tune --evals 2) finishes in well under a second when the input is good.
@@ -218,17 +219,43 @@ runs["manifest-mismatch"] = {"log.csv": log_text(COLS, ROWS), "summary.json": su
 runs["manifest-garbage"] = {"log.csv": log_text(COLS, ROWS), "summary.json": summary(), "manifest.json": "\x00\x01"}
 runs["log-is-directory"] = {"log.csv/keep": "x"}
 
+# `compare --tune-each SPEC` specs (scripts/hostile.py also runs every scenario above through a
+# generated spec). Scenario paths are relative to tune-each/.
+TE_FREE = "    free: {Kp: {shared: true, min: 1, max: 1000}}\n"
+TE_OPT = "tuning: {optimizer: {evals: 2, samples: 2, starts: 1, local_evals: 1}}\n"
+TE_BASE = "  - scenario: ../base.yaml\n" + TE_FREE
+specs = {}
+specs["ok-two"] = TE_OPT + "controllers:\n" + TE_BASE + TE_BASE
+specs["controllers-map"] = TE_OPT + "controllers: {a: 1}\n"
+specs["controllers-many"] = TE_OPT + "controllers:\n" + TE_BASE * 2000
+specs["scenario-device"] = TE_OPT + "controllers:\n" + TE_BASE + "  - scenario: /dev/zero\n" + TE_FREE
+specs["scenario-directory"] = TE_OPT + "controllers:\n" + TE_BASE + "  - scenario: ..\n" + TE_FREE
+specs["scenario-missing"] = TE_OPT + "controllers:\n" + TE_BASE + "  - scenario: ../nope.yaml\n" + TE_FREE
+specs["scenario-list"] = TE_OPT + "controllers:\n" + TE_BASE + "  - scenario: [a, b]\n" + TE_FREE
+specs["scenario-self"] = TE_OPT + "controllers:\n" + TE_BASE + "  - scenario: scenario-self.yaml\n" + TE_FREE
+specs["free-list"] = TE_OPT + "controllers:\n" + TE_BASE + "  - scenario: ../base.yaml\n    free: [1, 2]\n"
+specs["free-in-shared"] = "tuning: {free: {Kp: {min: 1, max: 2}}}\ncontrollers:\n" + TE_BASE + TE_BASE
+specs["budget-s"] = "tuning: {optimizer: {budget_s: 1e300}}\ncontrollers:\n" + TE_BASE + TE_BASE
+specs["evals-huge"] = "tuning: {optimizer: {evals: 1099511627776}}\ncontrollers:\n" + TE_BASE + TE_BASE
+specs["set-not-list"] = TE_OPT + "set: {a: 1}\ncontrollers:\n" + TE_BASE + TE_BASE
+specs["set-bad-key"] = TE_OPT + "set: [robot.nope=1]\ncontrollers:\n" + TE_BASE + TE_BASE
+specs["tuning-scalar"] = "tuning: 3\ncontrollers:\n" + TE_BASE + TE_BASE
+specs["top-list"] = "[1, 2]\n"
+specs["binary"] = bytes(range(256)) * 8
+
 # Inputs that are hostile for some commands only, or legal but extreme (the promise there: no crash,
 # hang, exit 4 or sanitizer report): exit 0 is allowed for the commands listed.
-ALL = ["run", "check", "compare", "tune", "run-default-out"]
+ALL = ["run", "check", "compare", "tune", "tune-each", "run-default-out"]
 may_succeed = {}
 for name in cases:
     if name.startswith(("tuning-", "int-tune-", "int-robust-")):
-        may_succeed[name] = ["run", "check", "compare"]  # the tuning section only matters to tune
+        # the tuning section only matters to tune (tune-each replaces it with its spec's)
+        may_succeed[name] = ["run", "check", "compare", "tune-each"]
 for name in ["atol-1e308", "counts-tiny", "gamma-1e308", "kp-1e308", "kv-1e308", "rtol-1e-300",
              "settle-after-1e308", "sigma-1e308", "tau-max-1e308", "xi-1e308", "utf16",
              "tag-custom"]:  # legal YAML and legal numbers; utf16 is valid YAML, tags are ignored
     may_succeed[name] = ALL
+may_succeed["ok-two"] = ["tune-each-spec"]  # a good spec: the corpus's control case
 
 links = {  # symbolic links: a device where a file belongs (read forever if followed blindly)
     os.path.join("scenarios", "device-zero.yaml"): "/dev/zero",
@@ -243,6 +270,10 @@ def main():
     shutil.rmtree(root, ignore_errors=True)
     os.makedirs(sc_dir)
     os.makedirs(rd_dir)
+    os.makedirs(te_dir)
+    for name, text in specs.items():
+        with open(os.path.join(te_dir, name + ".yaml"), "wb") as f:
+            f.write(text if isinstance(text, bytes) else text.encode())
     with open(os.path.join(root, "base.yaml"), "w") as f:
         f.write(BASE)
     for name, text in cases.items():
@@ -265,7 +296,8 @@ def main():
             with open(os.path.join(os.path.dirname(p), "log.csv"), "w") as f:
                 f.write(log_text(COLS, ROWS))
         os.symlink(target, p)
-    print("wrote %d scenarios, %d run directories, %d links" % (len(cases), len(runs), len(links)))
+    print("wrote %d scenarios, %d tune-each specs, %d run directories, %d links" % (
+        len(cases), len(specs), len(runs), len(links)))
 
 
 if __name__ == "__main__":

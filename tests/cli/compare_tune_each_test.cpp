@@ -214,7 +214,7 @@ TEST(TuneEachSignals, CtrlCWritesNoComparisonAndResumeFinishesIt) {
   const fs::path dir = scratch_dir("tune-each-int");
   fs::create_directories(dir);
   std::ofstream(dir / "spec.yaml")
-      << "set: [simulation.log_dt=0.01]\ntuning: {optimizer: {evals: 150, seed: 3}}\n"
+      << "set: [simulation.log_dt=0.01]\ntuning: {optimizer: {evals: 80, seed: 3}}\n"
          "controllers:\n  - scenario: "
       << scen("compare-dcal.yaml") << "\n    free: {k: {min: [10, 4], max: [1000, 400]}}\n"
       << "  - scenario: " << scen("compare-pd-gravity.yaml")
@@ -239,16 +239,16 @@ TEST(TuneEachSignals, CtrlCWritesNoComparisonAndResumeFinishesIt) {
   const json t = json::parse(slurp(out + "/tune/compare-dcal/tune.json"));
   EXPECT_EQ(t["stop_reason"], "interrupted");
   const long done = t["evaluations"].get<long>();
-  EXPECT_LT(done, 150);
+  EXPECT_LT(done, 80);
 
   const auto r = run_armctl(base.substr(std::string(ARMCTL_BINARY).size() + 1) + " --resume");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(fs::exists(out + "/compare.md"));
   const json resumed = json::parse(slurp(out + "/tune/compare-dcal/tune.json"));
-  EXPECT_EQ(resumed["evaluations"], 150);
+  EXPECT_EQ(resumed["evaluations"], 80);
   EXPECT_TRUE(resumed["journal"]["resumed"].get<bool>());
   EXPECT_GE(resumed["journal"]["replayed"].get<long>(), 2);
-  EXPECT_EQ(json::parse(slurp(out + "/tune/compare-pd-gravity/tune.json"))["evaluations"], 150);
+  EXPECT_EQ(json::parse(slurp(out + "/tune/compare-pd-gravity/tune.json"))["evaluations"], 80);
 }
 
 }  // namespace

@@ -20,6 +20,8 @@ std::string tune_each_dir(const std::string& out_dir, const std::string& name) {
 
 namespace {
 
+constexpr std::size_t kMaxControllers = 64;
+
 // One controller of the spec: its scenario (the start and the problem) and its free ranges.
 struct EachEntry {
   std::string scenario;  // resolved against the spec's folder
@@ -85,6 +87,10 @@ EachSpec read_each_spec(const std::string& path) {
   const YAML::Node list = doc["controllers"];
   if (!list || !list.IsSequence() || list.size() < 2)
     r.fail("controllers", "expected a list of two or more {scenario: FILE, free: {...}} entries");
+  if (list.size() > kMaxControllers)  // each is a whole search, run one after another
+    r.fail("controllers", fmt::format("{} entries; at most {} controllers are tuned in one "
+                                      "comparison",
+                                      list.size(), kMaxControllers));
   r.finish();
   for (std::size_t k = 0; k < list.size(); ++k) s.entries.push_back(read_entry(path, list[k], k));
   return s;

@@ -1,0 +1,6 @@
+tuning: {optimizer: {budget_s: 1e300}}
+controllers:
+  - scenario: ../base.yaml
+    free: {Kp: {shared: true, min: 1, max: 1000}}
+  - scenario: ../base.yaml
+    free: {Kp: {shared: true, min: 1, max: 1000}}

@@ -1,0 +1,6 @@
+tuning: {optimizer: {evals: 1099511627776}}
+controllers:
+  - scenario: ../base.yaml
+    free: {Kp: {shared: true, min: 1, max: 1000}}
+  - scenario: ../base.yaml
+    free: {Kp: {shared: true, min: 1, max: 1000}}

@@ -1,0 +1,6 @@
+tuning: {optimizer: {evals: 2, samples: 2, starts: 1, local_evals: 1}}
+controllers:
+  - scenario: ../base.yaml
+    free: {Kp: {shared: true, min: 1, max: 1000}}
+  - scenario: /dev/zero
+    free: {Kp: {shared: true, min: 1, max: 1000}}

@@ -66,8 +66,9 @@ std::vector<Figure> plot_compare(const std::vector<RunData>& runs, const std::st
 //   tune_convergence : objective f and violation V per trial and of the best so far (from
 //                      tune.json, via out_dir/trials.csv), the free parameters at a range bound
 
-enum class PlotDirKind { run, tune };
-// DIR/tune.json: a tune directory; else DIR/log.csv: a run directory; else InputError naming both.
+enum class PlotDirKind { run, tune, sweep };
+// DIR/tune.json: a tune directory; else DIR/log.csv: a run directory; else DIR/results.csv: a
+// merged sweep; else InputError naming all three.
 PlotDirKind plot_dir_kind(const std::string& dir);
 
 // A free coordinate of the best trial within the tolerance of its range's min or max, measured in
@@ -96,5 +97,14 @@ struct TuneView {
 };
 TuneView plot_tune(const std::string& tune_dir, const std::string& out_dir,
                    const FigureOptions& options = {});
+
+// ---- The sweep view: `armctl plot SWEEPDIR [--x KEY]` (SWEEPDIR after `armctl sweep merge`) ----
+//   sweep_cdf     : per scenario of the sweep, the empirical CDF over the samples of the worst
+//                   joint's max |e| after settle_after and of the settling time
+//   sweep_scatter : (x_key given) that max |e| against the column x_key of results.csv
+// Data files beside the scripts (sweep_cdf_e.dat, sweep_cdf_settle.dat, sweep_scatter.dat).
+// InputError naming results.csv for a malformed table or an x_key that is not a column.
+std::vector<Figure> plot_sweep(const std::string& sweep_dir, const std::string& out_dir,
+                               const FigureOptions& options = {}, const std::string& x_key = "");
 
 }  // namespace armctl::app

@@ -143,9 +143,11 @@ PlotDirKind plot_dir_kind(const std::string& dir) {
   if (!fs::is_directory(dir, ec)) throw InputError(dir, "no such directory");
   if (fs::exists(fs::path(dir) / "tune.json", ec)) return PlotDirKind::tune;
   if (fs::exists(fs::path(dir) / "log.csv", ec)) return PlotDirKind::run;
+  if (fs::exists(fs::path(dir) / "results.csv", ec)) return PlotDirKind::sweep;
   throw InputError(
       dir, fmt::format("neither a run directory (no {0}/log.csv, from `armctl run`) nor a tune "
-                       "directory (no {0}/tune.json, from `armctl tune`)",
+                       "directory (no {0}/tune.json, from `armctl tune`) nor a merged sweep (no "
+                       "{0}/results.csv, from `armctl sweep merge`)",
                        dir));
 }
 

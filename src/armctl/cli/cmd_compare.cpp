@@ -111,7 +111,7 @@ Registration reg{
       set_examples(
           sub, {"armctl compare scenarios/paper.yaml scenarios/compare-dcal.yaml --out runs/cmp",
                 "armctl compare a.yaml b.yaml c.yaml --out runs/abc --jobs 2",
-                "armctl compare --tune-each scenarios/compare-tune-each.yaml --out runs/each"});
+                "armctl compare --tune-each comparisons/paper-tune-each.yaml --out runs/each"});
       return Action([a] { return a->tune_each.empty() ? run_compare(*a) : run_tune_each(*a); });
     }};
 

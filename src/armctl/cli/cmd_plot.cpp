@@ -1,4 +1,4 @@
-// armctl plot RUNDIR|TUNEDIR [--format png|svg|pdf] [--out DIR]
+// armctl plot RUNDIR|TUNEDIR|SWEEPDIR [--format png|svg|pdf] [--out DIR] [--x KEY]
 // armctl plot --compare DIR1 DIR2 ... [--out DIR] [--overlay-max N]
 #include <iostream>
 
@@ -11,7 +11,7 @@ namespace armctl::cli {
 namespace {
 
 struct PlotArgs {
-  std::string run_dir, out, format = "png";
+  std::string run_dir, out, format = "png", x;
   std::vector<std::string> compare;
   bool scripts_only = false;
   int every = 1, overlay_max = 3;
@@ -52,11 +52,15 @@ Registration reg{
                      "x runs grid")
           ->check(CLI::PositiveNumber);
       sub.add_flag("--scripts-only", a->scripts_only, "write the .gp scripts, do not run gnuplot");
+      sub.add_option("--x", a->x,
+                     "merged sweep directory: also plot max |e| against this column of "
+                     "results.csv (a swept key, e.g. robot.m[1])");
       set_examples(
           sub,
           {"armctl plot runs/paper                       # runs/paper/figures/*.png and *.gp",
            "armctl plot runs/paper --format svg --out figs",
            "armctl plot runs/paper-tune                  # the tuning view: envelope, convergence",
+           "armctl plot runs/rob --x robot.m[1]          # a merged sweep: CDFs, max |e| vs a key",
            "armctl plot --compare runs/cmp/paper runs/cmp/compare-dcal --out runs/cmp/figures"});
       return Action([a] {
         if (a->run_dir.empty() == a->compare.empty())
@@ -75,10 +79,15 @@ Registration reg{
         std::string out = a->out;
         if (!a->run_dir.empty()) {
           if (out.empty()) out = a->run_dir + "/figures";
-          if (app::plot_dir_kind(a->run_dir) == app::PlotDirKind::tune) {
+          const app::PlotDirKind kind = app::plot_dir_kind(a->run_dir);
+          if (!a->x.empty() && kind != app::PlotDirKind::sweep)
+            throw InputError("armctl plot", "--x is for a merged sweep directory (results.csv)");
+          if (kind == app::PlotDirKind::tune) {
             const app::TuneView v = app::plot_tune(a->run_dir, out, o);
             print_tune_view(v);
             figs = v.figures;
+          } else if (kind == app::PlotDirKind::sweep) {
+            figs = app::plot_sweep(a->run_dir, out, o, a->x);
           } else {
             figs = app::plot_run(app::load_run_dir(a->run_dir), out, o);
           }

@@ -4,8 +4,8 @@
 # (settling time), torque limits (the scenarios' 150 / 35 N m, saturation (16) allowed), optimiser,
 # number of trials and seed; each starts from its own scenario's gains and searches its own free
 # gains over ranges of about three decades. Then the tuned designs are compared.
-#   nice -n 10 armctl compare --tune-each scenarios/compare-tune-each.yaml --out runs/compare-tune-each
-name: compare-tune-each
+#   nice -n 10 armctl compare --tune-each comparisons/paper-tune-each.yaml --out runs/paper-tune-each
+name: paper-tune-each
 description: the paper's controller, DCAL, Slotine-Li (measured velocity) and PD + gravity, each tuned alike
 set:
   # Every design of every controller gets the same solver step budget: a trial needing more (the
@@ -22,7 +22,7 @@ tuning:
     seed: 1
     local: sbplx
 controllers:
-  - scenario: paper.yaml                 # bounded_adaptive_ofb from its printed gains
+  - scenario: ../scenarios/paper.yaml                 # bounded_adaptive_ofb from its printed gains
     free:
       Kp: {min: [10, 2], max: [2000, 400]}
       Kv: {min: [1, 0.5], max: [500, 100]}
@@ -31,16 +31,16 @@ controllers:
       Gamma: {scale: true, min: 0.01, max: 100}
       sigma: {min: 10, max: 20000}
       xi: {min: 0.001, max: 1}
-  - scenario: compare-dcal.yaml          # dcal_ofb from its bandwidth-matched gains (wc = 30)
+  - scenario: ../scenarios/compare-dcal.yaml          # dcal_ofb from its bandwidth-matched gains (wc = 30)
     free:
       k: {min: [0.95, 0.39], max: [950, 390]}
       Gamma: {scale: true, min: 0.01, max: 100}
-  - scenario: compare-slotine-li.yaml    # slotine_li (measured velocity), wc = 30
+  - scenario: ../scenarios/compare-slotine-li.yaml    # slotine_li (measured velocity), wc = 30
     free:
       Lambda: {min: 0.3, max: 300}
       Kd: {min: [3, 0.5], max: [3000, 500]}
       Gamma: {scale: true, min: 0.01, max: 100}
-  - scenario: compare-pd-gravity.yaml    # pd_gravity (exact gravity, not adaptive), wc = 30
+  - scenario: ../scenarios/compare-pd-gravity.yaml    # pd_gravity (exact gravity, not adaptive), wc = 30
     free:
       Kp: {min: [90, 15], max: [90000, 15000]}
       Kd: {min: [6, 1], max: [6000, 1000]}

@@ -27,7 +27,7 @@ fs::path merged_sweep(const fs::path& root) {
       << "parameters:\n  robot.m[1]: {distribution: uniform, low: 0.8, high: 1.2, relative: "
          "true}\n";
   const fs::path dir = root / "sweep";
-  for (const std::string cmd : {"sweep plan " + (root / "spec.yaml").string() + " --out " +
+  for (const std::string& cmd : {"sweep plan " + (root / "spec.yaml").string() + " --out " +
                                     dir.string(),
                                 "sweep run " + dir.string() + " --threads 2",
                                 "sweep merge " + dir.string()}) {

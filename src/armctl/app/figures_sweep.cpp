@@ -38,7 +38,12 @@ struct SweepTable {
 
 std::vector<std::string> split_csv(const std::string& line) {
   std::vector<std::string> cells(1);
-  for (char c : line) c == ',' ? cells.emplace_back() : cells.back().push_back(c);
+  for (char c : line) {
+    if (c == ',')
+      cells.emplace_back();
+    else
+      cells.back().push_back(c);
+  }
   return cells;
 }
 
@@ -113,12 +118,12 @@ bool write_cdf(const SweepTable& t, const std::vector<int>& group, std::size_t n
 }
 
 std::string curves(const std::string& file, const std::vector<std::string>& names,
-                   const std::string& style) {
+                   const std::string& style, const std::string& extra = "") {
   std::string s = "plot ";
   for (std::size_t g = 0; g < names.size(); ++g)
-    s += fmt::format("{}{} index {} using 1:2 with {} ls {} title {}", g ? ", \\\n     " : "",
-                     gnuplot_quote(file), g, style, ls(static_cast<int>(g)),
-                     gnuplot_quote(names[g]));
+    s += fmt::format("{}{} index {} using 1:2 with {} ls {}{} title {}",
+                     g ? ", \\\n     " : "", gnuplot_quote(file), g, style,
+                     ls(static_cast<int>(g)), extra, gnuplot_quote(names[g]));
   return s + "\n";
 }
 
@@ -126,9 +131,12 @@ std::string cdf_panel(const std::string& file, bool any, const std::vector<std::
                       const std::string& title, const std::string& xlabel, bool logx) {
   std::string s = fmt::format("set title {}\nset xlabel {}\nset ylabel 'fraction of runs'\n",
                               gnuplot_quote(title), gnuplot_quote(xlabel));
-  s += std::string(logx ? "set logscale x\nset format x '%.0e'\n" : "unset logscale x\n") +
-       "set yrange [0:1.02]\nset key bottom right\n";
-  if (!any) return s + "set xrange [0:1]\nunset logscale x\nplot 2 notitle  # no run has a value\n";
+  s += std::string(logx ? "set logscale x\nset format x '%.0e'\n"
+                       : "unset logscale x\nset format x '%g'\n") +
+       "set yrange [0:1.02]\nset key inside bottom right\n";
+  if (!any)
+    return s + "set xrange [0:1]\nset label 1 'no run has a value' at graph 0.5, graph 0.5 "
+               "center\nplot 2 notitle\nunset label 1\n";
   return s + curves(file, names, "steps");
 }
 
@@ -150,7 +158,9 @@ std::vector<Figure> plot_sweep(const std::string& sweep_dir, const std::string& 
   cdf.caption = "empirical CDF per scenario of the sweep: worst joint's max |e| after "
                 "settle_after, and settling time (runs that never settle keep a curve below 1)";
   cdf.hint = "The data: sweep_cdf_e.dat, sweep_cdf_settle.dat (from results.csv)";
-  cdf.body = multiplot(cdf, "Sweep: distribution over the samples") +
+  const std::string data_format =  // the .dat blocks: "x y" lines, no header
+      "set datafile separator whitespace\nset datafile nocolumnheaders\n";
+  cdf.body = data_format + multiplot(cdf, "Sweep: distribution over the samples") +
              cdf_panel("sweep_cdf_e.dat", any_e, names, "max |e| after settle_after",
                        "max |e| [rad]", true) +
              cdf_panel("sweep_cdf_settle.dat", any_s, names, "settling time", "t [s]", false) +
@@ -170,12 +180,11 @@ std::vector<Figure> plot_sweep(const std::string& sweep_dir, const std::string& 
     Script sc{"sweep_scatter", "", "", "", 1, 1, 1};
     sc.caption = "worst joint's max |e| after settle_after against a swept key, per scenario";
     sc.hint = "The data: sweep_scatter.dat (from results.csv)";
-    sc.body = fmt::format(
+    sc.body = data_format + fmt::format(
         "set title 'max |e| after settle_after against a swept key'\nset xlabel {}\nset ylabel "
-        "'max |e| [rad]'\nset logscale y\nset format y '%.0e'\nset key outside top center "
-        "horizontal\n",
+        "'max |e| [rad]'\nset logscale y\nset format y '%.0e'\n",
         gnuplot_quote(x_key));
-    sc.body += curves("sweep_scatter.dat", names, "points pt 7 ps 0.5");
+    sc.body += curves("sweep_scatter.dat", names, "points", " pt 7 ps 0.5");
     scripts.push_back(sc);
   }
   return render(scripts, out_dir, o, t.file, "");

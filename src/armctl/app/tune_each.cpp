@@ -27,6 +27,7 @@ struct EachEntry {
   std::string scenario;  // resolved against the spec's folder
   YAML::Node free;
   std::string free_path;  // controllers[k].free
+  std::string where;      // "SPEC: controllers[k].scenario", for errors in that file
 };
 
 struct EachSpec {
@@ -41,6 +42,7 @@ EachEntry read_entry(const std::string& file, const YAML::Node& node, std::size_
   io::YamlReader e(node, file, fmt::format("controllers[{}]", k), scratch);
   if (!node.IsMap()) e.fail("", "expected a mapping with scenario: FILE and free: {...}");
   EachEntry out;
+  out.where = e.where("scenario");
   const fs::path sp = e.text("scenario");
   out.scenario = (sp.is_absolute() ? sp : fs::path(file).parent_path() / sp).lexically_normal();
   if (!e.has("free"))
@@ -107,7 +109,11 @@ Prepared prepare(const EachSpec& s, const EachEntry& en, const TuneEachRequest& 
   std::vector<std::string> overrides = s.set;
   overrides.insert(overrides.end(), rq.overrides.begin(), rq.overrides.end());
   Prepared p;
-  p.scenario = io::load_scenario(en.scenario, overrides);
+  try {
+    p.scenario = io::load_scenario(en.scenario, overrides);
+  } catch (const InputError& e) {  // the message names the scenario; say where the spec names it
+    throw InputError(en.where, e.what());
+  }
   p.scenario.source = YAML::Clone(p.scenario.source);  // its own tuning section replaced
   YAML::Node tuning = YAML::Clone(s.settings);
   tuning["free"] = YAML::Clone(en.free);

@@ -45,13 +45,16 @@ TEST(ScenarioLimits,
 }
 
 TEST(ScenarioLimits,
-     LogRowsLimited) {  // bug: duration 1e9 / log_dt 1e-12 ended in bad_alloc (exit 4)
+     LogSizeLimited) {  // bug: duration 1e9 / log_dt 1e-12 ended in bad_alloc (exit 4); the log
+                        // streams to disk now, so the bound is the file's size (max_log_bytes)
   for (const auto& sets : std::vector<std::vector<std::string>>{{"simulation.duration=1e9"},
                                                                 {"simulation.log_dt=1e-9"}}) {
     const auto e = error_of(sets);
     EXPECT_NE(e.find("simulation.log_dt"), std::string::npos) << e;
-    EXPECT_NE(e.find("max_log_rows"), std::string::npos) << e;
+    EXPECT_NE(e.find("max_log_bytes"), std::string::npos) << e;
   }
+  // 2000 s at 1 ms (2e6 rows) is a long run, not a refused one.
+  EXPECT_EQ(error_of({"simulation.duration=2000"}), "");
 }
 
 TEST(ScenarioLimits,

@@ -6,14 +6,10 @@
 namespace armctl::analysis {
 
 std::optional<double> settling_time(const simulation::Log& log, int joint, double band) {
-  const std::size_t rows = log.rows();
-  if (rows == 0) return std::nullopt;
-  std::optional<std::size_t> last_outside;
-  for (std::size_t r = 0; r < rows; ++r)
-    if (std::abs(log.at(r, log.col_e(joint))) > band) last_outside = r;
-  if (!last_outside) return log.t(0);
-  if (*last_outside + 1 < rows) return log.t(*last_outside + 1);
-  return std::nullopt;
+  SettlingTracker s;
+  for (std::size_t r = 0; r < log.rows(); ++r)
+    s.add(log.t(r), std::abs(log.at(r, log.col_e(joint))), band);
+  return s.result();
 }
 
 std::optional<double> slowest_settling(const std::vector<JointMetrics>& joints) {
@@ -26,71 +22,85 @@ std::optional<double> slowest_settling(const std::vector<JointMetrics>& joints) 
   return worst;
 }
 
-namespace {
+void MetricsAccumulator::begin(const simulation::LogLayout& layout, std::size_t) {
+  layout_ = layout;
+  joints_.assign(layout.dof(), Joint{});
+  limits_ = o_.tau_max.size() == layout.dof();
+  col_theta_hat_ = layout.col_channel("theta_hat");
+  n_theta_hat_ = 0;
+  for (const auto& ch : layout.channels())
+    if (ch.name == "theta_hat") n_theta_hat_ = ch.size;
+  theta_hat_last_.assign(n_theta_hat_, 0.0);
+  loop_torque_ = {};
+  rows_ = 0;
+}
 
-JointMetrics joint_metrics(const simulation::Log& log, int i, const MetricsOptions& o) {
-  const std::size_t rows = log.rows();
-  const bool limits = o.tau_max.size() == log.dof();
-  JointMetrics j;
-  double sum_sq = 0;
-  std::size_t count_after = 0, saturated = 0;
-  for (std::size_t r = 0; r < rows; ++r) {
-    const double e = std::abs(log.at(r, log.col_e(i)));
-    const double tau_cmd = std::abs(log.at(r, log.col_tau_cmd(i)));
-    if (log.t(r) >= o.settle_after) {
+void MetricsAccumulator::row(const double* v) {
+  const double t = v[0];
+  for (int i = 0; i < layout_.dof(); ++i) {
+    Joint& j = joints_[i];
+    const double e = std::abs(v[layout_.col_e(i)]);
+    const double tau_cmd = std::abs(v[layout_.col_tau_cmd(i)]);
+    if (t >= o_.settle_after) {
       j.max_abs_e_after = std::max(j.max_abs_e_after, e);
-      sum_sq += e * e;
-      ++count_after;
+      j.sum_sq += e * e;
+      ++j.count_after;
     }
-    j.peak_tau = std::max(j.peak_tau, std::abs(log.at(r, log.col_tau(i))));
+    j.peak_tau = std::max(j.peak_tau, std::abs(v[layout_.col_tau(i)]));
     j.peak_tau_cmd = std::max(j.peak_tau_cmd, tau_cmd);
-    if (limits && tau_cmd > o.tau_max(i)) ++saturated;
+    if (limits_ && tau_cmd > o_.tau_max(i)) ++j.saturated;
+    j.settling.add(t, e, o_.settle_band);
   }
-  j.rms_e_after = count_after ? std::sqrt(sum_sq / count_after) : 0.0;
-  j.saturated_fraction = static_cast<double>(saturated) / rows;
-  // Measured in the loop (simulator), so independent of log_dt: these replace the row figures.
-  const auto& lt = log.loop_torque;
-  if (lt.measured && lt.peak_tau.size() == log.dof()) {
-    j.peak_tau = lt.peak_tau(i);
-    j.peak_tau_cmd = lt.peak_tau_cmd(i);
-    if (limits) j.saturated_fraction = lt.time > 0 ? lt.saturated_time(i) / lt.time : 0.0;
-  }
-  j.settling_time = settling_time(log, i, o.settle_band);
-  return j;
+  for (int k = 0; k < n_theta_hat_; ++k) theta_hat_last_[k] = v[col_theta_hat_ + k];
+  t_last_ = t;
+  ++rows_;
 }
 
-bool any_row_after(const simulation::Log& log, double t) {
-  return log.rows() > 0 && log.t(log.rows() - 1) >= t;
-}
+void MetricsAccumulator::end(const simulation::LogEnd& how) { loop_torque_ = how.loop_torque; }
 
-}  // namespace
-
-Metrics compute_metrics(const simulation::Log& log, const MetricsOptions& o) {
-  const int n = log.dof();
-  const std::size_t rows = log.rows();
-  if (rows == 0) throw std::invalid_argument("compute_metrics: empty log");
+Metrics MetricsAccumulator::metrics() const {
+  if (rows_ == 0) throw std::invalid_argument("compute_metrics: empty log");
+  const int n = layout_.dof();
   Metrics m;
-  m.t_end = log.t(rows - 1);
+  m.t_end = t_last_;
   m.within_band_after = true;
   m.settled_before = true;
+  const auto& lt = loop_torque_;
   for (int i = 0; i < n; ++i) {
-    const JointMetrics j = joint_metrics(log, i, o);
-    if (!any_row_after(log, o.settle_after) || j.max_abs_e_after > o.settle_band)
+    const Joint& a = joints_[i];
+    JointMetrics j;
+    j.max_abs_e_after = a.max_abs_e_after;
+    j.rms_e_after = a.count_after ? std::sqrt(a.sum_sq / a.count_after) : 0.0;
+    j.peak_tau = a.peak_tau;
+    j.peak_tau_cmd = a.peak_tau_cmd;
+    j.saturated_fraction = static_cast<double>(a.saturated) / rows_;
+    // Measured in the loop (simulator), so independent of log_dt: these replace the row figures.
+    if (lt.measured && lt.peak_tau.size() == n) {
+      j.peak_tau = lt.peak_tau(i);
+      j.peak_tau_cmd = lt.peak_tau_cmd(i);
+      if (limits_) j.saturated_fraction = lt.time > 0 ? lt.saturated_time(i) / lt.time : 0.0;
+    }
+    j.settling_time = a.settling.result();
+    if (!(t_last_ >= o_.settle_after) || j.max_abs_e_after > o_.settle_band)
       m.within_band_after = false;
-    if (!j.settling_time || *j.settling_time > o.settle_after) m.settled_before = false;
+    if (!j.settling_time || *j.settling_time > o_.settle_after) m.settled_before = false;
     m.joints.push_back(j);
   }
-  const int c = log.col_channel("theta_hat");
-  if (c >= 0) {
-    int r = 0;
-    for (const auto& ch : log.channels())
-      if (ch.name == "theta_hat") r = ch.size;
-    ParamVec th(r);
-    for (int k = 0; k < r; ++k) th(k) = log.at(rows - 1, c + k);
+  if (col_theta_hat_ >= 0) {
+    const ParamVec th = Eigen::Map<const Eigen::VectorXd>(theta_hat_last_.data(), n_theta_hat_);
     m.theta_hat_final = th;
-    if (o.theta.size() == r) m.param_error = (o.theta - th).norm();
+    if (o_.theta.size() == n_theta_hat_) m.param_error = (o_.theta - th).norm();
   }
   return m;
+}
+
+Metrics compute_metrics(const simulation::Log& log, const MetricsOptions& o) {
+  if (log.rows() == 0) throw std::invalid_argument("compute_metrics: empty log");
+  MetricsAccumulator acc(o);
+  acc.begin(log.layout(), log.rows());
+  for (std::size_t r = 0; r < log.rows(); ++r) acc.row(log.row_data(r));
+  acc.end(log.end_state());
+  return acc.metrics();
 }
 
 Json to_json(const JointMetrics& j) {

@@ -47,8 +47,56 @@ std::optional<double> settling_time(const simulation::Log& log, int joint, doubl
 // The arm's settling time: the slowest joint's; none if a joint never settles (or none given).
 std::optional<double> slowest_settling(const std::vector<JointMetrics>& joints);
 
-// Throws std::invalid_argument on an empty log.
+// Throws std::invalid_argument on an empty log. A loop over MetricsAccumulator.
 Metrics compute_metrics(const simulation::Log& log, const MetricsOptions& options);
+
+// settling_time() fed one row at a time: the rows' times and |e_i|.
+class SettlingTracker {
+ public:
+  void add(double t, double abs_e, double band) {
+    if (!any_) t_first_ = t, any_ = true;
+    if (pending_) t_back_ = t, pending_ = false;  // the row after one outside the band
+    if (abs_e > band) outside_ = pending_ = true;
+  }
+  std::optional<double> result() const {
+    if (!any_ || pending_) return std::nullopt;
+    return outside_ ? t_back_ : t_first_;
+  }
+
+ private:
+  bool any_ = false, outside_ = false, pending_ = false;
+  double t_first_ = 0.0, t_back_ = 0.0;
+};
+
+// The metrics of a run as its rows go by (a LogSink: simulate_into() feeds it), so a run need
+// not keep its rows: what it holds is a few numbers per joint and the last row's theta_hat.
+class MetricsAccumulator final : public simulation::LogSink {
+ public:
+  explicit MetricsAccumulator(MetricsOptions options) : o_(std::move(options)) {}
+  void begin(const simulation::LogLayout& layout, std::size_t expected_rows) override;
+  void row(const double* values) override;
+  void end(const simulation::LogEnd& how) override;
+  std::size_t rows() const { return rows_; }
+  // The metrics of the rows so far (the loop's torque figures once end() has been called);
+  // std::invalid_argument when there are none.
+  Metrics metrics() const;
+
+ private:
+  struct Joint {
+    double max_abs_e_after = 0, sum_sq = 0, peak_tau = 0, peak_tau_cmd = 0;
+    std::size_t count_after = 0, saturated = 0;
+    SettlingTracker settling;
+  };
+  MetricsOptions o_;
+  simulation::LogLayout layout_;
+  simulation::LoopTorque loop_torque_;
+  std::vector<Joint> joints_;
+  int col_theta_hat_ = -1, n_theta_hat_ = 0;
+  std::vector<double> theta_hat_last_;
+  std::size_t rows_ = 0;
+  double t_last_ = 0.0;
+  bool limits_ = false;
+};
 
 // JSON: {max_abs_e_after, settling_time (null: never), rms_e_after, peak_tau, peak_tau_cmd,
 // saturated_fraction}.

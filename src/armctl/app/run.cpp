@@ -5,31 +5,83 @@
 #include "armctl/app/check.hpp"
 #include "armctl/io/enum_names.hpp"
 #include "armctl/io/files.hpp"
+#include "armctl/io/limits.hpp"
+#include "armctl/io/log_csv.hpp"
 
 namespace armctl::app {
 
+namespace {
+
+// The metrics' options of a run: theta_hat against the plant's theta, when known.
+analysis::MetricsOptions metrics_options(const io::Scenario& sc) {
+  analysis::MetricsOptions mo = sc.metrics;
+  if (!sc.plant)
+    mo.theta = sc.robot->theta();
+  else if (const auto theta = sc.plant->final_theta())
+    mo.theta = *theta;
+  return mo;
+}
+
+// A run kept in memory holds every row: bounded by max_log_rows (io/limits.hpp) before it starts.
+void check_rows_in_memory(const io::Scenario& sc) {
+  io::enforce_limit(io::kMaxLogRows,
+                    static_cast<double>(simulation::expected_log_rows(sc.simulation)),
+                    sc.file + ": simulation.log_dt");
+}
+
+// Runs `sc` on `plant` (or its plant section) into `sink`.
+template <class Plant>
+void simulate_scenario(const io::Scenario& sc, const Plant& plant, simulation::LogSink& sink,
+                       simulation::RunStats& stats) {
+  simulation::simulate_into(plant, *sc.controller, *sc.trajectory, sc.initial, sc.simulation,
+                            sc.sensor, sink, &stats);
+}
+
+// Keeps a streamed run's columns and end in the result's log, no rows.
+class LogOutline final : public simulation::LogSink {
+ public:
+  explicit LogOutline(simulation::Log& log) : log_(log) {}
+  void begin(const simulation::LogLayout& layout, std::size_t) override { log_.begin(layout, 0); }
+  void row(const double*) override {}
+  void end(const simulation::LogEnd& how) override { log_.end(how); }
+
+ private:
+  simulation::Log& log_;
+};
+
+}  // namespace
+
 RunResult run_scenario(const io::Scenario& sc) {
   if (!sc.plant) return run_scenario(sc, *sc.robot);
+  check_rows_in_memory(sc);
   RunResult r;
-  r.log = simulation::simulate(*sc.plant, *sc.controller, *sc.trajectory, sc.initial, sc.simulation,
-                               sc.sensor, &r.stats);
-  if (r.log.rows() > 0) {
-    analysis::MetricsOptions mo = sc.metrics;  // theta_hat against the plant's theta, when known
-    if (const auto theta = sc.plant->final_theta()) mo.theta = *theta;
-    r.metrics = analysis::compute_metrics(r.log, mo);
-  }
+  simulate_scenario(sc, *sc.plant, r.log, r.stats);
+  if (r.log.rows() > 0) r.metrics = analysis::compute_metrics(r.log, metrics_options(sc));
   return r;
 }
 
 RunResult run_scenario(const io::Scenario& sc, const model::Manipulator& plant) {
+  check_rows_in_memory(sc);
   RunResult r;
-  r.log = simulation::simulate(plant, *sc.controller, *sc.trajectory, sc.initial, sc.simulation,
-                               sc.sensor, &r.stats);
+  simulate_scenario(sc, plant, r.log, r.stats);
   if (r.log.rows() > 0) {
     analysis::MetricsOptions mo = sc.metrics;
     mo.theta = plant.theta();
     r.metrics = analysis::compute_metrics(r.log, mo);
   }
+  return r;
+}
+
+RunResult run_scenario_streamed(const io::Scenario& sc, io::LogCsvWriter& csv) {
+  RunResult r;
+  analysis::MetricsAccumulator metrics(metrics_options(sc));
+  LogOutline outline(r.log);
+  simulation::TeeSink sink({&csv, &metrics, &outline});
+  if (sc.plant)
+    simulate_scenario(sc, *sc.plant, sink, r.stats);
+  else
+    simulate_scenario(sc, *sc.robot, sink, r.stats);
+  if (metrics.rows() > 0) r.metrics = metrics.metrics();
   return r;
 }
 
@@ -55,9 +107,9 @@ std::string human_summary(const io::Scenario& sc, const RunResult& run) {
   std::string out = fmt::format(
       "{}: {} ({} mode, {:.3g} s simulated in {:.3g} s wall)\n", sc.name,
       simulation::to_string(run.log.status), io::to_string(sc.simulation.mode),
-      run.log.rows() ? run.log.t(run.log.rows() - 1) - sc.simulation.t0 : 0.0, run.stats.wall_s);
+      run.stats.rows ? run.metrics.t_end - sc.simulation.t0 : 0.0, run.stats.wall_s);
   if (run.log.status != simulation::Status::ok) out += "  " + run.log.message + "\n";
-  if (!run.log.rows()) return out;
+  if (!run.stats.rows) return out;
   const auto& m = run.metrics;
   out += joint_table(sc, m);
   out += fmt::format("  band {:g} rad after {:g} s: {}", sc.metrics.settle_band,
@@ -80,8 +132,11 @@ RunOutcome run_file(const RunRequest& rq, std::ostream* warnings) {
       rq.out_dir.empty() ? "runs/" + o.scenario.name : rq.out_dir;  // name: a safe path component
   io::ensure_directory(o.out_dir);    // fail on a bad --out before spending the simulation
   const io::DirLock lock(o.out_dir);  // a second writer is refused until this run has written
-  o.result = run_scenario(o.scenario);
-  io::write_run_dir(o.out_dir, o.scenario, o.result);
+  // log.csv streams into a temporary file as the loop runs (no rows kept in memory); it gets its
+  // name only once the run is over and summary.json follows (io/run_dir.hpp).
+  io::LogCsvWriter csv(o.out_dir + "/log.csv");
+  o.result = run_scenario_streamed(o.scenario, csv);
+  io::finish_run_dir(o.out_dir, o.scenario, o.result, csv);
   return o;
 }
 

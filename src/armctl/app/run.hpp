@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "armctl/io/log_csv.hpp"
 #include "armctl/io/run_dir.hpp"
 #include "armctl/io/scenario.hpp"
 
@@ -15,6 +16,11 @@ using io::RunResult;
 RunResult run_scenario(const io::Scenario& sc);
 // Same, but the plant may differ from the scenario's robot (robust tuning, model mismatch).
 RunResult run_scenario(const io::Scenario& sc, const model::Manipulator& plant);
+
+// The same without keeping the rows: they stream into `csv` (not committed here) and into the
+// metrics accumulator; the result's log has the columns and status only (stats.rows counts the
+// rows). Not bounded by max_log_rows.
+RunResult run_scenario_streamed(const io::Scenario& sc, io::LogCsvWriter& csv);
 
 // A few lines for the terminal.
 std::string human_summary(const io::Scenario& sc, const RunResult& run);

@@ -1,10 +1,12 @@
 #include "armctl/io/files.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <stdexcept>
 #include <streambuf>
 #include <system_error>
 
@@ -97,20 +99,28 @@ void check_replaceable(const fs::path& target) {
                          : "exists and is not a regular file (a device or FIFO); not replaced");
 }
 
+}  // namespace
+
+std::uint64_t fnv1a_update(std::uint64_t h, const char* p, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) h = (h ^ static_cast<unsigned char>(p[i])) * 1099511628211ULL;
+  return h;
+}
+
+namespace {
+
 std::uint64_t fnv1a(const std::string& path, std::uint64_t& bytes) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec))  // a device or FIFO would be read forever
     throw InputError(path, fs::exists(path, ec) ? "not a regular file" : "missing");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "missing");
-  std::uint64_t h = 1469598103934665603ULL;
+  std::uint64_t h = kFnv1aOffset;
   bytes = 0;
   char buf[1 << 16];
   while (in) {
     in.read(buf, sizeof buf);
     const auto got = in.gcount();
-    for (std::streamsize i = 0; i < got; ++i)
-      h = (h ^ static_cast<unsigned char>(buf[i])) * 1099511628211ULL;
+    h = fnv1a_update(h, buf, static_cast<std::size_t>(got));
     bytes += static_cast<std::uint64_t>(got);
   }
   return h;
@@ -171,6 +181,53 @@ void move_into_place(const std::string& tmp, const std::string& target) {
     throw InputError(target,
                      std::string("cannot move the finished file into place: ") + std::strerror(e));
   }
+}
+
+TemporaryFile::TemporaryFile(const std::string& target) : target_(target), hash_(kFnv1aOffset) {
+  check_replaceable(target);
+  auto [fd, tmp] = open_temporary(target);
+  fd_ = fd;
+  tmp_ = tmp.string();
+}
+
+TemporaryFile::~TemporaryFile() { discard(); }
+
+void TemporaryFile::discard() noexcept {
+  if (fd_ >= 0) ::close(fd_);
+  if (!tmp_.empty()) ::unlink(tmp_.c_str());
+  fd_ = -1;
+  tmp_.clear();
+}
+
+void TemporaryFile::write(const char* p, std::size_t n) {
+  if (fd_ < 0) throw std::logic_error("TemporaryFile::write after commit");
+  hash_ = fnv1a_update(hash_, p, n);
+  bytes_ += n;
+  while (n > 0) {
+    const ssize_t w = ::write(fd_, p, n);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) {
+      const int e = w < 0 ? errno : ENOSPC;
+      discard();
+      throw InputError(target_, std::string("write failed: ") + std::strerror(e));
+    }
+    p += w;
+    n -= static_cast<std::size_t>(w);
+  }
+}
+
+void TemporaryFile::commit() {
+  if (fd_ < 0) throw std::logic_error("TemporaryFile::commit twice");
+  const int closed = ::close(fd_);
+  fd_ = -1;
+  if (closed != 0) {
+    const int e = errno;
+    discard();
+    throw InputError(target_, std::string("write failed: ") + std::strerror(e));
+  }
+  const std::string tmp = tmp_;
+  tmp_.clear();
+  move_into_place(tmp, target_);  // removes tmp on failure
 }
 
 void ensure_directory(const std::string& dir) {
@@ -283,12 +340,21 @@ void begin_outputs(const std::string& dir) {
 }
 
 void write_manifest(const std::string& dir, const std::vector<std::string>& files) {
+  write_manifest(dir, files, {});
+}
+
+void write_manifest(const std::string& dir, const std::vector<std::string>& files,
+                    const std::vector<FileDigest>& known) {
   Json j = Json::object();
   j["complete"] = true;
   j["files"] = Json::object();
   for (const auto& f : files) {
-    std::uint64_t bytes = 0;
-    const std::uint64_t h = fnv1a((fs::path(dir) / f).string(), bytes);
+    std::uint64_t bytes = 0, h = 0;
+    const auto k = std::find_if(known.begin(), known.end(), [&](const auto& d) { return d.name == f; });
+    if (k != known.end())
+      bytes = k->bytes, h = k->fnv1a64;
+    else
+      h = fnv1a((fs::path(dir) / f).string(), bytes);
     j["files"][f] = {{"bytes", bytes}, {"fnv1a64", fmt::format("{:016x}", h)}};
   }
   write_file_atomically((fs::path(dir) / "manifest.json").string(),

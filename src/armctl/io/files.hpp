@@ -19,6 +19,34 @@ void write_file_atomically(const std::string& path, const std::function<void(std
 std::string create_temporary(const std::string& target);
 // Renames `tmp` onto `target` (refusing a device, FIFO or directory there); removes tmp on failure.
 void move_into_place(const std::string& tmp, const std::string& target);
+// A file being written under a temporary name beside `target` (as write_file_atomically, but
+// filled piece by piece as a long job goes: the streamed log.csv). commit() renames it into place;
+// destroyed uncommitted (an exception, a refused run) it is removed, so nothing half-written
+// ever has the final name. Keeps the FNV-1a 64 hash of what was written (for the manifest).
+class TemporaryFile {
+ public:
+  explicit TemporaryFile(const std::string& target);
+  ~TemporaryFile();
+  TemporaryFile(const TemporaryFile&) = delete;
+  TemporaryFile& operator=(const TemporaryFile&) = delete;
+  // Writes all of [p, p + n) (retrying short writes); InputError naming the target on failure.
+  void write(const char* p, std::size_t n);
+  void commit();  // closes and renames onto the target; InputError on failure (file removed)
+  const std::string& target() const { return target_; }
+  std::uint64_t bytes() const { return bytes_; }
+  std::uint64_t fnv1a64() const { return hash_; }
+
+ private:
+  void discard() noexcept;
+  std::string target_, tmp_;
+  int fd_ = -1;
+  std::uint64_t bytes_ = 0, hash_;
+};
+
+// FNV-1a 64 of [p, p + n) continued from `h` (start from kFnv1aOffset).
+inline constexpr std::uint64_t kFnv1aOffset = 1469598103934665603ULL;
+std::uint64_t fnv1a_update(std::uint64_t h, const char* p, std::size_t n);
+
 // Creates a directory (and parents); InputError if it exists as a file or cannot be made.
 void ensure_directory(const std::string& dir);
 
@@ -70,6 +98,14 @@ class DirLock {
 // passes.
 void begin_outputs(const std::string& dir);
 void write_manifest(const std::string& dir, const std::vector<std::string>& files);
+// The same with some files' size and hash already known (taken while writing them; the others
+// are read and hashed here).
+struct FileDigest {
+  std::string name;
+  std::uint64_t bytes = 0, fnv1a64 = 0;
+};
+void write_manifest(const std::string& dir, const std::vector<std::string>& files,
+                    const std::vector<FileDigest>& known);
 // InputError naming the file that is missing or differs; `what` names the writer for the hint.
 void verify_manifest(const std::string& dir, const std::vector<std::string>& files,
                      const std::string& what);

@@ -16,7 +16,8 @@ struct Limit {
 // Input files (scenario, tuning, sweep YAML; summary.json; tune.json).
 inline constexpr Limit kMaxInputBytes{"max_input_bytes", 16.0 * 1024 * 1024,
                                       "bytes in one input file"};
-// A log.csv read back by plot/compare (rows are bounded separately).
+// One log.csv, written (`armctl run` streams it to disk: refused before the run when even the
+// shortest rows could not fit, stopped when the file reaches it) or read back by plot/compare.
 inline constexpr Limit kMaxLogBytes{"max_log_bytes", 4.0 * 1024 * 1024 * 1024,
                                     "bytes in one log.csv"};
 inline constexpr Limit kMaxYamlNodes{"max_yaml_nodes", 100'000,
@@ -24,10 +25,12 @@ inline constexpr Limit kMaxYamlNodes{"max_yaml_nodes", 100'000,
 inline constexpr Limit kMaxYamlDepth{"max_yaml_depth", 32, "levels of YAML nesting"};
 inline constexpr Limit kMaxListLength{"max_list_length", 10'000, "entries in one YAML list"};
 inline constexpr Limit kMaxLogColumns{"max_log_columns", 10'000, "columns in log.csv"};
-// Rows of the log one run keeps (duration / log_dt, or samples / log_every): ~160 bytes each on
-// the 2-link arm, so the default bounds a run's log near 0.8 GB.
+// Rows of a log kept in memory: a run that keeps its log (compare, sweep, tune, reproduce, Python;
+// duration / log_dt, or samples / log_every) or a log.csv read back. ~200 bytes each on the 2-link
+// arm, so the default bounds such a log near 1 GB. `armctl run` streams its log to disk instead
+// and is bounded by max_log_bytes alone.
 inline constexpr Limit kMaxLogRows{"max_log_rows", 5'000'000,
-                                   "log rows of one run (duration / log_dt)"};
+                                   "log rows kept in memory (duration / log_dt)"};
 // Controller samples of one sampled-mode run (duration x rate_hz).
 inline constexpr Limit kMaxSamples{"max_samples", 100'000'000,
                                    "controller samples of one run (duration x rate_hz)"};

@@ -89,30 +89,64 @@ char* write_shortest(char* p, double x) {
   return p;
 }
 
+LogCsvWriter::LogCsvWriter(const std::string& path, std::size_t buffer_bytes)
+    : file_(path),
+      buf_(new char[buffer_bytes]),
+      capacity_(buffer_bytes),
+      p_(buf_.get()),
+      max_bytes_(limit_value(kMaxLogBytes)) {}
+
+void LogCsvWriter::flush() {
+  const auto n = static_cast<std::size_t>(p_ - buf_.get());
+  const double total = static_cast<double>(file_.bytes() + n);
+  if (total > max_bytes_) throw InputError(file_.target(), limit_message(kMaxLogBytes, total));
+  file_.write(buf_.get(), n);
+  p_ = buf_.get();
+}
+
+void LogCsvWriter::begin(const simulation::LogLayout& layout, std::size_t) {
+  width_ = layout.width();
+  row_bytes_ = static_cast<std::size_t>(width_) * kCellBytes + 1;
+  std::string header;
+  for (const auto& c : layout.columns()) {
+    if (!header.empty()) header += ',';
+    header += c;
+  }
+  header += '\n';
+  const std::size_t need = std::max(row_bytes_, header.size());
+  if (need > capacity_) {  // once, before any row: a buffer always holds a whole row
+    flush();
+    buf_.reset(new char[need]);
+    capacity_ = need;
+    p_ = buf_.get();
+  }
+  if (static_cast<std::size_t>(buf_.get() + capacity_ - p_) < header.size()) flush();
+  p_ = std::copy(header.begin(), header.end(), p_);
+}
+
+void LogCsvWriter::row(const double* v) {
+  // Shortest representation that reads back to the same double.
+  if (static_cast<std::size_t>(buf_.get() + capacity_ - p_) < row_bytes_) flush();
+  char* p = p_;
+  for (int c = 0; c < width_; ++c) {
+    if (c) *p++ = ',';
+    p = write_shortest(p, v[c]);
+  }
+  *p++ = '\n';
+  p_ = p;
+}
+
+void LogCsvWriter::commit() {
+  flush();
+  file_.commit();
+}
+
 void write_log_csv(const simulation::Log& log, const std::string& path) {
-  write_file_atomically(path, [&](std::ostream& out) {
-    const auto& cols = log.columns();
-    for (std::size_t i = 0; i < cols.size(); ++i) out << (i ? "," : "") << cols[i];
-    out << '\n';
-    // Shortest representation that reads back to the same double, in blocks of rows.
-    std::vector<char> buf(
-        std::max<std::size_t>(1 << 16, static_cast<std::size_t>(log.width()) * 32 + 1));
-    char* const end = buf.data() + buf.size();
-    char* p = buf.data();
-    const std::size_t row_bytes = static_cast<std::size_t>(log.width()) * 32 + 1;
-    for (std::size_t r = 0; r < log.rows(); ++r) {
-      if (static_cast<std::size_t>(end - p) < row_bytes) {
-        out.write(buf.data(), p - buf.data());
-        p = buf.data();
-      }
-      for (int c = 0; c < log.width(); ++c) {
-        if (c) *p++ = ',';
-        p = write_shortest(p, log.at(r, c));
-      }
-      *p++ = '\n';
-    }
-    out.write(buf.data(), p - buf.data());
-  });
+  LogCsvWriter w(path);
+  w.begin(log.layout(), log.rows());
+  for (std::size_t r = 0; r < log.rows(); ++r) w.row(log.row_data(r));
+  w.end(log.end_state());
+  w.commit();
 }
 
 namespace {

@@ -1,12 +1,47 @@
 #pragma once
 // log.csv: a header row of column names, then one row per logged instant, full precision.
+#include <cstdint>
 #include <istream>
+#include <memory>
 #include <string>
 
+#include "armctl/io/files.hpp"
 #include "armctl/simulation/log.hpp"
 
 namespace armctl::io {
 
+// log.csv written as the rows come (a LogSink for simulate_into): each row is formatted into one
+// buffer of fixed size, which goes to a temporary file beside `path` whenever it cannot take
+// another row; commit() writes what is left and renames the file onto `path`. So a run of any
+// length holds one buffer, and a run that ends by an exception (destroyed uncommitted) leaves
+// nothing under the final name. The file may not grow past the limit max_log_bytes
+// (io/limits.hpp): InputError naming it, the temporary removed.
+class LogCsvWriter final : public simulation::LogSink {
+ public:
+  static constexpr std::size_t kDefaultBufferBytes = 1 << 20;
+  static constexpr std::size_t kCellBytes = 32;  // room for one number and its separator
+  explicit LogCsvWriter(const std::string& path, std::size_t buffer_bytes = kDefaultBufferBytes);
+
+  void begin(const simulation::LogLayout& layout, std::size_t expected_rows) override;
+  void row(const double* values) override;
+  void end(const simulation::LogEnd&) override {}  // the file is finished by commit()
+  void commit();
+
+  std::size_t buffer_bytes() const { return capacity_; }  // what the writer holds, at most
+  // The finished file's name, size and hash (for the run directory's manifest).
+  FileDigest digest(const std::string& name) const { return {name, file_.bytes(), file_.fnv1a64()}; }
+
+ private:
+  void flush();
+  TemporaryFile file_;
+  std::unique_ptr<char[]> buf_;
+  std::size_t capacity_ = 0, row_bytes_ = 0;
+  char* p_ = nullptr;
+  int width_ = 0;
+  double max_bytes_;
+};
+
+// The whole in-memory log at once (through LogCsvWriter).
 void write_log_csv(const simulation::Log& log, const std::string& path);
 // Reads a log written by write_log_csv; InputError (naming the file, line and column) on a
 // missing column, a ragged row or a non-number.

@@ -23,7 +23,7 @@ Json summary_json(const Scenario& sc, const RunResult& run) {
     j["t_failure"] = run.log.t_failure;
   }
   j["metrics"] =
-      run.log.rows() ? analysis::to_json(run.metrics, sc.robot->param_names()) : Json(nullptr);
+      run.stats.rows ? analysis::to_json(run.metrics, sc.robot->param_names()) : Json(nullptr);
   const auto& th = sc.robot->theta();
   j["theta_true"] = std::vector<double>(th.data(), th.data() + th.size());
   j["settle_after"] = sc.metrics.settle_after;
@@ -36,7 +36,7 @@ Json summary_json(const Scenario& sc, const RunResult& run) {
   j["stats"] = {{"wall_s", run.stats.wall_s},
                 {"rhs_evals", run.stats.rhs_evals},
                 {"steps", run.stats.steps},
-                {"rows", run.log.rows()}};
+                {"rows", run.stats.rows}};
   j["scenario"] = sc.resolved;
   j["scenario_file"] = sc.file;
   j["version"] = kVersion;
@@ -46,12 +46,20 @@ Json summary_json(const Scenario& sc, const RunResult& run) {
 
 void write_run_dir(const std::string& dir, const Scenario& sc, const RunResult& run) {
   ensure_directory(dir);
-  begin_outputs(dir);
-  write_log_csv(run.log, dir + "/log.csv");
+  LogCsvWriter csv(dir + "/log.csv");
+  csv.begin(run.log.layout(), run.log.rows());
+  for (std::size_t r = 0; r < run.log.rows(); ++r) csv.row(run.log.row_data(r));
+  finish_run_dir(dir, sc, run, csv);
+}
+
+void finish_run_dir(const std::string& dir, const Scenario& sc, const RunResult& run,
+                    LogCsvWriter& csv) {
+  begin_outputs(dir);  // before the first output changes
+  csv.commit();
   const Json s = summary_json(sc, run);
   write_file_atomically(dir + "/summary.json",
                         [&](std::ostream& out) { out << s.dump(2) << '\n'; });
-  write_manifest(dir, {"log.csv", "summary.json"});
+  write_manifest(dir, {"log.csv", "summary.json"}, {csv.digest("log.csv")});
 }
 
 namespace {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "armctl/analysis/metrics.hpp"
+#include "armctl/io/log_csv.hpp"
 #include "armctl/io/scenario.hpp"
 #include "armctl/json.hpp"
 #include "armctl/simulation/log.hpp"
@@ -15,14 +16,20 @@ namespace armctl::io {
 
 // What one run of a scenario gives.
 struct RunResult {
+  // The rows when the run kept them (app::run_scenario); a streamed run's (`armctl run`) has its
+  // columns, status and message only. stats.rows counts the rows either way.
   simulation::Log log;
-  analysis::Metrics metrics;  // meaningful when log.rows() > 0
+  analysis::Metrics metrics;  // meaningful when stats.rows > 0
   simulation::RunStats stats;
 };
 
 Json summary_json(const Scenario& sc, const RunResult& run);
 // Writes DIR/log.csv and DIR/summary.json; creates DIR.
 void write_run_dir(const std::string& dir, const Scenario& sc, const RunResult& run);
+// The same for a run whose log.csv was streamed into `csv`: marks DIR incomplete, commits log.csv,
+// writes summary.json and the manifest (with the hash `csv` took while writing).
+void finish_run_dir(const std::string& dir, const Scenario& sc, const RunResult& run,
+                    LogCsvWriter& csv);
 
 // A run directory as the figures see it: its log, and what summary.json says (when present).
 struct RunData {

@@ -78,8 +78,21 @@ void read_initial(YamlReader& init, Scenario& sc) {
   init.finish();
 }
 
-// The log's rows, the samples and the sampled mode's steps, known before the run: refused (exit 2)
-// when over their limits, before any memory or time is spent.
+// log.csv's size from its rows: every row has at least 8 numbers (t and one joint's q, qd, e, tau,
+// tau_cmd, qdot, qd_dot), each of at least one character and a separator. A run whose log cannot
+// fit under max_log_bytes even so is refused before it starts (the writer enforces the limit on
+// the real size as it goes, io/log_csv.hpp).
+void check_log_size(YamlReader& sim, double rows) {
+  constexpr double kMinRowBytes = 8 * 2;
+  const double bytes = rows * kMinRowBytes;
+  if (!(bytes <= limit_value(kMaxLogBytes)))
+    sim.fail("log_dt", fmt::format("{:.6g} log rows, at least {} bytes each: {}", rows,
+                                   kMinRowBytes, limit_message(kMaxLogBytes, bytes)));
+}
+
+// The log's size, the samples and the sampled mode's steps, known before the run: refused (exit 2)
+// when over their limits, before any time is spent. (Rows kept in memory are bounded where a run
+// keeps them, app/run.cpp.)
 void check_simulation_size(YamlReader& sim, simulation::SimulationOptions& o) {
   // Time resolution: t0 + k * log_dt must advance (doubles near duration resolve ~1e-16 relative).
   if (o.log_dt < 1e-12 * std::max(1.0, o.duration))
@@ -87,7 +100,7 @@ void check_simulation_size(YamlReader& sim, simulation::SimulationOptions& o) {
              fmt::format("{:g} s is below the time resolution of a {:g} s run (1e-12 of it)",
                          o.log_dt, o.duration));
   if (o.mode == simulation::Mode::continuous) {
-    enforce_limit(kMaxLogRows, o.duration / o.log_dt, sim.where("log_dt"));
+    check_log_size(sim, o.duration / o.log_dt);
     return;
   }
   const double samples = o.duration * o.rate_hz;
@@ -103,7 +116,7 @@ void check_simulation_size(YamlReader& sim, simulation::SimulationOptions& o) {
                          steps, o.max_steps));
   const double per = o.log_dt * o.rate_hz;
   o.log_every = per >= 2147483647.0 ? 2147483647 : std::max(1, static_cast<int>(std::lround(per)));
-  enforce_limit(kMaxLogRows, samples / o.log_every, sim.where("log_dt"));
+  check_log_size(sim, samples / o.log_every);
 }
 
 // simulation: the solver settings and the metrics' settling window.

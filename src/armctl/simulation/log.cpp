@@ -3,12 +3,8 @@
 #include <stdexcept>
 
 namespace armctl::simulation {
-namespace {
-// Widest row append() writes: t, five joint blocks, the signals, a per-joint extra, velocity.
-constexpr int kMaxRowWidth = 1 + 5 * kMaxDof + kMaxSignals + kMaxDof + 2 * kMaxDof;
-}  // namespace
 
-Log::Log(int dof, std::vector<control::Channel> channels, bool with_velocity)
+LogLayout::LogLayout(int dof, std::vector<control::Channel> channels, bool with_velocity)
     : n_(dof), with_velocity_(with_velocity), channels_(std::move(channels)) {
   columns_.emplace_back("t");
   for (const char* block : {"q", "qd", "e", "tau", "tau_cmd"})
@@ -20,17 +16,14 @@ Log::Log(int dof, std::vector<control::Channel> channels, bool with_velocity)
       for (int i = 0; i < n_; ++i) columns_.push_back(block + std::to_string(i + 1));
 }
 
-void Log::append(double t, const Vec& q, const Vec& qd, const Vec& tau, const Vec& tau_cmd,
-                 const SignalVec& signals, const Vec& qdot, const Vec& qd_dot, const Vec& extra) {
+void LogLayout::gather(double* p, double t, const Vec& q, const Vec& qd, const Vec& tau,
+                       const Vec& tau_cmd, const SignalVec& signals, const Vec& qdot,
+                       const Vec& qd_dot, const Vec& extra) const {
   if (with_velocity_ && (qdot.size() != n_ || qd_dot.size() != n_))
     throw std::logic_error("Log::append: this log records qdot and qd_dot");
   const int w =
       1 + 5 * n_ + static_cast<int>(signals.size() + extra.size()) + (with_velocity_ ? 2 * n_ : 0);
   if (w != width()) throw std::logic_error("Log::append: row width mismatch");
-  // The row is gathered on the stack and appended with one copy (the logged rows are the
-  // sampled loop's largest per-row cost after the dynamics).
-  double row[kMaxRowWidth];
-  double* p = row;
   *p++ = t;
   for (int i = 0; i < n_; ++i) *p++ = q(i);
   for (int i = 0; i < n_; ++i) *p++ = qd(i);
@@ -43,16 +36,9 @@ void Log::append(double t, const Vec& q, const Vec& qd, const Vec& tau, const Ve
     for (int i = 0; i < n_; ++i) *p++ = qdot(i);
     for (int i = 0; i < n_; ++i) *p++ = qd_dot(i);
   }
-  values_.insert(values_.end(), row, p);
 }
 
-void Log::append_raw(const std::vector<double>& row) {
-  if (static_cast<int>(row.size()) != width())
-    throw std::logic_error("Log::append_raw: row width mismatch");
-  values_.insert(values_.end(), row.begin(), row.end());
-}
-
-int Log::col_channel(const std::string& name) const {
+int LogLayout::col_channel(const std::string& name) const {
   int c = 1 + 5 * n_;
   for (const auto& ch : channels_) {
     if (ch.name == name) return c;
@@ -61,10 +47,38 @@ int Log::col_channel(const std::string& name) const {
   return -1;
 }
 
-int Log::col(const std::string& name) const {
+int LogLayout::col(const std::string& name) const {
   for (int i = 0; i < width(); ++i)
     if (columns_[i] == name) return i;
   return -1;
+}
+
+void Log::append(double t, const Vec& q, const Vec& qd, const Vec& tau, const Vec& tau_cmd,
+                 const SignalVec& signals, const Vec& qdot, const Vec& qd_dot, const Vec& extra) {
+  // The row is gathered on the stack and appended with one copy (the logged rows are the
+  // sampled loop's largest per-row cost after the dynamics).
+  double buf[kMaxWidth];
+  gather(buf, t, q, qd, tau, tau_cmd, signals, qdot, qd_dot, extra);
+  row(buf);
+}
+
+void Log::append_raw(const std::vector<double>& row) {
+  if (static_cast<int>(row.size()) != width())
+    throw std::logic_error("Log::append_raw: row width mismatch");
+  values_.insert(values_.end(), row.begin(), row.end());
+}
+
+void Log::begin(const LogLayout& layout, std::size_t expected_rows) {
+  static_cast<LogLayout&>(*this) = layout;
+  values_.clear();
+  reserve(expected_rows);
+}
+
+void Log::end(const LogEnd& how) {
+  status = how.status;
+  message = how.message;
+  t_failure = how.t_failure;
+  loop_torque = how.loop_torque;
 }
 
 }  // namespace armctl::simulation

@@ -14,6 +14,8 @@
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <boost/iterator/counting_iterator.hpp>
+#include <boost/iterator/transform_iterator.hpp>
 #include <boost/numeric/odeint.hpp>
 
 #include <fmt/format.h>
@@ -33,6 +35,32 @@ struct Diverged {
 };
 
 bool finite(const Vec& v) { return v.allFinite(); }
+
+// The loop's side of a LogSink: lays out each row on the stack and hands it over; counts the rows
+// and keeps the last time (a divergence inside a solver is reported at it).
+class RowLogger {
+ public:
+  RowLogger(LogSink& sink, LogLayout layout) : sink_(sink), layout_(std::move(layout)) {}
+  void begin(std::size_t expected_rows) { sink_.begin(layout_, expected_rows); }
+  void append(double t, const Vec& q, const Vec& qd, const Vec& tau, const Vec& tau_cmd,
+              const SignalVec& signals, const Vec& qdot, const Vec& qd_dot,
+              const Vec& extra = Vec()) {
+    double row[LogLayout::kMaxWidth];
+    layout_.gather(row, t, q, qd, tau, tau_cmd, signals, qdot, qd_dot, extra);
+    sink_.row(row);
+    ++rows_;
+    t_last_ = t;
+  }
+  std::size_t rows() const { return rows_; }
+  double t_last(double otherwise) const { return rows_ ? t_last_ : otherwise; }
+  void end(const LogEnd& how) { sink_.end(how); }
+
+ private:
+  LogSink& sink_;
+  LogLayout layout_;
+  std::size_t rows_ = 0;
+  double t_last_ = 0.0;
+};
 
 // Fills the log's LoopTorque (log.hpp) from inside the loop.
 class TorqueTracker {
@@ -158,7 +186,7 @@ void check_state(double t, const Vec& q, const Vec& qdot, const StateVec& s, dou
 }
 
 // Logs one row of the continuous loop at state x and time t.
-void log_row(Log& log, ClosedLoop& loop, const trajectory::Trajectory& desired, const double* x,
+void log_row(RowLogger& log, ClosedLoop& loop, const trajectory::Trajectory& desired, const double* x,
              double t, double max_qdot, TorqueTracker& tracker) {
   Vec q, qdot, tau_cmd, tau;
   StateVec s, s_dot;
@@ -173,12 +201,18 @@ void log_row(Log& log, ClosedLoop& loop, const trajectory::Trajectory& desired, 
   log.append(t, q, d.q, tau, tau_cmd, sig, qdot, d.qdot);
 }
 
-std::vector<double> output_times(const SimulationOptions& o) {
-  const long n = std::lround(o.duration / o.log_dt);
-  std::vector<double> times(n + 1);
-  for (long k = 0; k <= n; ++k) times[k] = o.t0 + static_cast<double>(k) * o.log_dt;
-  times.back() = o.t0 + o.duration;
-  return times;
+// The logged instants t0 + k log_dt, k = 0..n, the last exactly t0 + duration: computed when asked
+// (a vector of them would grow with the run like the log itself).
+struct OutputTimes {
+  double t0 = 0.0, log_dt = 1.0, t_end = 0.0;
+  long n = 0;
+  double operator()(long k) const {
+    return k == n ? t_end : t0 + static_cast<double>(k) * log_dt;
+  }
+};
+
+OutputTimes output_times(const SimulationOptions& o) {
+  return {o.t0, o.log_dt, o.t0 + o.duration, std::lround(o.duration / o.log_dt)};
 }
 
 // A dense-output stepper that reports each accepted step's end state to `on_step` and otherwise
@@ -238,7 +272,7 @@ class RunStepBudget {
   long* steps_;  // RunStats::steps: the count so far when the budget ends the run
 };
 
-void run_dopri5(ClosedLoop& loop, Log& log, const trajectory::Trajectory& desired, State x,
+void run_dopri5(ClosedLoop& loop, RowLogger& log, const trajectory::Trajectory& desired, State x,
                 const SimulationOptions& o, RunStats& st, TorqueTracker& tracker) {
   auto system = [&](const State& xs, State& dxdt, double t) {
     loop.rhs(xs.data(), dxdt.data(), t);
@@ -247,18 +281,20 @@ void run_dopri5(ClosedLoop& loop, Log& log, const trajectory::Trajectory& desire
     log_row(log, loop, desired, xs.data(), t, o.max_qdot, tracker);
   };
   auto on_step = [&](const State& xs, double t) { loop.accepted_step(xs.data(), t, tracker); };
-  const auto times = output_times(o);
+  const OutputTimes times = output_times(o);
+  using TimeIt = boost::transform_iterator<OutputTimes, boost::counting_iterator<long>, double>;
+  const TimeIt first(boost::counting_iterator<long>(0), times);
+  const TimeIt last(boost::counting_iterator<long>(times.n + 1), times);
   auto dense = odeint::make_dense_output(o.atol, o.rtol, odeint::runge_kutta_dopri5<State>());
   StepReporting<decltype(dense), decltype(on_step)> stepper(dense, on_step);
   loop.accepted_step(x.data(), o.t0, tracker);
   try {
-    st.steps = static_cast<long>(odeint::integrate_times(stepper, system, x, times.begin(),
-                                                         times.end(), 1e-4, observer,
+    st.steps = static_cast<long>(odeint::integrate_times(stepper, system, x, first, last, 1e-4, observer,
                                                          RunStepBudget(o.max_steps, &st.steps)));
   } catch (const odeint::step_adjustment_error& e) {
-    throw Diverged{log.rows() ? log.t(log.rows() - 1) : o.t0, std::string("dopri5: ") + e.what()};
+    throw Diverged{log.t_last(o.t0), std::string("dopri5: ") + e.what()};
   } catch (const odeint::no_progress_error& e) {
-    throw Diverged{log.rows() ? log.t(log.rows() - 1) : o.t0, std::string("dopri5: ") + e.what()};
+    throw Diverged{log.t_last(o.t0), std::string("dopri5: ") + e.what()};
   }
 }
 
@@ -310,7 +346,7 @@ void cvode_advance(void* mem, CvodeUser& user, ClosedLoop& loop, sunrealtype tou
   if (flag < 0) throw Diverged{t, cvode_failure("CVodeGetDky", flag)};
 }
 
-void run_cvode(ClosedLoop& loop, Log& log, const trajectory::Trajectory& desired, const State& x0,
+void run_cvode(ClosedLoop& loop, RowLogger& log, const trajectory::Trajectory& desired, const State& x0,
                const SimulationOptions& o, RunStats& st, TorqueTracker& tracker) {
   const int N = loop.size();
   SUNContext ctx = nullptr;
@@ -336,15 +372,15 @@ void run_cvode(ClosedLoop& loop, Log& log, const trajectory::Trajectory& desired
   CVodeSetUserData(mem, &user);
 
   CVodeSetMaxStep(mem, o.log_dt);  // never step over a logging instant's worth of relay switching
-  const auto times = output_times(o);
+  const OutputTimes times = output_times(o);
   try {
-    log_row(log, loop, desired, N_VGetArrayPointer(y), times[0], o.max_qdot, tracker);
-    loop.accepted_step(N_VGetArrayPointer(y), times[0], tracker);
-    sunrealtype t = times[0];
+    log_row(log, loop, desired, N_VGetArrayPointer(y), times(0), o.max_qdot, tracker);
+    loop.accepted_step(N_VGetArrayPointer(y), times(0), tracker);
+    sunrealtype t = times(0);
     long run_steps = 0;
-    for (std::size_t k = 1; k < times.size(); ++k) {
-      cvode_advance(mem, user, loop, times[k], y, y_out, t, o.max_steps, run_steps, tracker);
-      log_row(log, loop, desired, N_VGetArrayPointer(y_out), times[k], o.max_qdot, tracker);
+    for (long k = 1; k <= times.n; ++k) {
+      cvode_advance(mem, user, loop, times(k), y, y_out, t, o.max_steps, run_steps, tracker);
+      log_row(log, loop, desired, N_VGetArrayPointer(y_out), times(k), o.max_qdot, tracker);
     }
   } catch (...) {
     long steps = 0;
@@ -361,10 +397,11 @@ void run_cvode(ClosedLoop& loop, Log& log, const trajectory::Trajectory& desired
 
 void run_continuous(const model::Manipulator& plant, const control::Controller& c,
                     const trajectory::Trajectory& desired, const InitialState& x0,
-                    const SimulationOptions& o, Log& log, RunStats& st) {
+                    const SimulationOptions& o, RowLogger& log, LoopTorque& torque,
+                    RunStats& st) {
   ClosedLoop loop(plant, c, o);
   const int n = plant.dof();
-  TorqueTracker tracker(log.loop_torque, c.tau_max(), n);
+  TorqueTracker tracker(torque, c.tau_max(), n);
   StateVec s;
   c.initial_state(o.t0, x0.q, s);
   State x(loop.size());
@@ -373,7 +410,6 @@ void run_continuous(const model::Manipulator& plant, const control::Controller& 
     x[n + i] = x0.qdot(i);
   }
   for (int i = 0; i < s.size(); ++i) x[2 * n + i] = s(i);
-  log.reserve(static_cast<std::size_t>(o.duration / o.log_dt) + 2);
   try {
     if (o.integrator == Integrator::dopri5)
       run_dopri5(loop, log, desired, x, o, st, tracker);
@@ -430,7 +466,8 @@ void rate_limit(const Vec& rate, double h, long k, const Vec& tau, Vec& applied)
 
 void run_sampled(const Plant& plant, const control::Controller& c,
                  const trajectory::Trajectory& desired, const InitialState& x0,
-                 const SimulationOptions& o, const SensorOptions& so, Log& log, RunStats& st) {
+                 const SimulationOptions& o, const SensorOptions& so, RowLogger& log,
+                 LoopTorque& torque, RunStats& st) {
   const long ticks = std::lround(o.duration * o.rate_hz);
   const double h = 1.0 / o.rate_hz;
   auto tick_time = [&](long k) { return o.t0 + static_cast<double>(k) / o.rate_hz; };
@@ -442,8 +479,7 @@ void run_sampled(const Plant& plant, const control::Controller& c,
   control::ControllerData data = c.make_data();
   trajectory::Desired d;
   SignalVec sig;
-  log.reserve(static_cast<std::size_t>(ticks / std::max(1, o.log_every)) + 2);
-  TorqueTracker tracker(log.loop_torque, c.tau_max(), plant.dof());
+  TorqueTracker tracker(torque, c.tau_max(), plant.dof());
 
   for (long k = 0; k <= ticks; ++k) {
     const double t = tick_time(k);
@@ -473,19 +509,26 @@ void run_sampled(const Plant& plant, const control::Controller& c,
   st.rhs_evals = pd->rhs_evals;
 }
 
-// Runs `run` into `log`, timing it into st.wall_s; a divergence ends the log with its status and
-// message (the rows up to it are kept).
+// Runs `run` into the logger, timing it into st.wall_s, and tells the sink how it ended: a
+// divergence ends the log with its status and message (the rows up to it are kept).
 template <class Run>
-void timed_run(Log& log, RunStats& st, Run run) {
+void timed_run(RowLogger& log, std::size_t expected_rows, RunStats& st, Run run) {
   const auto start = std::chrono::steady_clock::now();
+  LogEnd how;
+  log.begin(expected_rows);
   try {
-    run();
+    run(how.loop_torque);
   } catch (const Diverged& d) {
-    log.status = Status::diverged;
-    log.t_failure = d.t;
-    log.message = fmt::format("diverged at t = {:.6g} s: {}", d.t, d.why);
+    how.status = Status::diverged;
+    how.t_failure = d.t;
+    how.message = fmt::format("diverged at t = {:.6g} s: {}", d.t, d.why);
+  } catch (...) {
+    st.rows = log.rows();
+    throw;
   }
+  st.rows = log.rows();
   st.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  log.end(how);
 }
 
 // The log's channels: the controller's, then the plant's external torque when there is a plant.
@@ -495,46 +538,78 @@ std::vector<control::Channel> log_channels(const Plant& plant, const control::Co
   return channels;
 }
 
-Log run_logged(const Plant& plant, const control::Controller& c,
-               const trajectory::Trajectory& desired, const InitialState& x0,
-               const SimulationOptions& o, const SensorOptions& so, RunStats* stats) {
+void run_logged(const Plant& plant, const control::Controller& c,
+                const trajectory::Trajectory& desired, const InitialState& x0,
+                const SimulationOptions& o, const SensorOptions& so, LogSink& sink,
+                RunStats* stats) {
   RunStats local;
   RunStats& st = stats ? *stats : local;
   st = {};
-  Log log(plant.dof(), log_channels(plant, c));
-  timed_run(log, st, [&] { run_sampled(plant, c, desired, x0, o, so, log, st); });
-  return log;
+  RowLogger log(sink, LogLayout(plant.dof(), log_channels(plant, c)));
+  timed_run(log, expected_log_rows(o), st,
+            [&](LoopTorque& torque) { run_sampled(plant, c, desired, x0, o, so, log, torque, st); });
+}
+
+void check_dofs(int plant, const control::Controller& controller,
+                const trajectory::Trajectory& desired) {
+  if (plant != controller.dof() || desired.dof() != plant)
+    throw std::invalid_argument("simulate: plant, controller and trajectory dof differ");
 }
 
 }  // namespace
 
-Log simulate(const model::Manipulator& plant, const control::Controller& controller,
-             const trajectory::Trajectory& desired, const InitialState& x0,
-             const SimulationOptions& options, const SensorOptions& sensor, RunStats* stats) {
-  if (plant.dof() != controller.dof() || desired.dof() != plant.dof())
-    throw std::invalid_argument("simulate: plant, controller and trajectory dof differ");
+std::size_t expected_log_rows(const SimulationOptions& o) {
+  if (o.mode == Mode::continuous) return static_cast<std::size_t>(output_times(o).n) + 1;
+  const long ticks = std::lround(o.duration * o.rate_hz);
+  const long every = std::max(1, o.log_every);
+  return static_cast<std::size_t>(ticks / every + 1 + (ticks % every != 0));
+}
+
+void simulate_into(const model::Manipulator& plant, const control::Controller& controller,
+                   const trajectory::Trajectory& desired, const InitialState& x0,
+                   const SimulationOptions& options, const SensorOptions& sensor, LogSink& sink,
+                   RunStats* stats) {
+  check_dofs(plant.dof(), controller, desired);
   if (options.mode == Mode::sampled) {  // the nominal arm as a plant with nothing added
     const ArmctlPlant nominal(
         std::shared_ptr<const model::Manipulator>(std::shared_ptr<void>(), &plant),
         options.substeps);
-    return run_logged(nominal, controller, desired, x0, options, sensor, stats);
+    run_logged(nominal, controller, desired, x0, options, sensor, sink, stats);
+    return;
   }
   RunStats local;
   RunStats& st = stats ? *stats : local;
   st = {};
-  Log log(plant.dof(), controller.channels());
-  timed_run(log, st, [&] { run_continuous(plant, controller, desired, x0, options, log, st); });
+  RowLogger log(sink, LogLayout(plant.dof(), controller.channels()));
+  timed_run(log, expected_log_rows(options), st, [&](LoopTorque& torque) {
+    run_continuous(plant, controller, desired, x0, options, log, torque, st);
+  });
+}
+
+void simulate_into(const Plant& plant, const control::Controller& controller,
+                   const trajectory::Trajectory& desired, const InitialState& x0,
+                   const SimulationOptions& options, const SensorOptions& sensor, LogSink& sink,
+                   RunStats* stats) {
+  check_dofs(plant.dof(), controller, desired);
+  if (options.mode != Mode::sampled)
+    throw std::invalid_argument("simulate: a plant runs in sampled mode only");
+  run_logged(plant, controller, desired, x0, options, sensor, sink, stats);
+}
+
+Log simulate(const model::Manipulator& plant, const control::Controller& controller,
+             const trajectory::Trajectory& desired, const InitialState& x0,
+             const SimulationOptions& options, const SensorOptions& sensor, RunStats* stats) {
+  Log log;
+  simulate_into(plant, controller, desired, x0, options, sensor, log, stats);
   return log;
 }
 
 Log simulate(const Plant& plant, const control::Controller& controller,
              const trajectory::Trajectory& desired, const InitialState& x0,
              const SimulationOptions& options, const SensorOptions& sensor, RunStats* stats) {
-  if (plant.dof() != controller.dof() || desired.dof() != plant.dof())
-    throw std::invalid_argument("simulate: plant, controller and trajectory dof differ");
-  if (options.mode != Mode::sampled)
-    throw std::invalid_argument("simulate: a plant runs in sampled mode only");
-  return run_logged(plant, controller, desired, x0, options, sensor, stats);
+  Log log;
+  simulate_into(plant, controller, desired, x0, options, sensor, log, stats);
+  return log;
 }
 
 }  // namespace armctl::simulation

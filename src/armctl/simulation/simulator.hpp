@@ -44,20 +44,37 @@ struct RunStats {
   long rhs_evals = 0;
   long steps = 0;
   double wall_s = 0.0;
+  std::size_t rows = 0;  // rows logged (handed to the sink)
 };
 
 struct InitialState {
   Vec q, qdot;
 };
 
-// Runs the loop; a divergence is not an exception: the log so far comes back with
-// status == diverged and a message.
+// Rows a run logs when it does not stop early.
+std::size_t expected_log_rows(const SimulationOptions& options);
+
+// Runs the loop, handing each logged row to `sink` as it is produced (simulation/log_sink.hpp);
+// a divergence is not an exception: the sink gets the rows so far and end() with
+// status == diverged and a message. Any other exception (one a sink throws, say) propagates
+// without end().
+void simulate_into(const model::Manipulator& plant, const control::Controller& controller,
+                   const trajectory::Trajectory& desired, const InitialState& x0,
+                   const SimulationOptions& options, const SensorOptions& sensor, LogSink& sink,
+                   RunStats* stats = nullptr);
+class Plant;
+// The same with a plant (see simulate below).
+void simulate_into(const Plant& plant, const control::Controller& controller,
+                   const trajectory::Trajectory& desired, const InitialState& x0,
+                   const SimulationOptions& options, const SensorOptions& sensor, LogSink& sink,
+                   RunStats* stats = nullptr);
+
+// The same into an in-memory Log, returned.
 Log simulate(const model::Manipulator& plant, const control::Controller& controller,
              const trajectory::Trajectory& desired, const InitialState& x0,
              const SimulationOptions& options, const SensorOptions& sensor = {},
              RunStats* stats = nullptr);
 
-class Plant;
 // The same with a plant that may differ from the controller's model (simulation/plant.hpp):
 // sampled mode only (the controller is digital); the applied torque obeys the plant's
 // torque-rate limit, and the log gains the plant's external torque tau_ext1..n when the plant

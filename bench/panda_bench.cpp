@@ -79,24 +79,17 @@ void WriteLogCsv(benchmark::State& state, const char* file) {
   std::filesystem::remove_all(dir);
 }
 
-// What `armctl run` spends on the log besides the simulation, before and after the log streamed:
-// - WriteLogCsvAndManifest: the whole in-memory log written after the run, then the manifest's
-//   size and hash read back from the finished file (io::write_manifest);
-// - StreamLogCsvAndManifest: the rows handed one by one to the streaming writer (as the simulator
-//   does), the hash taken while writing, so the manifest reads nothing back.
-void LogAndManifest(benchmark::State& state, const char* file, bool streamed) {
+// What `armctl run` spends on the log besides the simulation: the rows handed one by one to the
+// streaming writer (as the simulator does), committed, and the manifest written with the hash the
+// writer took on the way (before the log streamed, the manifest read the finished file back).
+void StreamLogCsvAndManifest(benchmark::State& state, const char* file) {
   const auto sc = scenario(file);
   const auto log = simulation::simulate(*sc.robot, *sc.controller, *sc.trajectory, sc.initial,
                                         sc.simulation, sc.sensor);
-  const auto dir = std::filesystem::temp_directory_path() / "armctl-panda-bench-manifest";
+  const auto dir = std::filesystem::temp_directory_path() / "armctl-panda-bench-stream";
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "log.csv").string();
   for (auto _ : state) {
-    if (!streamed) {
-      io::write_log_csv(log, path);
-      io::write_manifest(dir.string(), {"log.csv"});
-      continue;
-    }
     io::LogCsvWriter csv(path);
     csv.begin(log.layout(), log.rows());
     for (std::size_t r = 0; r < log.rows(); ++r) csv.row(log.row_data(r));
@@ -105,12 +98,6 @@ void LogAndManifest(benchmark::State& state, const char* file, bool streamed) {
   }
   state.counters["bytes"] = static_cast<double>(std::filesystem::file_size(path));
   std::filesystem::remove_all(dir);
-}
-void WriteLogCsvAndManifest(benchmark::State& state, const char* file) {
-  LogAndManifest(state, file, false);
-}
-void StreamLogCsvAndManifest(benchmark::State& state, const char* file) {
-  LogAndManifest(state, file, true);
 }
 
 }  // namespace
@@ -123,5 +110,4 @@ BENCHMARK_CAPTURE(Simulate, panda_pd_gravity_sampled_1kHz, kPd)->Unit(benchmark:
 BENCHMARK_CAPTURE(RunScenario, panda_ofb_sampled_1kHz, kOfb)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(WriteLogCsv, panda_ofb, kOfb)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(WriteLogCsv, panda_pd_gravity, kPd)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(WriteLogCsvAndManifest, panda_ofb, kOfb)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(StreamLogCsvAndManifest, panda_ofb, kOfb)->Unit(benchmark::kMillisecond);

@@ -8,6 +8,7 @@
 #include <benchmark/benchmark.h>
 
 #include "armctl/app/run.hpp"
+#include "armctl/io/files.hpp"
 #include "armctl/io/log_csv.hpp"
 #include "armctl/io/scenario.hpp"
 #include "armctl/simulation/simulator.hpp"
@@ -78,6 +79,27 @@ void WriteLogCsv(benchmark::State& state, const char* file) {
   std::filesystem::remove_all(dir);
 }
 
+// What `armctl run` spends on the log besides the simulation: the rows handed one by one to the
+// streaming writer (as the simulator does), committed, and the manifest written with the hash the
+// writer took on the way (before the log streamed, the manifest read the finished file back).
+void StreamLogCsvAndManifest(benchmark::State& state, const char* file) {
+  const auto sc = scenario(file);
+  const auto log = simulation::simulate(*sc.robot, *sc.controller, *sc.trajectory, sc.initial,
+                                        sc.simulation, sc.sensor);
+  const auto dir = std::filesystem::temp_directory_path() / "armctl-panda-bench-stream";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "log.csv").string();
+  for (auto _ : state) {
+    io::LogCsvWriter csv(path);
+    csv.begin(log.layout(), log.rows());
+    for (std::size_t r = 0; r < log.rows(); ++r) csv.row(log.row_data(r));
+    csv.commit();
+    io::write_manifest(dir.string(), {"log.csv"}, {csv.digest("log.csv")});
+  }
+  state.counters["bytes"] = static_cast<double>(std::filesystem::file_size(path));
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 
 BENCHMARK_CAPTURE(Update, panda_ofb, kOfb);
@@ -88,3 +110,4 @@ BENCHMARK_CAPTURE(Simulate, panda_pd_gravity_sampled_1kHz, kPd)->Unit(benchmark:
 BENCHMARK_CAPTURE(RunScenario, panda_ofb_sampled_1kHz, kOfb)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(WriteLogCsv, panda_ofb, kOfb)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(WriteLogCsv, panda_pd_gravity, kPd)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(StreamLogCsvAndManifest, panda_ofb, kOfb)->Unit(benchmark::kMillisecond);

@@ -36,16 +36,19 @@ struct Writer {  // rows into a 1 MB buffer, flushed to the file whenever it is 
     if (!first) *p++ = ',';
     p = std::to_chars(p, buf.data() + buf.size(), v).ptr;
   }
-  // t, q, qd, e = qd - q, tau, tau_cmd, the controller's signals: the columns of Log.
-  void row(double t, const double* q, const Vec& qd, const Vec& tau, const Vec& tau_cmd,
-           const SignalVec& sig) {
+  // t, q, qd, e = qd - q, tau, tau_cmd, the controller's signals, then the ground truth qdot
+  // and qd_dot: the columns of Log. `x` is the plant state (q, qdot).
+  void row(double t, const double* x, const trajectory::Desired& d, const Vec& tau,
+           const Vec& tau_cmd, const SignalVec& sig) {
     put(t, true);
-    for (int i = 0; i < n; ++i) put(q[i], false);
-    for (int i = 0; i < n; ++i) put(qd(i), false);
-    for (int i = 0; i < n; ++i) put(qd(i) - q[i], false);
+    for (int i = 0; i < n; ++i) put(x[i], false);
+    for (int i = 0; i < n; ++i) put(d.q(i), false);
+    for (int i = 0; i < n; ++i) put(d.q(i) - x[i], false);
     for (int i = 0; i < n; ++i) put(tau(i), false);
     for (int i = 0; i < n; ++i) put(tau_cmd(i), false);
     for (int i = 0; i < sig.size(); ++i) put(sig(i), false);
+    for (int i = 0; i < n; ++i) put(x[n + i], false);
+    for (int i = 0; i < n; ++i) put(d.qdot(i), false);
     *p++ = '\n';
     if (buf.data() + buf.size() - p < 4096) flush();
   }
@@ -88,7 +91,7 @@ void sampled(const io::Scenario& sc, const char* path) {
     tau = c.update(t, qm, data);
     sc.trajectory->evaluate(t, d);
     c.signals(t, qm, data.s, *data.model_data, sig);
-    w.row(t, x.data(), d.q, tau, data.tau_cmd, sig);
+    w.row(t, x.data(), d, tau, data.tau_cmd, sig);
     if (k == ticks) break;
     for (int j = 0; j < o.substeps; ++j) rk4.do_step(rhs, x, t + j * dt, dt);
   }
@@ -126,7 +129,7 @@ void continuous(const io::Scenario& sc, const char* path) {
     torque(xs, t);
     sc.trajectory->evaluate(t, d);
     c.signals(t, q, s, *cws, sig);
-    w.row(t, xs.data(), d.q, tau, tau_cmd, sig);
+    w.row(t, xs.data(), d, tau, tau_cmd, sig);
   };
   std::vector<double> times(rows + 1);
   for (long k = 0; k <= rows; ++k) times[k] = o.t0 + static_cast<double>(k) * o.log_dt;

@@ -121,6 +121,9 @@ def test_tune_resume_continues_the_journal(source, tmp_path):
     assert resumed["json"]["best"] == whole["json"]["best"]
     strip = lambda trials: [{k: v for k, v in t.items() if k != "wall_s"} for t in trials]
     assert strip(resumed["json"]["trials"]) == strip(whole["json"]["trials"])
+    # A resumed search marks where it continued; a fresh 16-trial search would not.
+    journal = [json.loads(l) for l in (tmp_path / "split" / "trials.jsonl").read_text().splitlines()]
+    assert any("resume" in line for line in journal)
     with pytest.raises(armctl.InputError, match="seed"):
         armctl.tune(sc, evals=16, seed=4, out=tmp_path / "split", threads=2, resume=True)
 

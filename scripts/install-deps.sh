@@ -8,6 +8,7 @@ set -euo pipefail
 # `urdf` robot type reads URDF files; chromium: a real browser, headless, that renders report.html
 # to a screenshot in the tests (the report is checked as a reader sees it, not only parsed).
 # clang-14 and libclang-rt-14-dev: the libFuzzer targets of the readers (scripts/fuzz.sh, fuzz/).
+# clang-format: the ctest `clang_format` checks every C/C++ file against .clang-format.
 packages=(
   build-essential cmake pkg-config git ccache
   libeigen3-dev libboost-dev libsundials-dev libnlopt-cxx-dev
@@ -20,7 +21,7 @@ packages=(
   doxygen
   chromium
   libopenmpi-dev openmpi-bin
-  clang-14 libclang-rt-14-dev
+  clang-14 libclang-rt-14-dev clang-format
 )
 
 missing=()

@@ -42,3 +42,10 @@ foreach(src ${ARMCTL_TEST_SOURCES})
   endif()
   gtest_discover_tests(${target} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# The committed .clang-format holds for every C/C++ file (scripts/check-format.sh).
+find_program(ARMCTL_CLANG_FORMAT NAMES clang-format clang-format-14)
+if(ARMCTL_CLANG_FORMAT AND NOT ARMCTL_SANITIZE)
+  add_test(NAME clang_format
+           COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check-format.sh ${ARMCTL_CLANG_FORMAT})
+endif()

@@ -120,8 +120,7 @@ void run_interruptible(std::atomic<bool>& stop, Work work) {
 
 py::dict tune(const std::string& path, const std::vector<std::string>& overrides,
               std::optional<double> budget_s, std::optional<long> evals, std::optional<long> seed,
-              std::optional<int> robust, std::optional<std::string> out, int threads,
-              bool resume) {
+              std::optional<int> robust, std::optional<std::string> out, int threads, bool resume) {
   // The command line's own workflow (app::tune_file), so Python and CLI agree by construction.
   app::TuneRequest request;
   request.scenario = path;
@@ -333,6 +332,5 @@ PYBIND11_MODULE(_core, m) {
       py::arg("scenario"));
   m.def("_tune", &tune, py::arg("path"), py::arg("overrides"), py::arg("budget_s") = py::none(),
         py::arg("evals") = py::none(), py::arg("seed") = py::none(), py::arg("robust") = py::none(),
-        py::arg("out") = py::none(), py::arg("threads") = 0,
-        py::arg("resume") = false);
+        py::arg("out") = py::none(), py::arg("threads") = 0, py::arg("resume") = false);
 }

@@ -78,8 +78,9 @@ TEST(MetricsAccumulator, SettlingTrackerMatchesTheScan) {
 TEST(MetricsAccumulator, EqualsTheDefinitionsOverTheWholeLog) {
   for (const char* mode : {"continuous", "sampled"}) {
     SCOPED_TRACE(mode);
-    const auto sc = fixture::build_with(fixture::paper_doc("paper.yaml"),
-                                        {"simulation.duration=8", std::string("simulation.mode=") + mode});
+    const auto sc =
+        fixture::build_with(fixture::paper_doc("paper.yaml"),
+                            {"simulation.duration=8", std::string("simulation.mode=") + mode});
     const auto log = simulation::simulate(*sc.robot, *sc.controller, *sc.trajectory, sc.initial,
                                           sc.simulation, sc.sensor);
     analysis::MetricsOptions o = sc.metrics;

@@ -25,14 +25,23 @@ std::string scen(const std::string& f) {
 // tune.json's best design.
 std::string controllers_yaml() {
   return "controllers:\n"
-         "  - scenario: " + scen("paper.yaml") + "\n"
+         "  - scenario: " +
+         scen("paper.yaml") +
+         "\n"
          "    free: {sigma: {min: 20, max: 200}, Kp: {shared: true, min: 300, max: 600}}\n"
-         "  - scenario: " + scen("compare-dcal.yaml") + "\n"
+         "  - scenario: " +
+         scen("compare-dcal.yaml") +
+         "\n"
          "    free: {k: {min: [100, 40], max: [300, 120]}}\n"
-         "  - scenario: " + scen("compare-slotine-li.yaml") + "\n"
+         "  - scenario: " +
+         scen("compare-slotine-li.yaml") +
+         "\n"
          "    free: {Lambda: {min: 2, max: 20}, Gamma: {scale: true, min: 2, max: 10}}\n"
-         "  - scenario: " + scen("compare-pd-gravity.yaml") + "\n"
-         "    free: {Kp: {scale: true, min: 1.5, max: 3}, filter: {min: 400, max: 800, shared: true}}\n";
+         "  - scenario: " +
+         scen("compare-pd-gravity.yaml") +
+         "\n"
+         "    free: {Kp: {scale: true, min: 1.5, max: 3}, filter: {min: 400, max: 800, shared: "
+         "true}}\n";
 }
 
 // Shared part: short runs, a loose envelope, 3 trials per controller with the plan given in full.
@@ -55,9 +64,9 @@ class TuneEach : public ::testing::Test {
     dir_ = new fs::path(scratch_dir("tune-each"));
     fs::create_directories(*dir_);
     std::ofstream(*dir_ / "spec.yaml") << spec_yaml();
-    result_ = new armctl::test::CliResult(run_armctl(
-        "compare --tune-each " + (*dir_ / "spec.yaml").string() + " --out " +
-        (*dir_ / "out").string() + " --threads 2 --quiet"));
+    result_ = new armctl::test::CliResult(
+        run_armctl("compare --tune-each " + (*dir_ / "spec.yaml").string() + " --out " +
+                   (*dir_ / "out").string() + " --threads 2 --quiet"));
   }
   static void TearDownTestSuite() {
     delete result_;
@@ -156,16 +165,18 @@ TEST(TuneEachBadSpec, ExitsTwoNamingFileAndKeyAndWritesNothing) {
   const std::string dcal = "  - scenario: " + scen("compare-dcal.yaml") +
                            "\n    free: {k: {min: [1, 1], max: [10, 10]}}\n";
   const std::vector<BadSpec> cases = {
-      {"free in the shared part", "tuning: {free: {k: {min: 1, max: 2}}}\ncontrollers:\n" + dcal + dcal,
-       "tuning.free"},
+      {"free in the shared part",
+       "tuning: {free: {k: {min: 1, max: 2}}}\ncontrollers:\n" + dcal + dcal, "tuning.free"},
       {"one controller", ok_head + "controllers:\n" + dcal, "controllers"},
       {"no free", ok_head + "controllers:\n" + dcal + "  - scenario: " + scen("paper.yaml") + "\n",
        "controllers[1].free"},
-      {"unknown free key", ok_head + "controllers:\n" + dcal + "  - scenario: " +
-                               scen("paper.yaml") + "\n    free: {Kq: {min: 1, max: 2}}\n",
+      {"unknown free key",
+       ok_head + "controllers:\n" + dcal + "  - scenario: " + scen("paper.yaml") +
+           "\n    free: {Kq: {min: 1, max: 2}}\n",
        "controllers[1].free.Kq"},
-      {"empty range", ok_head + "controllers:\n" + dcal + "  - scenario: " + scen("paper.yaml") +
-                          "\n    free: {sigma: {min: 5, max: 5}}\n",
+      {"empty range",
+       ok_head + "controllers:\n" + dcal + "  - scenario: " + scen("paper.yaml") +
+           "\n    free: {sigma: {min: 5, max: 5}}\n",
        "controllers[1].free.sigma.max"},
       {"time budget", "tuning: {optimizer: {budget_s: 60}}\ncontrollers:\n" + dcal + dcal,
        "tuning.optimizer.budget_s"},

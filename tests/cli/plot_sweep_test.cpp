@@ -27,10 +27,9 @@ fs::path merged_sweep(const fs::path& root) {
       << "parameters:\n  robot.m[1]: {distribution: uniform, low: 0.8, high: 1.2, relative: "
          "true}\n";
   const fs::path dir = root / "sweep";
-  for (const std::string& cmd : {"sweep plan " + (root / "spec.yaml").string() + " --out " +
-                                    dir.string(),
-                                "sweep run " + dir.string() + " --threads 2",
-                                "sweep merge " + dir.string()}) {
+  for (const std::string& cmd :
+       {"sweep plan " + (root / "spec.yaml").string() + " --out " + dir.string(),
+        "sweep run " + dir.string() + " --threads 2", "sweep merge " + dir.string()}) {
     const auto r = run_armctl(cmd);
     EXPECT_EQ(r.code, 0) << cmd << ": " << r.output;
   }
@@ -100,8 +99,7 @@ TEST(PlotSweep, HostileScenarioNameInTheTableNeverRuns) {
     EXPECT_NE(e.path().filename(), "PWNED") << "a command in a name ran: " << e.path();
   const std::string gp = slurp(figs / "sweep_cdf.gp");
   // The name appears only inside a single-quoted gnuplot string, its quote doubled.
-  EXPECT_NE(gp.find("title 'x'' . system(\"touch PWNED\") . ''`touch PWNED`\"'"),
-            std::string::npos)
+  EXPECT_NE(gp.find("title 'x'' . system(\"touch PWNED\") . ''`touch PWNED`\"'"), std::string::npos)
       << gp;
   EXPECT_FALSE(std::regex_search(gp, std::regex("(^|\n)\\s*(system|print system|`)"))) << gp;
 }

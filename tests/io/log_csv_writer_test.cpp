@@ -33,7 +33,10 @@ std::vector<double> make_row(std::mt19937_64& rng, int r) {
   std::uniform_int_distribution<int> e(-320, 300);
   for (int c = 1; c < kLayout.width(); ++c) {
     const int kind = (r + c) % 5;
-    v[c] = kind == 0 ? u(rng) : kind == 1 ? std::ldexp(u(rng), e(rng) / 3) : kind == 2 ? r * c : 0.0;
+    v[c] = kind == 0   ? u(rng)
+           : kind == 1 ? std::ldexp(u(rng), e(rng) / 3)
+           : kind == 2 ? r * c
+                       : 0.0;
     if (kind == 4) v[c] = std::numeric_limits<double>::denorm_min() * (r % 7);
   }
   return v;

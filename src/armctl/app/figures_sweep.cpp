@@ -121,9 +121,9 @@ std::string curves(const std::string& file, const std::vector<std::string>& name
                    const std::string& style, const std::string& extra = "") {
   std::string s = "plot ";
   for (std::size_t g = 0; g < names.size(); ++g)
-    s += fmt::format("{}{} index {} using 1:2 with {} ls {}{} title {}",
-                     g ? ", \\\n     " : "", gnuplot_quote(file), g, style,
-                     ls(static_cast<int>(g)), extra, gnuplot_quote(names[g]));
+    s += fmt::format("{}{} index {} using 1:2 with {} ls {}{} title {}", g ? ", \\\n     " : "",
+                     gnuplot_quote(file), g, style, ls(static_cast<int>(g)), extra,
+                     gnuplot_quote(names[g]));
   return s + "\n";
 }
 
@@ -132,11 +132,12 @@ std::string cdf_panel(const std::string& file, bool any, const std::vector<std::
   std::string s = fmt::format("set title {}\nset xlabel {}\nset ylabel 'fraction of runs'\n",
                               gnuplot_quote(title), gnuplot_quote(xlabel));
   s += std::string(logx ? "set logscale x\nset format x '%.0e'\n"
-                       : "unset logscale x\nset format x '%g'\n") +
+                        : "unset logscale x\nset format x '%g'\n") +
        "set yrange [0:1.02]\nset key inside bottom right\n";
   if (!any)
-    return s + "set xrange [0:1]\nset label 1 'no run has a value' at graph 0.5, graph 0.5 "
-               "center\nplot 2 notitle\nunset label 1\n";
+    return s +
+           "set xrange [0:1]\nset label 1 'no run has a value' at graph 0.5, graph 0.5 "
+           "center\nplot 2 notitle\nunset label 1\n";
   return s + curves(file, names, "steps");
 }
 
@@ -155,8 +156,9 @@ std::vector<Figure> plot_sweep(const std::string& sweep_dir, const std::string& 
   const bool any_e = write_cdf(t, group, names.size(), ce, out_dir + "/sweep_cdf_e.dat");
   const bool any_s = write_cdf(t, group, names.size(), cs, out_dir + "/sweep_cdf_settle.dat");
   Script cdf{"sweep_cdf", "", "", "", 1, 2, 2};
-  cdf.caption = "empirical CDF per scenario of the sweep: worst joint's max |e| after "
-                "settle_after, and settling time (runs that never settle keep a curve below 1)";
+  cdf.caption =
+      "empirical CDF per scenario of the sweep: worst joint's max |e| after "
+      "settle_after, and settling time (runs that never settle keep a curve below 1)";
   cdf.hint = "The data: sweep_cdf_e.dat, sweep_cdf_settle.dat (from results.csv)";
   const std::string data_format =  // the .dat blocks: "x y" lines, no header
       "set datafile separator whitespace\nset datafile nocolumnheaders\n";
@@ -174,16 +176,19 @@ std::vector<Figure> plot_sweep(const std::string& sweep_dir, const std::string& 
       if (std::isfinite(x) && std::isfinite(y) && y > 0)
         blocks[group[i]].push_back(fmt_num(x) + " " + fmt_num(y)), any = true;
     }
-    if (!any) throw InputError(t.file, "no row has numbers in both '" +
-                                           io::gnuplot_text(x_key) + "' and max_abs_e_after");
+    if (!any)
+      throw InputError(t.file, "no row has numbers in both '" + io::gnuplot_text(x_key) +
+                                   "' and max_abs_e_after");
     write_blocks(out_dir + "/sweep_scatter.dat", blocks);
     Script sc{"sweep_scatter", "", "", "", 1, 1, 1};
     sc.caption = "worst joint's max |e| after settle_after against a swept key, per scenario";
     sc.hint = "The data: sweep_scatter.dat (from results.csv)";
-    sc.body = data_format + fmt::format(
-        "set title 'max |e| after settle_after against a swept key'\nset xlabel {}\nset ylabel "
-        "'max |e| [rad]'\nset logscale y\nset format y '%.0e'\n",
-        gnuplot_quote(x_key));
+    sc.body =
+        data_format +
+        fmt::format(
+            "set title 'max |e| after settle_after against a swept key'\nset xlabel {}\nset ylabel "
+            "'max |e| [rad]'\nset logscale y\nset format y '%.0e'\n",
+            gnuplot_quote(x_key));
     sc.body += curves("sweep_scatter.dat", names, "points", " pt 7 ps 0.5");
     scripts.push_back(sc);
   }

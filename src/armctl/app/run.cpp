@@ -104,10 +104,10 @@ std::string joint_table(const io::Scenario& sc, const analysis::Metrics& m) {
 }  // namespace
 
 std::string human_summary(const io::Scenario& sc, const RunResult& run) {
-  std::string out = fmt::format(
-      "{}: {} ({} mode, {:.3g} s simulated in {:.3g} s wall)\n", sc.name,
-      simulation::to_string(run.log.status), io::to_string(sc.simulation.mode),
-      run.stats.rows ? run.metrics.t_end - sc.simulation.t0 : 0.0, run.stats.wall_s);
+  std::string out =
+      fmt::format("{}: {} ({} mode, {:.3g} s simulated in {:.3g} s wall)\n", sc.name,
+                  simulation::to_string(run.log.status), io::to_string(sc.simulation.mode),
+                  run.stats.rows ? run.metrics.t_end - sc.simulation.t0 : 0.0, run.stats.wall_s);
   if (run.log.status != simulation::Status::ok) out += "  " + run.log.message + "\n";
   if (!run.stats.rows) return out;
   const auto& m = run.metrics;

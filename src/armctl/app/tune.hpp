@@ -23,7 +23,7 @@ struct TuneRequest {
   std::ostream* progress = nullptr;    // progress lines; null: silent
   bool tty = false;                    // redraw one progress line
   const std::atomic<bool>* interrupt = nullptr;  // set: finish running trials, write the best
-  bool resume = false;  // continue the search journaled in out_dir/trials.jsonl
+  bool resume = false;       // continue the search journaled in out_dir/trials.jsonl
   std::string command = {};  // recorded in tune.json; empty: this request as an `armctl tune` line
 };
 

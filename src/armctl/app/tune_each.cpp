@@ -46,8 +46,9 @@ EachEntry read_entry(const std::string& file, const YAML::Node& node, std::size_
   const fs::path sp = e.text("scenario");
   out.scenario = (sp.is_absolute() ? sp : fs::path(file).parent_path() / sp).lexically_normal();
   if (!e.has("free"))
-    e.fail("free", "missing; give this controller's free gains with ranges, e.g. "
-                   "Kp: {min: 10, max: 1000} (docs/compare.md)");
+    e.fail("free",
+           "missing; give this controller's free gains with ranges, e.g. "
+           "Kp: {min: 10, max: 1000} (docs/compare.md)");
   if (!node["free"].IsMap()) e.fail("free", "expected a mapping of controller keys to ranges");
   e.skip("free");
   e.finish();
@@ -123,8 +124,7 @@ Prepared prepare(const EachSpec& s, const EachEntry& en, const TuneEachRequest& 
   p.request.progress = rq.progress;
   p.request.tty = rq.tty;
   p.request.interrupt = rq.interrupt;
-  p.spec =
-      apply_tune_request(p.request, p.scenario, tuning::read_tuning_spec(p.scenario, src));
+  p.spec = apply_tune_request(p.request, p.scenario, tuning::read_tuning_spec(p.scenario, src));
   return p;
 }
 
@@ -217,8 +217,8 @@ TuneEachOutcome tune_each(const TuneEachRequest& rq, std::ostream* warnings) {
     t.command = command + "  # controller " + out.names[i];
     t.resume = rq.resume && fs::exists(t.out_dir + "/" + tuning::kJournalFile);
     if (rq.progress)
-      *rq.progress << fmt::format("tune-each: [{}/{}] {} ({}){}\n", i + 1, ps.size(),
-                                  out.names[i], ps[i].scenario.controller_type,
+      *rq.progress << fmt::format("tune-each: [{}/{}] {} ({}){}\n", i + 1, ps.size(), out.names[i],
+                                  ps[i].scenario.controller_type,
                                   t.resume ? ", resumed from its journal" : "");
     out.tunes.push_back(tune_scenario(t, ps[i].scenario, ps[i].spec));
     out.interrupted = (rq.interrupt && *rq.interrupt) || out.tunes.back().outcome.evaluations == 0;
@@ -226,7 +226,8 @@ TuneEachOutcome tune_each(const TuneEachRequest& rq, std::ostream* warnings) {
   if (out.interrupted) return out;
   out.comparison = compare_tuned(rq, out.tunes);
   out.summary = summary_markdown(rq, ps, out.names, out.tunes);
-  io::write_file_atomically(rq.out_dir + "/tune-each.md", [&](std::ostream& o) { o << out.summary; });
+  io::write_file_atomically(rq.out_dir + "/tune-each.md",
+                            [&](std::ostream& o) { o << out.summary; });
   const io::Json j = summary_json(rq, ps, out.names, out.tunes);
   io::write_file_atomically(rq.out_dir + "/tune-each.json",
                             [&](std::ostream& o) { o << j.dump(2) << '\n'; });

@@ -32,8 +32,8 @@ struct TuneEachRequest {
 };
 
 struct TuneEachOutcome {
-  std::vector<std::string> names;        // one per controller, as in the comparison
-  std::vector<TuneFileOutcome> tunes;    // the searches that ran (fewer when interrupted)
+  std::vector<std::string> names;            // one per controller, as in the comparison
+  std::vector<TuneFileOutcome> tunes;        // the searches that ran (fewer when interrupted)
   std::optional<CompareOutcome> comparison;  // absent when interrupted
   bool interrupted = false;
   std::string summary;  // what tune-each.md holds (empty when interrupted)

@@ -23,8 +23,9 @@ struct CompareArgs {
 
 int run_compare(const CompareArgs& a) {
   if (a.scenarios.size() < 2)
-    throw InputError("armctl compare", "needs two or more scenario files (or --tune-each SPEC), got " +
-                                           std::to_string(a.scenarios.size()));
+    throw InputError("armctl compare",
+                     "needs two or more scenario files (or --tune-each SPEC), got " +
+                         std::to_string(a.scenarios.size()));
   const app::CompareOutcome r =
       app::compare_files({a.scenarios, a.set, a.out, a.allow_different, a.jobs}, &std::cerr);
   if (!a.quiet || r.diverged)
@@ -41,8 +42,8 @@ int run_compare(const CompareArgs& a) {
 int run_tune_each(const CompareArgs& a) {
   if (!a.scenarios.empty())
     throw InputError("armctl compare", "give either scenario files or --tune-each SPEC, not both");
-  app::TuneEachRequest rq{a.tune_each, a.set,  a.out,    a.evals,           a.seed,
-                          a.threads,   a.jobs, a.allow_different, a.resume};
+  app::TuneEachRequest rq{a.tune_each,       a.set,   a.out, a.evals, a.seed, a.threads, a.jobs,
+                          a.allow_different, a.resume};
   if (!a.quiet) rq.progress = &std::cerr;
   rq.tty = isatty(STDERR_FILENO) != 0;
   app::TuneEachOutcome r;

@@ -350,7 +350,8 @@ void write_manifest(const std::string& dir, const std::vector<std::string>& file
   j["files"] = Json::object();
   for (const auto& f : files) {
     std::uint64_t bytes = 0, h = 0;
-    const auto k = std::find_if(known.begin(), known.end(), [&](const auto& d) { return d.name == f; });
+    const auto k =
+        std::find_if(known.begin(), known.end(), [&](const auto& d) { return d.name == f; });
     if (k != known.end())
       bytes = k->bytes, h = k->fnv1a64;
     else

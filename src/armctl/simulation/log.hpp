@@ -33,7 +33,9 @@ class Log : public LogLayout, public LogSink {
 
   // As a sink: begin() takes the layout and drops any rows, end() the status.
   void begin(const LogLayout& layout, std::size_t expected_rows) override;
-  void row(const double* values) override { values_.insert(values_.end(), values, values + width()); }
+  void row(const double* values) override {
+    values_.insert(values_.end(), values, values + width());
+  }
   void end(const LogEnd& how) override;
   // What end() was told (a log read back from CSV: ok, torque not measured).
   LogEnd end_state() const { return {status, message, t_failure, loop_torque}; }

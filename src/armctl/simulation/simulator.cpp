@@ -186,8 +186,8 @@ void check_state(double t, const Vec& q, const Vec& qdot, const StateVec& s, dou
 }
 
 // Logs one row of the continuous loop at state x and time t.
-void log_row(RowLogger& log, ClosedLoop& loop, const trajectory::Trajectory& desired, const double* x,
-             double t, double max_qdot, TorqueTracker& tracker) {
+void log_row(RowLogger& log, ClosedLoop& loop, const trajectory::Trajectory& desired,
+             const double* x, double t, double max_qdot, TorqueTracker& tracker) {
   Vec q, qdot, tau_cmd, tau;
   StateVec s, s_dot;
   loop.unpack(x, q, qdot, s);
@@ -206,9 +206,7 @@ void log_row(RowLogger& log, ClosedLoop& loop, const trajectory::Trajectory& des
 struct OutputTimes {
   double t0 = 0.0, log_dt = 1.0, t_end = 0.0;
   long n = 0;
-  double operator()(long k) const {
-    return k == n ? t_end : t0 + static_cast<double>(k) * log_dt;
-  }
+  double operator()(long k) const { return k == n ? t_end : t0 + static_cast<double>(k) * log_dt; }
 };
 
 OutputTimes output_times(const SimulationOptions& o) {
@@ -289,8 +287,8 @@ void run_dopri5(ClosedLoop& loop, RowLogger& log, const trajectory::Trajectory& 
   StepReporting<decltype(dense), decltype(on_step)> stepper(dense, on_step);
   loop.accepted_step(x.data(), o.t0, tracker);
   try {
-    st.steps = static_cast<long>(odeint::integrate_times(stepper, system, x, first, last, 1e-4, observer,
-                                                         RunStepBudget(o.max_steps, &st.steps)));
+    st.steps = static_cast<long>(odeint::integrate_times(
+        stepper, system, x, first, last, 1e-4, observer, RunStepBudget(o.max_steps, &st.steps)));
   } catch (const odeint::step_adjustment_error& e) {
     throw Diverged{log.t_last(o.t0), std::string("dopri5: ") + e.what()};
   } catch (const odeint::no_progress_error& e) {
@@ -346,8 +344,8 @@ void cvode_advance(void* mem, CvodeUser& user, ClosedLoop& loop, sunrealtype tou
   if (flag < 0) throw Diverged{t, cvode_failure("CVodeGetDky", flag)};
 }
 
-void run_cvode(ClosedLoop& loop, RowLogger& log, const trajectory::Trajectory& desired, const State& x0,
-               const SimulationOptions& o, RunStats& st, TorqueTracker& tracker) {
+void run_cvode(ClosedLoop& loop, RowLogger& log, const trajectory::Trajectory& desired,
+               const State& x0, const SimulationOptions& o, RunStats& st, TorqueTracker& tracker) {
   const int N = loop.size();
   SUNContext ctx = nullptr;
   if (SUNContext_Create(nullptr, &ctx) != 0) throw std::runtime_error("SUNContext_Create failed");
@@ -397,8 +395,7 @@ void run_cvode(ClosedLoop& loop, RowLogger& log, const trajectory::Trajectory& d
 
 void run_continuous(const model::Manipulator& plant, const control::Controller& c,
                     const trajectory::Trajectory& desired, const InitialState& x0,
-                    const SimulationOptions& o, RowLogger& log, LoopTorque& torque,
-                    RunStats& st) {
+                    const SimulationOptions& o, RowLogger& log, LoopTorque& torque, RunStats& st) {
   ClosedLoop loop(plant, c, o);
   const int n = plant.dof();
   TorqueTracker tracker(torque, c.tau_max(), n);
@@ -546,8 +543,9 @@ void run_logged(const Plant& plant, const control::Controller& c,
   RunStats& st = stats ? *stats : local;
   st = {};
   RowLogger log(sink, LogLayout(plant.dof(), log_channels(plant, c)));
-  timed_run(log, expected_log_rows(o), st,
-            [&](LoopTorque& torque) { run_sampled(plant, c, desired, x0, o, so, log, torque, st); });
+  timed_run(log, expected_log_rows(o), st, [&](LoopTorque& torque) {
+    run_sampled(plant, c, desired, x0, o, so, log, torque, st);
+  });
 }
 
 void check_dofs(int plant, const control::Controller& controller,

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <set>
@@ -245,10 +246,23 @@ void refuse_parser_hangs(const std::string& text, const std::string& where) {
 
 namespace {
 
+// fork() is safe only in a single-threaded process: the child of a multi-threaded one may call
+// only async-signal-safe functions (POSIX), and a parser that allocates can block forever on a
+// lock another thread held at the fork (seen under AddressSanitizer in `sweep run --threads 2`).
+bool single_threaded() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("Threads:", 0) == 0) return std::atoi(line.c_str() + 8) == 1;
+  return false;
+}
+
 // yaml-cpp 0.7 also loops on other malformed text (the fuzzer finds more): the text is parsed
 // first in a child process limited to 2 s of CPU (and 2 GiB of memory outside sanitizer builds,
 // whose shadow memory needs more); only text that parses there is parsed in this process.
 void parse_in_child_first(const std::string& text, const std::string& where) {
+  // Multi-threaded callers (sweep tasks, tune-each after its first search) parse directly, as when fork() fails; the known
+  // parser hangs are refused before this in every process (refuse_parser_hangs).
+  if (!single_threaded()) return;
   const pid_t pid = fork();
   if (pid < 0) return;  // no child: parse directly
   if (pid == 0) {

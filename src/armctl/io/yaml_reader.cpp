@@ -249,11 +249,18 @@ namespace {
 // fork() is safe only in a single-threaded process: the child of a multi-threaded one may call
 // only async-signal-safe functions (POSIX), and a parser that allocates can block forever on a
 // lock another thread held at the fork (seen under AddressSanitizer in `sweep run --threads 2`).
-bool single_threaded() {
+// Threads are compared with those the process had at start-up (a sanitizer's own RSS-limit thread
+// is there before main and takes no parser locks).
+int thread_count() {
   std::ifstream status("/proc/self/status");
   for (std::string line; std::getline(status, line);)
-    if (line.rfind("Threads:", 0) == 0) return std::atoi(line.c_str() + 8) == 1;
-  return false;
+    if (line.rfind("Threads:", 0) == 0) return std::atoi(line.c_str() + 8);
+  return -1;
+}
+const int kThreadsAtStart = thread_count();
+bool single_threaded() {
+  const int n = thread_count();
+  return n > 0 && n <= std::max(1, kThreadsAtStart);
 }
 
 // yaml-cpp 0.7 also loops on other malformed text (the fuzzer finds more): the text is parsed

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "armctl/app/compare.hpp"
 #include "armctl/app/run.hpp"
 #include "armctl/error.hpp"
 #include "armctl/io/log_csv.hpp"
@@ -131,4 +132,45 @@ TEST(RunStreamed, OnlyRunsKeptInMemoryAreBoundedByRows) {
   ::unsetenv("ARMCTL_LIMIT_MAX_LOG_ROWS");
   EXPECT_NE(message.find("max_log_rows"), std::string::npos) << message;
   EXPECT_EQ(streamed.stats.rows, 1001u);
+}
+
+// Bug caught: `armctl compare` keeping every run's rows in memory again (its runs would be bounded
+// by max_log_rows), or a compared run's directory differing from what `armctl run` writes for the
+// same scenario (log bytes, metrics, an unverifiable manifest).
+TEST(RunStreamed, CompareStreamsEachRunLikeRun) {
+  const auto dir = armctl::test::scratch_dir("compare-streamed");
+  std::vector<armctl::io::Scenario> scs;
+  scs.push_back(build_with(paper_doc("paper-zero-error.yaml"), {"simulation.duration=1"}));
+  scs.push_back(build_with(paper_doc("paper-zero-error.yaml"),
+                           {"simulation.duration=1", "name=softer", "controller.Kp=[40,10]"}));
+  const auto memory = run_scenario(scs[1]);
+  ::setenv("ARMCTL_LIMIT_MAX_LOG_ROWS", "500", 1);  // each run logs 1001 rows
+  armctl::app::CompareOutcome out;
+  EXPECT_NO_THROW(out = armctl::app::compare_scenarios(scs, {{}, {}, (dir / "cmp").string()}));
+  ::unsetenv("ARMCTL_LIMIT_MAX_LOG_ROWS");
+  ASSERT_EQ(out.entries.size(), 2u);
+  const auto softer = armctl::io::load_run_dir((dir / "cmp" / "softer").string());  // verifies
+  EXPECT_EQ(softer.log.rows(), memory.log.rows());
+  const std::string in_memory = (dir / "memory.csv").string();
+  armctl::io::write_log_csv(memory.log, in_memory);
+  EXPECT_EQ(armctl::test::slurp(dir / "cmp" / "softer" / "log.csv"),
+            armctl::test::slurp(in_memory));
+  EXPECT_EQ(armctl::analysis::to_json(out.runs[1].metrics).dump(),
+            armctl::analysis::to_json(memory.metrics).dump());
+  EXPECT_TRUE(out.entries[1].metrics.has_value());
+}
+
+// Bug caught: the metrics-only path (sweep tasks) keeping rows, being bounded by max_log_rows, or
+// accumulating other metrics than the in-memory run.
+TEST(RunStreamed, MetricsOnlyRunKeepsNoRows) {
+  const auto sc = build_with(paper_doc("paper-zero-error.yaml"),
+                             {"simulation.duration=1", "simulation.mode=sampled"});
+  const auto memory = run_scenario(sc);
+  ::setenv("ARMCTL_LIMIT_MAX_LOG_ROWS", "500", 1);
+  const auto metrics_only = armctl::app::run_scenario_metrics(sc);
+  ::unsetenv("ARMCTL_LIMIT_MAX_LOG_ROWS");
+  EXPECT_EQ(metrics_only.log.rows(), 0u);
+  EXPECT_EQ(metrics_only.stats.rows, memory.log.rows());
+  EXPECT_EQ(armctl::analysis::to_json(metrics_only.metrics).dump(),
+            armctl::analysis::to_json(memory.metrics).dump());
 }

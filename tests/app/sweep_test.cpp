@@ -176,6 +176,21 @@ TEST(SweepRun, ShardsInAnyOrderMergeToTheUnshardedTable) {
   EXPECT_EQ(lines(dir / "results.csv").size(), 7u);
 }
 
+// Bug caught: a sweep task keeping its run's rows in memory (then bounded by max_log_rows) although
+// it reports metrics only; the metrics it reports must not change for it.
+TEST(SweepRun, TasksKeepNoRowsAndMergeToTheSameTable) {
+  const Reference& ref = reference();
+  const auto root = armctl::test::scratch_dir("sweep-no-rows");
+  const fs::path dir = root / "sweep";
+  ASSERT_EQ(run_armctl("sweep plan " + mc_spec(root, 6) + " --out " + dir.string()).code, 0);
+  ::setenv("ARMCTL_LIMIT_MAX_LOG_ROWS", "100", 1);  // each task's 2 s run logs 2001 rows
+  const auto r = run_armctl("sweep run " + dir.string() + " --threads 2 --quiet");
+  ::unsetenv("ARMCTL_LIMIT_MAX_LOG_ROWS");
+  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_EQ(run_armctl("sweep merge " + dir.string()).code, 0);
+  EXPECT_EQ(slurp(dir / "results.csv"), ref.csv);
+}
+
 // Bug caught: --mpi not splitting by rank (every rank running every task, or none).
 TEST(SweepRun, MpiRanksMergeToTheUnshardedTable) {
 #ifndef ARMCTL_MPIEXEC

@@ -39,7 +39,7 @@ analysis::CompareEntry entry(const std::string& name, const io::Scenario& sc,
   e.gains = sc.resolved.contains("controller") ? sc.resolved["controller"] : Json::object();
   e.status = simulation::to_string(run.log.status);
   e.message = run.log.message;
-  if (run.log.rows()) e.metrics = run.metrics;
+  if (run.stats.rows) e.metrics = run.metrics;
   e.wall_s = run.stats.wall_s;
   return e;
 }
@@ -74,14 +74,15 @@ CompareOutcome compare_scenarios(std::vector<io::Scenario> scenarios, const Comp
   const auto& scs = out.scenarios;
   const auto names = run_names(scs);
   out.runs.resize(scs.size());
+  io::ensure_directory(rq.out_dir);
+  // Each run streams into OUT/<name>/ as it simulates: no run's rows are kept in memory.
   tbb::task_arena arena(rq.jobs);
   arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, scs.size(),
-                      [&](std::size_t i) { out.runs[i] = run_scenario(scs[i]); });
+    tbb::parallel_for(std::size_t{0}, scs.size(), [&](std::size_t i) {
+      out.runs[i] = run_into_dir(rq.out_dir + "/" + names[i], scs[i]);
+    });
   });
-  io::ensure_directory(rq.out_dir);
   for (std::size_t i = 0; i < scs.size(); ++i) {
-    io::write_run_dir(rq.out_dir + "/" + names[i], scs[i], out.runs[i]);
     out.entries.push_back(entry(names[i], scs[i], out.runs[i]));
     out.diverged |= out.runs[i].log.status != simulation::Status::ok;
   }

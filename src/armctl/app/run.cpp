@@ -72,16 +72,40 @@ RunResult run_scenario(const io::Scenario& sc, const model::Manipulator& plant) 
   return r;
 }
 
-RunResult run_scenario_streamed(const io::Scenario& sc, io::LogCsvWriter& csv) {
+namespace {
+
+// Runs `sc` with its rows going to the metrics and to `csv` (when given), none kept.
+RunResult run_without_rows(const io::Scenario& sc, io::LogCsvWriter* csv) {
   RunResult r;
   analysis::MetricsAccumulator metrics(metrics_options(sc));
   LogOutline outline(r.log);
-  simulation::TeeSink sink({&csv, &metrics, &outline});
+  std::vector<simulation::LogSink*> sinks{&metrics, &outline};
+  if (csv) sinks.insert(sinks.begin(), csv);
+  simulation::TeeSink sink(sinks);
   if (sc.plant)
     simulate_scenario(sc, *sc.plant, sink, r.stats);
   else
     simulate_scenario(sc, *sc.robot, sink, r.stats);
   if (metrics.rows() > 0) r.metrics = metrics.metrics();
+  return r;
+}
+
+}  // namespace
+
+RunResult run_scenario_streamed(const io::Scenario& sc, io::LogCsvWriter& csv) {
+  return run_without_rows(sc, &csv);
+}
+
+RunResult run_scenario_metrics(const io::Scenario& sc) { return run_without_rows(sc, nullptr); }
+
+RunResult run_into_dir(const std::string& dir, const io::Scenario& sc) {
+  io::ensure_directory(dir);    // fail on a bad directory before spending the simulation
+  const io::DirLock lock(dir);  // a second writer is refused until this run has written
+  // log.csv streams into a temporary file as the loop runs (no rows kept in memory); it gets its
+  // name only once the run is over and summary.json follows (io/run_dir.hpp).
+  io::LogCsvWriter csv(dir + "/log.csv");
+  RunResult r = run_scenario_streamed(sc, csv);
+  io::finish_run_dir(dir, sc, r, csv);
   return r;
 }
 
@@ -130,13 +154,7 @@ RunOutcome run_file(const RunRequest& rq, std::ostream* warnings) {
               << o.admissibility_failures << " (see armctl check)\n";
   // name: a safe path component
   o.out_dir = rq.out_dir.empty() ? "runs/" + o.scenario.name : rq.out_dir;
-  io::ensure_directory(o.out_dir);    // fail on a bad --out before spending the simulation
-  const io::DirLock lock(o.out_dir);  // a second writer is refused until this run has written
-  // log.csv streams into a temporary file as the loop runs (no rows kept in memory); it gets its
-  // name only once the run is over and summary.json follows (io/run_dir.hpp).
-  io::LogCsvWriter csv(o.out_dir + "/log.csv");
-  o.result = run_scenario_streamed(o.scenario, csv);
-  io::finish_run_dir(o.out_dir, o.scenario, o.result, csv);
+  o.result = run_into_dir(o.out_dir, o.scenario);
   return o;
 }
 

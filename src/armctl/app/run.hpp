@@ -21,6 +21,11 @@ RunResult run_scenario(const io::Scenario& sc, const model::Manipulator& plant);
 // metrics accumulator; the result's log has the columns and status only (stats.rows counts the
 // rows). Not bounded by max_log_rows.
 RunResult run_scenario_streamed(const io::Scenario& sc, io::LogCsvWriter& csv);
+// The same with the rows going to the metrics only (sweep tasks): no log kept or written.
+RunResult run_scenario_metrics(const io::Scenario& sc);
+// A run directory, streamed: DIR/log.csv, summary.json and manifest.json (DIR made if missing,
+// locked against a second writer while this one writes). InputError for an unusable DIR.
+RunResult run_into_dir(const std::string& dir, const io::Scenario& sc);
 
 // A few lines for the terminal.
 std::string human_summary(const io::Scenario& sc, const RunResult& run);

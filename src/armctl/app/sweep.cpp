@@ -149,13 +149,13 @@ Json run_task(const std::string& dir, const Planned& plan, const SweepTask& task
   const std::string scenario = dir + "/" + plan.scenario_file(task);
   try {
     const io::Scenario sc = io::load_scenario(scenario, task.overrides);
-    const io::RunResult run = app::run_scenario(sc);
+    const io::RunResult run = app::run_scenario_metrics(sc);  // no rows kept
     r["status"] = simulation::to_string(run.log.status);
     if (run.log.status != simulation::Status::ok) {
       r["message"] = run.log.message;
       r["t_failure"] = run.log.t_failure;
     }
-    r["metrics"] = run.log.rows() ? analysis::to_json(run.metrics) : Json(nullptr);
+    r["metrics"] = run.stats.rows ? analysis::to_json(run.metrics) : Json(nullptr);
   } catch (const InputError& e) {  // the plan validated it: only a changed scenario.yaml gets here
     r["status"] = "invalid";
     r["message"] = e.what();

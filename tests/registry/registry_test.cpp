@@ -92,3 +92,26 @@ TEST(Registry, BuiltInControllersListTheirKeys) {
     if (it.key() != "type") resolved.push_back(it.key());
   EXPECT_EQ(resolved, names);
 }
+
+// Catches: a trajectory built in C++ for an arm skipping the position-limit check the scenario
+// reader makes (a desired path through a joint's end stop would reach the controller unflagged).
+TEST(Registry, TrajectoryBuiltForAnArmIsCheckedAgainstItsLimits) {
+  registry::ParameterSet robot;
+  robot.set("file", std::string(ARMCTL_SOURCE_DIR) + "/models/panda.urdf");
+  const auto arm = registry::build_robot("urdf", robot);
+  Eigen::MatrixXd points = Eigen::MatrixXd::Zero(2, 7);
+  points(1, 3) = -1.0;  // joint 4 of the Panda: [-3.0718, -0.0698] rad
+  registry::ParameterSet p;
+  p.set("waypoints", points);
+  p.set("times", Eigen::VectorXd(Eigen::VectorXd::LinSpaced(2, 0.0, 2.0)));
+  // Waypoint 0 has joint 4 at 0 rad, outside its range.
+  try {
+    (void)registry::build_trajectory("waypoints", p, *arm);
+    ADD_FAILURE() << "a waypoint outside the limits was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("waypoints[0]: joint 4"), std::string::npos) << e.what();
+  }
+  points(0, 3) = -1.5;
+  p.set("waypoints", points);
+  EXPECT_NO_THROW((void)registry::build_trajectory("waypoints", p, *arm));
+}

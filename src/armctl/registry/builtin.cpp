@@ -50,6 +50,15 @@ std::shared_ptr<const trajectory::Trajectory> build_trajectory(const std::string
   return e.build(complete(p, e.keys, dof, 0, "trajectory"), dof);
 }
 
+std::shared_ptr<const trajectory::Trajectory> build_trajectory(const std::string& type,
+                                                               const ParameterSet& p,
+                                                               const model::Manipulator& arm) {
+  auto trajectory = build_trajectory(type, p, arm.dof());
+  const auto limits = arm.position_limits();
+  trajectory->check_position_limits(limits.lower, limits.upper);
+  return trajectory;
+}
+
 std::shared_ptr<const control::Controller> build_controller(const std::string& type,
                                                             const ParameterSet& p,
                                                             const ControllerContext& ctx) {

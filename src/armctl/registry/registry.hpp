@@ -73,6 +73,12 @@ std::shared_ptr<const model::Manipulator> build_robot(const std::string& type,
                                                       const ParameterSet& p);
 std::shared_ptr<const trajectory::Trajectory> build_trajectory(const std::string& type,
                                                                const ParameterSet& p, int dof);
+// The same for `arm`'s joints, checked as the scenario reader checks it: a desired trajectory
+// that leaves the arm's position limits (Trajectory::check_position_limits) is an InputError
+// naming the key.
+std::shared_ptr<const trajectory::Trajectory> build_trajectory(const std::string& type,
+                                                               const ParameterSet& p,
+                                                               const model::Manipulator& arm);
 std::shared_ptr<const control::Controller> build_controller(const std::string& type,
                                                             const ParameterSet& p,
                                                             const ControllerContext& ctx);

@@ -29,7 +29,7 @@ struct ReproScenario {
   // comparison controller (errors and torques Fig. 9, estimates Fig. 10), or none (our own runs,
   // e.g. tuning verification).
   enum class PaperFigures { none, case_study, comparison } paper_figures = PaperFigures::none;
-  std::string arm;  // an arm of `--arms` (e.g. "panda"); empty for the paper's 2-link arm
+  std::string arm{};  // an arm of `--arms` (e.g. "panda"); empty for the paper's 2-link arm
 };
 
 struct ReproRun {

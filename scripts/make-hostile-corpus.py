@@ -145,6 +145,10 @@ cases["empty"] = ""
 cases["only-comments"] = "# nothing here\n# at all\n"
 cases["tabs"] = "robot:\n\ttype: two_link_planar\n"
 cases["unterminated-quote"] = "name: \"never closed\nrobot: {}\n"
+# Text yaml-cpp 0.7 loops on (found by the fuzzer): a document starting with ",", and one the
+# reader refuses only because its parse in a CPU-limited child does not finish.
+cases["leading-comma"] = ", 2]\n"
+cases["yaml-parser-loop"] = b'""""""""""""""""""""""""\x01\xd1""""""... [1\n? [a, b]\n...\n!\xf310]\n  A6 [10, .g1%]\n \n B,:..e l: [!\xf3\n1 b]\n...\n!\xf3 [1\n ]\n  A6 [10, .g1%]\n \n """"""[1 [ [1\n? [a, b]\n...\n!\xf3 [1\n  A6 [1 [\xa01'
 cases["unclosed-bracket"] = sub("Kp: [240, 240]", "Kp: [240, 240")
 cases["bad-indent"] = sub("  Kv: [10, 10]", "     Kv: [10, 10]")
 cases["merge-key"] = BASE + "extra: &e {a: 1}\nother:\n  <<: *e\n"

@@ -114,3 +114,20 @@ TEST(Optimizer, RejectsNonFiniteObjective) {
                    1, {}, [](const std::vector<double>&, long) { return std::nan(""); }, o),
                std::logic_error);
 }
+
+// Bug caught: an error of the objective inside a local NLopt run swallowed (NLopt turns any
+// exception of its callback into a generic failure, which ended that run silently and let the
+// search report a result without the failed trial).
+TEST(Optimizer, ObjectiveErrorInTheLocalStageEndsTheSearch) {
+  OptimizerOptions o;
+  o.max_evals = 24;  // one round: no later global stage to meet the error instead
+  o.samples = 16;    // trials 0-15 are the global stage; the local runs start at 16
+  o.threads = 1;
+  EXPECT_THROW(minimise(
+                   1, {},
+                   [](const std::vector<double>& u, long id) {
+                     return id == 16 ? std::nan("") : two_basins(u);  // only that trial fails
+                   },
+                   o),
+               std::logic_error);
+}

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
@@ -192,6 +193,7 @@ class Search {
   struct LocalContext {
     Search* search;
     LocalRun run;
+    std::exception_ptr error;  // what the objective threw (NLopt would turn it into a failure)
   };
 
   static double local_objective(unsigned n, const double* x, double*, void* data) {
@@ -204,10 +206,15 @@ class Search {
     t.stage = "local";
     t.round = c.run.round;
     t.start = c.run.k;
-    t.f = c.search->f_(t.u, t.id);
-    const double fx = t.f;
-    c.search->record(std::move(t));
-    return fx;
+    try {  // kept for local_run to rethrow: NLopt would turn it into its generic failure
+      t.f = c.search->f_(t.u, t.id);
+      const double fx = t.f;
+      c.search->record(std::move(t));
+      return fx;
+    } catch (...) {
+      c.error = std::current_exception();
+      throw nlopt::forced_stop();
+    }
   }
 
   void local_run(const LocalRun& run, std::vector<double> x) {
@@ -217,15 +224,16 @@ class Search {
     opt.set_maxeval(run.per_run);
     opt.set_xtol_abs(o_.xtol);
     opt.set_initial_step(o_.initial_step);
-    LocalContext ctx{this, run};
+    LocalContext ctx{this, run, nullptr};
     opt.set_min_objective(&Search::local_objective, &ctx);
     double fx = 0;
     try {
       opt.optimize(x, fx);
     } catch (const nlopt::forced_stop&) {
     } catch (const nlopt::roundoff_limited&) {
-    } catch (const std::runtime_error&) {  // NLopt's generic failure: this run ends
+    } catch (const std::runtime_error&) {  // NLopt's own generic failure: this run ends
     }
+    if (ctx.error) std::rethrow_exception(ctx.error);  // the objective's error is the search's
   }
 
   OptimizerResult finish() {

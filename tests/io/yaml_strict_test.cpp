@@ -199,3 +199,17 @@ TEST(YamlStrict, ParserLoopInChildRefusedNotHung) {
     EXPECT_NE(std::string(e.what()).find("loop.yaml"), std::string::npos) << e.what();
   }
 }
+
+// Bug caught: the fast path that skips the parser's child check accepting text with a construct
+// yaml-cpp loops on (a leading comma, an empty or nested entry, quotes, anchors, tags, keys), so
+// such text would be parsed in the process itself; or refusing the plain values sweeps make.
+TEST(YamlStrict, OnlyPlainFlowTextSkipsTheChildCheck) {
+  using armctl::io::plain_flow_text;
+  for (const char* ok : {"100", "-1.5e-3", "true", " [1.5e-3, -2, true] ", "[a_b]", "x+y.z"})
+    EXPECT_TRUE(plain_flow_text(ok)) << ok;
+  for (const char* hard : {", 2]",   "[1, , 2]", "[]",   "[1, [2]]", "[1, 2", "1, 2]", "a: b",
+                           "&a 1",   "!t 1",     "*a",   "\"x\"",    "'x'",   "1\n2",  "? a",
+                           "{a: 1}", "",         "[1,]", "1 # c",    "\t1",   "[1] x"})
+    EXPECT_FALSE(plain_flow_text(hard)) << hard;
+  EXPECT_FALSE(plain_flow_text(std::string(5000, '1')));
+}

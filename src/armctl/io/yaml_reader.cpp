@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -244,6 +245,38 @@ void refuse_parser_hangs(const std::string& text, const std::string& where) {
   }
 }
 
+bool plain_flow_text(const std::string& t) {
+  const auto plain = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '+' ||
+           c == '-';
+  };
+  std::size_t i = 0;
+  const auto spaces = [&] {
+    while (i < t.size() && t[i] == ' ') ++i;
+  };
+  const auto scalar = [&] {
+    const std::size_t b = i;
+    while (i < t.size() && plain(t[i])) ++i;
+    return i > b;
+  };
+  if (t.size() > 4096) return false;
+  spaces();
+  if (i < t.size() && t[i] == '[') {
+    ++i;
+    do {
+      spaces();
+      if (!scalar()) return false;
+      spaces();
+    } while (i < t.size() && t[i] == ',' && ++i);
+    if (i >= t.size() || t[i] != ']') return false;
+    ++i;
+  } else if (!scalar()) {
+    return false;
+  }
+  spaces();
+  return i == t.size();
+}
+
 namespace {
 
 // fork() is safe only in a single-threaded process: the child of a multi-threaded one may call
@@ -269,7 +302,7 @@ bool single_threaded() {
 void parse_in_child_first(const std::string& text, const std::string& where) {
   // Multi-threaded callers (sweep tasks, tune-each after its first search) parse directly, as when fork() fails; the known
   // parser hangs are refused before this in every process (refuse_parser_hangs).
-  if (!single_threaded()) return;
+  if (plain_flow_text(text) || !single_threaded()) return;
   const pid_t pid = fork();
   if (pid < 0) return;  // no child: parse directly
   if (pid == 0) {

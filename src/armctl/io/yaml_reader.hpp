@@ -99,6 +99,12 @@ YAML::Node parse_yaml_text(const std::string& text, const std::string& path);
 // yaml-cpp 0.7 loops forever (allocating) on a document whose first token is ',' (e.g. the text
 // ", 2]"): InputError for such text, to be called before any yaml-cpp parse of untrusted text.
 void refuse_parser_hangs(const std::string& text, const std::string& where);
+// True for a plain scalar or a one-level flow list of plain scalars made of letters, digits and
+// "_.+-" (e.g. "100", "[1.5e-3, -2, true]"): what --set values and sweep tasks mostly are. Such
+// text has none of the constructs yaml-cpp's parser loops involve (indentation, quotes, anchors,
+// tags, '?', ':', nested or empty entries), so parse_yaml_text skips its child-process check for
+// it (a sweep plan parses thousands).
+bool plain_flow_text(const std::string& text);
 // The same checks on an already parsed tree (`label` names it in errors).
 void check_yaml_tree(const YAML::Node& root, const std::string& label);
 

@@ -11,6 +11,7 @@
 #include "armctl/app/run.hpp"
 #include "armctl/error.hpp"
 #include "armctl/io/scenario.hpp"
+#include "armctl/io/yaml_reader.hpp"
 #include "armctl/tuning/constraints.hpp"
 #include "armctl/tuning/evaluate.hpp"
 #include "armctl/tuning/spec.hpp"
@@ -354,4 +355,131 @@ TEST(Constraints, AdmissibilityHookFollowsArmctlCheck) {
     EXPECT_GT(reg.get(name)->build(paper), 0.0) << name;
   }
   EXPECT_GT(reg.get("admissible")->build(paper), reg.get("condition_18")->build(paper));
+}
+
+// ---- the scenario's plant section (a payload and friction the controller's model does not have)
+
+namespace {
+
+const std::string kPayload =
+    std::string(ARMCTL_SOURCE_DIR) + "/tests/tuning/small-tune-payload.yaml";
+
+double f_of_run(const io::Scenario& sc, const tuning::TuningSpec& spec, const io::RunResult& run) {
+  return tuning::score_run(sc, run, spec, 0.0).f;
+}
+
+// The scenario file with `sets` applied and its plant section removed: the nominal arm as plant.
+io::Scenario without_plant(const std::string& path, const std::vector<std::string>& sets = {}) {
+  YAML::Node doc = YAML::LoadFile(path);
+  for (const auto& s : sets) io::apply_override(doc, s);
+  doc.remove("plant");
+  return io::build_scenario(doc, path);
+}
+
+}  // namespace
+
+// A trial runs on the plant the scenario simulates. Catches the evaluator running the robot
+// section (the controller's nominal model) in place of the plant section: the payload (20 % of m2)
+// and the friction move every trial's score.
+TEST(PlantSection, TrialsRunOnTheScenariosPlant) {
+  const auto sc = io::load_scenario(kPayload);
+  ASSERT_TRUE(sc.plant && !sc.plant->nominal());
+  const auto spec = tuning::read_tuning_spec(sc);
+  const tuning::Evaluator ev(sc, spec);
+  const auto without = without_plant(kPayload);
+  ASSERT_FALSE(without.plant);
+  const auto spec0 = tuning::read_tuning_spec(without);
+  const tuning::Evaluator ev0(without, spec0);
+  for (double u : {0.3, 0.6, 0.9}) {
+    const auto d = tuning::design_at(spec, {u});
+    const double f = ev.evaluate(d).worst.f, f0 = ev0.evaluate(d).worst.f;
+    // The trial's score is that of `armctl run` on the same design: same plant, same arithmetic.
+    const auto sc_d = tuning::with_design(sc, spec, d);
+    EXPECT_EQ(f, f_of_run(sc_d, spec, app::run_scenario(sc_d))) << u;
+    EXPECT_NE(f, f0) << u;
+  }
+}
+
+// Each robust variation is the scenario's plant (payload from t_attach, friction) on the perturbed
+// arm, while the controller keeps its nominal model. The plant of each variation is rebuilt here
+// from the recorded values and the plant section's parts. Catches variations that drop the plant
+// section (the perturbed bare arm), that drop the perturbation (the nominal plant), or a payload
+// attached at t = 0 instead of t_attach.
+TEST(PlantSection, RobustVariationsPerturbThePlantSectionsArm) {
+  const auto sc = io::load_scenario(kPayload, {"tuning.robust.variations=3"});
+  const auto spec = tuning::read_tuning_spec(sc);
+  const tuning::Evaluator ev(sc, spec);
+  ASSERT_EQ(ev.plants().size(), 4u);
+  const auto without = without_plant(kPayload, {"tuning.robust.variations=3"});
+  const auto spec0 = tuning::read_tuning_spec(without);
+  const tuning::Evaluator ev0(without, spec0);
+  const auto d = tuning::design_at(spec, {0.8});
+  const io::Scenario sc_d = tuning::with_design(sc, spec, d);
+  const auto r = ev.evaluate(d), r0 = ev0.evaluate(d);
+  ASSERT_EQ(r.f_per_plant.size(), 4u);
+  EXPECT_EQ(r.f_per_plant[0], f_of_run(sc_d, spec, app::run_scenario(sc_d)));
+  model::Payload payload;
+  payload.mass = 1;
+  payload.com = Eigen::Vector3d(1, 0, 0);
+  payload.link = 1;
+  const auto nominal = sc.robot->physical_parameters();
+  for (std::size_t k = 1; k < 4; ++k) {
+    const auto& p = ev.plants()[k];
+    EXPECT_EQ(p.params, ev0.plants()[k].params);  // the same draws with and without the plant
+    std::vector<double> values;
+    for (const auto& x : nominal) values.push_back(x.value);
+    for (const auto& [name, v] : p.params)
+      for (std::size_t i = 0; i < nominal.size(); ++i)
+        if (nominal[i].name == name) values[i] = v;
+    const auto arm = sc.robot->with_physical_parameters(values);
+    simulation::PlantEffects fx;
+    fx.friction.viscous = Vec(2);
+    fx.friction.viscous << 2, 0.5;
+    const simulation::ArmctlPlant expected(arm, 1, fx, arm->with_payload(payload), 1.0);
+    EXPECT_EQ(r.f_per_plant[k], f_of_run(sc_d, spec, app::run_scenario(sc_d, expected))) << k;
+    EXPECT_NE(r.f_per_plant[k], r0.f_per_plant[k]) << k;  // the plant section is there
+    EXPECT_NE(r.f_per_plant[k], r.f_per_plant[0]) << k;   // and so is the perturbation
+  }
+}
+
+// `armctl tune --robust` on a scenario with a plant section: tuned.yaml keeps the plant, and the
+// best trial's score on the nominal plant is that of tuned.yaml run again from the file. Catches
+// the plant section lost on the way to tuned.yaml (the rerun would simulate the nominal arm).
+TEST(PlantSection, BestTrialRerunsFromTunedYamlToTheSameScore) {
+  const std::string dir = tmp_dir("plant_robust");
+  const auto r = run_cli("tune " + kPayload + " --out " + dir + " --quiet --robust 2 --threads 2");
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.output;
+  const auto t = nlohmann::json::parse(slurp(dir + "/tune.json"));
+  ASSERT_EQ(t["plants"].size(), 3u);
+  const long best = t["best"]["id"].get<long>();
+  nlohmann::json best_trial;
+  for (const auto& tr : t["trials"])
+    if (tr["id"].get<long>() == best) best_trial = tr;
+  ASSERT_FALSE(best_trial.is_null());
+  EXPECT_TRUE(t["verification"]["reproduced_trial"].get<bool>());
+  const auto again = io::load_scenario(dir + "/tuned.yaml");
+  ASSERT_TRUE(again.plant && !again.plant->nominal());
+  const auto spec = tuning::read_tuning_spec(io::load_scenario(kPayload));
+  EXPECT_EQ(f_of_run(again, spec, app::run_scenario(again)),
+            best_trial["f_per_plant"][0].get<double>());
+  const auto bare = without_plant(dir + "/tuned.yaml");
+  EXPECT_NE(f_of_run(bare, spec, app::run_scenario(bare)),
+            best_trial["f_per_plant"][0].get<double>());
+}
+
+// MuJoCo simulates its model file, which the arm's named parameters do not reach: --robust is
+// refused before anything is written, naming the file and plant.engine. Catches a robust search
+// that silently scores MuJoCo's nominal arm (or our arm) in place of perturbed plants.
+TEST(PlantSection, RobustWithAMujocoPlantIsRefused) {
+  const std::string dir = tmp_dir("plant_mujoco_robust");
+  const std::string mujoco =
+      " --set plant.engine=mujoco --set plant.model=../../models/two_link_planar.xml";
+  const auto r = run_cli("tune " + kPayload + " --out " + dir + " --quiet --robust 2" + mujoco);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("small-tune-payload.yaml: plant.engine"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::ifstream(dir + "/tune.json").good());
+  EXPECT_FALSE(std::ifstream(dir + "/trials.jsonl").good());
+  // Without --robust the MuJoCo plant is tuned on as it is.
+  const auto ok = run_cli("tune " + kPayload + " --out " + dir + " --quiet --evals 2" + mujoco);
+  EXPECT_TRUE(ok.code == 0 || ok.code == 1) << ok.output;
 }

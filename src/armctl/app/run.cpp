@@ -12,14 +12,18 @@ namespace armctl::app {
 
 namespace {
 
-// The metrics' options of a run: theta_hat against the plant's theta, when known.
-analysis::MetricsOptions metrics_options(const io::Scenario& sc) {
+// The metrics' options of a run on `plant` (null: the nominal robot): theta_hat against the
+// plant's theta, when known.
+analysis::MetricsOptions metrics_options(const io::Scenario& sc, const simulation::Plant* plant) {
   analysis::MetricsOptions mo = sc.metrics;
-  if (!sc.plant)
+  if (!plant)
     mo.theta = sc.robot->theta();
-  else if (const auto theta = sc.plant->final_theta())
+  else if (const auto theta = plant->final_theta())
     mo.theta = *theta;
   return mo;
+}
+analysis::MetricsOptions metrics_options(const io::Scenario& sc) {
+  return metrics_options(sc, sc.plant.get());
 }
 
 // A run kept in memory holds every row: bounded by max_log_rows (io/limits.hpp) before it starts.
@@ -53,10 +57,14 @@ class LogOutline final : public simulation::LogSink {
 
 RunResult run_scenario(const io::Scenario& sc) {
   if (!sc.plant) return run_scenario(sc, *sc.robot);
+  return run_scenario(sc, *sc.plant);
+}
+
+RunResult run_scenario(const io::Scenario& sc, const simulation::Plant& plant) {
   check_rows_in_memory(sc);
   RunResult r;
-  simulate_scenario(sc, *sc.plant, r.log, r.stats);
-  if (r.log.rows() > 0) r.metrics = analysis::compute_metrics(r.log, metrics_options(sc));
+  simulate_scenario(sc, plant, r.log, r.stats);
+  if (r.log.rows() > 0) r.metrics = analysis::compute_metrics(r.log, metrics_options(sc, &plant));
   return r;
 }
 

@@ -14,8 +14,12 @@ namespace armctl::app {
 using io::RunResult;
 
 RunResult run_scenario(const io::Scenario& sc);
-// Same, but the plant may differ from the scenario's robot (robust tuning, model mismatch).
+// Same, but the plant may differ from the scenario's robot (robust tuning's perturbed arms). The
+// scenario's plant section, if any, is not used: pass a simulation::Plant for that.
 RunResult run_scenario(const io::Scenario& sc, const model::Manipulator& plant);
+// Same on a plant in place of the scenario's own (robust tuning's perturbed copies of its plant
+// section); theta_hat is measured against the plant's final_theta() when it has one.
+RunResult run_scenario(const io::Scenario& sc, const simulation::Plant& plant);
 
 // The same without keeping the rows: they stream into `csv` (not committed here) and into the
 // metrics accumulator; the result's log has the columns and status only (stats.rows counts the

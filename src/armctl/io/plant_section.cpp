@@ -122,7 +122,8 @@ std::shared_ptr<const simulation::Plant> read_plant(YamlReader& r, Scenario& sc)
              "engine armctl simulates the robot section's arm; a model file needs engine mujoco");
     const int substeps = read_substeps(r, sc, sc.simulation.substeps);
     r.finish();
-    return std::make_shared<simulation::ArmctlPlant>(sc.robot, substeps, fx, loaded, t_attach);
+    return std::make_shared<simulation::ArmctlPlant>(sc.robot, substeps, fx, loaded, t_attach,
+                                                     payload);
   }
   const std::string file = read_model_path(r, sc);
   sc.resolved["plant"]["model"] = file;

@@ -62,15 +62,26 @@ struct ArmctlData final : PlantData {
 
 ArmctlPlant::ArmctlPlant(std::shared_ptr<const model::Manipulator> arm, int substeps,
                          PlantEffects effects, std::shared_ptr<const model::Manipulator> loaded,
-                         double t_attach)
+                         double t_attach, std::optional<model::Payload> payload)
     : Plant(std::move(effects)),
       arm_(std::move(arm)),
       loaded_(std::move(loaded)),
       t_attach_(t_attach),
-      substeps_(substeps) {
+      substeps_(substeps),
+      payload_(std::move(payload)) {
   if (!arm_ || substeps_ < 1) throw std::invalid_argument("ArmctlPlant: no arm or substeps < 1");
   if (loaded_ && loaded_->dof() != arm_->dof())
     throw std::invalid_argument("ArmctlPlant: the loaded arm's dof differs");
+  if (payload_ && !loaded_) throw std::invalid_argument("ArmctlPlant: a payload but no loaded arm");
+}
+
+std::shared_ptr<const ArmctlPlant> ArmctlPlant::with_arm(
+    std::shared_ptr<const model::Manipulator> arm) const {
+  if (loaded_ && !payload_)
+    throw std::logic_error("ArmctlPlant::with_arm: the loaded arm's payload is not known");
+  auto loaded = payload_ ? arm->with_payload(*payload_) : nullptr;
+  return std::make_shared<ArmctlPlant>(std::move(arm), substeps_, effects_, std::move(loaded),
+                                       t_attach_, payload_);
 }
 
 bool ArmctlPlant::nominal() const {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "armctl/model/manipulator.hpp"
+#include "armctl/model/payload.hpp"
 #include "armctl/types.hpp"
 
 namespace armctl::simulation {
@@ -89,11 +90,19 @@ class Plant {
 
 /// Our own dynamics as the plant: `arm` until `t_attach`, `loaded` (the arm with its payload) from
 /// then on, plus the effects; RK4 (odeint runge_kutta4) with `substeps` steps per period.
+/// `payload`, when given, is the payload that made `loaded` (`arm->with_payload(*payload)`): with
+/// it the plant can be rebuilt on another arm (with_arm).
 class ArmctlPlant final : public Plant {
  public:
   ArmctlPlant(std::shared_ptr<const model::Manipulator> arm, int substeps,
               PlantEffects effects = {}, std::shared_ptr<const model::Manipulator> loaded = nullptr,
-              double t_attach = 0.0);
+              double t_attach = 0.0, std::optional<model::Payload> payload = std::nullopt);
+  /// The same plant (substeps, effects, and the payload attaching at the same time) on another
+  /// arm of the same structure: robust tuning's perturbed copies of the scenario's plant.
+  /// std::logic_error when this plant has a loaded arm but was not given its payload.
+  std::shared_ptr<const ArmctlPlant> with_arm(std::shared_ptr<const model::Manipulator> arm) const;
+  /// The arm before any payload attaches.
+  const std::shared_ptr<const model::Manipulator>& arm() const { return arm_; }
   std::string engine() const override { return "armctl"; }
   int dof() const override { return arm_->dof(); }
   std::vector<std::string> joint_names() const override { return arm_->joint_names(); }
@@ -109,6 +118,7 @@ class ArmctlPlant final : public Plant {
   std::shared_ptr<const model::Manipulator> arm_, loaded_;
   double t_attach_;
   int substeps_;
+  std::optional<model::Payload> payload_;
 };
 
 }  // namespace armctl::simulation

@@ -257,10 +257,30 @@ Plant draw_variation(const io::Scenario& base, const RobustSpec& rs,
 
 }  // namespace
 
+namespace {
+
+// The scenario's plant section as robust variations rebuild it: our own engine only, since a
+// MuJoCo plant simulates its model file, whose bodies the arm's named parameters do not reach.
+const simulation::ArmctlPlant* perturbable_plant(const io::Scenario& base) {
+  if (!base.plant) return nullptr;
+  const auto* p = dynamic_cast<const simulation::ArmctlPlant*>(base.plant.get());
+  if (!p)
+    throw InputError(base.file + ": plant.engine",
+                     fmt::format("robust tuning (--robust, tuning.robust.variations) perturbs the "
+                                 "robot's arm, which engine {} does not simulate (it loads its "
+                                 "model file); use engine: armctl, or tune without --robust",
+                                 base.plant->engine()));
+  return p;
+}
+
+}  // namespace
+
 Evaluator::Evaluator(const io::Scenario& base, const TuningSpec& spec) : base_(base), spec_(spec) {
   const RobustSpec& rs = spec.robust;
-  if (rs.variations == 0 || rs.include_nominal) plants_.push_back({"nominal", 0, {}, base.robot});
+  if (rs.variations == 0 || rs.include_nominal)
+    plants_.push_back({"nominal", 0, {}, base.robot, base.plant, true});
   if (rs.variations > 0) {
+    const simulation::ArmctlPlant* plant = perturbable_plant(base);
     const auto nominal = base.robot->physical_parameters();
     if (nominal.empty())
       throw InputError(base.file + ": tuning.robust",
@@ -272,8 +292,10 @@ Evaluator::Evaluator(const io::Scenario& base, const TuningSpec& spec) : base_(b
     std::vector<std::size_t> index;
     for (const auto& name : names) index.push_back(parameter_index(nominal, name, base));
     std::uint64_t state = rs.seed;
-    for (int v = 0; v < rs.variations; ++v)
+    for (int v = 0; v < rs.variations; ++v) {
       plants_.push_back(draw_variation(base, rs, names, index, state, v));
+      if (plant) plants_.back().plant = plant->with_arm(plants_.back().arm);
+    }
   }
 }
 
@@ -285,7 +307,10 @@ TrialResult Evaluator::evaluate_scenario(const io::Scenario& sc, io::RunResult* 
   const double cv = constraint_violation(sc, spec_);
   tbb::parallel_for(0, np, [&](int k) {
     try {
-      io::RunResult run = app::run_scenario(sc, *plants_[k].arm);
+      const Plant& p = plants_[k];
+      io::RunResult run = p.nominal ? app::run_scenario(sc)
+                          : p.plant ? app::run_scenario(sc, *p.plant)
+                                    : app::run_scenario(sc, *p.arm);
       scores[k] = score_run(sc, run, spec_, cv);
       if (k == 0 && first_run) *first_run = std::move(run);
     } catch (const std::exception& e) {  // a solver error: scored, never NaN

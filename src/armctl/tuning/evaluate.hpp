@@ -1,7 +1,7 @@
 #pragma once
 // One tuning trial: the design built into the scenario's controller in memory (tuning/spec.hpp,
-// with_design), run on the scenario's arm (or on the worst of several perturbed arms, --robust),
-// and scored against the envelope.
+// with_design), run on the scenario's plant (its plant section, else its robot), or on the worst
+// of it and several perturbed copies (--robust), and scored against the envelope.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -53,11 +53,17 @@ io::Json score_json(const Score& s);
 // result is the JSON read. std::invalid_argument naming a missing or mistyped key.
 Score score_from_json(const io::Json& j);
 
+// One plant a trial is scored on. The nominal one is the evaluated scenario's own (its plant
+// section, else its robot). A variation is the robot's arm with perturbed parameters (`arm`) and,
+// when the scenario has a plant section, that plant rebuilt on the perturbed arm (`plant`: the
+// same payload, friction, disturbance and torque-rate limit).
 struct Plant {
   std::string label;                                   // "nominal" or "variation 3"
   std::uint64_t seed = 0;                              // variations only
   std::vector<std::pair<std::string, double>> params;  // the perturbed values
-  std::shared_ptr<const model::Manipulator> arm;
+  std::shared_ptr<const model::Manipulator> arm;       // the robot's (nominal) or perturbed arm
+  std::shared_ptr<const simulation::Plant> plant;      // variations of a plant section only
+  bool nominal = false;                                // runs the scenario's own plant
 };
 
 struct TrialResult {

@@ -1,8 +1,13 @@
 // app/mismatch: the numbers the reproduction reports for a change of the plant, on a log whose
 // answers are known by construction.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "armctl/app/mismatch.hpp"
+#include "armctl/app/run.hpp"
+#include "armctl/io/run_dir.hpp"
+#include "armctl/model/two_link_planar.hpp"
 #include "scenario_fixture.hpp"
 
 namespace {
@@ -89,3 +94,50 @@ TEST(Mismatch, SaturationSharesBeforeAndAfterTheChange) {
 }
 
 }  // namespace
+
+namespace {
+
+std::vector<double> as_vector(const armctl::ParamVec& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
+
+}  // namespace
+
+// summary.json's theta_true is the plant's theta after the payload attached (what param_error
+// measures theta_hat against), theta_model the robot section's. The oracle is the arm with the
+// payload merged by hand: 5 kg rod (lc 0.5, I 5/12) plus 1 kg at x = 1: m2 = 6, lc2 = 3.5/6,
+// I2 = 5/12 + 5 (0.5 - lc2)^2 + (1 - lc2)^2; its theta differs from the reader's merge by
+// round-off only (1e-12 relative allows the two orders of summation). Catches theta_true left at
+// the nominal robot's while param_error uses the plant's, and a summary that stays silent about
+// which theta the controller was given.
+TEST(Mismatch, SummaryThetaTrueIsThePlantsAfterThePayload) {
+  const auto sc = fixture::build_with(fixture::paper_doc("mismatch-payload.yaml"),
+                                      {"simulation.duration=1.5", "plant.payload.t_attach=1"});
+  const auto run = app::run_scenario(sc);
+  const auto j = io::summary_json(sc, run);
+  model::TwoLinkParams p;
+  p.m2 = 6.0;
+  p.lc2 = 3.5 / 6.0;
+  p.I2 = 5.0 / 12.0 + 5.0 * (0.5 - p.lc2) * (0.5 - p.lc2) + (1.0 - p.lc2) * (1.0 - p.lc2);
+  const auto merged = as_vector(model::TwoLinkPlanar(p).theta());
+  const auto truth = j["theta_true"].get<std::vector<double>>();
+  ASSERT_EQ(truth.size(), merged.size());
+  for (std::size_t k = 0; k < truth.size(); ++k)
+    EXPECT_NEAR(truth[k], merged[k], 1e-12 * std::abs(merged[k])) << k;
+  EXPECT_EQ(j["theta_model"].get<std::vector<double>>(), as_vector(sc.robot->theta()));
+  EXPECT_NE(truth, as_vector(sc.robot->theta()));
+  // param_error is ||theta_true - theta_hat(T)||.
+  ASSERT_TRUE(run.metrics.theta_hat_final);
+  const auto hat = as_vector(*run.metrics.theta_hat_final);
+  ASSERT_EQ(hat.size(), truth.size());
+  double d2 = 0;
+  for (std::size_t k = 0; k < truth.size(); ++k) d2 += (truth[k] - hat[k]) * (truth[k] - hat[k]);
+  ASSERT_TRUE(run.metrics.param_error);
+  EXPECT_NEAR(*run.metrics.param_error, std::sqrt(d2), 1e-12 * std::sqrt(d2));
+  // Without a plant section: the robot's theta, and no theta_model.
+  const auto nominal = fixture::build_with(fixture::paper_doc("paper-tuned-sampled.yaml"),
+                                           {"simulation.duration=0.1"});
+  const auto jn = io::summary_json(nominal, app::run_scenario(nominal));
+  EXPECT_EQ(jn["theta_true"].get<std::vector<double>>(), as_vector(nominal.robot->theta()));
+  EXPECT_FALSE(jn.contains("theta_model"));
+}

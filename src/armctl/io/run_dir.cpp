@@ -24,8 +24,16 @@ Json summary_json(const Scenario& sc, const RunResult& run) {
   }
   j["metrics"] =
       run.stats.rows ? analysis::to_json(run.metrics, sc.robot->param_names()) : Json(nullptr);
-  const auto& th = sc.robot->theta();
+  // theta_true: what the run's theta_hat is measured against (metrics.param_error), the plant's
+  // parameters at the end of the run (after a payload attached) when it knows them; theta_model:
+  // the robot section's, the controller's nominal model, beside it when a plant section is given.
+  const auto& model_theta = sc.robot->theta();
+  const auto plant_theta = sc.plant ? sc.plant->final_theta() : std::nullopt;
+  const ParamVec& th = plant_theta ? *plant_theta : model_theta;
   j["theta_true"] = std::vector<double>(th.data(), th.data() + th.size());
+  if (sc.plant)
+    j["theta_model"] =
+        std::vector<double>(model_theta.data(), model_theta.data() + model_theta.size());
   j["settle_after"] = sc.metrics.settle_after;
   j["settle_band"] = sc.metrics.settle_band;
   if (const auto vs = sc.controller->velocity_surrogate())

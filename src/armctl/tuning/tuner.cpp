@@ -382,6 +382,55 @@ std::string write_baseline_run(const std::string& dir, const io::Scenario& sc,
   return "";
 }
 
+// The verification rerun of tuned.yaml, and what tune.json says of it.
+struct TuneVerification {
+  const std::string& tuned_path;
+  const io::Scenario& again;
+  const io::RunResult& run;
+  const TrialResult& check;
+  bool reproduced;
+  const std::string& no_baseline;
+  const std::string& verdict;
+};
+
+// tune.json: the search's settings, every trial, the best design and its verification rerun.
+io::Json tune_json(const io::Scenario& sc, const TuningSpec& spec, const TuneOptions& opt,
+                   const OptimizerOptions& oo, const Evaluator& ev, const OptimizerResult& res,
+                   const Records& records, const Journal& journal, long replayed,
+                   const TuneVerification& v) {
+  const Trial& best = res.trials[res.best];
+  const Record& best_rec = records.by_id.at(best.id);
+  io::Json j = io::Json::object();
+  j["tool"] = "armctl tune";
+  j["version"] = kVersion;
+  j["git_revision"] = kGitRevision;
+  j["scenario_file"] = sc.file;
+  j["command"] = opt.command;
+  j["seed"] = oo.seed;
+  j["threads"] = oo.threads > 0 ? oo.threads : tbb::this_task_arena::max_concurrency();
+  j["budget"] = {{"evals", oo.max_evals}, {"budget_s", spec.optimizer.budget_s}};
+  j["stop_reason"] = to_string(res.stop);
+  j["wall_s"] = res.wall_s;
+  j["evaluations"] = res.trials.size();
+  j["tuning"] = spec.resolved;
+  j["free"] = free_json(spec);
+  j["plants"] = plants_json(ev);
+  j["journal"] = journal_json(journal, replayed);
+  j["trials"] = trials_json(res, records, oo.seed);
+  j["best"] = {{"id", best.id}, {"params", design_json(best_rec.design)}, {"f", best.f}};
+  j["verification"] = {
+      {"scenario", v.tuned_path},           {"reproduced_trial", v.reproduced},
+      {"worst_plant", v.check.worst_plant}, {"f_per_plant", v.check.f_per_plant},
+      {"score", score_json(v.check.worst)}, {"run", io::summary_json(v.again, v.run)["metrics"]}};
+  if (v.no_baseline.empty())
+    j["baseline_run"] = "baseline";  // the run directory, relative to DIR
+  else
+    j["baseline_run_error"] = v.no_baseline;
+  j["feasible"] = v.check.worst.feasible;
+  j["verdict"] = v.verdict;
+  return j;
+}
+
 }  // namespace
 
 TuneOutcome tune(const io::Scenario& sc, const TuningSpec& spec, const TuneOptions& opt) {
@@ -439,37 +488,10 @@ TuneOutcome tune(const io::Scenario& sc, const TuningSpec& spec, const TuneOptio
                     replayed, journal.path, journal.journal_trials, journal.spent_s);
   for (const auto& n : journal.notes) out.summary += "  note: " + n + "\n";
 
-  io::Json j = io::Json::object();
-  j["tool"] = "armctl tune";
-  j["version"] = kVersion;
-  j["git_revision"] = kGitRevision;
-  j["scenario_file"] = sc.file;
-  j["command"] = opt.command;
-  j["seed"] = oo.seed;
-  j["threads"] = oo.threads > 0 ? oo.threads : tbb::this_task_arena::max_concurrency();
-  j["budget"] = {{"evals", oo.max_evals}, {"budget_s", spec.optimizer.budget_s}};
-  j["stop_reason"] = to_string(res.stop);
-  j["wall_s"] = res.wall_s;
-  j["evaluations"] = res.trials.size();
-  j["tuning"] = spec.resolved;
-  j["free"] = free_json(spec);
-  j["plants"] = plants_json(ev);
-  j["journal"] = journal_json(journal, replayed);
-  j["trials"] = trials_json(res, records, oo.seed);
-  j["best"] = {{"id", best.id}, {"params", design_json(best_rec.design)}, {"f", best.f}};
-  j["verification"] = {
-      {"scenario", tuned_path},           {"reproduced_trial", reproduced},
-      {"worst_plant", check.worst_plant}, {"f_per_plant", check.f_per_plant},
-      {"score", score_json(check.worst)}, {"run", io::summary_json(again, run)["metrics"]}};
-  if (no_baseline.empty())
-    j["baseline_run"] = "baseline";  // the run directory, relative to DIR
-  else
-    j["baseline_run_error"] = no_baseline;
-  j["feasible"] = out.feasible;
-  j["verdict"] = out.verdict;
-  out.json = j;
+  out.json = tune_json(sc, spec, opt, oo, ev, res, records, journal, replayed,
+                       {tuned_path, again, run, check, reproduced, no_baseline, out.verdict});
   io::write_file_atomically(opt.out_dir + "/tune.json",
-                            [&](std::ostream& o) { o << j.dump(1) << '\n'; });
+                            [&](std::ostream& o) { o << out.json.dump(1) << '\n'; });
   io::write_manifest(opt.out_dir, {"tuned.yaml", "tune.json", kJournalFile});
   return out;
 }

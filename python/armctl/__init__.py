@@ -99,7 +99,9 @@ def run(scenario):
     """Simulate a scenario (as `armctl run`, without writing files) and measure it.
 
     Releases the GIL while it computes. A diverged run is not an exception: the result has
-    status "diverged" and the log up to then. Returns an armctl.Result.
+    status "diverged" and the log up to then. Returns an armctl.Result. Ctrl-C stops the
+    simulation at its next control sample or solver step and raises KeyboardInterrupt (no
+    result is returned).
     """
     return Result(_core._run(scenario))
 
@@ -107,7 +109,8 @@ def run(scenario):
 def check(scenario):
     """The admissibility report of a scenario, as `armctl check --json`: a dict with
     "constants", "trajectory", "derived", "conditions", plus "all_pass" (bool) and "table"
-    (the terminal table). Releases the GIL while it computes."""
+    (the terminal table). Releases the GIL while it computes; Ctrl-C stops it and raises
+    KeyboardInterrupt."""
     return _core._check(scenario)
 
 

@@ -1,5 +1,5 @@
 // armctl._core: the compiled part of the Python package `armctl` (python/armctl/__init__.py).
-// Long computations release the GIL; tune() polls for Ctrl-C while it runs.
+// Long computations release the GIL; run(), check() and tune() poll for Ctrl-C while they run.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -79,8 +79,10 @@ py::array_t<double> to_array(const double* p, std::size_t n) {
   return out;
 }
 
-// Runs `work` on a worker thread without the GIL; Ctrl-C (checked every 50 ms in the calling
-// thread) sets `stop`, the work finishes cleanly, then KeyboardInterrupt is raised.
+// Runs `work` on a worker thread without the GIL; Ctrl-C (PyErr_CheckSignals every 50 ms in the
+// calling thread, the GIL taken only for that) sets `stop`, the work ends cleanly (run and check
+// throw armctl::Interrupted at their next poll, tune writes its best so far), then
+// KeyboardInterrupt is raised and whatever the work returned or threw is dropped.
 template <typename Work>
 void run_interruptible(std::atomic<bool>& stop, Work work) {
   std::exception_ptr error;
@@ -309,10 +311,8 @@ PYBIND11_MODULE(_core, m) {
       "_run",
       [](const io::Scenario& sc) {
         io::RunResult run;
-        {
-          py::gil_scoped_release release;
-          run = app::run_scenario(sc);
-        }
+        std::atomic<bool> stop{false};
+        run_interruptible(stop, [&] { run = app::run_scenario(sc, &stop); });
         return result_fields(sc, run);
       },
       py::arg("scenario"));
@@ -320,10 +320,10 @@ PYBIND11_MODULE(_core, m) {
       "_check",
       [](const io::Scenario& sc) {
         analysis::AdmissibilityReport r;
-        {
-          py::gil_scoped_release release;
-          r = app::check_scenario(sc);
-        }
+        std::atomic<bool> stop{false};
+        analysis::AdmissibilityOptions options;
+        options.constants.stop = options.trajectory.stop = &stop;
+        run_interruptible(stop, [&] { r = app::check_scenario(sc, options); });
         py::dict d = to_python(analysis::to_json(r));
         d["all_pass"] = r.all_pass();
         d["table"] = analysis::format_report(r);

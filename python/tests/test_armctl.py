@@ -6,6 +6,7 @@ import os
 import signal
 import subprocess
 import sys
+import threading
 import time
 
 import numpy as np
@@ -144,6 +145,70 @@ def test_tune_is_interrupted_by_ctrl_c(source, tmp_path):
     assert time.monotonic() - start < 15
     assert "KeyboardInterrupt" in err
     assert json.loads((out / "tune.json").read_text())["stop_reason"] == "interrupted"
+
+
+# A SIGINT to this process `seconds` from now, as Ctrl-C in a terminal would send it.
+def sigint_after(seconds):
+    timer = threading.Timer(seconds, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    return timer
+
+
+# 5e4 s of the paper's loop at 1 kHz: 5e7 control samples, about a minute of work uninterrupted (each
+# sample costs microseconds), logged every 1000th so the in-memory log stays small.
+LONG_RUN = ["simulation.mode=sampled", "simulation.duration=5e4", "simulation.log_every=1000"]
+
+
+# Catches a run() that holds the GIL, never looks at signals, or whose simulator has no stop hook:
+# Ctrl-C one second into a run of minutes must raise KeyboardInterrupt within seconds (the bound is
+# generous: the binding polls every 50 ms and the loop stops at its next sample), return no result,
+# and leave the binding usable.
+def test_run_is_interrupted_by_ctrl_c(source):
+    sc = armctl.load_scenario(source / "scenarios/paper.yaml", LONG_RUN)
+    timer = sigint_after(1.0)
+    start = time.monotonic()
+    result = None
+    with pytest.raises(KeyboardInterrupt):
+        result = armctl.run(sc)
+    elapsed = time.monotonic() - start
+    timer.join()
+    assert result is None
+    assert elapsed < 10, elapsed
+    short = armctl.load_scenario(source / "scenarios/paper.yaml", ["simulation.duration=0.2"])
+    assert armctl.run(short).status == "ok"
+
+
+# Catches a check() whose long loops (model constants, trajectory bounds) never look at the stop
+# flag: the Panda's check takes seconds uninterrupted; Ctrl-C at 0.3 s must end it well before.
+def test_check_is_interrupted_by_ctrl_c(source):
+    sc = armctl.load_scenario(source / "scenarios/panda-paper-tuned.yaml")
+    start = time.monotonic()
+    armctl.check(sc)
+    uninterrupted = time.monotonic() - start
+    assert uninterrupted > 1.0, "the check is too short to test an interrupt on"
+    timer = sigint_after(0.3)
+    start = time.monotonic()
+    with pytest.raises(KeyboardInterrupt):
+        armctl.check(sc)
+    elapsed = time.monotonic() - start
+    timer.join()
+    assert elapsed < 0.3 + 0.5 * (uninterrupted - 0.3), (elapsed, uninterrupted)
+
+
+# Catches `armctl run` dying on Ctrl-C with the default handler (a temporary log file left
+# behind, no message) or writing a partial run directory: it must stop, say so, exit 1 and leave
+# only its lock file.
+def test_cli_run_ctrl_c_writes_nothing(source, binary, tmp_path):
+    out = tmp_path / "run"
+    p = subprocess.Popen([binary, "run", str(source / "scenarios/paper.yaml"), "--out", str(out)]
+                         + [a for s in LONG_RUN for a in ("--set", s)],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(1.5)
+    p.send_signal(signal.SIGINT)
+    _, err = p.communicate(timeout=30)
+    assert p.returncode == 1, err
+    assert "interrupted at t = " in err and "nothing written" in err, err
+    assert sorted(os.listdir(out)) == [".armctl.lock"]
 
 
 # Catches a public function without a docstring (help(armctl.run) must be useful).

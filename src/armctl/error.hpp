@@ -22,6 +22,14 @@ class NumericalFailure : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A run or a check stopped on request before it finished (Ctrl-C; a caller's stop flag, see
+// simulation::simulate_into): nothing of it is returned or written. Exit code 1, as the other
+// interrupted commands.
+class Interrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitCheckFailed = 1;
 inline constexpr int kExitBadInput = 2;

@@ -1,6 +1,7 @@
 // `armctl run`'s streamed path (app::run_scenario_streamed, run_file): the log.csv it streams and
 // the metrics it accumulates are those of the in-memory run, and a run that stops leaves no
 // half-written run directory under its final name.
+#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -96,6 +97,25 @@ TEST(RunStreamed, StoppedRunLeavesNoHalfWrittenDirectory) {
   const std::string kept = armctl::test::slurp(dir / "log.csv");
   EXPECT_THROW(run("5"), armctl::InputError);
   ::unsetenv("ARMCTL_LIMIT_MAX_LOG_BYTES");
+  EXPECT_EQ(armctl::test::slurp(dir / "log.csv"), kept);
+  EXPECT_NO_THROW(armctl::io::load_run_dir(dir.string()));  // manifest verifies
+  EXPECT_EQ(files_in(dir), 4);                              // lock, manifest, log, summary
+}
+
+// Bug caught: an interrupted `armctl run` (Ctrl-C: RunRequest::interrupt) leaving a log.csv,
+// summary.json, manifest or temporary file of its own, or spoiling the complete run already in
+// the directory. The admissibility part is cached first, so the stop reaches the simulator.
+TEST(RunStreamed, InterruptedRunWritesNothing) {
+  const auto dir = armctl::test::scratch_dir("run-interrupted");
+  const auto cache = armctl::test::scratch_dir("run-interrupted-cache");
+  ::setenv("ARMCTL_CACHE_DIR", cache.string().c_str(), 1);
+  const std::string scenario = armctl::fixture::scenario_path("paper-zero-error.yaml");
+  armctl::app::run_file({scenario, {"simulation.duration=0.2"}, dir.string()});
+  const std::string kept = armctl::test::slurp(dir / "log.csv");
+  std::atomic<bool> stop{true};
+  EXPECT_THROW(armctl::app::run_file({scenario, {"simulation.duration=0.2"}, dir.string(), &stop}),
+               armctl::Interrupted);
+  ::unsetenv("ARMCTL_CACHE_DIR");
   EXPECT_EQ(armctl::test::slurp(dir / "log.csv"), kept);
   EXPECT_NO_THROW(armctl::io::load_run_dir(dir.string()));  // manifest verifies
   EXPECT_EQ(files_in(dir), 4);                              // lock, manifest, log, summary

@@ -240,6 +240,12 @@ void offer(std::vector<Candidate>& best, Candidate c, int K, double sign) {
   if (static_cast<int>(best.size()) > K) best.pop_back();
 }
 
+// The stop request of the options: armctl::Interrupted when set.
+void poll_stop(const std::atomic<bool>* stop) {
+  if (stop && stop->load(std::memory_order_relaxed))
+    throw Interrupted("interrupted while computing the model constants");
+}
+
 // The best K of the q samples x direction tuples, best first. Blocks of samples run in parallel
 // (oneTBB), each range with its own workspace; the blocks' best K merge in block order, so the
 // result is the serial scan's whatever the thread count.
@@ -254,6 +260,7 @@ std::vector<Candidate> sample_search(const Setting& S, const Problem& p, const D
     std::vector<Vec> u(static_cast<std::size_t>(p.spheres));
     std::vector<long> di(static_cast<std::size_t>(p.spheres));
     for (long b = r.begin(); b != r.end(); ++b) {
+      if (S.o.stop && S.o.stop->load(std::memory_order_relaxed)) return;  // thrown below
       std::vector<Candidate>& best = per_block[static_cast<std::size_t>(b)];
       for (long k = b * kBlock; k < std::min(Q.total, (b + 1) * kBlock); ++k) {
         const Vec q = Q.point(k, S.box);
@@ -275,6 +282,7 @@ std::vector<Candidate> sample_search(const Setting& S, const Problem& p, const D
       }
     }
   });
+  poll_stop(S.o.stop);
   std::vector<Candidate> best;
   for (auto& block : per_block)
     for (auto& c : block) offer(best, std::move(c), K, sign);
@@ -349,8 +357,11 @@ Estimate solve(const Setting& S, const Problem& p, const std::string& what) {
   const double sign = p.maximize ? 1.0 : -1.0;
   const double da = na > 0 ? M_PI / (D.m - 1) : 0.0;
   std::vector<double> refined(best.size());
-  tbb::parallel_for(std::size_t{0}, best.size(),
-                    [&](std::size_t i) { refined[i] = refine(S, p, best[i], Q.step, da); });
+  tbb::parallel_for(std::size_t{0}, best.size(), [&](std::size_t i) {
+    if (!(S.o.stop && S.o.stop->load(std::memory_order_relaxed)))
+      refined[i] = refine(S, p, best[i], Q.step, da);
+  });
+  poll_stop(S.o.stop);
   double result = best.front().value;
   for (double v : refined)
     if (sign * v > sign * result) result = v;

@@ -8,8 +8,15 @@
 #include <fmt/format.h>
 #include <nlopt.hpp>
 
+#include "armctl/error.hpp"
+
 namespace armctl::analysis {
 namespace {
+
+void poll_stop(const std::atomic<bool>* stop) {
+  if (stop && stop->load(std::memory_order_relaxed))
+    throw Interrupted("interrupted while computing the trajectory bounds");
+}
 
 // sup over [t0,t1] of f, from samples f_k at t_k, refined around the best `starts` samples.
 double refine_sup(const std::function<double(double)>& f, const std::vector<double>& t,
@@ -75,6 +82,7 @@ TrajectoryBounds trajectory_bounds(const trajectory::Trajectory& traj,
   std::vector<std::vector<double>> vals(Q, std::vector<double>(N));
   trajectory::Desired d;
   for (int k = 0; k < N; ++k) {
+    if (k % 1024 == 0) poll_stop(o.stop);
     traj.evaluate(ts[k], d);
     vals[0][k] = d.qdot.norm();
     vals[1][k] = d.qddot.norm();
@@ -84,6 +92,7 @@ TrajectoryBounds trajectory_bounds(const trajectory::Trajectory& traj,
   }
   std::vector<double> sup(Q);
   for (int w = 0; w < Q; ++w) {
+    poll_stop(o.stop);
     std::function<double(double)> f = [&, w](double t) { return value(t, w); };
     sup[w] = refine_sup(f, ts, vals[w], o.refine_starts);
   }

@@ -32,9 +32,9 @@ void check_rows_in_memory(const io::Scenario& sc) {
 // Runs `sc` on `plant` (or its plant section) into `sink`.
 template <class Plant>
 void simulate_scenario(const io::Scenario& sc, const Plant& plant, simulation::LogSink& sink,
-                       simulation::RunStats& stats) {
+                       simulation::RunStats& stats, const simulation::StopFlag* stop = nullptr) {
   simulation::simulate_into(plant, *sc.controller, *sc.trajectory, sc.initial, sc.simulation,
-                            sc.sensor, sink, &stats);
+                            sc.sensor, sink, &stats, stop);
 }
 
 // Keeps a streamed run's columns and end in the result's log, no rows.
@@ -51,11 +51,15 @@ class LogOutline final : public simulation::LogSink {
 
 }  // namespace
 
-RunResult run_scenario(const io::Scenario& sc) {
-  if (!sc.plant) return run_scenario(sc, *sc.robot);
+RunResult run_scenario(const io::Scenario& sc, const simulation::StopFlag* stop) {
   check_rows_in_memory(sc);
   RunResult r;
-  simulate_scenario(sc, *sc.plant, r.log, r.stats);
+  if (!sc.plant) {
+    simulate_scenario(sc, *sc.robot, r.log, r.stats, stop);
+    if (r.log.rows() > 0) r.metrics = analysis::compute_metrics(r.log, metrics_options(sc));
+    return r;
+  }
+  simulate_scenario(sc, *sc.plant, r.log, r.stats, stop);
   if (r.log.rows() > 0) r.metrics = analysis::compute_metrics(r.log, metrics_options(sc));
   return r;
 }
@@ -72,15 +76,16 @@ RunResult run_scenario(const io::Scenario& sc, const model::Manipulator& plant) 
   return r;
 }
 
-RunResult run_scenario_streamed(const io::Scenario& sc, io::LogCsvWriter& csv) {
+RunResult run_scenario_streamed(const io::Scenario& sc, io::LogCsvWriter& csv,
+                                const simulation::StopFlag* stop) {
   RunResult r;
   analysis::MetricsAccumulator metrics(metrics_options(sc));
   LogOutline outline(r.log);
   simulation::TeeSink sink({&csv, &metrics, &outline});
   if (sc.plant)
-    simulate_scenario(sc, *sc.plant, sink, r.stats);
+    simulate_scenario(sc, *sc.plant, sink, r.stats, stop);
   else
-    simulate_scenario(sc, *sc.robot, sink, r.stats);
+    simulate_scenario(sc, *sc.robot, sink, r.stats, stop);
   if (metrics.rows() > 0) r.metrics = metrics.metrics();
   return r;
 }
@@ -121,10 +126,12 @@ std::string human_summary(const io::Scenario& sc, const RunResult& run) {
 
 RunOutcome run_file(const RunRequest& rq, std::ostream* warnings) {
   RunOutcome o{io::load_scenario(rq.scenario, rq.overrides), {}, {}, {}};
+  analysis::AdmissibilityOptions stops;  // the defaults, and the stop request
+  stops.constants.stop = stops.trajectory.stop = rq.interrupt;
   // Admissibility: warn, never refuse. The model part (~40 ms on the paper's arm) is cached per
   // arm + trajectory (check_scenario_cached); `armctl check` always computes it afresh.
   o.admissibility_failures =
-      analysis::failure_summary(check_scenario_cached(o.scenario, default_cache_dir()));
+      analysis::failure_summary(check_scenario_cached(o.scenario, default_cache_dir(), stops));
   if (warnings && !o.admissibility_failures.empty())
     *warnings << "armctl: warning: outside the paper's guarantees, fails "
               << o.admissibility_failures << " (see armctl check)\n";
@@ -135,7 +142,7 @@ RunOutcome run_file(const RunRequest& rq, std::ostream* warnings) {
   // log.csv streams into a temporary file as the loop runs (no rows kept in memory); it gets its
   // name only once the run is over and summary.json follows (io/run_dir.hpp).
   io::LogCsvWriter csv(o.out_dir + "/log.csv");
-  o.result = run_scenario_streamed(o.scenario, csv);
+  o.result = run_scenario_streamed(o.scenario, csv, rq.interrupt);  // Interrupted: csv removed
   io::finish_run_dir(o.out_dir, o.scenario, o.result, csv);
   return o;
 }

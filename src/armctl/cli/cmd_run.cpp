@@ -3,6 +3,7 @@
 
 #include "armctl/app/run.hpp"
 #include "armctl/cli/command.hpp"
+#include "armctl/cli/interrupt.hpp"
 #include "armctl/error.hpp"
 #include "armctl/registry/registry.hpp"
 
@@ -31,7 +32,15 @@ Registration reg{
            "simulation.rate_hz=10000",
            "armctl run my.yaml --set 'controller.Kp=[50,20]'    # quote lists: zsh globs [...]"});
       return Action([a] {
-        const app::RunOutcome r = app::run_file({a->scenario, a->set, a->out}, &std::cerr);
+        app::RunOutcome r;
+        try {
+          const InterruptGuard guard;  // Ctrl-C: the run stops at the next sample, writes nothing
+          r = app::run_file({a->scenario, a->set, a->out, guard.flag()}, &std::cerr);
+        } catch (const Interrupted& e) {
+          std::cerr << "armctl run: " << e.what() << "; nothing written (log.csv and "
+                    << "summary.json of an earlier run are left as they were)\n";
+          return kExitCheckFailed;
+        }
         if (!a->quiet || r.diverged())
           std::cout << app::human_summary(r.scenario, r.result) << "  wrote " << r.out_dir
                     << "/log.csv, " << r.out_dir << "/summary.json\n";

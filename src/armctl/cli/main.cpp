@@ -83,6 +83,9 @@ int main(int argc, char** argv) {
   } catch (const NumericalFailure& e) {
     std::cerr << "armctl: numerical failure: " << e.what() << "\n";
     return kExitDiverged;
+  } catch (const Interrupted& e) {
+    std::cerr << "armctl: " << e.what() << "\n";
+    return kExitCheckFailed;
   } catch (const std::bad_alloc&) {
     // Input limits (io/limits.hpp) keep every run inside them; reaching this is still the
     // machine's limit, not a bug.

@@ -20,6 +20,7 @@
 
 #include <fmt/format.h>
 
+#include "armctl/error.hpp"
 #include "armctl/simulation/plant.hpp"
 
 namespace armctl::simulation {
@@ -35,6 +36,12 @@ struct Diverged {
 };
 
 bool finite(const Vec& v) { return v.allFinite(); }
+
+// The stop request (simulator.hpp StopFlag), polled once per control sample or accepted step.
+void poll_stop(const StopFlag* stop, double t) {
+  if (stop && stop->load(std::memory_order_relaxed)) [[unlikely]]
+    throw Interrupted(fmt::format("interrupted at t = {:.6g} s", t));
+}
 
 // The loop's side of a LogSink: lays out each row on the stack and hands it over; counts the rows
 // and keeps the last time (a divergence inside a solver is reported at it).
@@ -115,10 +122,11 @@ class TorqueTracker {
 class ClosedLoop {
  public:
   ClosedLoop(const model::Manipulator& plant, const control::Controller& c,
-             const SimulationOptions& o)
+             const SimulationOptions& o, const StopFlag* stop)
       : plant_(plant),
         c_(c),
         o_(o),
+        stop_(stop),
         n_(plant.dof()),
         m_(c.state_size()),
         plant_data_(plant.make_data()),
@@ -141,8 +149,9 @@ class ClosedLoop {
   void signals(double t, const Vec& q, const StateVec& s, SignalVec& out) {
     c_.signals(t, q, s, *controller_data_, out);
   }
-  // The torques at an accepted step's end state x(t), into the tracker.
+  // The torques at an accepted step's end state x(t), into the tracker; then the stop request.
   void accepted_step(const double* x, double t, TorqueTracker& tracker) {
+    poll_stop(stop_, t);
     unpack(x, q_, qdot_, s_);
     torque(t, q_, qdot_, s_, tau_cmd_, tau_, s_dot_);
     tracker.step_end(t, tau_, tau_cmd_);
@@ -169,6 +178,7 @@ class ClosedLoop {
   const model::Manipulator& plant_;
   const control::Controller& c_;
   const SimulationOptions& o_;
+  const StopFlag* stop_;
   int n_, m_;
   Vec nan_, qddot_;
   Vec q_, qdot_, tau_cmd_, tau_;  // accepted_step()'s scratch
@@ -395,8 +405,9 @@ void run_cvode(ClosedLoop& loop, RowLogger& log, const trajectory::Trajectory& d
 
 void run_continuous(const model::Manipulator& plant, const control::Controller& c,
                     const trajectory::Trajectory& desired, const InitialState& x0,
-                    const SimulationOptions& o, RowLogger& log, LoopTorque& torque, RunStats& st) {
-  ClosedLoop loop(plant, c, o);
+                    const SimulationOptions& o, RowLogger& log, LoopTorque& torque, RunStats& st,
+                    const StopFlag* stop) {
+  ClosedLoop loop(plant, c, o, stop);
   const int n = plant.dof();
   TorqueTracker tracker(torque, c.tau_max(), n);
   StateVec s;
@@ -464,7 +475,7 @@ void rate_limit(const Vec& rate, double h, long k, const Vec& tau, Vec& applied)
 void run_sampled(const Plant& plant, const control::Controller& c,
                  const trajectory::Trajectory& desired, const InitialState& x0,
                  const SimulationOptions& o, const SensorOptions& so, RowLogger& log,
-                 LoopTorque& torque, RunStats& st) {
+                 LoopTorque& torque, RunStats& st, const StopFlag* stop) {
   const long ticks = std::lround(o.duration * o.rate_hz);
   const double h = 1.0 / o.rate_hz;
   auto tick_time = [&](long k) { return o.t0 + static_cast<double>(k) / o.rate_hz; };
@@ -480,6 +491,7 @@ void run_sampled(const Plant& plant, const control::Controller& c,
 
   for (long k = 0; k <= ticks; ++k) {
     const double t = tick_time(k);
+    poll_stop(stop, t);
     st.rhs_evals = pd->rhs_evals;
     check_state(t, pd->q, pd->qdot, data.s, o.max_qdot);
     const Vec q_meas = sensor.measure(pd->q);
@@ -537,14 +549,14 @@ std::vector<control::Channel> log_channels(const Plant& plant, const control::Co
 
 void run_logged(const Plant& plant, const control::Controller& c,
                 const trajectory::Trajectory& desired, const InitialState& x0,
-                const SimulationOptions& o, const SensorOptions& so, LogSink& sink,
-                RunStats* stats) {
+                const SimulationOptions& o, const SensorOptions& so, LogSink& sink, RunStats* stats,
+                const StopFlag* stop) {
   RunStats local;
   RunStats& st = stats ? *stats : local;
   st = {};
   RowLogger log(sink, LogLayout(plant.dof(), log_channels(plant, c)));
   timed_run(log, expected_log_rows(o), st, [&](LoopTorque& torque) {
-    run_sampled(plant, c, desired, x0, o, so, log, torque, st);
+    run_sampled(plant, c, desired, x0, o, so, log, torque, st, stop);
   });
 }
 
@@ -566,13 +578,13 @@ std::size_t expected_log_rows(const SimulationOptions& o) {
 void simulate_into(const model::Manipulator& plant, const control::Controller& controller,
                    const trajectory::Trajectory& desired, const InitialState& x0,
                    const SimulationOptions& options, const SensorOptions& sensor, LogSink& sink,
-                   RunStats* stats) {
+                   RunStats* stats, const StopFlag* stop) {
   check_dofs(plant.dof(), controller, desired);
   if (options.mode == Mode::sampled) {  // the nominal arm as a plant with nothing added
     const ArmctlPlant nominal(
         std::shared_ptr<const model::Manipulator>(std::shared_ptr<void>(), &plant),
         options.substeps);
-    run_logged(nominal, controller, desired, x0, options, sensor, sink, stats);
+    run_logged(nominal, controller, desired, x0, options, sensor, sink, stats, stop);
     return;
   }
   RunStats local;
@@ -580,33 +592,35 @@ void simulate_into(const model::Manipulator& plant, const control::Controller& c
   st = {};
   RowLogger log(sink, LogLayout(plant.dof(), controller.channels()));
   timed_run(log, expected_log_rows(options), st, [&](LoopTorque& torque) {
-    run_continuous(plant, controller, desired, x0, options, log, torque, st);
+    run_continuous(plant, controller, desired, x0, options, log, torque, st, stop);
   });
 }
 
 void simulate_into(const Plant& plant, const control::Controller& controller,
                    const trajectory::Trajectory& desired, const InitialState& x0,
                    const SimulationOptions& options, const SensorOptions& sensor, LogSink& sink,
-                   RunStats* stats) {
+                   RunStats* stats, const StopFlag* stop) {
   check_dofs(plant.dof(), controller, desired);
   if (options.mode != Mode::sampled)
     throw std::invalid_argument("simulate: a plant runs in sampled mode only");
-  run_logged(plant, controller, desired, x0, options, sensor, sink, stats);
+  run_logged(plant, controller, desired, x0, options, sensor, sink, stats, stop);
 }
 
 Log simulate(const model::Manipulator& plant, const control::Controller& controller,
              const trajectory::Trajectory& desired, const InitialState& x0,
-             const SimulationOptions& options, const SensorOptions& sensor, RunStats* stats) {
+             const SimulationOptions& options, const SensorOptions& sensor, RunStats* stats,
+             const StopFlag* stop) {
   Log log;
-  simulate_into(plant, controller, desired, x0, options, sensor, log, stats);
+  simulate_into(plant, controller, desired, x0, options, sensor, log, stats, stop);
   return log;
 }
 
 Log simulate(const Plant& plant, const control::Controller& controller,
              const trajectory::Trajectory& desired, const InitialState& x0,
-             const SimulationOptions& options, const SensorOptions& sensor, RunStats* stats) {
+             const SimulationOptions& options, const SensorOptions& sensor, RunStats* stats,
+             const StopFlag* stop) {
   Log log;
-  simulate_into(plant, controller, desired, x0, options, sensor, log, stats);
+  simulate_into(plant, controller, desired, x0, options, sensor, log, stats, stop);
   return log;
 }
 

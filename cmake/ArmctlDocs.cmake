@@ -17,6 +17,15 @@ set(ARMCTL_DOCUMENTED_HEADERS
   ${PROJECT_SOURCE_DIR}/src/armctl/model/manipulator.hpp
   ${PROJECT_SOURCE_DIR}/src/armctl/model/payload.hpp
   ${PROJECT_SOURCE_DIR}/src/armctl/control/controller.hpp)
+# Every header of the simulation, analysis, app and registry concerns (a new one there must come
+# documented).
+file(GLOB _armctl_documented_dirs CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/src/armctl/simulation/*.hpp
+  ${PROJECT_SOURCE_DIR}/src/armctl/analysis/*.hpp
+  ${PROJECT_SOURCE_DIR}/src/armctl/app/*.hpp
+  ${PROJECT_SOURCE_DIR}/src/armctl/registry/*.hpp)
+list(SORT _armctl_documented_dirs)
+list(APPEND ARMCTL_DOCUMENTED_HEADERS ${_armctl_documented_dirs})
 list(JOIN ARMCTL_DOCUMENTED_HEADERS " " ARMCTL_DOXYGEN_INPUT)
 configure_file(${CMAKE_CURRENT_LIST_DIR}/Doxyfile.in ${PROJECT_BINARY_DIR}/Doxyfile @ONLY)
 add_custom_target(docs

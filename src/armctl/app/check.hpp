@@ -1,6 +1,9 @@
 #pragma once
-// A scenario's admissibility report (armctl check, the warning of armctl run, and the tuning
-// constraints built on it): the scenario's objects handed to analysis::check_admissibility.
+/// @file
+/// A scenario's admissibility report (armctl check, the warning of armctl run, and the tuning
+/// constraints built on it): the scenario's objects handed to analysis::check_admissibility.
+/// Thread safety: as analysis::check_admissibility (reads the const scenario only); two
+/// processes may share a cache directory (entries are written whole, then renamed).
 #include <string>
 #include <vector>
 
@@ -9,29 +12,32 @@
 
 namespace armctl::app {
 
-// The conditions are the controller's, judged on its model (the `robot` section). When the
-// scenario's plant differs from that model, the report carries a note naming how (see
-// plant_differences); the verdicts are still the model's.
+/// The conditions are the controller's, judged on its model (the `robot` section). When the
+/// scenario's plant differs from that model, the report carries a note naming how (see
+/// plant_differences); the verdicts are still the model's.
+/// @param sc       a loaded scenario
+/// @param options  sampling budgets; options.constants.stop and options.trajectory.stop end it
+/// @throws armctl::Interrupted when a stop flag of `options` is set
 analysis::AdmissibilityReport check_scenario(const io::Scenario& sc,
                                              const analysis::AdmissibilityOptions& options = {});
 
-// How the simulated plant differs from the controller's model, one item per part of the plant
-// section that changes it: the engine (mujoco and its model file), payload, friction,
-// disturbance, torque_rate_max. Empty without a plant section or when it only sets the step.
+/// How the simulated plant differs from the controller's model, one item per part of the plant
+/// section that changes it: the engine (mujoco and its model file), payload, friction,
+/// disturbance, torque_rate_max. Empty without a plant section or when it only sets the step.
 std::vector<std::string> plant_differences(const io::Scenario& sc);
 
-// The same report, with the controller-independent model part (model constants, sup|G_i|,
-// trajectory bounds: ~all of the cost) kept in a file of `cache_dir` keyed by everything it
-// depends on: the resolved robot and trajectory sections, [t0, t0 + duration], the options, the
-// armctl version, and the bits of M, Vm, G and qd at fixed sample points (so a changed model
-// or trajectory code gives a new key rather than a stale entry). Values are stored as their
-// exact bit patterns, so a hit gives the very report a miss computes. An unreadable, corrupt or
-// mismatching entry is recomputed; a failed write is ignored. Empty `cache_dir`: no cache.
+/// The same report, with the controller-independent model part (model constants, sup|G_i|,
+/// trajectory bounds: ~all of the cost) kept in a file of `cache_dir` keyed by everything it
+/// depends on: the resolved robot and trajectory sections, [t0, t0 + duration], the options, the
+/// armctl version, and the bits of M, Vm, G and qd at fixed sample points (so a changed model
+/// or trajectory code gives a new key rather than a stale entry). Values are stored as their
+/// exact bit patterns, so a hit gives the very report a miss computes. An unreadable, corrupt or
+/// mismatching entry is recomputed; a failed write is ignored. Empty `cache_dir`: no cache.
 analysis::AdmissibilityReport check_scenario_cached(
     const io::Scenario& sc, const std::string& cache_dir,
     const analysis::AdmissibilityOptions& options = {});
-// $ARMCTL_CACHE_DIR, else $XDG_CACHE_HOME/armctl, else $HOME/.cache/armctl; "" if none is set
-// or ARMCTL_CACHE_DIR is "off".
+/// $ARMCTL_CACHE_DIR, else $XDG_CACHE_HOME/armctl, else $HOME/.cache/armctl; "" if none is set
+/// or ARMCTL_CACHE_DIR is "off".
 std::string default_cache_dir();
 
 }  // namespace armctl::app

@@ -1,16 +1,17 @@
 #pragma once
-// The data a figure draws: the rows of a log that keep every extremum per pixel column, and the
-// columns its script uses, written once beside the script (out_dir/<figure>.csv) so gnuplot reads
-// a small file per curve instead of the whole log.csv.
-//
-// Bucket rule: the log's time span [t_first, t_last] is cut into `buckets` equal intervals (at
-// least one per pixel column: buckets = the image width in px, wider than any plot area). In each
-// bucket, for every column (and every extra series) the rows of its first and last sample, its
-// minimum, its maximum and its smallest |value| are kept (the last one keeps the dips of |e| on a
-// log axis); rows with a non-finite value and rows inside a keep-all window (a zoom panel) are
-// all kept. So each pixel column draws the same vertical extent as the full log, and the global
-// max/min of every column and the first and last rows are always in the file. (M4 aggregation,
-// Jugel et al., VLDB 2014, plus the |value| minimum.)
+/// @file
+/// The data a figure draws: the rows of a log that keep every extremum per pixel column, and the
+/// columns its script uses, written once beside the script (`out_dir/<figure>.csv`) so gnuplot reads
+/// a small file per curve instead of the whole log.csv.
+///
+/// Bucket rule: the log's time span [t_first, t_last] is cut into `buckets` equal intervals (at
+/// least one per pixel column: buckets = the image width in px, wider than any plot area). In each
+/// bucket, for every column (and every extra series) the rows of its first and last sample, its
+/// minimum, its maximum and its smallest |value| are kept (the last one keeps the dips of |e| on a
+/// log axis); rows with a non-finite value and rows inside a keep-all window (a zoom panel) are
+/// all kept. So each pixel column draws the same vertical extent as the full log, and the global
+/// max/min of every column and the first and last rows are always in the file. (M4 aggregation,
+/// Jugel et al., VLDB 2014, plus the |value| minimum.)
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -21,23 +22,24 @@
 
 namespace armctl::app {
 
+/// Which rows of a log a figure keeps: per bucket of time the extrema of each column and series.
 struct Decimation {
-  int buckets = 1200;
-  std::vector<int> columns;  // log columns whose extrema are kept
+  int buckets = 1200;        ///< time buckets (about the figure's width in px)
+  std::vector<int> columns;  ///< log columns whose extrema are kept
   std::vector<std::function<double(std::size_t)>>
-      series;                                       // derived values (row -> value), also kept
-  std::vector<std::pair<double, double>> keep_all;  // [t0, t1] windows kept row by row
+      series;                                       ///< derived values (row -> value), also kept
+  std::vector<std::pair<double, double>> keep_all;  ///< [t0, t1] windows kept row by row
 };
 
-// Ascending row indices.
+/// Ascending row indices.
 std::vector<std::size_t> decimate_rows(const simulation::Log& log, const Decimation& d);
 
-// Writes `t` and `columns` (log column indices, t excluded) of `rows` as CSV with a header,
-// numbers in log.csv's format, atomically.
+/// Writes `t` and `columns` (log column indices, t excluded) of `rows` as CSV with a header,
+/// numbers in log.csv's format, atomically.
 void write_figure_data(const std::string& path, const simulation::Log& log,
                        const std::vector<int>& columns, const std::vector<std::size_t>& rows);
 
-// The log columns a gnuplot script names in quotes ('e1', column('q2')), in log order, t excluded.
+/// The log columns a gnuplot script names in quotes ('e1', column('q2')), in log order, t excluded.
 std::vector<int> columns_named(const simulation::Log& log, const std::string& script);
 
 }  // namespace armctl::app

@@ -14,12 +14,15 @@
 
 namespace armctl::app {
 
+/// What `armctl model` is asked.
 struct ModelRequest {
   std::string file;                        ///< a URDF, or a scenario whose robot is of type urdf
-  std::string base, tip;                   ///< override the URDF's (or the scenario's) base/tip
+  std::string base;                        ///< override the URDF's (or the scenario's) base link
+  std::string tip;                         ///< override the URDF's (or the scenario's) tip link
   std::optional<Eigen::Vector3d> gravity;  ///< default: the scenario's, else [0, 0, -9.81]
-  std::optional<Eigen::VectorXd> q, qdot,
-      qddot;  ///< a state for M, G and tau (rad, rad/s, rad/s^2)
+  std::optional<Eigen::VectorXd> q;        ///< rad, a state for M, G and tau
+  std::optional<Eigen::VectorXd> qdot;     ///< rad/s, with q
+  std::optional<Eigen::VectorXd> qddot;    ///< rad/s^2, with q
 };
 
 /// The arm (its full and base parameter sets) and the report as JSON; InputError on bad input.

@@ -1,5 +1,6 @@
 #pragma once
-// Template definitions of registry.hpp.
+/// @file
+/// Template definitions of registry.hpp.
 #include <algorithm>
 
 #include "armctl/error.hpp"

@@ -19,6 +19,8 @@ struct mjModel_;
 
 namespace armctl::simulation {
 
+/// MuJoCo (mj_step with RK4) as the plant: an independent engine for the same arm.
+/// Thread safety: as Plant (each run has its own mjData in its PlantData).
 class MujocoPlant final : public Plant {
  public:
   /// Loads `file`, checks that its joints are one-dof joints named `joint_names` in this order,
@@ -35,8 +37,9 @@ class MujocoPlant final : public Plant {
               const model::Manipulator* robot = nullptr);
   ~MujocoPlant() override;
   std::string engine() const override { return "mujoco"; }
-  int dof() const override { return static_cast<int>(names_.size()); }
+  int dof() const override { return static_cast<int>(names_.size()); }  ///< Joints n.
   std::vector<std::string> joint_names() const override { return names_; }
+  /// A PlantData with its own mjData (allocates).
   std::unique_ptr<PlantData> make_data() const override;
   void reset(double t0, const Vec& q, const Vec& qdot, PlantData& d) const override;
   std::string step(double t, double h, const Vec& tau, PlantData& d) const override;

@@ -103,8 +103,13 @@ file(GLOB ARMCTL_CLI_SOURCES CONFIGURE_DEPENDS src/armctl/cli/*.cpp)
 add_executable(armctl ${ARMCTL_CLI_SOURCES})
 target_compile_options(armctl PRIVATE ${ARMCTL_WARNINGS})
 target_link_libraries(armctl PRIVATE armctl_core CLI11::CLI11 fmt::fmt TBB::tbb)
-# armctl reproduce: default scenarios directory (the source tree's).
-target_compile_definitions(armctl PRIVATE ARMCTL_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+# armctl reproduce: default scenarios directory. An installed armctl looks for its own,
+# PREFIX/share/armctl/scenarios, relative to its executable (so a moved prefix still works); a
+# build-tree binary falls back to the source tree's.
+file(RELATIVE_PATH ARMCTL_SCENARIOS_FROM_BIN
+     ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/armctl/scenarios)
+target_compile_definitions(armctl PRIVATE ARMCTL_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+                                          ARMCTL_SCENARIOS_FROM_BIN="${ARMCTL_SCENARIOS_FROM_BIN}")
 # armctl sweep run --mpi: optional, on when an MPI (Debian: libopenmpi-dev) is found.
 option(ARMCTL_MPI "Build armctl sweep run --mpi when MPI is found" ON)
 if(ARMCTL_MPI)

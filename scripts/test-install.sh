@@ -23,6 +23,20 @@ assert armctl.run(sc).status == 'ok'; print('installed Python package:', armctl.
     "$prefix/share/armctl/scenarios/paper.yaml"
 fi
 
+# The installed `armctl reproduce` from a directory without ./scenarios: it must use (and name)
+# the installed scenarios, not the source tree's, and their ../models paths must resolve there.
+work="$build/install-test-reproduce"
+rm -rf "$work" && mkdir -p "$work"
+(cd "$work" && "$prefix/bin/armctl" reproduce --quick --no-figures --quiet --out out > reproduce.txt)
+first="$(head -1 "$work/reproduce.txt")"
+installed="$(cd "$prefix/share/armctl/scenarios" && pwd -P)"  # the executable's path is resolved
+if [ "$first" != "scenarios: $installed" ]; then
+  echo "FAIL: installed armctl reproduce used '$first', not $installed" >&2
+  exit 1
+fi
+test -f "$work/out/report.md"
+echo "installed armctl reproduce: $first"
+
 launcher=()
 if command -v ccache > /dev/null; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)

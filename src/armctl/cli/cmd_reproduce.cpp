@@ -9,9 +9,35 @@
 #ifndef ARMCTL_SCENARIOS_DIR
 #define ARMCTL_SCENARIOS_DIR "scenarios"
 #endif
+#ifndef ARMCTL_SCENARIOS_FROM_BIN
+#define ARMCTL_SCENARIOS_FROM_BIN "../share/armctl/scenarios"
+#endif
 
 namespace armctl::cli {
 namespace {
+
+namespace fs = std::filesystem;
+
+bool has_paper(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_regular_file(dir / "paper.yaml", ec);
+}
+
+// The scenarios of a bare `armctl reproduce`: ./scenarios when it exists (what a user has
+// edited), else the installed ones beside this executable (PREFIX/bin/armctl ->
+// PREFIX/share/armctl/scenarios), else the source tree's (a build-tree binary). None of them:
+// "scenarios", which reproduce() reports as not found.
+std::string default_scenarios_dir() {
+  if (fs::is_directory("scenarios")) return "scenarios";
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = (exe.parent_path() / ARMCTL_SCENARIOS_FROM_BIN).lexically_normal();
+    if (has_paper(installed)) return installed.string();
+  }
+  if (has_paper(ARMCTL_SCENARIOS_DIR)) return ARMCTL_SCENARIOS_DIR;
+  return "scenarios";
+}
 
 struct ReproduceArgs {
   std::string out = "reproduction", scenarios, arms_scenarios, format = "png";
@@ -28,7 +54,8 @@ Registration reg{
                    "short runs (10 s, log every 10 ms) for CI; verdicts say so");
       sub.add_option("--scenarios", a->scenarios,
                      "directory with paper.yaml etc. (default: ./scenarios when it exists, else "
-                     "the source tree's)");
+                     "the installed PREFIX/share/armctl/scenarios, else the source tree's; the "
+                     "one used is printed first)");
       sub.add_flag("--arms", a->arms,
                    "also the arms from URDF: <arm>-{paper,dcal,slotine-li,pd-gravity}-tuned.yaml "
                    "for panda and puma560 (all required), and panda-paper-tuned-mujoco.yaml "
@@ -53,11 +80,7 @@ Registration reg{
         o.figures = !a->no_figures;
         o.format = app::parse_figure_format(a->format);
         o.scenarios_dir = a->scenarios;
-        if (o.scenarios_dir.empty())  // the working directory's first: what a user has edited
-          o.scenarios_dir = std::filesystem::is_directory("scenarios") ||
-                                    !std::filesystem::is_directory(ARMCTL_SCENARIOS_DIR)
-                                ? "scenarios"
-                                : ARMCTL_SCENARIOS_DIR;
+        if (o.scenarios_dir.empty()) o.scenarios_dir = default_scenarios_dir();
         std::cout << "scenarios: " << o.scenarios_dir << "\n" << std::flush;
         if (!a->quiet) o.progress = &std::cout;
         const app::Reproduction rep = app::reproduce(o);

@@ -154,9 +154,11 @@ def sigint_after(seconds):
     return timer
 
 
-# 5e4 s of the paper's loop at 1 kHz: 5e7 control samples, about a minute of work uninterrupted (each
-# sample costs microseconds), logged every 1000th so the in-memory log stays small.
-LONG_RUN = ["simulation.mode=sampled", "simulation.duration=5e4", "simulation.log_every=1000"]
+# 3e4 s of the tuned sampled-mode design at 1 kHz (which does not diverge): 3e7 control samples,
+# about 50 s of work uninterrupted (~1.6 us a sample here), logged once a second so the in-memory
+# log stays small.
+LONG_SCENARIO = "scenarios/paper-tuned-sampled.yaml"
+LONG_RUN = ["simulation.duration=3e4", "simulation.log_dt=1", "simulation.max_steps=100000000"]
 
 
 # Catches a run() that holds the GIL, never looks at signals, or whose simulator has no stop hook:
@@ -164,7 +166,7 @@ LONG_RUN = ["simulation.mode=sampled", "simulation.duration=5e4", "simulation.lo
 # generous: the binding polls every 50 ms and the loop stops at its next sample), return no result,
 # and leave the binding usable.
 def test_run_is_interrupted_by_ctrl_c(source):
-    sc = armctl.load_scenario(source / "scenarios/paper.yaml", LONG_RUN)
+    sc = armctl.load_scenario(source / LONG_SCENARIO, LONG_RUN)
     timer = sigint_after(1.0)
     start = time.monotonic()
     result = None
@@ -179,9 +181,10 @@ def test_run_is_interrupted_by_ctrl_c(source):
 
 
 # Catches a check() whose long loops (model constants, trajectory bounds) never look at the stop
-# flag: the Panda's check takes seconds uninterrupted; Ctrl-C at 0.3 s must end it well before.
+# flag: the PUMA 560's check takes seconds uninterrupted (10 s here); Ctrl-C at 0.3 s must end it
+# in well under half of that.
 def test_check_is_interrupted_by_ctrl_c(source):
-    sc = armctl.load_scenario(source / "scenarios/panda-paper-tuned.yaml")
+    sc = armctl.load_scenario(source / "scenarios/puma560-paper-tuned.yaml")
     start = time.monotonic()
     armctl.check(sc)
     uninterrupted = time.monotonic() - start
@@ -200,7 +203,7 @@ def test_check_is_interrupted_by_ctrl_c(source):
 # only its lock file.
 def test_cli_run_ctrl_c_writes_nothing(source, binary, tmp_path):
     out = tmp_path / "run"
-    p = subprocess.Popen([binary, "run", str(source / "scenarios/paper.yaml"), "--out", str(out)]
+    p = subprocess.Popen([binary, "run", str(source / LONG_SCENARIO), "--out", str(out)]
                          + [a for s in LONG_RUN for a in ("--set", s)],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     time.sleep(1.5)

@@ -36,9 +36,9 @@ void check_rows_in_memory(const io::Scenario& sc) {
 // Runs `sc` on `plant` (or its plant section) into `sink`.
 template <class Plant>
 void simulate_scenario(const io::Scenario& sc, const Plant& plant, simulation::LogSink& sink,
-                       simulation::RunStats& stats) {
+                       simulation::RunStats& stats, const simulation::StopFlag* stop = nullptr) {
   simulation::simulate_into(plant, *sc.controller, *sc.trajectory, sc.initial, sc.simulation,
-                            sc.sensor, sink, &stats);
+                            sc.sensor, sink, &stats, stop);
 }
 
 // Keeps a streamed run's columns and end in the result's log, no rows.
@@ -55,9 +55,15 @@ class LogOutline final : public simulation::LogSink {
 
 }  // namespace
 
-RunResult run_scenario(const io::Scenario& sc) {
-  if (!sc.plant) return run_scenario(sc, *sc.robot);
-  return run_scenario(sc, *sc.plant);
+RunResult run_scenario(const io::Scenario& sc, const simulation::StopFlag* stop) {
+  check_rows_in_memory(sc);
+  RunResult r;
+  if (sc.plant)
+    simulate_scenario(sc, *sc.plant, r.log, r.stats, stop);
+  else
+    simulate_scenario(sc, *sc.robot, r.log, r.stats, stop);
+  if (r.log.rows() > 0) r.metrics = analysis::compute_metrics(r.log, metrics_options(sc));
+  return r;
 }
 
 RunResult run_scenario(const io::Scenario& sc, const simulation::Plant& plant) {
@@ -83,7 +89,8 @@ RunResult run_scenario(const io::Scenario& sc, const model::Manipulator& plant) 
 namespace {
 
 // Runs `sc` with its rows going to the metrics and to `csv` (when given), none kept.
-RunResult run_without_rows(const io::Scenario& sc, io::LogCsvWriter* csv) {
+RunResult run_without_rows(const io::Scenario& sc, io::LogCsvWriter* csv,
+                           const simulation::StopFlag* stop) {
   RunResult r;
   analysis::MetricsAccumulator metrics(metrics_options(sc));
   LogOutline outline(r.log);
@@ -91,28 +98,32 @@ RunResult run_without_rows(const io::Scenario& sc, io::LogCsvWriter* csv) {
   if (csv) sinks.insert(sinks.begin(), csv);
   simulation::TeeSink sink(sinks);
   if (sc.plant)
-    simulate_scenario(sc, *sc.plant, sink, r.stats);
+    simulate_scenario(sc, *sc.plant, sink, r.stats, stop);
   else
-    simulate_scenario(sc, *sc.robot, sink, r.stats);
+    simulate_scenario(sc, *sc.robot, sink, r.stats, stop);
   if (metrics.rows() > 0) r.metrics = metrics.metrics();
   return r;
 }
 
 }  // namespace
 
-RunResult run_scenario_streamed(const io::Scenario& sc, io::LogCsvWriter& csv) {
-  return run_without_rows(sc, &csv);
+RunResult run_scenario_streamed(const io::Scenario& sc, io::LogCsvWriter& csv,
+                                const simulation::StopFlag* stop) {
+  return run_without_rows(sc, &csv, stop);
 }
 
-RunResult run_scenario_metrics(const io::Scenario& sc) { return run_without_rows(sc, nullptr); }
+RunResult run_scenario_metrics(const io::Scenario& sc) {
+  return run_without_rows(sc, nullptr, nullptr);
+}
 
-RunResult run_into_dir(const std::string& dir, const io::Scenario& sc) {
+RunResult run_into_dir(const std::string& dir, const io::Scenario& sc,
+                       const simulation::StopFlag* stop) {
   io::ensure_directory(dir);    // fail on a bad directory before spending the simulation
   const io::DirLock lock(dir);  // a second writer is refused until this run has written
   // log.csv streams into a temporary file as the loop runs (no rows kept in memory); it gets its
   // name only once the run is over and summary.json follows (io/run_dir.hpp).
   io::LogCsvWriter csv(dir + "/log.csv");
-  RunResult r = run_scenario_streamed(sc, csv);
+  RunResult r = run_scenario_streamed(sc, csv, stop);  // Interrupted: csv removed
   io::finish_run_dir(dir, sc, r, csv);
   return r;
 }
@@ -153,16 +164,18 @@ std::string human_summary(const io::Scenario& sc, const RunResult& run) {
 
 RunOutcome run_file(const RunRequest& rq, std::ostream* warnings) {
   RunOutcome o{io::load_scenario(rq.scenario, rq.overrides), {}, {}, {}};
+  analysis::AdmissibilityOptions stops;  // the defaults, and the stop request
+  stops.constants.stop = stops.trajectory.stop = rq.interrupt;
   // Admissibility: warn, never refuse. The model part (~40 ms on the paper's arm) is cached per
   // arm + trajectory (check_scenario_cached); `armctl check` always computes it afresh.
   o.admissibility_failures =
-      analysis::failure_summary(check_scenario_cached(o.scenario, default_cache_dir()));
+      analysis::failure_summary(check_scenario_cached(o.scenario, default_cache_dir(), stops));
   if (warnings && !o.admissibility_failures.empty())
     *warnings << "armctl: warning: outside the paper's guarantees, fails "
               << o.admissibility_failures << " (see armctl check)\n";
   // name: a safe path component
   o.out_dir = rq.out_dir.empty() ? "runs/" + o.scenario.name : rq.out_dir;
-  o.result = run_into_dir(o.out_dir, o.scenario);
+  o.result = run_into_dir(o.out_dir, o.scenario, rq.interrupt);
   return o;
 }
 

@@ -3,12 +3,14 @@
 #include <chrono>
 #include <ctime>
 #include <filesystem>
+#include <optional>
 #include <ostream>
 
 #include <fmt/format.h>
 
 #include "armctl/analysis/metrics.hpp"
 #include "armctl/app/claims.hpp"
+#include "armctl/app/figure_queue.hpp"
 #include "armctl/app/mismatch.hpp"
 #include "armctl/error.hpp"
 #include "armctl/io/enum_names.hpp"
@@ -101,8 +103,8 @@ void assign_paper_figures(ReproScenario::PaperFigures which, std::vector<Figure>
   }
 }
 
-// Runs a loaded scenario, writes its run directory and figures; false when it logged nothing.
-bool run_and_draw(const ReproduceOptions& o, ReproRun& r) {
+// Runs a loaded scenario and writes its run directory; false when it logged nothing.
+bool run_and_write(const ReproduceOptions& o, ReproRun& r) {
   std::ostream* log = o.progress;
   if (log) *log << "run  " << run_command(r) << "\n" << std::flush;
   try {
@@ -119,35 +121,111 @@ bool run_and_draw(const ReproduceOptions& o, ReproRun& r) {
   const std::string name =
       r.spec.arm.empty() ? r.scenario->name : fs::path(r.spec.file).stem().string();
   r.run_dir = "runs/" + name;
+  r.figure_dir = o.figures ? "figures/" + name : "";
   io::write_run_dir(out_path(o, r.run_dir), *r.scenario, r.result);
   if (log) *log << "     " << human_summary(*r.scenario, r.result);
-  if (!o.figures) return true;
-  FigureOptions fo;
-  fo.format = o.format;
-  r.figure_dir = "figures/" + name;
-  r.figures = plot_run(load_run_dir(out_path(o, r.run_dir)), out_path(o, r.figure_dir), fo);
-  assign_paper_figures(r.spec.paper_figures, r.figures);
-  if (log)
-    *log << "     " << r.figures.size() << " figures in " << shown_path(out_path(o, r.figure_dir))
-         << "\n";
   return true;
 }
 
-// The runs' figures compared, in out/figures/<dir>; none for fewer than two runs.
-std::vector<Figure> compare_runs(const Reproduction& rep, const std::vector<const ReproRun*>& runs,
-                                 const std::string& dir) {
-  if (runs.size() < 2) return {};
-  std::vector<RunData> data;
-  for (const auto* r : runs) data.push_back(load_run_dir(out_path(rep.options, r->run_dir)));
+// One gnuplot process per drawing: the queue's workers are the processes at once.
+FigureOptions queued_figure_options(const ReproduceOptions& o) {
   FigureOptions fo;
-  fo.format = rep.options.format;
-  return plot_compare(data, out_path(rep.options, "figures/" + dir), fo);
+  fo.format = o.format;
+  fo.jobs = 1;
+  return fo;
+}
+
+// The drawings handed to the queue, in order: which run's figures (or which comparison) each is.
+struct Drawings {
+  enum class Kind { run, compare, compare_all, arm };
+  struct Item {
+    Kind kind;
+    std::size_t index;  // rep.runs for a run; the arm's name's place in `arms` for an arm
+    std::size_t ticket;
+  };
+  std::vector<Item> items;
+  std::size_t taken = 0;
+  std::vector<std::string> arms;
+};
+
+std::size_t submit_run_figures(const ReproduceOptions& o, const ReproRun& r, FigureQueue& q) {
+  return q.submit(
+      [run_dir = out_path(o, r.run_dir), fig_dir = out_path(o, r.figure_dir),
+       fo = queued_figure_options(o)] { return plot_run(load_run_dir(run_dir), fig_dir, fo); });
+}
+
+// Stores one drawing's figures where the report looks for them.
+void store_figures(Reproduction& rep, const Drawings& d, const Drawings::Item& it,
+                   std::vector<Figure> figs) {
+  using K = Drawings::Kind;
+  switch (it.kind) {
+    case K::run: {
+      ReproRun& r = rep.runs[it.index];
+      r.figures = std::move(figs);
+      assign_paper_figures(r.spec.paper_figures, r.figures);
+      if (rep.options.progress)
+        *rep.options.progress << "     " << r.figures.size() << " figures in "
+                              << shown_path(out_path(rep.options, r.figure_dir)) << "\n";
+      return;
+    }
+    case K::compare: rep.compare_figures = std::move(figs); return;
+    case K::compare_all: rep.compare_all_figures = std::move(figs); return;
+    case K::arm:
+      if (!figs.empty()) rep.arm_compare_figures.push_back({d.arms[it.index], std::move(figs)});
+      return;
+  }
+}
+
+// Takes the drawings back in order, up to the first one not drawn yet (all of them when `wait`):
+// a drawing's error is raised here, the earliest one's first, as when each was drawn in turn.
+void take_figures(Reproduction& rep, FigureQueue& q, Drawings& d, bool wait) {
+  for (; d.taken < d.items.size(); ++d.taken) {
+    const Drawings::Item& it = d.items[d.taken];
+    if (!wait && !q.ready(it.ticket)) return;
+    store_figures(rep, d, it, q.take(it.ticket));
+  }
+}
+
+// Simulates each scenario and hands its figures to the queue (when there is one), which draws
+// them while the next scenario runs; stops early once a drawing failed (take_figures raises it).
+void run_scenarios(Reproduction& rep, const std::vector<ReproScenario>& specs, FigureQueue* q,
+                   Drawings& d) {
+  const ReproduceOptions& o = rep.options;
+  for (const auto& spec : specs) {
+    if (q && q->failed()) return;
+    ReproRun r;
+    r.spec = spec;
+    if (!load_run(o, r)) {
+      if (o.progress) *o.progress << "skip " << spec.file << ": " << r.skipped << "\n";
+    } else if (run_and_write(o, r) && q) {
+      d.items.push_back({Drawings::Kind::run, rep.runs.size(), submit_run_figures(o, r, *q)});
+    }
+    rep.runs.push_back(std::move(r));
+    if (q) take_figures(rep, *q, d, false);
+  }
+}
+
+// The runs' figures compared, in out/figures/<dir>, drawn by the queue; none for fewer than two.
+void compare_runs(const Reproduction& rep, const std::vector<const ReproRun*>& runs,
+                  const std::string& dir, Drawings::Kind kind, std::size_t index, FigureQueue& q,
+                  Drawings& d) {
+  if (runs.size() < 2) return;
+  std::vector<std::string> run_dirs;
+  for (const auto* r : runs) run_dirs.push_back(out_path(rep.options, r->run_dir));
+  const std::size_t ticket = q.submit([run_dirs, fig_dir = out_path(rep.options, "figures/" + dir),
+                                       fo = queued_figure_options(rep.options)] {
+    std::vector<RunData> data;
+    for (const auto& r : run_dirs) data.push_back(load_run_dir(r));
+    return plot_compare(data, fig_dir, fo);
+  });
+  d.items.push_back({kind, index, ticket});
 }
 
 // The paper's Fig. 9 compares its controller with one other: the proposed run from the comparison's
 // initial state (else paper.yaml) against the comparison controllers (compare/, overlaid), and
 // every proposed and comparison run of the 2-link arm in compare-all/ (small multiples).
-void compare_figures(Reproduction& rep) {
+void compare_figures(Reproduction& rep, FigureQueue& q, Drawings& d) {
+  using K = Drawings::Kind;
   std::vector<const ReproRun*> all, comparisons;
   for (const auto& r : rep.runs)  // the paper's figures compare controllers, not plants
     if (r.ran() && r.spec.arm.empty() &&
@@ -159,19 +237,19 @@ void compare_figures(Reproduction& rep) {
     bool same_start = false;
     if (const ReproRun* prop = proposed_for(rep, *comparisons.front(), same_start)) {
       comparisons.insert(comparisons.begin(), prop);
-      rep.compare_figures = compare_runs(rep, comparisons, "compare");
+      compare_runs(rep, comparisons, "compare", K::compare, 0, q, d);
     }
   }
   if (all.size() > comparisons.size())
-    rep.compare_all_figures = compare_runs(rep, all, "compare-all");
-  for (const auto& arm : reproduction_arms()) {
+    compare_runs(rep, all, "compare-all", K::compare_all, 0, q, d);
+  d.arms = reproduction_arms();
+  for (std::size_t a = 0; a < d.arms.size(); ++a) {
     std::vector<const ReproRun*> runs;
     for (const auto& r : rep.runs)  // the arm's controllers, not its plant variants
-      if (r.ran() && r.spec.arm == arm &&
+      if (r.ran() && r.spec.arm == d.arms[a] &&
           (r.spec.role == "proposed" || r.spec.role == "comparison"))
         runs.push_back(&r);
-    if (auto figs = compare_runs(rep, runs, "compare-" + arm); !figs.empty())
-      rep.arm_compare_figures.push_back({arm, std::move(figs)});
+    compare_runs(rep, runs, "compare-" + d.arms[a], K::arm, a, q, d);
   }
 }
 
@@ -200,17 +278,25 @@ Reproduction reproduce(const ReproduceOptions& o) {
     for (auto& s : arm_scenarios()) specs.push_back(std::move(s));
     for (const auto& s : arm_plant_scenarios()) specs.push_back(s);
   }
-  for (const auto& spec : specs) {
-    ReproRun r;
-    r.spec = spec;
-    if (!load_run(o, r)) {
-      if (o.progress) *o.progress << "skip " << spec.file << ": " << r.skipped << "\n";
-    } else {
-      run_and_draw(o, r);
-    }
-    rep.runs.push_back(std::move(r));
+  // Each run's figures are drawn (gnuplot, child processes) while the next scenario simulates.
+  std::optional<FigureQueue> queue;
+  if (o.figures) {
+    io::ensure_directory(out_path(o, "figures"));
+    queue.emplace(figure_workers(o.figure_jobs));
   }
-  if (o.figures) compare_figures(rep);
+  FigureQueue* q = queue ? &*queue : nullptr;
+  Drawings drawings;
+  try {
+    run_scenarios(rep, specs, q, drawings);
+  } catch (...) {  // an earlier run's figure error first, as when each was drawn in turn
+    if (q) take_figures(rep, *q, drawings, true);
+    throw;
+  }
+  if (q) {
+    take_figures(rep, *q, drawings, true);
+    compare_figures(rep, *q, drawings);
+    take_figures(rep, *q, drawings, true);
+  }
   rep.claims = evaluate_claims(rep);
   rep.report_path = out_path(o, "report.md");
   const std::string text = report_markdown(rep);

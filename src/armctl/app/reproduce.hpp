@@ -5,7 +5,8 @@
 //   OUT/figures/compare/* (proposed vs comparison), OUT/figures/compare-all/*, OUT/report.md
 // With --arms also the arms read from URDF (panda, puma560; claims.hpp): OUT/runs/<file stem>/,
 // OUT/figures/<file stem>/, OUT/figures/compare-<arm>/, their rows in the claims table.
-// Which scenarios, which thresholds and which claims: app/claims.hpp (data).
+// Which scenarios, which thresholds and which claims: app/claims.hpp (data). Each run's figures
+// are drawn in the background while the next scenario simulates (app/figure_queue.hpp).
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -72,6 +73,9 @@ struct ReproduceOptions {
   bool arms = false;           // also the arm scenarios of reproduction_arms() (claims.hpp)
   std::string arms_dir;        // where their files are; empty: scenarios_dir
   bool figures = true;         // false: no gnuplot (report without images)
+  // Drawings (one gnuplot process each) at once, while the next scenario simulates; 0: one per
+  // core. The report is the same for any number (figures are taken back in the runs' order).
+  int figure_jobs = 0;
   FigureFormat format = FigureFormat::png;
   std::ostream* progress = nullptr;  // one line per step, or nothing
 };

@@ -1,0 +1,130 @@
+// `armctl reproduce` draws each run's figures in the background while the next scenario simulates
+// (app/figure_queue.hpp): the report is the one of drawing them in turn, and a figure that cannot
+// be drawn still fails the reproduction, with the error the serial order would have stopped on.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+
+#include "../support/test_support.hpp"
+#include "armctl/app/reproduce.hpp"
+#include "armctl/error.hpp"
+
+namespace fs = std::filesystem;
+using namespace armctl;
+using armctl::test::slurp;
+
+namespace {
+
+const std::string kScenarios = std::string(ARMCTL_SOURCE_DIR) + "/scenarios";
+
+// Three runs of the 2-link arm: the two required files and a stand-in comparison (the paper's
+// controller with a small sigma, as compare-dcal.yaml), so there is a compare/ figure pair too.
+fs::path small_scenarios(const std::string& name) {
+  const fs::path dir = armctl::test::scratch_dir(name);
+  fs::remove_all(dir);
+  fs::create_directories(dir / "scenarios");
+  for (const char* f : {"paper.yaml", "paper-zero-error.yaml"})
+    fs::copy_file(kScenarios + "/" + f, dir / "scenarios" / f);
+  std::string text = slurp(kScenarios + "/paper-zero-error.yaml");
+  text = std::regex_replace(text, std::regex("\nname: [^\n]*"), "\nname: compare-dcal");
+  text = std::regex_replace(text, std::regex("sigma: 6620"), "sigma: 100");
+  std::ofstream(dir / "scenarios" / "compare-dcal.yaml") << text;
+  return dir;
+}
+
+app::ReproduceOptions quick(const fs::path& dir, const std::string& out, int jobs) {
+  app::ReproduceOptions o;
+  o.scenarios_dir = (dir / "scenarios").string();
+  o.out_dir = (dir / out).string();
+  o.quick = true;
+  o.figure_jobs = jobs;
+  return o;
+}
+
+// report.md without what differs from one reproduction to the next: the date line and the
+// measured wall times (the last cell of the scenario and mismatch rows), and the output directory.
+std::string comparable(std::string report, const std::string& out_dir) {
+  report = std::regex_replace(report, std::regex("\nMade by [^\n]*"), "\nMade by -");
+  report = std::regex_replace(report, std::regex("\\| [0-9.e+-]+ \\|\n"), "| - |\n");
+  for (auto p = report.find(out_dir); p != std::string::npos; p = report.find(out_dir, p))
+    report.replace(p, out_dir.size(), "OUT");
+  return report;
+}
+
+// A gnuplot that refuses the figures of the zero-error run after a second and those of the
+// comparison at once, and otherwise is the real one.
+fs::path refusing_gnuplot(const fs::path& dir) {
+  const fs::path exe = dir / "gnuplot-refusing";
+  std::ofstream(exe) << "#!/bin/sh\n"
+                        "case \"$(/bin/pwd -P)\" in\n"
+                        "  */figures/paper-zero-error) sleep 1; echo 'refused by the test' >&2; "
+                        "exit 1;;\n"
+                        "  */figures/compare-dcal) echo 'refused by the test' >&2; exit 1;;\n"
+                        "esac\n"
+                        "exec gnuplot \"$@\"\n";
+  fs::permissions(exe, fs::perms::owner_all);
+  return exe;
+}
+
+}  // namespace
+
+// One drawing at a time finishes in the runs' order; three at once finish out of it (the
+// zero-error run simulates longer than the printed one, and its figures differ in cost). Catches
+// figures stored by completion order (under the wrong run or heading), a drawing lost or taken
+// twice, and the comparison figures dropped: the reports must be the same.
+TEST(ReproduceFigures, ReportIsTheSameForAnyNumberOfDrawingsAtOnce) {
+  const fs::path dir = small_scenarios("reproduce-figures-order");
+  const auto one = app::reproduce(quick(dir, "one", 1));
+  const auto three = app::reproduce(quick(dir, "three", 3));
+  const std::string a = comparable(slurp(one.report_path), (dir / "one").string());
+  const std::string b = comparable(slurp(three.report_path), (dir / "three").string());
+  EXPECT_EQ(a, b);
+  ASSERT_EQ(one.runs.size(), three.runs.size());
+  int figures = 0;
+  for (std::size_t k = 0; k < one.runs.size(); ++k) {
+    ASSERT_EQ(one.runs[k].figures.size(), three.runs[k].figures.size()) << one.runs[k].spec.file;
+    for (const auto& f : three.runs[k].figures) {
+      EXPECT_NE(f.image.find("/figures/" + three.runs[k].scenario->name + "/"), std::string::npos)
+          << f.image;
+      EXPECT_TRUE(fs::exists(f.image)) << f.image;
+      ++figures;
+    }
+  }
+  EXPECT_GE(figures, 3 * 6);  // every run drew its figures
+  EXPECT_EQ(three.compare_figures.size(), 2u);
+  EXPECT_NE(a.find("(figures/compare/compare_errors.png)"), std::string::npos);
+  // report.html carries no wall times: byte for byte the same but for the output directory.
+  std::string html_one = slurp(one.html_path), html_three = slurp(three.html_path);
+  EXPECT_EQ(comparable(html_one, (dir / "one").string()),
+            comparable(html_three, (dir / "three").string()));
+}
+
+// The zero-error run's figures fail slowly, the comparison's at once: the error is the zero-error
+// run's (the one the serial order stops on), the reproduction fails (exit 2 from the command) and
+// writes no report. Catches a figure error lost in the background, the first error to finish
+// reported instead of the first in order, and a report written without its figures.
+TEST(ReproduceFigures, AFigureThatCannotBeDrawnFailsWithTheFirstErrorInOrder) {
+  const fs::path dir = small_scenarios("reproduce-figures-error");
+  const fs::path exe = refusing_gnuplot(dir);
+  ::setenv("ARMCTL_GNUPLOT", exe.c_str(), 1);
+  for (const int jobs : {1, 3}) {
+    SCOPED_TRACE(jobs);
+    const std::string out = "out" + std::to_string(jobs);
+    try {
+      app::reproduce(quick(dir, out, jobs));
+      ADD_FAILURE() << "a figure gnuplot refused did not fail the reproduction";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("paper-zero-error"), std::string::npos) << what;
+      EXPECT_EQ(what.find("compare-dcal"), std::string::npos) << what;
+      EXPECT_NE(what.find("refused by the test"), std::string::npos) << what;
+    }
+    EXPECT_FALSE(fs::exists(dir / out / "report.md"));
+    EXPECT_FALSE(fs::exists(dir / out / "report.html"));
+  }
+  ::unsetenv("ARMCTL_GNUPLOT");
+}

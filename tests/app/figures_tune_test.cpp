@@ -111,6 +111,75 @@ TEST(TuneView, TinyTunePlots) {
   EXPECT_NEAR(last_best, tune["best"]["f"].get<double>(), 1e-9 * std::abs(last_best));
 }
 
+// A tune directory from before tune kept the baseline's run (no baseline/): both figures drawn,
+// exit 0, and a note naming the part left out and why. Bugs caught: the missing baseline failing
+// the command, or left out silently; a script that still reads baseline_log (gnuplot would fail).
+TEST(TuneView, OldDirectoryWithoutBaselineDrawsTheRestAndSaysWhy) {
+  const fs::path d = copy_tune("tune-view-old");
+  fs::remove_all(d / "baseline");
+  const auto r = run_armctl("plot " + sq(d.string()));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(is_png(d / "figures" / "tune_envelope.png"));
+  EXPECT_TRUE(is_png(d / "figures" / "tune_convergence.png"));
+  EXPECT_NE(r.output.find("note: tune_envelope: the baseline design is not drawn: " +
+                          (d / "baseline").string() + "/ is missing"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("2 figures in"), std::string::npos) << r.output;
+  const std::string env = slurp(d / "figures" / "tune_envelope.gp");
+  EXPECT_EQ(env.find("baseline_log"), std::string::npos) << env;  // nor in the hint
+  EXPECT_NE(env.find("best_log every"), std::string::npos) << env;
+}
+
+// tune.json says why it kept no baseline (the run failed): the note gives that reason, not "an
+// older directory". Bug caught: a misleading reason.
+TEST(TuneView, MissingBaselineNoteGivesTheReasonTuneRecorded) {
+  const fs::path d = copy_tune("tune-view-baseline-error");
+  fs::remove_all(d / "baseline");
+  io::Json tune = io::Json::parse(slurp(d / "tune.json"));
+  tune.erase("baseline_run");
+  tune["baseline_run_error"] = "the baseline run diverged: step size underflow";
+  std::ofstream(d / "tune.json") << tune.dump(1);
+  fs::remove(d / "manifest.json");  // edited by hand: nothing to check it against
+  const auto r = run_armctl("plot " + sq(d.string()) + " --scripts-only");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("armctl tune could not run it: the baseline run diverged: step size "
+                          "underflow"),
+            std::string::npos)
+      << r.output;
+}
+
+// verify/ unreadable (its log cut short, so its manifest no longer matches) and the baseline
+// there: the envelope figure shows the baseline alone, the convergence is drawn, exit 0, and the
+// note quotes the read error. Bugs caught: one bad run directory failing the whole view (exit 2,
+// nothing drawn), the envelope dropped although the baseline could be drawn.
+TEST(TuneView, UnreadableVerifyRunLeavesTheBestOutAndSaysWhy) {
+  const fs::path d = copy_tune("tune-view-no-verify");
+  const std::string log = slurp(d / "verify" / "log.csv");
+  std::ofstream(d / "verify" / "log.csv", std::ios::trunc) << log.substr(0, log.size() / 2);
+  const auto r = run_armctl("plot " + sq(d.string()));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(is_png(d / "figures" / "tune_envelope.png"));
+  EXPECT_TRUE(is_png(d / "figures" / "tune_convergence.png"));
+  EXPECT_NE(r.output.find("note: tune_envelope: the best design (the rerun of tuned.yaml) is not "
+                          "drawn: it cannot be read: "),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("manifest.json"), std::string::npos) << r.output;
+  const std::string env = slurp(d / "figures" / "tune_envelope.gp");
+  EXPECT_EQ(env.find("best_log"), std::string::npos) << env;  // nor in the hint
+  EXPECT_NE(env.find("baseline_log every"), std::string::npos) << env;
+
+  fs::remove_all(d / "baseline");  // neither run: the convergence alone, and both reasons
+  fs::remove_all(d / "figures");
+  const auto r2 = run_armctl("plot " + sq(d.string()));
+  ASSERT_EQ(r2.code, 0) << r2.output;
+  EXPECT_FALSE(fs::exists(d / "figures" / "tune_envelope.png"));
+  EXPECT_TRUE(is_png(d / "figures" / "tune_convergence.png"));
+  EXPECT_NE(r2.output.find("tune_envelope is not drawn"), std::string::npos) << r2.output;
+  EXPECT_NE(r2.output.find("1 figures in"), std::string::npos) << r2.output;
+}
+
 // Bugs caught: bounds read from the wrong trial (trial 3 is on every bound), a tolerance that is
 // not applied in the searched (log) coordinates, a multiplier reported as an entry.
 TEST(TuneView, BoundsAreThoseOfTheBestTrialWithinTheTolerance) {

@@ -61,7 +61,9 @@ std::vector<Figure> plot_compare(const std::vector<RunData>& runs, const std::st
 
 // ---- The tuning view: `armctl plot TUNEDIR` (TUNEDIR from `armctl tune`) ----
 //   tune_envelope    : per joint |e_i| of the baseline (TUNEDIR/baseline/) and the best design
-//                      (TUNEDIR/verify/, the rerun of tuned.yaml) with the envelope b(t)
+//                      (TUNEDIR/verify/, the rerun of tuned.yaml) with the envelope b(t); a run
+//                      that is missing or unreadable (a tune directory from before tune kept the
+//                      baseline) is left out with a note saying why, the rest still drawn
 //   tune_convergence : objective f and violation V per trial and of the best so far (from
 //                      tune.json, via out_dir/trials.csv), the free parameters at a range bound
 
@@ -92,7 +94,7 @@ struct TuneView {
   std::vector<Figure> figures;
   std::vector<BoundHit> at_bounds;
   std::string violation_unit;      // "rad s", or the sum's terms when saturation/constraints count
-  std::vector<std::string> notes;  // what could not be drawn and why
+  std::vector<std::string> notes;  // what could not be drawn and why ("tune_envelope: ...")
 };
 TuneView plot_tune(const std::string& tune_dir, const std::string& out_dir,
                    const FigureOptions& options = {});

@@ -5,6 +5,9 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -180,26 +183,32 @@ std::string envelope_block(const Envelope& e, double t_end) {
   return s + "EOD\n";
 }
 
-// Per joint |e_i| of the baseline and the best design on a log scale, the envelope dashed.
-Script envelope_script(const RunData& best, const RunData* baseline, const Envelope& env,
+// Per joint |e_i| of the baseline and the best design on a log scale, the envelope dashed; either
+// run may be missing (nullptr), not both.
+Script envelope_script(const RunData* best, const RunData* baseline, const Envelope& env,
                        const FigureOptions& o) {
-  const int n = best.log.dof();
-  double t_end = best.log.rows() ? best.log.t(best.log.rows() - 1) : 0.0;
-  if (baseline && baseline->log.rows())
-    t_end = std::max(t_end, baseline->log.t(baseline->log.rows() - 1));
+  const int n = (best ? best : baseline)->log.dof();
+  double t_end = 0;
+  for (const RunData* r : {best, baseline})
+    if (r && r->log.rows()) t_end = std::max(t_end, r->log.t(r->log.rows() - 1));
   const bool stacked = n >= 3;
   const Stack st = stack_of(n, o);
   Script s = stacked ? stack_script("tune_envelope", "", "", st)
                      : Script{"tune_envelope", "", "", "", n, 1, 0};
   s.caption = std::string("|e_i| [rad] on a log scale per joint: ") +
-              (baseline ? "the baseline design (the scenario's own), " : "") +
-              "the best design (the rerun of tuned.yaml, verify/) and the envelope b(t) it was "
-              "scored against (dashed)";
-  s.hint =
-      "Other runs:  gnuplot -e \"best_log='../x/log.csv'; baseline_log='../y/log.csv'\" "
-      "tune_envelope.gp";
+              (baseline && best ? "the baseline design (the scenario's own), " : "") +
+              (baseline && !best ? "the baseline design (the scenario's own) and " : "") +
+              (best ? "the best design (the rerun of tuned.yaml, verify/) and " : "") +
+              "the envelope b(t) it was scored against (dashed)";
+  std::string other;  // the data variables this script reads
+  if (best) other += "best_log='../x/log.csv'";
+  if (baseline) other += std::string(best ? "; " : "") + "baseline_log='../y/log.csv'";
+  s.hint = "Other runs:  gnuplot -e \"" + other + "\" tune_envelope.gp";
   s.body = envelope_block(env, t_end);
-  const std::string title = "Error envelope: baseline and best design";
+  const std::string title =
+      std::string("Error envelope: ") + (baseline && best ? "baseline and best design"
+                                         : best           ? "best design (no baseline run)"
+                                                          : "baseline (no best design's run)");
   s.body += stacked ? stack_begin(st, title) : multiplot(s, title);
   s.body += "set logscale y\nset format y '%.0e'\nset yrange [1e-9<*:*]\n";
   if (stacked) s.body += "set ytics 100\n";
@@ -209,20 +218,23 @@ Script envelope_script(const RunData& best, const RunData* baseline, const Envel
         fmt::format("joint {}{}", i, constrained ? "" : " (not constrained by the envelope)");
     s.body +=
         stacked ? panel_at(st, i - 1) + panel_label(what) : fmt::format("set title '{}'\n", what);
-    s.body += fmt::format("set ylabel '|e{}| [rad]'\nplot ", i);
+    std::vector<std::string> curves;
     if (baseline)
-      s.body += fmt::format(
+      curves.push_back(fmt::format(
           "baseline_log every every_n using 't':(abs(column('e{}'))) with lines ls 2 title "
-          "'baseline', \\\n     ",
-          i);
-    s.body += fmt::format(
-        "best_log every every_n using 't':(abs(column('e{}'))) with lines ls 1 title 'best "
-        "(verify/)'",
-        i);
+          "'baseline'",
+          i));
+    if (best)
+      curves.push_back(fmt::format(
+          "best_log every every_n using 't':(abs(column('e{}'))) with lines ls 1 title 'best "
+          "(verify/)'",
+          i));
     if (constrained)
-      s.body += ", \\\n     $envelope using 1:2 with lines ls 21 title 'envelope b(t)'";
+      curves.push_back("$envelope using 1:2 with lines ls 21 title 'envelope b(t)'");
     else if (stacked && i == 1)
-      s.body += ", \\\n     keyentry with lines ls 21 title 'envelope b(t)'";
+      curves.push_back("keyentry with lines ls 21 title 'envelope b(t)'");
+    s.body += fmt::format("set ylabel '|e{}| [rad]'\nplot ", i);
+    for (std::size_t k = 0; k < curves.size(); ++k) s.body += (k ? ", \\\n     " : "") + curves[k];
     s.body += std::string("\n") + (stacked && i == 1 ? kKeyOff : "");
     ++s.panels;
   }
@@ -363,6 +375,51 @@ Script convergence_script(const std::vector<TrialRow>& rows, const std::string& 
 
 }  // namespace
 
+namespace {
+
+// Why DIR/baseline/ is not there: the reason tune.json gives (the baseline could not be run), or a
+// directory written before armctl tune kept the baseline's run.
+std::string baseline_missing(const io::Json& tune) {
+  if (tune.contains("baseline_run_error") && tune["baseline_run_error"].is_string())
+    return "armctl tune could not run it: " + tune["baseline_run_error"].get<std::string>();
+  return "a tune directory from an armctl tune that did not keep the baseline's run yet; run "
+         "armctl tune again to have it";
+}
+
+// One run of the tuning view (verify/ or baseline/), or nothing and a note saying what is not drawn
+// and why: the figures that do not need it are still drawn.
+std::optional<RunData> view_run(const std::string& tune_dir, const std::string& sub,
+                                const std::string& what, const std::string& if_missing,
+                                std::vector<std::string>& notes) {
+  const fs::path dir = fs::path(tune_dir) / sub;
+  std::error_code ec;
+  std::string why;
+  if (!fs::exists(dir / "log.csv", ec)) {
+    why = dir.string() + "/ is missing (" + if_missing + ")";
+  } else {
+    try {
+      return io::load_run_dir(dir.string());
+    } catch (const InputError& e) {
+      why = std::string("it cannot be read: ") + e.what();
+    }
+  }
+  notes.push_back("tune_envelope: " + what + " is not drawn: " + why);
+  return std::nullopt;
+}
+
+// out_dir/<name>: a run's errors once (the rows keeping every extremum per pixel column,
+// app/figures_data.hpp), unless drafts thin log.csv itself; the file the script reads.
+std::string error_data(const RunData& r, const std::string& out_dir, const std::string& name,
+                       const FigureOptions& o) {
+  if (o.every > 1) return rel(r.log_path, out_dir);
+  Decimation d{o.width, {}, {}, {}};
+  for (int i = 0; i < r.log.dof(); ++i) d.columns.push_back(r.log.col_e(i));
+  write_figure_data((fs::path(out_dir) / name).string(), r.log, d.columns, decimate_rows(r.log, d));
+  return name;
+}
+
+}  // namespace
+
 TuneView plot_tune(const std::string& tune_dir, const std::string& out_dir,
                    const FigureOptions& o) {
   const std::string file = (fs::path(tune_dir) / "tune.json").string();
@@ -374,40 +431,37 @@ TuneView plot_tune(const std::string& tune_dir, const std::string& out_dir,
   v.at_bounds = bounds_reached(tune, file);
   const Envelope env = envelope_of(tune, file);
   const std::vector<TrialRow> rows = trial_rows(tune, file);
-  const RunData best = io::load_run_dir((fs::path(tune_dir) / "verify").string());
-  std::optional<RunData> baseline;
-  std::error_code ec;
-  if (fs::exists(fs::path(tune_dir) / "baseline" / "log.csv", ec))
-    baseline = io::load_run_dir((fs::path(tune_dir) / "baseline").string());
-  else
-    v.notes.push_back("no " + (fs::path(tune_dir) / "baseline").string() +
-                      "/ (a tune directory from before armctl tune kept the baseline's run): the "
-                      "baseline is not drawn");
-  if (baseline && baseline->log.dof() != best.log.dof())
-    throw InputError(baseline->log_path, "has a different number of joints than " + best.log_path);
+  const std::optional<RunData> best = view_run(
+      tune_dir, "verify", "the best design (the rerun of tuned.yaml)",
+      "armctl tune writes the rerun of tuned.yaml there; the directory is incomplete", v.notes);
+  std::optional<RunData> baseline =
+      view_run(tune_dir, "baseline", "the baseline design", baseline_missing(tune), v.notes);
+  if (best && baseline && baseline->log.dof() != best->log.dof()) {
+    v.notes.push_back(
+        fmt::format("tune_envelope: the baseline design is not drawn: {} has {} joints, {} has {}",
+                    baseline->log_path, baseline->log.dof(), best->log_path, best->log.dof()));
+    baseline.reset();
+  }
+  if (!best && !baseline)
+    v.notes.push_back("tune_envelope is not drawn: it needs verify/ or baseline/ (above)");
   if (o.render) io::find_gnuplot();  // fail before writing anything
   io::ensure_directory(out_dir);
-  // Each run's errors once (out_dir/best.csv, baseline.csv: the rows keeping every extremum per
-  // pixel column, app/figures_data.hpp), unless drafts thin log.csv itself.
-  const auto data = [&](const RunData& r, const std::string& name) {
-    if (o.every > 1) return rel(r.log_path, out_dir);
-    Decimation d{o.width, {}, {}, {}};
-    for (int i = 0; i < r.log.dof(); ++i) d.columns.push_back(r.log.col_e(i));
-    write_figure_data((fs::path(out_dir) / name).string(), r.log, d.columns,
-                      decimate_rows(r.log, d));
-    return name;
-  };
-  std::string vars = fmt::format("if (!exists(\"best_log\")) best_log = {}  # from {}\n",
-                                 gnuplot_quote(data(best, "best.csv")),
-                                 io::gnuplot_text(rel(best.log_path, out_dir)));
+  std::string vars;
+  if (best)
+    vars += fmt::format("if (!exists(\"best_log\")) best_log = {}  # from {}\n",
+                        gnuplot_quote(error_data(*best, out_dir, "best.csv", o)),
+                        io::gnuplot_text(rel(best->log_path, out_dir)));
   if (baseline)
     vars += fmt::format("if (!exists(\"baseline_log\")) baseline_log = {}  # from {}\n",
-                        gnuplot_quote(data(*baseline, "baseline.csv")),
+                        gnuplot_quote(error_data(*baseline, out_dir, "baseline.csv", o)),
                         io::gnuplot_text(rel(baseline->log_path, out_dir)));
   write_trials_csv((fs::path(out_dir) / "trials.csv").string(), rows);
-  v.figures = render({envelope_script(best, baseline ? &*baseline : nullptr, env, o),
-                      convergence_script(rows, v.violation_unit, v.at_bounds, o)},
-                     out_dir, o, file, vars);
+  std::vector<Script> scripts;
+  if (best || baseline)
+    scripts.push_back(
+        envelope_script(best ? &*best : nullptr, baseline ? &*baseline : nullptr, env, o));
+  scripts.push_back(convergence_script(rows, v.violation_unit, v.at_bounds, o));
+  v.figures = render(scripts, out_dir, o, file, vars);
   return v;
 }
 

@@ -112,11 +112,13 @@ TEST(CliList, ShowsEveryRegisteredType) {
   EXPECT_NE(r.output.find("gains_below_tau_max"), std::string::npos) << r.output;
 }
 
-// Each subcommand's --help shows examples and the exit codes; a mistyped flag is bad input (2)
-// with the nearest flag suggested; compare's usage names its files, not CLI11's `(2x)`.
+// Each subcommand's --help shows examples and the exit codes (sweep's own subcommands too); a
+// mistyped flag or command is bad input (2) with the nearest one suggested; compare's usage names
+// its files, not CLI11's `(2x)`. Bugs caught: a command whose help has no example (model and
+// sweep had none), `armctl plto` answered only with "A subcommand is required".
 TEST(CliHelp, ExamplesExitCodesAndFlagHints) {
-  for (const char* sub :
-       {"run", "check", "compare", "tune", "plot", "reproduce", "init", "list", "describe"}) {
+  for (const char* sub : {"run", "check", "compare", "tune", "plot", "reproduce", "init", "list",
+                          "describe", "model", "sweep", "sweep plan", "sweep run", "sweep merge"}) {
     const auto r = run_armctl(std::string(sub) + " --help");
     EXPECT_EQ(r.code, 0) << sub;
     EXPECT_NE(r.output.find("Examples:"), std::string::npos) << sub << ":\n" << r.output;
@@ -127,4 +129,8 @@ TEST(CliHelp, ExamplesExitCodesAndFlagHints) {
   const auto typo = run_armctl("plot some-dir --fromat svg");
   EXPECT_EQ(typo.code, 2) << typo.output;
   EXPECT_NE(typo.output.find("did you mean '--format'"), std::string::npos) << typo.output;
+  const auto command = run_armctl("plto runs/paper");
+  EXPECT_EQ(command.code, 2) << command.output;
+  EXPECT_NE(command.output.find("'plto' is not a command; did you mean 'plot'?"), std::string::npos)
+      << command.output;
 }

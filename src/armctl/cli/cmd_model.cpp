@@ -50,6 +50,10 @@ Registration reg{
                      "joint accelerations, rad/s^2 (JSON list; default zeros)");
       sub.add_option("--gravity", a->gravity,
                      "gravity in the base frame, m/s^2 (default [0, 0, -9.81])");
+      set_examples(
+          sub, {"armctl model models/panda.urdf                  # joints, base parameters, M(q)",
+                "armctl model scenarios/panda-paper-tuned.yaml   # the arm a scenario names",
+                "armctl model models/two_link_planar.urdf --q '[0.5,-0.3]' --json model.json"});
       return Action([a] {
         app::ModelRequest r;
         r.file = a->file;

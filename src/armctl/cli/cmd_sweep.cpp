@@ -143,6 +143,19 @@ Registration reg{
       CLI::App* merge = sub.add_subcommand(
           "merge", "Merge DIR/results/ into results.csv, results.jsonl, summary.json");
       merge->add_option("dir", a->dir, "sweep directory")->required();
+      set_examples(sub,
+                   {"armctl sweep plan sweeps/paper-robustness.yaml --out runs/rob",
+                    "armctl sweep run runs/rob --threads 2          # resumable",
+                    "armctl sweep merge runs/rob                    # results.csv, summary.json",
+                    "armctl plot runs/rob --x robot.m[1]            # the sweep view"});
+      set_examples(*plan, {"armctl sweep plan sweeps/paper-robustness.yaml --out runs/rob"});
+      set_examples(*run, {"armctl sweep run runs/rob                  # every unfinished task",
+                          "armctl sweep run runs/rob --shard 0/4      # one of four shards",
+                          "mpirun -n 4 armctl sweep run runs/rob --mpi"});
+      set_examples(*merge,
+                   {"armctl sweep merge runs/rob   # exit 1 while some task has no result"});
+      for (CLI::App* s : {plan, run, merge})  // main.cpp adds them to the top-level commands only
+        s->footer(s->get_footer() + "\n" + kExitCodesHelp);
       return Action([a, plan, run] {
         if (plan->parsed()) return do_plan(*a);
         if (run->parsed()) return do_run(*a);

@@ -37,6 +37,19 @@ std::string flag_hint(CLI::App& app, const CLI::ParseError& e, int argc, char** 
   }
   return out;
 }
+
+// For a first argument that is not a command (`armctl plto`): the nearest command, or the list.
+std::string command_hint(int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return {};
+  std::vector<std::string> names;
+  for (const auto& c : registry()) {
+    if (c.name == argv[1]) return {};
+    names.push_back(c.name);
+  }
+  const auto near = nearest(argv[1], names);
+  return std::string("armctl: '") + argv[1] + "' is not a command" +
+         (near ? "; did you mean '" + *near + "'?" : " (armctl --help lists them)") + "\n";
+}
 }  // namespace armctl::cli
 
 namespace {
@@ -59,7 +72,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer("Types a scenario can name: robot " + join(registry::robots().names(), ", ") +
              "; trajectory " + join(registry::trajectories().names(), ", ") + "; controller " +
-             join(registry::controllers().names(), ", ") + ". Their keys: armctl run --help.");
+             join(registry::controllers().names(), ", ") +
+             ". The keys of one: armctl describe TYPE (of all: armctl run --help).");
   std::map<CLI::App*, cli::Action> actions;
   for (auto& c : cli::registry()) {
     CLI::App* sub = app.add_subcommand(c.name, c.description);
@@ -71,7 +85,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    if (code != 0) std::cerr << cli::flag_hint(app, e, argc, argv);
+    if (code != 0) std::cerr << cli::command_hint(argc, argv) << cli::flag_hint(app, e, argc, argv);
     return code == 0 ? 0 : kExitBadInput;
   }
   try {

@@ -169,9 +169,15 @@ void store_figures(Reproduction& rep, const Drawings& d, const Drawings::Item& i
       return;
     }
     case K::compare: rep.compare_figures = std::move(figs); return;
-    case K::compare_all: rep.compare_all_figures = std::move(figs); return;
+    case K::compare_all:
     case K::arm:
-      if (!figs.empty()) rep.arm_compare_figures.push_back({d.arms[it.index], std::move(figs)});
+      // The paper's Fig. 9 is its controller against its comparison: not the grid with the tuned
+      // runs, nor an arm the paper does not have.
+      for (auto& f : figs) f.paper_ref.clear();
+      if (it.kind == K::compare_all)
+        rep.compare_all_figures = std::move(figs);
+      else if (!figs.empty())
+        rep.arm_compare_figures.push_back({d.arms[it.index], std::move(figs)});
       return;
   }
 }

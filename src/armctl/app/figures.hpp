@@ -73,7 +73,9 @@ std::vector<Figure> plot_compare(const std::vector<RunData>& runs, const std::st
 
 // ---- The tuning view: `armctl plot TUNEDIR` (TUNEDIR from `armctl tune`) ----
 //   tune_envelope    : per joint |e_i| of the baseline (TUNEDIR/baseline/) and the best design
-//                      (TUNEDIR/verify/, the rerun of tuned.yaml) with the envelope b(t)
+//                      (TUNEDIR/verify/, the rerun of tuned.yaml) with the envelope b(t); a run
+//                      that is missing or unreadable (a tune directory from before tune kept the
+//                      baseline) is left out with a note saying why, the rest still drawn
 //   tune_convergence : objective f and violation V per trial and of the best so far (from
 //                      tune.json, via out_dir/trials.csv), the free parameters at a range bound
 
@@ -111,7 +113,7 @@ struct TuneView {
   std::vector<Figure> figures;      ///< tune_envelope, tune_convergence
   std::vector<BoundHit> at_bounds;  ///< the free parameters near a range bound
   std::string violation_unit;  ///< "rad s", or the sum's terms when saturation/constraints count
-  std::vector<std::string> notes;  ///< what could not be drawn and why
+  std::vector<std::string> notes;  ///< what could not be drawn and why ("tune_envelope: ...")
 };
 /// Draws the tuning view of tune_dir into out_dir.
 /// @throws InputError naming the file when tune.json is missing or malformed

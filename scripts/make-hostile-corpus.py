@@ -214,8 +214,8 @@ runs["summary-deep"] = {"log.csv": log_text(COLS, ROWS), "summary.json": "[" * 1
 runs["manifest-incomplete"] = {"log.csv": log_text(COLS, ROWS), "summary.json": summary(),
                                "manifest.json": json.dumps({"complete": False})}
 runs["manifest-mismatch"] = {"log.csv": log_text(COLS, ROWS), "summary.json": summary(),
-                             "manifest.json": json.dumps({"complete": True, "files": {
-                                 "log.csv": {"bytes": 1, "fnv1a64": "0"}, "summary.json": {"bytes": 1, "fnv1a64": "0"}}})}
+                             "manifest.json": json.dumps({"complete": True, "version": 2, "files": {
+                                 "log.csv": {"bytes": 1, "xxh64": "0"}, "summary.json": {"bytes": 1, "xxh64": "0"}}})}
 runs["manifest-garbage"] = {"log.csv": log_text(COLS, ROWS), "summary.json": summary(), "manifest.json": "\x00\x01"}
 runs["log-is-directory"] = {"log.csv/keep": "x"}
 

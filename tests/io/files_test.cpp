@@ -13,6 +13,7 @@
 #include "armctl/error.hpp"
 #include "armctl/io/files.hpp"
 #include "armctl/io/run_dir.hpp"
+#include "armctl/json.hpp"
 #include "scenario_fixture.hpp"
 #include "test_support.hpp"
 
@@ -110,4 +111,30 @@ TEST(Files, RunDirectoryIsOneUnit) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("manifest.json"), std::string::npos) << e.what();
   }
+}
+
+// The manifest's format: version 2 records XXH64; a version-1 directory (an older armctl: no
+// "version", FNV-1a 64 hashes) still verifies, and a version this build does not know is refused.
+// Bugs caught: old run directories becoming unreadable after the hash change, a manifest whose
+// recorded hash is not XXH64 of the file, and a future format silently checked as this one.
+TEST(Files, ManifestVersionsAndTheirHashes) {
+  const auto d = fresh("manifest-versions");
+  write_text(d / "a.txt", "abc");
+  armctl::io::write_manifest(d.string(), {"a.txt"});
+  const auto m = armctl::Json::parse(slurp(d / "manifest.json"));
+  EXPECT_EQ(m["version"], 2);
+  EXPECT_EQ(m["files"]["a.txt"]["xxh64"], "44bc2cf5ad770999");  // the reference XXH64 of "abc"
+  EXPECT_NO_THROW(armctl::io::verify_manifest(d.string(), {"a.txt"}, "test"));
+  // FNV-1a 64 of "abc" as version-1 writers took it (prime 0x100000001b3, offset basis
+  // 1469598103934665603, the standard basis one digit short; computed apart, in Python).
+  write_text(
+      d / "manifest.json",
+      R"({"complete": true, "files": {"a.txt": {"bytes": 3, "fnv1a64": "e16801510db89efd"}}})");
+  EXPECT_NO_THROW(armctl::io::verify_manifest(d.string(), {"a.txt"}, "test"));
+  write_text(d / "a.txt", "abd");
+  EXPECT_THROW(armctl::io::verify_manifest(d.string(), {"a.txt"}, "test"), InputError);
+  write_text(d / "a.txt", "abc");
+  write_text(d / "manifest.json",
+             R"({"complete": true, "version": 3, "files": {"a.txt": {"bytes": 3, "xxh64": "0"}}})");
+  EXPECT_THROW(armctl::io::verify_manifest(d.string(), {"a.txt"}, "test"), InputError);
 }

@@ -27,8 +27,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A write-only stream buffer on a file descriptor that remembers the first write error and the
-// FNV-1a 64 hash of everything written.
+// A write-only stream buffer on a file descriptor that remembers the first write error.
 class FdBuf : public std::streambuf {
  public:
   explicit FdBuf(int fd) : fd_(fd) { setp(buf_, buf_ + sizeof buf_); }
@@ -101,29 +100,39 @@ void check_replaceable(const fs::path& target) {
 
 }  // namespace
 
+namespace {
+
+// The hashes a manifest may record: XXH64 (version 2, written now) and FNV-1a 64 (version 1,
+// without a version field: directories written by an older armctl, still verified).
+enum class Hash { xxh64, fnv1a64 };
+
 std::uint64_t fnv1a_update(std::uint64_t h, const char* p, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) h = (h ^ static_cast<unsigned char>(p[i])) * 1099511628211ULL;
   return h;
 }
 
-namespace {
-
-std::uint64_t fnv1a(const std::string& path, std::uint64_t& bytes) {
+std::uint64_t hash_file(const std::string& path, Hash kind, std::uint64_t& bytes) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec))  // a device or FIFO would be read forever
     throw InputError(path, fs::exists(path, ec) ? "not a regular file" : "missing");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "missing");
-  std::uint64_t h = kFnv1aOffset;
+  Xxh64 x;
+  // The offset basis version-1 manifests were written with: the standard FNV-1a 64 basis
+  // 14695981039346656037 one digit short, kept so that their hashes still verify.
+  std::uint64_t fnv = 1469598103934665603ULL;
   bytes = 0;
   char buf[1 << 16];
   while (in) {
     in.read(buf, sizeof buf);
-    const auto got = in.gcount();
-    h = fnv1a_update(h, buf, static_cast<std::size_t>(got));
-    bytes += static_cast<std::uint64_t>(got);
+    const auto got = static_cast<std::size_t>(in.gcount());
+    if (kind == Hash::xxh64)
+      x.update(buf, got);
+    else
+      fnv = fnv1a_update(fnv, buf, got);
+    bytes += got;
   }
-  return h;
+  return kind == Hash::xxh64 ? x.digest() : fnv;
 }
 
 }  // namespace
@@ -183,7 +192,7 @@ void move_into_place(const std::string& tmp, const std::string& target) {
   }
 }
 
-TemporaryFile::TemporaryFile(const std::string& target) : target_(target), hash_(kFnv1aOffset) {
+TemporaryFile::TemporaryFile(const std::string& target) : target_(target) {
   check_replaceable(target);
   auto [fd, tmp] = open_temporary(target);
   fd_ = fd;
@@ -201,7 +210,7 @@ void TemporaryFile::discard() noexcept {
 
 void TemporaryFile::write(const char* p, std::size_t n) {
   if (fd_ < 0) throw std::logic_error("TemporaryFile::write after commit");
-  hash_ = fnv1a_update(hash_, p, n);
+  hash_.update(p, n);
   bytes_ += n;
   while (n > 0) {
     const ssize_t w = ::write(fd_, p, n);
@@ -347,16 +356,17 @@ void write_manifest(const std::string& dir, const std::vector<std::string>& file
                     const std::vector<FileDigest>& known) {
   Json j = Json::object();
   j["complete"] = true;
+  j["version"] = 2;
   j["files"] = Json::object();
   for (const auto& f : files) {
     std::uint64_t bytes = 0, h = 0;
     const auto k =
         std::find_if(known.begin(), known.end(), [&](const auto& d) { return d.name == f; });
     if (k != known.end())
-      bytes = k->bytes, h = k->fnv1a64;
+      bytes = k->bytes, h = k->xxh64;
     else
-      h = fnv1a((fs::path(dir) / f).string(), bytes);
-    j["files"][f] = {{"bytes", bytes}, {"fnv1a64", fmt::format("{:016x}", h)}};
+      h = hash_file((fs::path(dir) / f).string(), Hash::xxh64, bytes);
+    j["files"][f] = {{"bytes", bytes}, {"xxh64", fmt::format("{:016x}", h)}};
   }
   write_file_atomically((fs::path(dir) / "manifest.json").string(),
                         [&](std::ostream& o) { o << j.dump(2) << '\n'; });
@@ -381,17 +391,23 @@ void verify_manifest(const std::string& dir, const std::vector<std::string>& fil
   }
   if (!m.is_object() || !m.contains("complete") || m["complete"] != true)
     throw InputError(mp, "says the outputs were never completed" + hint);
+  // Version 2 records XXH64; version 1 (no "version") FNV-1a 64. Anything else is refused.
+  const bool v1 = !m.contains("version");
+  if (!v1 && m["version"] != 2)
+    throw InputError(mp, "has a manifest version this armctl does not know (expected 2)" + hint);
+  const char* field = v1 ? "fnv1a64" : "xxh64";
   for (const auto& f : files) {
     const std::string p = (fs::path(dir) / f).string();
     if (!m.is_object() || !m.contains("files") || !m["files"].is_object() ||
         !m["files"].contains(f) || !m["files"][f].is_object())
       throw InputError(mp, "does not list " + f + hint);
     std::uint64_t bytes = 0;
-    const std::string h = fmt::format("{:016x}", fnv1a(p, bytes));
+    const std::string h =
+        fmt::format("{:016x}", hash_file(p, v1 ? Hash::fnv1a64 : Hash::xxh64, bytes));
     const Json& e = m["files"][f];
     if (!e.contains("bytes") || !e["bytes"].is_number_unsigned() ||
-        e["bytes"].get<std::uint64_t>() != bytes || !e.contains("fnv1a64") ||
-        !e["fnv1a64"].is_string() || e["fnv1a64"].get<std::string>() != h)
+        e["bytes"].get<std::uint64_t>() != bytes || !e.contains(field) || !e[field].is_string() ||
+        e[field].get<std::string>() != h)
       throw InputError(p, "differs from what manifest.json records" + hint);
   }
 }

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "armctl/io/xxh64.hpp"
+
 namespace armctl::io {
 
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& body);
@@ -22,7 +24,7 @@ void move_into_place(const std::string& tmp, const std::string& target);
 // A file being written under a temporary name beside `target` (as write_file_atomically, but
 // filled piece by piece as a long job goes: the streamed log.csv). commit() renames it into place;
 // destroyed uncommitted (an exception, a refused run) it is removed, so nothing half-written
-// ever has the final name. Keeps the FNV-1a 64 hash of what was written (for the manifest).
+// ever has the final name. Keeps the XXH64 hash of what was written (for the manifest).
 class TemporaryFile {
  public:
   explicit TemporaryFile(const std::string& target);
@@ -34,18 +36,15 @@ class TemporaryFile {
   void commit();  // closes and renames onto the target; InputError on failure (file removed)
   const std::string& target() const { return target_; }
   std::uint64_t bytes() const { return bytes_; }
-  std::uint64_t fnv1a64() const { return hash_; }
+  std::uint64_t xxh64() const { return hash_.digest(); }
 
  private:
   void discard() noexcept;
   std::string target_, tmp_;
   int fd_ = -1;
-  std::uint64_t bytes_ = 0, hash_;
+  std::uint64_t bytes_ = 0;
+  Xxh64 hash_;
 };
-
-// FNV-1a 64 of [p, p + n) continued from `h` (start from kFnv1aOffset).
-inline constexpr std::uint64_t kFnv1aOffset = 1469598103934665603ULL;
-std::uint64_t fnv1a_update(std::uint64_t h, const char* p, std::size_t n);
 
 // Creates a directory (and parents); InputError if it exists as a file or cannot be made.
 void ensure_directory(const std::string& dir);
@@ -92,8 +91,9 @@ class DirLock {
 };
 
 // A directory's outputs as one unit: begin_outputs() marks DIR/manifest.json incomplete before the
-// first file changes; write_manifest(), last, lists each output file with its size and FNV-1a 64
-// hash. verify_manifest() refuses a directory marked incomplete (a run cut short) or whose files
+// first file changes; write_manifest(), last, lists each output file with its size and XXH64
+// hash (manifest version 2; version 1, without a version field, had FNV-1a 64 hashes, which
+// verify_manifest() still checks). verify_manifest() refuses a directory marked incomplete (a run cut short) or whose files
 // are not the listed ones (outputs of two runs mixed); one without manifest.json (made by hand)
 // passes.
 void begin_outputs(const std::string& dir);
@@ -102,7 +102,7 @@ void write_manifest(const std::string& dir, const std::vector<std::string>& file
 // are read and hashed here).
 struct FileDigest {
   std::string name;
-  std::uint64_t bytes = 0, fnv1a64 = 0;
+  std::uint64_t bytes = 0, xxh64 = 0;
 };
 void write_manifest(const std::string& dir, const std::vector<std::string>& files,
                     const std::vector<FileDigest>& known);

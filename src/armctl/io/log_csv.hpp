@@ -29,9 +29,7 @@ class LogCsvWriter final : public simulation::LogSink {
 
   std::size_t buffer_bytes() const { return capacity_; }  // what the writer holds, at most
   // The finished file's name, size and hash (for the run directory's manifest).
-  FileDigest digest(const std::string& name) const {
-    return {name, file_.bytes(), file_.fnv1a64()};
-  }
+  FileDigest digest(const std::string& name) const { return {name, file_.bytes(), file_.xxh64()}; }
 
  private:
   void flush();

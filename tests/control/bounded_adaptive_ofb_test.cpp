@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <random>
 
@@ -80,9 +81,13 @@ TEST(BoundedAdaptiveOFB, UpdateDoesNotAllocate) {
   g_allocations = 0;
   g_counting = true;
   Eigen::internal::set_is_malloc_allowed(false);
+  SignalVec sig;
   for (int k = 1; k <= 1000; ++k) {
     q(0) += 1e-4;
-    c.update(k * 1e-3, q, d);
+    if (k % 2)
+      c.update(k * 1e-3, q, d);
+    else
+      c.update_and_signals(k * 1e-3, q, nullptr, d, sig);  // a logged sample
   }
   Eigen::internal::set_is_malloc_allowed(true);
   g_counting = false;
@@ -147,6 +152,41 @@ TEST(BoundedAdaptiveOFB, DigitalUpdateSaturatesPerJoint) {
     EXPECT_LE(std::abs(tau(i)), sc.tau_max(i));
     if (std::abs(d.tau_cmd(i)) <= sc.tau_max(i)) {
       EXPECT_EQ(tau(i), d.tau_cmd(i));
+    }
+  }
+}
+
+// A logged sample's signals come from the update's own pass (law_and_signals: the 2-link arm's
+// fixed-size path). They must be signals() at the same (t, q, s) bit for bit, and the torque and
+// state derivative those of law(), for both update laws and with a projection box. Catches the
+// fused pass drifting from signals() (the log would no longer show what signals() defines) or
+// changing the law's arithmetic.
+TEST(BoundedAdaptiveOFB, FusedSignalsAreSignalsBitForBit) {
+  for (const char* set : {"controller.update_law=closed_loop", "controller.update_law=printed",
+                          "controller.projection.theta_min=[-0.5,-0.5,-0.5,-0.5,-0.5]"}) {
+    std::vector<std::string> sets = {set};
+    if (std::string(set).find("theta_min") != std::string::npos)
+      sets.push_back("controller.projection.theta_max=[0.5,0.5,0.5,0.5,0.5]");
+    const auto sc = fixture::build_with(fixture::paper_doc(), sets);
+    const auto& c = ofb(sc);
+    control::ControllerData a = c.make_data(), b = c.make_data();
+    Vec q = sc.initial.q;
+    c.reset(0.0, q, a);
+    c.reset(0.0, q, b);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> dq(-0.05, 0.05);
+    for (int k = 0; k < 200; ++k) {
+      q(0) += dq(rng), q(1) += dq(rng);
+      const double t = k * 1e-3;
+      SignalVec fused, separate;
+      const Vec tau_fused = c.update_and_signals(t, q, nullptr, a, fused);
+      const Vec tau = c.update(t, q, b);
+      c.signals(t, q, b.s, *b.model_data, separate);
+      ASSERT_EQ(fused.size(), separate.size());
+      for (int i = 0; i < fused.size(); ++i)
+        ASSERT_EQ(std::memcmp(&fused(i), &separate(i), sizeof(double)), 0) << set << " " << i;
+      ASSERT_TRUE((tau_fused.array() == tau.array()).all()) << set;
+      ASSERT_TRUE((a.s_dot.array() == b.s_dot.array()).all()) << set;
     }
   }
 }

@@ -34,44 +34,76 @@ void BoundedAdaptiveOFB::initial_state(double t0, const Vec& q0, StateVec& s) co
   s.segment(n_, r_) = -Yd.transpose() * e;  // theta_hat(0) = theta_hat0
 }
 
-void BoundedAdaptiveOFB::law(double t, const Vec& q, const Vec& /*qdot: never used*/,
-                             const StateVec& s, model::ManipulatorData& md, Vec& tau_cmd,
-                             StateVec& s_dot) const {
+// The law with the joint and parameter counts fixed at compile time when N, R > 0 (the 2-link arm:
+// the loops unroll, no run-time bounds), else n_ and r_. The same operations in the same order
+// either way, so both give the same bits. With `out`, also the logged signals at (t, q, s), as
+// signals() computes them (theta_hat clamped, vartheta), from the same Yd and e.
+template <int N, int R>
+void BoundedAdaptiveOFB::law_sized(double t, const Vec& q, const StateVec& s,
+                                   model::ManipulatorData& md, Vec& tau_cmd, StateVec& s_dot,
+                                   SignalVec* out) const {
+  const int n = N > 0 ? N : n_, r = R > 0 ? R : r_;
   trajectory::Desired d;
   desired_->evaluate(t, d);
   Regressor Yd, Yd_dot;
   model_->Y_and_Y_dot(d.q, d.qdot, d.qddot, d.qdddot, md, Yd, Yd_dot);
   // Plain loops over the (tiny) joint and parameter counts: Eigen's dynamic-size expression
   // machinery costs more than the arithmetic here.
-  double e[kMaxDof], tanh_vartheta[kMaxDof], tanh_sigma_e[kMaxDof];
-  for (int i = 0; i < n_; ++i) {
-    e[i] = d.q(i) - q(i);
-    tanh_vartheta[i] = std::tanh(s(i) + gains_.B(i) * e[i]);  // (12)
-    tanh_sigma_e[i] = std::tanh(gains_.sigma * e[i]);
-  }
+  double e[kMaxDof], tanh_vartheta[kMaxDof], tanh_sigma_e[kMaxDof], drive[kMaxDof];
   const bool closed_loop = gains_.update_law == UpdateLaw::closed_loop;
+  for (int i = 0; i < n; ++i) {
+    e[i] = d.q(i) - q(i);
+    const double vartheta = s(i) + gains_.B(i) * e[i];  // (12)
+    tanh_vartheta[i] = std::tanh(vartheta);
+    tanh_sigma_e[i] = std::tanh(gains_.sigma * e[i]);
+    drive[i] = closed_loop ? tanh_sigma_e[i] - tanh_vartheta[i] : tanh_sigma_e[i];  // (15), (28)
+    if (out) (*out)(r + i) = vartheta;
+  }
   double theta_hat[kMaxParams];
-  s_dot.resize(n_ + r_);
-  for (int j = 0; j < r_; ++j) {
+  s_dot.resize(n + r);
+  for (int j = 0; j < r; ++j) {
     double Yte = 0, Ydte = 0, Ytdrive = 0;
-    for (int i = 0; i < n_; ++i) {
+    for (int i = 0; i < n; ++i) {
       Yte += Yd(i, j) * e[i];
       Ydte += Yd_dot(i, j) * e[i];
-      Ytdrive += Yd(i, j) * (closed_loop ? tanh_sigma_e[i] - tanh_vartheta[i]  // (15), (28)
-                                         : tanh_sigma_e[i]);
+      Ytdrive += Yd(i, j) * drive[i];
     }
-    const double raw = gains_.theta_hat0(j) + gains_.Gamma(j) * (Yte + s(n_ + j));  // (13)
+    const double raw = gains_.theta_hat0(j) + gains_.Gamma(j) * (Yte + s(n + j));  // (13)
     theta_hat[j] = gains_.projection.clamp(j, raw);
+    if (out) (*out)(j) = theta_hat[j];
     // z', projected when boxed
-    s_dot(n_ + j) = gains_.projection.rate(j, raw, gains_.xi * Ytdrive - Ydte);
+    s_dot(n + j) = gains_.projection.rate(j, raw, gains_.xi * Ytdrive - Ydte);
   }
-  tau_cmd.resize(n_);
-  for (int i = 0; i < n_; ++i) {
+  tau_cmd.resize(n);
+  for (int i = 0; i < n; ++i) {
     double Ytheta = 0;
-    for (int j = 0; j < r_; ++j) Ytheta += Yd(i, j) * theta_hat[j];
+    for (int j = 0; j < r; ++j) Ytheta += Yd(i, j) * theta_hat[j];
     tau_cmd(i) = Ytheta + gains_.Kv(i) * tanh_vartheta[i] + gains_.Kp(i) * tanh_sigma_e[i];  // (10)
     s_dot(i) = -gains_.A(i) * tanh_vartheta[i];                                              // (11)
   }
+}
+
+void BoundedAdaptiveOFB::law(double t, const Vec& q, const Vec& /*qdot: never used*/,
+                             const StateVec& s, model::ManipulatorData& md, Vec& tau_cmd,
+                             StateVec& s_dot) const {
+  if (n_ == 2 && r_ == 5)  // the paper's arm
+    law_sized<2, 5>(t, q, s, md, tau_cmd, s_dot, nullptr);
+  else
+    law_sized<0, 0>(t, q, s, md, tau_cmd, s_dot, nullptr);
+}
+
+void BoundedAdaptiveOFB::law_and_signals(double t, const Vec& q, const Vec& qdot, const StateVec& s,
+                                         model::ManipulatorData& md, Vec& tau_cmd, StateVec& s_dot,
+                                         SignalVec& out) const {
+  // For two joints Yd^T e is one rounded sum in the law's loop and in signals()'s Eigen product
+  // alike, so the fused signals are the same bits; for more joints Eigen's product may sum in
+  // another order, so those arms keep the separate signals() pass.
+  if (n_ != 2) return Controller::law_and_signals(t, q, qdot, s, md, tau_cmd, s_dot, out);
+  out.resize(r_ + n_);
+  if (r_ == 5)
+    law_sized<2, 5>(t, q, s, md, tau_cmd, s_dot, &out);
+  else
+    law_sized<2, 0>(t, q, s, md, tau_cmd, s_dot, &out);
 }
 
 void BoundedAdaptiveOFB::signals(double t, const Vec& q, const StateVec& s,

@@ -50,6 +50,9 @@ class BoundedAdaptiveOFB final : public TrackingController {
            Vec& tau_cmd, StateVec& s_dot) const override;
   void signals(double t, const Vec& q, const StateVec& s, model::ManipulatorData& md,
                SignalVec& out) const override;
+  void law_and_signals(double t, const Vec& q, const Vec& qdot, const StateVec& s,
+                       model::ManipulatorData& md, Vec& tau_cmd, StateVec& s_dot,
+                       SignalVec& out) const override;
 
   // (18) gain part, and (17)-(19) with Section 5's constants (bounded_adaptive_ofb_admissibility.cpp).
   std::vector<Condition> gain_conditions(const Vec& tau_max) const override;
@@ -58,6 +61,10 @@ class BoundedAdaptiveOFB final : public TrackingController {
   const BoundedAdaptiveOFBGains& gains() const { return gains_; }
 
  private:
+  template <int N, int R>
+  void law_sized(double t, const Vec& q, const StateVec& s, model::ManipulatorData& md,
+                 Vec& tau_cmd, StateVec& s_dot, SignalVec* out) const;
+
   BoundedAdaptiveOFBGains gains_;
 };
 

@@ -1,5 +1,6 @@
 #include "armctl/control/controller.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -46,8 +47,20 @@ int Controller::num_signals() const {
   return n;
 }
 
+void Controller::law_and_signals(double t, const Vec& q, const Vec& qdot, const StateVec& s,
+                                 model::ManipulatorData& md, Vec& tau_cmd, StateVec& s_dot,
+                                 SignalVec& out) const {
+  law(t, q, qdot, s, md, tau_cmd, s_dot);
+  signals(t, q, s, md, out);
+}
+
 void Controller::saturate(const Vec& tau_cmd, Vec& tau) const {
-  tau = tau_cmd.cwiseMax(-tau_max_).cwiseMin(tau_max_);
+  // A plain loop (Eigen's dynamic-size expression cost more than the two comparisons); the same
+  // max-then-min as cwiseMax(-tau_max).cwiseMin(tau_max), and a NaN stays NaN.
+  const Eigen::Index n = tau_cmd.size();
+  tau.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    tau(i) = std::min(std::max(tau_cmd(i), -tau_max_(i)), tau_max_(i));
 }
 
 std::unique_ptr<model::ManipulatorData> Controller::make_model_data() const {
@@ -76,12 +89,29 @@ const Vec& Controller::update(double t, const Vec& q_measured, ControllerData& d
   return update(t, q_measured, no_velocity, d);
 }
 
+void Controller::step_state(double t, ControllerData& d) const {
+  if (!d.started) return;
+  if (!(t > d.t)) throw std::logic_error("Controller::update: time must increase");
+  const double h = t - d.t;
+  for (Eigen::Index i = 0; i < d.s.size(); ++i) d.s(i) += h * d.s_dot(i);
+}
+
+const Vec& Controller::update_and_signals(double t, const Vec& q_measured, const Vec* qdot_measured,
+                                          ControllerData& d, SignalVec& signals) const {
+  step_state(t, d);
+  const Vec no_velocity =
+      qdot_measured ? Vec() : Vec::Constant(dof(), std::numeric_limits<double>::quiet_NaN());
+  law_and_signals(t, q_measured, qdot_measured ? *qdot_measured : no_velocity, d.s, *d.model_data,
+                  d.tau_cmd, d.s_dot, signals);
+  saturate(d.tau_cmd, d.tau);
+  d.t = t;
+  d.started = true;
+  return d.tau;
+}
+
 const Vec& Controller::update(double t, const Vec& q_measured, const Vec& qdot_measured,
                               ControllerData& d) const {
-  if (d.started) {
-    if (!(t > d.t)) throw std::logic_error("Controller::update: time must increase");
-    d.s += (t - d.t) * d.s_dot;
-  }
+  step_state(t, d);
   law(t, q_measured, qdot_measured, d.s, *d.model_data, d.tau_cmd, d.s_dot);
   saturate(d.tau_cmd, d.tau);
   d.t = t;

@@ -83,6 +83,12 @@ class Controller {
   /// Logged signals (sizes as channels()) at a state; `md` as for law().
   virtual void signals(double t, const Vec& q, const StateVec& s, model::ManipulatorData& md,
                        SignalVec& out) const = 0;
+  /// law() and signals() at the same (t, q, s) in one pass, for a logged sample: what the two
+  /// give separately, bit for bit. The default calls them in turn; a law that can share its
+  /// trajectory and regressor evaluation with the signals overrides it.
+  virtual void law_and_signals(double t, const Vec& q, const Vec& qdot, const StateVec& s,
+                               model::ManipulatorData& md, Vec& tau_cmd, StateVec& s_dot,
+                               SignalVec& out) const;
   /// law() with a temporary workspace: for tests and set-up, never in a loop.
   void law(double t, const Vec& q, const Vec& qdot, const StateVec& s, Vec& tau_cmd,
            StateVec& s_dot) const;
@@ -116,9 +122,16 @@ class Controller {
   /// The same for a controller that needs_velocity().
   const Vec& update(double t, const Vec& q_measured, const Vec& qdot_measured,
                     ControllerData& d) const;
+  /// update() of a logged sample: also writes signals(t, q_measured, d.s) (after the update) into
+  /// `signals`, through law_and_signals(). `qdot_measured` may be null (NaN handed to the law).
+  const Vec& update_and_signals(double t, const Vec& q_measured, const Vec* qdot_measured,
+                                ControllerData& d, SignalVec& signals) const;
   ///@}
 
  private:
+  // The forward step of the internal state to t (from the second sample on).
+  void step_state(double t, ControllerData& d) const;
+
   Vec tau_max_;
 };
 

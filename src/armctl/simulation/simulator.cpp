@@ -484,13 +484,17 @@ void run_sampled(const Plant& plant, const control::Controller& c,
     check_state(t, pd->q, pd->qdot, data.s, o.max_qdot);
     const Vec q_meas = sensor.measure(pd->q);
     if (k == 0) c.reset(t, q_meas, data);
-    tau = c.needs_velocity() ? c.update(t, q_meas, pd->qdot, data) : c.update(t, q_meas, data);
+    const Vec* qdot_meas = c.needs_velocity() ? &pd->qdot : nullptr;
+    const bool logged = k % o.log_every == 0 || k == ticks;
+    // A logged sample takes its signals from the update (no second trajectory and regressor pass).
+    tau = logged      ? c.update_and_signals(t, q_meas, qdot_meas, data, sig)
+          : qdot_meas ? c.update(t, q_meas, *qdot_meas, data)
+                      : c.update(t, q_meas, data);
     if (!tau.allFinite() || !data.s.allFinite())
       throw Diverged{t, "controller produced a non-finite torque or state"};
     rate_limit(plant.effects().torque_rate_max, h, k, tau, applied);
-    if (k % o.log_every == 0 || k == ticks) {
+    if (logged) {
       desired.evaluate(t, d);
-      c.signals(t, q_meas, data.s, *data.model_data, sig);
       log.append(t, pd->q, d.q, applied, data.tau_cmd, sig, pd->qdot, d.qdot,
                  extra ? pd->tau_ext : Vec());
     }

@@ -284,13 +284,37 @@ std::pair<double, double> log_range(const std::vector<TrialRow>& rows, double Tr
   return {lo / 2, hi * 2};
 }
 
+constexpr int kBoundLinePx = 20, kMaxBoundLines = 12;  // the bound list under the panels
+
+// The bound list, as labels at screen positions under the panels (names quoted: user text):
+// `lines` lines of kBoundLinePx on a figure H pixels high.
+std::string bound_labels(const std::vector<BoundHit>& hits, int lines, int H) {
+  std::vector<std::string> text{
+      hits.empty() ? fmt::format("No free parameter ended within {:g} % of its range's bounds.",
+                                 100 * kBoundTolerance)
+                   : fmt::format("Free parameters at a range bound in the best trial (within {:g} "
+                                 "% of the searched range):",
+                                 100 * kBoundTolerance)};
+  for (int k = 0; k < std::min<int>(static_cast<int>(hits.size()), kMaxBoundLines); ++k)
+    text.push_back("  " + bound_text(hits[k]));
+  if (static_cast<int>(hits.size()) > kMaxBoundLines)
+    text.push_back(
+        fmt::format("  ... and {} more (armctl plot prints all)", hits.size() - kMaxBoundLines));
+  std::string out;
+  for (std::size_t k = 0; k < text.size(); ++k)
+    out += fmt::format("set label {} {} at screen 0.02, screen {:.4f} left tc rgb '{}'\n", 10 + k,
+                       gnuplot_quote(text[k]), (lines - static_cast<double>(k)) * kBoundLinePx / H,
+                       hits.empty() ? "#404040" : "#c00000");
+  return out;
+}
+
 // The two convergence panels, and under them the free parameters that ended at a bound.
 Script convergence_script(const std::vector<TrialRow>& rows, const std::string& unit,
                           const std::vector<BoundHit>& hits, const FigureOptions& o) {
-  constexpr int kPanelPx = 300, kLinePx = 20, kMaxLines = 12;
-  const int lines = 1 + std::min<int>(static_cast<int>(hits.size()), kMaxLines) +
-                    (static_cast<int>(hits.size()) > kMaxLines);
-  const int H = kHeadPx + 2 * kPanelPx + kFootPx + 25 + lines * kLinePx;
+  constexpr int kPanelPx = 300;
+  const int lines = 1 + std::min<int>(static_cast<int>(hits.size()), kMaxBoundLines) +
+                    (static_cast<int>(hits.size()) > kMaxBoundLines);
+  const int H = kHeadPx + 2 * kPanelPx + kFootPx + 25 + lines * kBoundLinePx;
   Script s{"tune_convergence", "", "", "", 2, 1, 2};
   s.caption = "objective f and constraint violation V [" + unit +
               "] of every trial (dots: feasible green) and of the best "
@@ -347,23 +371,7 @@ Script convergence_script(const std::vector<TrialRow>& rows, const std::string& 
             "NaN) with points pt 7 ps 0.5 lc rgb '#009e73' title 'V of a feasible trial', \\\n"
             "     trials using 'id':(fmax(column('best_violation'), v_floor)) with steps ls 1 "
             "title 'V of the best so far'\n";
-  // The bound list, as labels at screen positions under the panels (names quoted: user text).
-  std::vector<std::string> text{
-      hits.empty() ? fmt::format("No free parameter ended within {:g} % of its range's bounds.",
-                                 100 * kBoundTolerance)
-                   : fmt::format("Free parameters at a range bound in the best trial (within {:g} "
-                                 "% of the searched range):",
-                                 100 * kBoundTolerance)};
-  for (int k = 0; k < std::min<int>(static_cast<int>(hits.size()), kMaxLines); ++k)
-    text.push_back("  " + bound_text(hits[k]));
-  if (static_cast<int>(hits.size()) > kMaxLines)
-    text.push_back(
-        fmt::format("  ... and {} more (armctl plot prints all)", hits.size() - kMaxLines));
-  for (std::size_t k = 0; k < text.size(); ++k)
-    s.body +=
-        fmt::format("set label {} {} at screen 0.02, screen {:.4f} left tc rgb '{}'\n", 10 + k,
-                    gnuplot_quote(text[k]), (lines - static_cast<double>(k)) * kLinePx / H,
-                    hits.empty() ? "#404040" : "#c00000");
+  s.body += bound_labels(hits, lines, H);
   s.body +=
       "unset border; unset tics; unset xlabel; unset ylabel; unset key; unset arrow 1; unset "
       "logscale y\n"

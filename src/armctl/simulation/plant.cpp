@@ -75,7 +75,7 @@ ArmctlPlant::ArmctlPlant(std::shared_ptr<const model::Manipulator> arm, int subs
   if (payload_ && !loaded_) throw std::invalid_argument("ArmctlPlant: a payload but no loaded arm");
 }
 
-std::shared_ptr<const ArmctlPlant> ArmctlPlant::with_arm(
+std::shared_ptr<const Plant> ArmctlPlant::with_arm(
     std::shared_ptr<const model::Manipulator> arm) const {
   if (loaded_ && !payload_)
     throw std::logic_error("ArmctlPlant::with_arm: the loaded arm's payload is not known");

@@ -94,6 +94,15 @@ class Plant {
   /// True when the plant is the nominal robot with nothing added (no plant section): the log
   /// then has exactly today's columns.
   virtual bool nominal() const { return false; }
+  /// The same plant (substeps, effects, a payload attaching at the same time) on another arm of
+  /// the same structure: robust tuning's perturbed copies of a scenario's plant. Null when the
+  /// plant cannot be rebuilt on an arm (MuJoCo simulates its model file, which the arm's named
+  /// parameters do not reach).
+  virtual std::shared_ptr<const Plant> with_arm(
+      std::shared_ptr<const model::Manipulator> arm) const {
+    (void)arm;
+    return nullptr;
+  }
   const PlantEffects& effects() const { return effects_; }  ///< What is added to the arm.
 
  protected:
@@ -116,10 +125,10 @@ class ArmctlPlant final : public Plant {
   ArmctlPlant(std::shared_ptr<const model::Manipulator> arm, int substeps,
               PlantEffects effects = {}, std::shared_ptr<const model::Manipulator> loaded = nullptr,
               double t_attach = 0.0, std::optional<model::Payload> payload = std::nullopt);
-  /// The same plant (substeps, effects, and the payload attaching at the same time) on another
-  /// arm of the same structure: robust tuning's perturbed copies of the scenario's plant.
+  /// See Plant::with_arm: never null here.
   /// std::logic_error when this plant has a loaded arm but was not given its payload.
-  std::shared_ptr<const ArmctlPlant> with_arm(std::shared_ptr<const model::Manipulator> arm) const;
+  std::shared_ptr<const Plant> with_arm(
+      std::shared_ptr<const model::Manipulator> arm) const override;
   /// The arm before any payload attaches.
   const std::shared_ptr<const model::Manipulator>& arm() const { return arm_; }
   std::string engine() const override { return "armctl"; }

@@ -259,18 +259,17 @@ Plant draw_variation(const io::Scenario& base, const RobustSpec& rs,
 
 namespace {
 
-// The scenario's plant section as robust variations rebuild it: our own engine only, since a
-// MuJoCo plant simulates its model file, whose bodies the arm's named parameters do not reach.
-const simulation::ArmctlPlant* perturbable_plant(const io::Scenario& base) {
+// The scenario's plant section as robust variations rebuild it (Plant::with_arm): a plant that
+// cannot be rebuilt on another arm (MuJoCo's, which simulates its model file) is refused.
+const simulation::Plant* perturbable_plant(const io::Scenario& base) {
   if (!base.plant) return nullptr;
-  const auto* p = dynamic_cast<const simulation::ArmctlPlant*>(base.plant.get());
-  if (!p)
+  if (!base.plant->with_arm(base.robot))
     throw InputError(base.file + ": plant.engine",
                      fmt::format("robust tuning (--robust, tuning.robust.variations) perturbs the "
                                  "robot's arm, which engine {} does not simulate (it loads its "
                                  "model file); use engine: armctl, or tune without --robust",
                                  base.plant->engine()));
-  return p;
+  return base.plant.get();
 }
 
 }  // namespace
@@ -280,7 +279,7 @@ Evaluator::Evaluator(const io::Scenario& base, const TuningSpec& spec) : base_(b
   if (rs.variations == 0 || rs.include_nominal)
     plants_.push_back({"nominal", 0, {}, base.robot, base.plant, true});
   if (rs.variations > 0) {
-    const simulation::ArmctlPlant* plant = perturbable_plant(base);
+    const simulation::Plant* plant = perturbable_plant(base);
     const auto nominal = base.robot->physical_parameters();
     if (nominal.empty())
       throw InputError(base.file + ": tuning.robust",

@@ -122,11 +122,12 @@ class ArmctlPlant final : public Plant {
   /// @param effects   friction, disturbance, torque-rate limit
   /// @param loaded    the arm with its payload, from t_attach on; null: none
   /// @param t_attach  s, when the payload is attached
+  /// @param payload   the payload that made `loaded`, when known (needed by with_arm)
   ArmctlPlant(std::shared_ptr<const model::Manipulator> arm, int substeps,
               PlantEffects effects = {}, std::shared_ptr<const model::Manipulator> loaded = nullptr,
               double t_attach = 0.0, std::optional<model::Payload> payload = std::nullopt);
   /// See Plant::with_arm: never null here.
-  /// std::logic_error when this plant has a loaded arm but was not given its payload.
+  /// @throws std::logic_error when this plant has a loaded arm but was not given its payload
   std::shared_ptr<const Plant> with_arm(
       std::shared_ptr<const model::Manipulator> arm) const override;
   /// The arm before any payload attaches.

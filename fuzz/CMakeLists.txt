@@ -8,6 +8,7 @@ set(_readers
   ${PROJECT_SOURCE_DIR}/src/armctl/io/yaml_reader.cpp
   ${PROJECT_SOURCE_DIR}/src/armctl/io/log_csv.cpp
   ${PROJECT_SOURCE_DIR}/src/armctl/io/files.cpp
+  ${PROJECT_SOURCE_DIR}/src/armctl/io/xxh64.cpp
   ${PROJECT_SOURCE_DIR}/src/armctl/io/limits.cpp
   ${PROJECT_SOURCE_DIR}/src/armctl/simulation/log.cpp
   ${PROJECT_SOURCE_DIR}/src/armctl/names.cpp)

@@ -202,8 +202,8 @@ TEST(BoundedAdaptiveOFB, FusedSignalsAreSignalsBitForBit) {
 }
 
 namespace {
-// The paper's trajectory behind another type: the controller cannot see that it is a Cosine, so
-// it takes the generic path (virtual trajectory and regressor calls, dynamic-size regressors).
+// The paper's trajectory behind another type without the fixed-array hook (evaluate_arrays), so
+// the controller takes the generic path (virtual evaluate and Y_and_Y_dot, dynamic-size regressors).
 struct Opaque final : trajectory::Trajectory {
   std::shared_ptr<const trajectory::Trajectory> inner;
   explicit Opaque(std::shared_ptr<const trajectory::Trajectory> t) : inner(std::move(t)) {}
@@ -214,7 +214,7 @@ struct Opaque final : trajectory::Trajectory {
 };
 }  // namespace
 
-// On the paper's arm and trajectory the law runs on fixed arrays without virtual calls; it must
+// On the paper's arm and trajectory the law runs on fixed arrays (the two hooks); it must
 // give the generic path's torque, state derivative and signals bit for bit (so logs do not change
 // with the path), for both update laws and with a projection box. Catches an expression of the
 // fixed path that differs from the generic one (another order of a sum, a missing term).

@@ -1,6 +1,8 @@
 // The 2-link model: regressor identity (Property 2), Property 3, Y_dot, gravity bound, energy.
 #include "armctl/model/two_link_planar.hpp"
 
+#include <cmath>
+#include <cstring>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -45,6 +47,37 @@ TEST(TwoLinkPlanar, RegressorTimesThetaIsInverseDynamics) {
       EXPECT_LT((lhs - rhs).norm(), 1e-10) << "q = " << q.transpose();
     }
   }
+}
+
+// The fixed-array hook a controller's hot path takes must be Y_and_Y_dot bit for bit, every entry
+// written (the zeros too: the arrays come in uninitialised, so they start as garbage here); with
+// friction in the regressor (7 parameters) it must decline. Catches the hook's arithmetic drifting
+// from Y_and_Y_dot, an entry left unwritten, or a 2 x 5 result for a 7-parameter arm.
+TEST(TwoLinkPlanar, FixedArrayHookIsYAndYDotBitForBit) {
+  std::mt19937_64 rng(5);
+  const TwoLinkPlanar arm(with_friction());
+  armctl::model::ManipulatorData md;
+  for (int k = 0; k < 200; ++k) {
+    const Vec q = random_vec(rng, M_PI), qdot = random_vec(rng, 3), qddot = random_vec(rng, 10),
+              qdddot = random_vec(rng, 30);
+    double Y[2][5], Y_dot[2][5];
+    for (auto* a : {&Y, &Y_dot})
+      for (auto& row : *a)
+        for (double& x : row) x = std::nan("");
+    ASSERT_TRUE(arm.Y_and_Y_dot_2x5(q.data(), qdot.data(), qddot.data(), qdddot.data(), Y, Y_dot));
+    armctl::Regressor Yr, Yr_dot;
+    arm.Y_and_Y_dot(q, qdot, qddot, qdddot, md, Yr, Yr_dot);
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 5; ++j) {
+        EXPECT_EQ(std::memcmp(&Y[i][j], &Yr(i, j), sizeof(double)), 0) << i << j;
+        EXPECT_EQ(std::memcmp(&Y_dot[i][j], &Yr_dot(i, j), sizeof(double)), 0) << i << j;
+      }
+  }
+  TwoLinkParams p = with_friction();
+  p.friction_in_regressor = true;
+  const double z[2] = {0, 0};
+  double Y[2][5], Y_dot[2][5];
+  EXPECT_FALSE(TwoLinkPlanar(p).Y_and_Y_dot_2x5(z, z, z, z, Y, Y_dot));
 }
 
 // Independent of our own formulas: M from the Lagrangian of two rods, written from Table I.

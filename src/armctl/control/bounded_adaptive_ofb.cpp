@@ -5,6 +5,15 @@
 
 namespace armctl::control {
 
+namespace {
+// Whether both the arm and the trajectory offer the fixed-array hooks (probed once, at q = 0).
+bool has_fixed_2x5_path(const model::Manipulator& arm, const trajectory::Trajectory& desired) {
+  double v[4][2] = {}, Y[2][5], Y_dot[2][5];
+  return desired.evaluate_arrays(0.0, v[0], v[1], v[2], v[3]) &&
+         arm.Y_and_Y_dot_2x5(v[0], v[1], v[2], v[3], Y, Y_dot);
+}
+}  // namespace
+
 BoundedAdaptiveOFB::BoundedAdaptiveOFB(std::shared_ptr<const model::Manipulator> model,
                                        std::shared_ptr<const trajectory::Trajectory> desired,
                                        BoundedAdaptiveOFBGains gains, Vec tau_max)
@@ -13,10 +22,7 @@ BoundedAdaptiveOFB::BoundedAdaptiveOFB(std::shared_ptr<const model::Manipulator>
       gains_(std::move(gains)) {
   require_per_joint({gains_.Kp.size(), gains_.Kv.size(), gains_.A.size(), gains_.B.size()});
   require_per_parameter({gains_.Gamma.size(), gains_.theta_hat0.size()});
-  if (n_ == 2 && r_ == 5) {
-    two_link_ = dynamic_cast<const model::TwoLinkPlanar*>(model_.get());
-    cosine_ = dynamic_cast<const trajectory::Cosine*>(desired_.get());
-  }
+  fixed_2x5_ = n_ == 2 && r_ == 5 && has_fixed_2x5_path(*model_, *desired_);
 }
 
 std::vector<Channel> BoundedAdaptiveOFB::channels() const {
@@ -56,13 +62,12 @@ void BoundedAdaptiveOFB::law_sized(double t, const Vec& q, const StateVec& s,
   law_core<N, R>(d.q.data(), Yd, Yd_dot, q, s, tau_cmd, s_dot, out);
 }
 
-void BoundedAdaptiveOFB::law_paper(double t, const Vec& q, const StateVec& s, Vec& tau_cmd,
-                                   StateVec& s_dot, SignalVec* out) const {
+void BoundedAdaptiveOFB::law_fixed_2x5(double t, const Vec& q, const StateVec& s, Vec& tau_cmd,
+                                       StateVec& s_dot, SignalVec* out) const {
   double qd[2], qd_dot[2], qd_ddot[2], qd_dddot[2];
-  cosine_->evaluate_into(t, qd, qd_dot, qd_ddot, qd_dddot);
-  auto at = [](const double* v) { return [v](int i) { return v[i]; }; };
-  double Yd[2][5] = {}, Yd_dot[2][5] = {};
-  two_link_->Y_and_Y_dot_2x5(at(qd), at(qd_dot), at(qd_ddot), at(qd_dddot), Yd, Yd_dot);
+  desired_->evaluate_arrays(t, qd, qd_dot, qd_ddot, qd_dddot);
+  double Yd[2][5], Yd_dot[2][5];
+  model_->Y_and_Y_dot_2x5(qd, qd_dot, qd_ddot, qd_dddot, Yd, Yd_dot);
   law_core<2, 5>(qd, Fixed2x5{Yd}, Fixed2x5{Yd_dot}, q, s, tau_cmd, s_dot, out);
 }
 
@@ -114,8 +119,8 @@ void BoundedAdaptiveOFB::law_core(const double* qd, const Y& Yd, const Y& Yd_dot
 void BoundedAdaptiveOFB::law(double t, const Vec& q, const Vec& /*qdot: never used*/,
                              const StateVec& s, model::ManipulatorData& md, Vec& tau_cmd,
                              StateVec& s_dot) const {
-  if (two_link_ && cosine_)  // the paper's arm and trajectory
-    law_paper(t, q, s, tau_cmd, s_dot, nullptr);
+  if (fixed_2x5_)  // e.g. the paper's arm and trajectory
+    law_fixed_2x5(t, q, s, tau_cmd, s_dot, nullptr);
   else if (n_ == 2 && r_ == 5)
     law_sized<2, 5>(t, q, s, md, tau_cmd, s_dot, nullptr);
   else
@@ -130,8 +135,8 @@ void BoundedAdaptiveOFB::law_and_signals(double t, const Vec& q, const Vec& qdot
   // another order, so those arms keep the separate signals() pass.
   if (n_ != 2) return Controller::law_and_signals(t, q, qdot, s, md, tau_cmd, s_dot, out);
   out.resize(r_ + n_);
-  if (two_link_ && cosine_)
-    law_paper(t, q, s, tau_cmd, s_dot, &out);
+  if (fixed_2x5_)
+    law_fixed_2x5(t, q, s, tau_cmd, s_dot, &out);
   else if (r_ == 5)
     law_sized<2, 5>(t, q, s, md, tau_cmd, s_dot, &out);
   else

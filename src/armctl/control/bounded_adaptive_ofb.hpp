@@ -16,8 +16,6 @@
 #include "armctl/control/projection.hpp"
 #include "armctl/control/tracking_controller.hpp"
 #include "armctl/model/manipulator.hpp"
-#include "armctl/model/two_link_planar.hpp"
-#include "armctl/trajectory/cosine.hpp"
 #include "armctl/trajectory/trajectory.hpp"
 
 namespace armctl::control {
@@ -88,18 +86,18 @@ class BoundedAdaptiveOFB final : public TrackingController {
   template <int N, int R>
   void law_sized(double t, const Vec& q, const StateVec& s, model::ManipulatorData& md,
                  Vec& tau_cmd, StateVec& s_dot, SignalVec* out) const;
-  // The paper's arm (5 parameters) and trajectory: both evaluated into fixed arrays without
-  // virtual calls (the same bits as law_sized<2, 5>).
-  void law_paper(double t, const Vec& q, const StateVec& s, Vec& tau_cmd, StateVec& s_dot,
-                 SignalVec* out) const;
+  // Two joints, 5 parameters, and an arm and trajectory with the fixed-array hooks
+  // (Manipulator::Y_and_Y_dot_2x5, Trajectory::evaluate_arrays; the paper's arm and trajectory):
+  // no dynamic sizes, the same bits as law_sized<2, 5>.
+  void law_fixed_2x5(double t, const Vec& q, const StateVec& s, Vec& tau_cmd, StateVec& s_dot,
+                     SignalVec* out) const;
   // (10)-(15) from e's desired position qd and the regressors Yd, Yd' (read as Y(i, j)).
   template <int N, int R, class Y>
   void law_core(const double* qd, const Y& Yd, const Y& Yd_dot, const Vec& q, const StateVec& s,
                 Vec& tau_cmd, StateVec& s_dot, SignalVec* out) const;
 
   BoundedAdaptiveOFBGains gains_;
-  const model::TwoLinkPlanar* two_link_ = nullptr;  // the model, when it is the paper's arm
-  const trajectory::Cosine* cosine_ = nullptr;      // the trajectory, when it is the paper's
+  bool fixed_2x5_ = false;  // law_fixed_2x5 applies
 };
 
 }  // namespace armctl::control

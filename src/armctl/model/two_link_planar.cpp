@@ -119,6 +119,27 @@ void TwoLinkPlanar::Y_and_Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot,
   }
 }
 
+bool TwoLinkPlanar::Y_and_Y_dot_2x5(const double* q, const double* qdot, const double* qddot,
+                                    const double* qdddot, double (&Y_out)[2][5],
+                                    double (&Y_dot_out)[2][5]) const {
+  if (p_.friction_in_regressor) return false;  // 7 parameters
+  struct Fixed {                               // a 2 x 5 array seen as y(i, j)
+    double (&a)[2][5];
+    double& operator()(int i, int j) { return a[i][j]; }
+  };
+  struct In {  // two values seen as v(i)
+    const double* v;
+    double operator()(int i) const { return v[i]; }
+  };
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 5; ++j) Y_out[i][j] = Y_dot_out[i][j] = 0.0;
+  Fixed y{Y_out}, yd{Y_dot_out};
+  const Trig tr(In{q});
+  fill_Y(tr, In{qdot}, In{qddot}, y);
+  fill_Y_dot(tr, In{qdot}, In{qddot}, In{qdddot}, yd);
+  return true;
+}
+
 void TwoLinkPlanar::forward_dynamics(const Vec& q, const Vec& qdot, const Vec& tau,
                                      ManipulatorData&, Vec& qddot) const {
   const Trig tr(q);

@@ -86,16 +86,10 @@ class TwoLinkPlanar final : public Manipulator {
   const TwoLinkParams& params() const { return p_; }
 
   /// Y and Y' (5 parameters: no friction in the regressor) into zeroed fixed-size 2 x 5 arrays,
-  /// with the arithmetic of Y_and_Y_dot (the same bits), for a controller's hot path: no virtual
-  /// call, no dynamic sizes. `q`, `qdot`, ... are two values each.
-  template <class V>
-  void Y_and_Y_dot_2x5(const V& q, const V& qdot, const V& qddot, const V& qdddot,
-                       double (&Y_out)[2][5], double (&Y_dot_out)[2][5]) const {
-    Fixed y{Y_out}, yd{Y_dot_out};
-    const Trig tr(q);
-    fill_Y(tr, qdot, qddot, y);
-    fill_Y_dot(tr, qdot, qddot, qdddot, yd);
-  }
+  /// with the arithmetic of Y_and_Y_dot (the same bits): no dynamic sizes.
+  bool Y_and_Y_dot_2x5(const double* q, const double* qdot, const double* qddot,
+                       const double* qdddot, double (&Y_out)[2][5],
+                       double (&Y_dot_out)[2][5]) const override;
 
  private:
   struct Trig {  // sin/cos of q1, q2, q1 + q2
@@ -109,11 +103,7 @@ class TwoLinkPlanar final : public Manipulator {
           s12(s1 * c2 + c1 * s2),
           c12(c1 * c2 - s1 * s2) {}
   };
-  struct Fixed {  // a 2 x 5 array seen as y(i, j)
-    double (&a)[2][5];
-    double& operator()(int i, int j) { return a[i][j]; }
-  };
-  // The entries of Y and Y' that are not zero (the caller zeroes y), for Regressor or Fixed.
+  // The entries of Y and Y' that are not zero (the caller zeroes y), for a Regressor or a 2 x 5 array.
   template <class V, class Out>
   void fill_Y(const Trig& tr, const V& qdot, const V& qddot, Out& y) const;
   template <class V, class Out>

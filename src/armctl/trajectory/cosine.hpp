@@ -20,8 +20,16 @@ class Cosine final : public Trajectory {
   std::string type() const override { return "cosine"; }
   int dof() const override { return static_cast<int>(offset_.size()); }
   void evaluate(double t, Desired& out) const override;
-  /// evaluate() into sized arrays (or vectors) q, qdot, qddot, qdddot of dof() entries, for a
-  /// controller's hot path: no virtual call; the same arithmetic, so the same bits.
+  /// The closed form into plain arrays: the arithmetic of evaluate(), so the same bits.
+  bool evaluate_arrays(double t, double* q, double* qdot, double* qddot,
+                       double* qdddot) const override {
+    evaluate_into(t, q, qdot, qddot, qdddot);
+    return true;
+  }
+  int continuity() const override { return kSmooth; }
+
+ private:
+  // One source for evaluate() and evaluate_arrays(): V is a Vec or a double array.
   template <class V>
   void evaluate_into(double t, V& q, V& qdot, V& qddot, V& qdddot) const {
     const int n = dof();
@@ -38,9 +46,7 @@ class Cosine final : public Trajectory {
       qdddot[i] = -a * w * w * w * s;
     }
   }
-  int continuity() const override { return kSmooth; }
 
- private:
   Vec offset_, amplitude_, omega_;
 };
 

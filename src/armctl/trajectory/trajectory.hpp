@@ -35,6 +35,13 @@ class Trajectory {
   /// [lower, upper] on a joint whose range is under a full turn (Manipulator::position_limits).
   /// The default checks nothing.
   virtual void check_position_limits(const Vec& /*lower*/, const Vec& /*upper*/) const {}
+  /// Hook for a controller's fixed-size hot path: qd, qd', qd'', qd''' at time t (s) into arrays
+  /// of dof() entries each, with the bits of evaluate(). Returns false, writing nothing, when the
+  /// trajectory has no such path (the default); the caller then uses evaluate().
+  virtual bool evaluate_arrays(double /*t*/, double* /*q*/, double* /*qdot*/, double* /*qddot*/,
+                               double* /*qdddot*/) const {
+    return false;
+  }
 
   /// evaluate() by value, for set-up and tests.
   Desired at(double t) const {

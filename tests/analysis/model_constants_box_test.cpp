@@ -8,6 +8,9 @@
 #include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
 
+#include <boost/random/sobol.hpp>
+
+#include "armctl/analysis/admissibility.hpp"
 #include "armctl/analysis/model_constants.hpp"
 #include "armctl/model/serial_chain.hpp"
 #include "armctl/model/two_link_planar.hpp"
@@ -244,4 +247,59 @@ TEST(ModelConstantsBox, EstimatesAreMarkedAndOnTheirSide) {
   EXPECT_LE(c.k1.value, bf.normG * (1 + 1e-6));
   EXPECT_LE(c.lambda_max_M.value, bf.lmax * (1 + 1e-12));
   EXPECT_GE(c.lambda_min_M.value, bf.lmin * (1 - 1e-12));
+}
+
+// Catches: a quick estimate (armctl run's warning, analysis::quick_options) that samples points
+// check does not (another Sobol skip or scaling, other random directions) or refines off them, so
+// that it could report a supremum above check's (or an infimum below). Independent computation:
+// sup ||G(q)|| and sup lambda_max(M(q)) over the first 512 points of the 3-D Sobol sequence, mapped
+// into the box here, must equal the quick k1 and lambda_max_M exactly (the same points, the same
+// arithmetic, no refinement), and check's values (8192 points + NLopt) can only be at least those.
+TEST(ModelConstantsBox, QuickEstimateIsASubsetOfChecks) {
+  const model::SerialChain arm(
+      model::load_urdf(std::string(ARMCTL_SOURCE_DIR) + "/models/three_link_planar.urdf"));
+  const analysis::AdmissibilityOptions quick = analysis::quick_options(3);
+  const analysis::ModelConstants q = analysis::model_constants(arm, quick.constants);
+  const analysis::ModelConstants f = analysis::model_constants(arm);
+  const auto qa = all(q), fa = all(f);
+  for (std::size_t i = 0; i < qa.size(); ++i) {
+    const auto& [name, e] = qa[i];
+    const analysis::Estimate& full = *fa[i].second;
+    if (name == "lambda_min_M")
+      EXPECT_GE(e->value, full.value) << name;
+    else
+      EXPECT_LE(e->value, full.value) << name;
+    EXPECT_EQ(e->refined_starts, 0) << name;
+    EXPECT_NE(e->method.find("no refinement"), std::string::npos) << e->method;
+    EXPECT_LT(e->samples, full.samples) << name;
+    EXPECT_LE(e->directions, full.directions) << name;
+  }
+  EXPECT_EQ(q.kC2.samples, 64);
+  EXPECT_EQ(q.kC2.directions, 8);
+  const auto L = arm.position_limits();
+  boost::random::sobol engine(3);
+  double k1 = 0, lmax = 0;
+  for (int k = 0; k < 512; ++k) {
+    Vec x(3);
+    for (int i = 0; i < 3; ++i)
+      x(i) =
+          L.lower(i) + (L.upper(i) - L.lower(i)) * std::ldexp(static_cast<double>(engine()), -64);
+    k1 = std::max(k1, arm.G(x).norm());
+    Eigen::SelfAdjointEigenSolver<Mat> es(arm.M(x), Eigen::EigenvaluesOnly);
+    lmax = std::max(lmax, es.eigenvalues()(2));
+  }
+  EXPECT_EQ(q.k1.value, k1);
+  EXPECT_EQ(q.lambda_max_M.value, lmax);
+  EXPECT_GE(f.k1.value, k1);
+  EXPECT_GE(f.lambda_max_M.value, lmax);
+}
+
+// Catches: a quick budget for the 2-joint arms, whose full grid estimate costs milliseconds and
+// whose direction grid would become random directions below 12 per sphere.
+TEST(ModelConstantsBox, QuickOptionsLeaveTwoJointsAlone) {
+  const analysis::AdmissibilityOptions full, q = analysis::quick_options(2);
+  EXPECT_EQ(q.constants.sobol_max, full.constants.sobol_max);
+  EXPECT_EQ(q.constants.max_directions, full.constants.max_directions);
+  EXPECT_EQ(q.constants.eval_budget, full.constants.eval_budget);
+  EXPECT_EQ(q.constants.refine_starts, full.constants.refine_starts);
 }

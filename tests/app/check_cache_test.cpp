@@ -55,6 +55,21 @@ TEST(CheckCache, ChangedArmGetsItsOwnEntry) {
   EXPECT_EQ(dir.entries().size(), 2u);
 }
 
+// Catches a key that leaves out the sampling budget: an entry of a smaller budget (as the quick
+// estimate of `armctl run`: no refinement, fewer directions) must never be read for the full one.
+TEST(CheckCache, SmallerBudgetIsNeverTakenForTheFullOne) {
+  CacheDir dir;
+  const io::Scenario sc = io::load_scenario(fixture::scenario_path("paper-zero-error.yaml"));
+  analysis::AdmissibilityOptions small;
+  small.constants.refine_starts = 0;
+  small.constants.max_directions = 8;
+  const std::string quick = report_text(app::check_scenario_cached(sc, dir.path, small));
+  const std::string full = report_text(app::check_scenario(sc));
+  ASSERT_NE(quick, full);  // else the test shows nothing
+  EXPECT_EQ(report_text(app::check_scenario_cached(sc, dir.path)), full);
+  EXPECT_EQ(dir.entries().size(), 2u);
+}
+
 // Catches trusting a damaged entry: it is recomputed, not parsed into wrong constants.
 TEST(CheckCache, CorruptEntryIsRecomputed) {
   CacheDir dir;

@@ -256,6 +256,17 @@ std::string format_report(const AdmissibilityReport& r) {
   return out;
 }
 
+AdmissibilityOptions quick_options(int dof, const AdmissibilityOptions& full) {
+  AdmissibilityOptions o = full;
+  if (dof <= 2) return o;
+  ConstantsOptions& c = o.constants;
+  c.max_directions = 8;  // a prefix of the seeded random directions (n >= 3: random ones)
+  c.sobol_max = 512;     // a prefix of the Sobol sequence
+  c.eval_budget = 4096;  // kC2 (8 x 8 direction pairs): 64 points
+  c.refine_starts = 0;
+  return o;
+}
+
 std::string failure_summary(const AdmissibilityReport& r) {
   std::string s;
   for (const Condition* c : r.failures()) {

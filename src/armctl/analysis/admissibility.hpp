@@ -47,6 +47,15 @@ struct AdmissibilityOptions {
   TrajectoryBoundsOptions trajectory;  ///< sampling of the trajectory bounds (its `stop` too)
 };
 
+/// The smaller budget of the warning of `armctl run` (docs/admissibility.md, "The quick estimate of
+/// armctl run"). For an arm of 3 or more joints: the first 512 of the Sobol points of `full` (kC2:
+/// the first 64), the first 8 of its seeded random directions, no NLopt refinement; the trajectory
+/// bounds unchanged. Every sample is then one of the samples of `full`, so each supremum comes out
+/// at most, and each infimum at least, what `full` gives: a quicker, less conservative estimate.
+/// For 1 or 2 joints (a grid, tens of milliseconds) `full` unchanged.
+/// Preconditions: full's budgets at least these (the defaults are).
+AdmissibilityOptions quick_options(int dof, const AdmissibilityOptions& full = {});
+
 /// The whole report of `armctl check` (docs/admissibility.md).
 struct AdmissibilityReport {
   std::string controller_type;         ///< e.g. bounded_adaptive_ofb

@@ -356,8 +356,9 @@ Estimate solve(const Setting& S, const Problem& p, const std::string& what) {
 
   const double sign = p.maximize ? 1.0 : -1.0;
   const double da = na > 0 ? M_PI / (D.m - 1) : 0.0;
-  std::vector<double> refined(best.size());
-  tbb::parallel_for(std::size_t{0}, best.size(), [&](std::size_t i) {
+  const bool refining = S.o.refine_starts > 0;  // 0: the best sample is the estimate
+  std::vector<double> refined(refining ? best.size() : 0);
+  tbb::parallel_for(std::size_t{0}, refined.size(), [&](std::size_t i) {
     if (!(S.o.stop && S.o.stop->load(std::memory_order_relaxed)))
       refined[i] = refine(S, p, best[i], Q.step, da);
   });
@@ -373,15 +374,18 @@ Estimate solve(const Setting& S, const Problem& p, const std::string& what) {
   e.samples = Q.total;
   e.grid_per_axis = Q.per_axis;
   e.directions = p.spheres > 0 ? static_cast<int>(D.count) : 0;
-  e.refined_starts = static_cast<int>(best.size());
-  e.method = fmt::format(
-      "{}: {}{}, then NLopt {} (at most {} evaluations each, within the box) from the best {} "
-      "samples",
-      what, sampling_text(S.box, Q),
-      p.spheres > 0 ? fmt::format(" x {} {}directions on each of {} unit sphere(s)", D.count,
-                                  D.random ? "seeded random " : "", p.spheres)
-                    : std::string(),
-      dims >= 2 ? "LN_BOBYQA" : "LN_COBYLA", S.o.refine_evals, best.size());
+  e.refined_starts = static_cast<int>(refined.size());
+  const std::string sampled =
+      fmt::format("{}: {}{}", what, sampling_text(S.box, Q),
+                  p.spheres > 0 ? fmt::format(" x {} {}directions on each of {} unit sphere(s)",
+                                              D.count, D.random ? "seeded random " : "", p.spheres)
+                                : std::string());
+  e.method =
+      refining ? fmt::format(
+                     "{}, then NLopt {} (at most {} evaluations each, within the "
+                     "box) from the best {} samples",
+                     sampled, dims >= 2 ? "LN_BOBYQA" : "LN_COBYLA", S.o.refine_evals, best.size())
+               : sampled + ", no refinement";
   return e;
 }
 

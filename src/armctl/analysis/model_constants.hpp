@@ -63,7 +63,9 @@ struct ConstantsOptions {
   /// n >= 3 (or a grid that does not fit): Sobol points in the box, the largest power of 2 within
   /// eval_budget / direction tuples, between 64 and sobol_max.
   long sobol_max = 8192;
-  int refine_starts = 4;   ///< best samples refined with NLopt LN_BOBYQA (bounded by the box)
+  /// best samples refined with NLopt LN_BOBYQA (bounded by the box); 0: none, the estimate is the
+  /// best sample (never above a supremum's estimate with refinement from the same samples)
+  int refine_starts = 4;
   int refine_evals = 400;  ///< NLopt evaluations per refinement at most
   double fd_step = 1e-5;   ///< rad, central differences (truncation ~h^2, round-off ~1e-16/h)
   /// Set by another thread (Ctrl-C): the computation ends with armctl::Interrupted. Polled once per

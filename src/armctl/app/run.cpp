@@ -164,15 +164,19 @@ std::string human_summary(const io::Scenario& sc, const RunResult& run) {
 
 RunOutcome run_file(const RunRequest& rq, std::ostream* warnings) {
   RunOutcome o{io::load_scenario(rq.scenario, rq.overrides), {}, {}, {}};
-  analysis::AdmissibilityOptions stops;  // the defaults, and the stop request
-  stops.constants.stop = stops.trajectory.stop = rq.interrupt;
-  // Admissibility: warn, never refuse. The model part (~40 ms on the paper's arm) is cached per
-  // arm + trajectory (check_scenario_cached); `armctl check` always computes it afresh.
-  o.admissibility_failures =
-      analysis::failure_summary(check_scenario_cached(o.scenario, default_cache_dir(), stops));
+  // Admissibility: warn, never refuse. 3+ joints: the quick estimate (analysis::quick_options),
+  // the full one of `armctl check` costs seconds there. The model part is cached per arm +
+  // trajectory + budget (check_scenario_cached); `armctl check` always computes it afresh.
+  analysis::AdmissibilityOptions quick = analysis::quick_options(o.scenario.robot->dof());
+  quick.constants.stop = quick.trajectory.stop = rq.interrupt;
+  const analysis::AdmissibilityReport report =
+      check_scenario_cached(o.scenario, default_cache_dir(), quick);
+  o.admissibility_failures = analysis::failure_summary(report);
+  const bool reduced = report.constants.kC2.refined_starts == 0;  // no refinement: the quick one
   if (warnings && !o.admissibility_failures.empty())
-    *warnings << "armctl: warning: outside the paper's guarantees, fails "
-              << o.admissibility_failures << " (see armctl check)\n";
+    *warnings << "armctl: warning: outside the paper's guarantees"
+              << (reduced ? " by a quick estimate" : "") << ", fails " << o.admissibility_failures
+              << (reduced ? " (the full estimate: armctl check)" : " (see armctl check)") << "\n";
   // name: a safe path component
   o.out_dir = rq.out_dir.empty() ? "runs/" + o.scenario.name : rq.out_dir;
   o.result = run_into_dir(o.out_dir, o.scenario, rq.interrupt);

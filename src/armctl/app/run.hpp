@@ -61,7 +61,9 @@ struct RunOutcome {
   io::Scenario scenario;  ///< as loaded, overrides applied
   RunResult result;       ///< the log's columns and status (no rows: they went to log.csv)
   std::string out_dir;    ///< where log.csv and summary.json were written
-  std::string admissibility_failures;  ///< failure_summary of `armctl check`; empty if all hold
+  /// failure_summary of the estimate of `armctl check --quick` (the full one for 1 or 2 joints);
+  /// empty if all hold
+  std::string admissibility_failures;
   /// The run stopped early (summary.json's status is "diverged").
   bool diverged() const { return result.log.status != simulation::Status::ok; }
 };

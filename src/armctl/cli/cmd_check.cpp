@@ -1,4 +1,4 @@
-// armctl check SCENARIO.yaml [--json FILE] [--set key.path=value ...] [--d D]
+// armctl check SCENARIO.yaml [--json FILE] [--set key.path=value ...] [--d D] [--quick]
 // The paper's admissibility conditions (16)-(19) before a run (docs/admissibility.md).
 // Exit 0: all hold; 1: some fail; 2: bad input.
 #include <cmath>
@@ -18,6 +18,7 @@ struct CheckArgs {
   std::vector<std::string> set;
   double d = 1.0;
   bool quiet = false;
+  bool quick = false;
 };
 
 Registration reg{
@@ -29,6 +30,9 @@ Registration reg{
       add_set_option(sub, a->set);
       sub.add_option("--d", a->d, "bound d > 0 on |vartheta_i| of the region of (19) (default 1)");
       sub.add_flag("--quiet", a->quiet, "print nothing; the exit code tells");
+      sub.add_flag("--quick", a->quick,
+                   "the quick, less conservative estimate that armctl run warns with (3+ joints: "
+                   "fewer samples, no refinement)");
       set_examples(sub,
                    {"armctl check scenarios/paper.yaml", "armctl check my.yaml --json check.json"});
       return Action([a] {
@@ -40,6 +44,7 @@ Registration reg{
         const io::Scenario sc = io::load_scenario(a->scenario, a->set);
         analysis::AdmissibilityOptions opt;
         opt.d = a->d;
+        if (a->quick) opt = analysis::quick_options(sc.robot->dof(), opt);
         opt.constants.stop = opt.trajectory.stop = guard.flag();
         analysis::AdmissibilityReport r;
         try {

@@ -222,7 +222,8 @@ TEST(RunCli, WarnsWhenAConditionFailsButRuns) {
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0);
   const std::string text = read_text(err);
-  EXPECT_NE(text.find("warning: outside the paper's guarantees"), std::string::npos) << text;
+  EXPECT_NE(text.find("warning: outside the paper's guarantees, fails"), std::string::npos) << text;
+  EXPECT_EQ(text.find("quick"), std::string::npos) << text;  // 2 joints: the full estimate
   EXPECT_NE(text.find("(18) torque_bound joint 1"), std::string::npos) << text;
   std::ifstream summary(dir + "/run-paper/summary.json");
   EXPECT_TRUE(summary.good());
@@ -234,4 +235,32 @@ TEST(RunCli, WarnsWhenAConditionFailsButRuns) {
   ASSERT_TRUE(WIFEXITED(ok));
   EXPECT_EQ(WEXITSTATUS(ok), 0);
   EXPECT_EQ(read_text(err).find("warning"), std::string::npos) << read_text(err);
+}
+
+// Catches: a 3+ joint run warning from an estimate other than `check --quick`'s (the full one, or
+// budgets that differ between the two), a warning that does not say it is the quick one, and a
+// --quick flag that is not wired (its JSON must show no refinement anywhere).
+TEST(RunCli, SevenJointWarningIsTheQuickEstimate) {
+  const std::string dir = ::testing::TempDir();
+  const std::string scen = kSrc + "/scenarios/panda-paper-tuned.yaml";
+  const std::string err = dir + "/run-panda-warn.txt";
+  const int status =
+      std::system(("ARMCTL_CACHE_DIR=off " + std::string(ARMCTL_BINARY) + " run " + scen +
+                   " --set simulation.duration=0.05 --quiet --out " + dir + "/run-panda 2> " + err)
+                      .c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  const io::Scenario sc = io::load_scenario(scen, {"simulation.duration=0.05"});
+  const std::string fails =
+      analysis::failure_summary(app::check_scenario(sc, analysis::quick_options(sc.robot->dof())));
+  ASSERT_FALSE(fails.empty());
+  EXPECT_EQ(read_text(err),
+            "armctl: warning: outside the paper's guarantees by a quick estimate, "
+            "fails " +
+                fails + " (the full estimate: armctl check)\n");
+  const std::string json = dir + "/panda-quick.json";
+  EXPECT_EQ(run_cli("check " + scen + " --set simulation.duration=0.05 --quick --json " + json), 1);
+  const Json est = read_json(json)["constants"]["estimation"];
+  ASSERT_FALSE(est.empty());
+  for (const auto& [name, e] : est.items()) EXPECT_EQ(e["refined_starts"], 0) << name;
 }

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <future>
 #include <limits>
+#include <regex>
 #include <thread>
 
 #include <unistd.h>
@@ -768,6 +769,24 @@ void draw_all(const std::vector<Script>& scripts, const std::vector<Figure>& fig
   if (error) std::rethrow_exception(error);
 }
 
+// gnuplot evaluates a quoted column name in `using` ('t':'tau1') as an expression for every row
+// (two signal-mask system calls per value: a third of the CPU time of a large figure, most of it
+// in the kernel); a column number is read at once. col('name') gives the number from logfile's
+// header line, once per plot clause, so a script still reads another file by its names. A name the
+// header lacks gives a column past the end, which gnuplot rejects as it rejects an unknown name.
+constexpr const char* kColumnLookup =
+    "logfile_header = system(\"head -n 1 '\" . logfile . \"' | tr , ' '\")  # for col('name')\n"
+    "col(name) = (col_k = sum [c=1:words(logfile_header)] (word(logfile_header, c) eq name ? c : "
+    "0), col_k > 0 ? col_k : 1000000)\n";
+
+// logfile's `using 'a':'b'` and `using 'a':(...)` read through col() (kColumnLookup).
+std::string columns_once(const std::string& body) {
+  static const std::regex both("(logfile every every_n using )'(\\w+)':'(\\w+)'");
+  static const std::regex first("(logfile every every_n using )'(\\w+)':");
+  return std::regex_replace(std::regex_replace(body, both, "$1col('$2'):col('$3')"), first,
+                            "$1col('$2'):");
+}
+
 std::vector<Figure> render(const std::vector<Script>& scripts, const std::string& out_dir,
                            const FigureOptions& o, const std::string& source,
                            const std::string& data_vars) {
@@ -787,8 +806,10 @@ std::vector<Figure> render(const std::vector<Script>& scripts, const std::string
            pos = body.find(from, pos + to.size()))
         body.replace(pos, from.size(), to);
     }
-    const std::string text =
-        preamble(s, o, source, s.data_vars.empty() ? data_vars : s.data_vars) + body;
+    body = columns_once(body);
+    std::string vars = s.data_vars.empty() ? data_vars : s.data_vars;
+    if (body.find("col('") != std::string::npos) vars += kColumnLookup;
+    const std::string text = preamble(s, o, source, vars) + body;
     write_file_atomically(f.script, [&](std::ostream& os) { os << text; });
     figs.push_back(f);
   }

@@ -128,9 +128,9 @@ TEST(Figures, ManyParametersShowTheErrorNormAndTheLargest) {
     return std::abs(data.theta_true[a]) > std::abs(data.theta_true[b]);
   });
   for (int j = 0; j < 6; ++j)
-    EXPECT_NE(gp.find(fmt::format("using 't':'theta_hat{}'", order[j] + 1)), std::string::npos)
+    EXPECT_NE(gp.find(fmt::format("using col('t'):col('theta_hat{}')", order[j] + 1)), std::string::npos)
         << j;
-  EXPECT_EQ(gp.find(fmt::format("using 't':'theta_hat{}'", order[6] + 1)), std::string::npos);
+  EXPECT_EQ(gp.find(fmt::format("using col('t'):col('theta_hat{}')", order[6] + 1)), std::string::npos);
   // Units from the names: masses [kg], first moments [kg m], inertias [kg m^2].
   EXPECT_GE(count(gp, "set ylabel '[kg"), 6) << gp;
 }
@@ -227,6 +227,49 @@ TEST(Figures, KeptScriptRerunsStandalone) {
   EXPECT_FALSE(fs::exists(run / "figures/errors.png"));
   io::run_gnuplot("errors.gp", (run / "figures").string());  // what a user does after restyling
   EXPECT_GT(fs::file_size(run / "figures/errors.png"), 1000u);
+}
+
+// The scripts read logfile's columns by number, col('name') looking the name up in its header
+// line (gnuplot would evaluate a quoted name for every row). Runs the lookup lines of a kept script
+// in gnuplot against its data file and against the run's whole log.csv (other columns). Catches an
+// off-by-one number, the lookup tied to one file, and an unknown name giving column 0 (the row
+// number, which gnuplot would plot without a word) instead of a column it rejects.
+TEST(Figures, ColumnNamesAreLookedUpInTheFileRead) {
+  const fs::path run = short_run("column-lookup");
+  app::FigureOptions scripts_only;
+  scripts_only.render = false;
+  app::plot_run(io::load_run_dir(run.string()), (run / "figures").string(), scripts_only);
+  const std::string gp = slurp(run / "figures/errors.gp");
+  EXPECT_NE(gp.find("using col('t'):"), std::string::npos) << gp;
+  EXPECT_EQ(gp.find("using 't'"), std::string::npos) << "a name gnuplot evaluates per row";
+  std::string lookup;
+  std::istringstream in(gp);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("logfile_header =", 0) == 0 || line.rfind("col(name) =", 0) == 0)
+      lookup += line + "\n";
+  ASSERT_FALSE(lookup.empty()) << gp;
+  const auto header_index = [](const fs::path& csv, const std::string& name) {
+    std::ifstream f(csv);
+    std::string head, field;
+    std::getline(f, head);
+    std::istringstream fields(head);
+    for (int k = 1; std::getline(fields, field, ','); ++k)
+      if (field == name) return k;
+    return -1;
+  };
+  for (const fs::path& csv : {run / "figures/errors.csv", run / "log.csv"}) {
+    std::ofstream(run / "figures/probe.gp")
+        << "logfile = '" << csv.string() << "'\n"
+        << lookup << "set print 'probe.txt'\nprint col('t'), col('e2'), col('no_such')\n";
+    io::run_gnuplot("probe.gp", (run / "figures").string());
+    std::istringstream got(slurp(run / "figures/probe.txt"));
+    int t = 0, e2 = 0, missing = 0;
+    got >> t >> e2 >> missing;
+    EXPECT_EQ(t, header_index(csv, "t")) << csv;
+    EXPECT_EQ(e2, header_index(csv, "e2")) << csv;
+    EXPECT_GT(e2, 1) << csv;
+    EXPECT_EQ(missing, 1000000) << "past the last column, which gnuplot rejects: " << csv;
+  }
 }
 
 TEST(Figures, RelativeRunAndOutputDirectories) {

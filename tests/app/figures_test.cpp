@@ -128,9 +128,11 @@ TEST(Figures, ManyParametersShowTheErrorNormAndTheLargest) {
     return std::abs(data.theta_true[a]) > std::abs(data.theta_true[b]);
   });
   for (int j = 0; j < 6; ++j)
-    EXPECT_NE(gp.find(fmt::format("using col('t'):col('theta_hat{}')", order[j] + 1)), std::string::npos)
+    EXPECT_NE(gp.find(fmt::format("using col('t'):col('theta_hat{}')", order[j] + 1)),
+              std::string::npos)
         << j;
-  EXPECT_EQ(gp.find(fmt::format("using col('t'):col('theta_hat{}')", order[6] + 1)), std::string::npos);
+  EXPECT_EQ(gp.find(fmt::format("using col('t'):col('theta_hat{}')", order[6] + 1)),
+            std::string::npos);
   // Units from the names: masses [kg], first moments [kg m], inertias [kg m^2].
   EXPECT_GE(count(gp, "set ylabel '[kg"), 6) << gp;
 }

@@ -21,6 +21,7 @@ struct SerialChainData final : ManipulatorData {
   rc::Kinematics<double> k;
   rc::Kinematics<Dual> kd;
   articulated::Workspace aba;
+  planar::Workspace planar;  // the planar path's (model/serial_chain_planar.hpp)
   rc::RegressorOf<double> Yf;
   rc::JointArray<double> q, qdot, qddot, tau;
   rc::JointArray<Dual> dq, dqdot, dqddot, dtau;
@@ -75,8 +76,8 @@ std::string full_name(int col, int n, const ExtraColumns& e) {
 
 }  // namespace
 
-SerialChain::SerialChain(ChainDescription c, ParameterSetKind kind)
-    : c_(std::move(c)), kind_(kind) {
+SerialChain::SerialChain(ChainDescription c, ParameterSetKind kind, PlanarDetection planar)
+    : c_(std::move(c)), kind_(kind), detection_(planar) {
   const int n = c_.dof();
   if (n < 1) throw InputError(c_.source, "the chain has no moving joint between its base and tip");
   if (n > kMaxDof)
@@ -102,6 +103,7 @@ SerialChain::SerialChain(ChainDescription c, ParameterSetKind kind)
   if (c_.extra.coulomb)
     for (int i = 0; i < n; ++i) pi_full_(col + i) = c_.joints[i].friction;
   base_ = compute_base_parameters(c_);
+  if (detection_ == PlanarDetection::on) planar_ = planar::PlanarChain::detect(c_);
   const auto full = full_param_names();
   if (kind_ == ParameterSetKind::full) {
     theta_ = pi_full_;
@@ -149,6 +151,12 @@ void SerialChain::Y_full(const Vec& q, const Vec& qdot, const Vec& qddot, Manipu
                          Regressor& Y_out) const {
   auto& d = data_of(dd);
   const int n = dof();
+  if (planar_) {
+    std::array<int, kMaxParams> identity;
+    for (int f = 0; f < c_.num_full_params(); ++f) identity[f] = f;
+    planar_->regressor(q, qdot, qddot, identity.data(), c_.num_full_params(), d.planar, Y_out);
+    return;
+  }
   load(q, n, d.q), load(qdot, n, d.qdot), load(qddot, n, d.qddot);
   rc::forward_pass(c_, d.q, d.qdot, d.qddot, true, d.k);
   rc::regressor(c_, d.k, d.qdot, d.qddot, d.Yf);
@@ -163,6 +171,8 @@ void SerialChain::Y(const Vec& q, const Vec& qdot, const Vec& qddot, Manipulator
     Y_out = d.Yc;
     return;
   }
+  if (planar_)
+    return planar_->regressor(q, qdot, qddot, d.col_map.data(), num_params(), d.planar, Y_out);
   load(q, n, d.q), load(qdot, n, d.qdot), load(qddot, n, d.qddot);
   rc::forward_pass(c_, d.q, d.qdot, d.qddot, true, d.k);
   Y_out.setZero(n, num_params());
@@ -176,15 +186,20 @@ void SerialChain::Y_and_Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot, c
                               ManipulatorData& dd, Regressor& Y_out, Regressor& Y_dot_out) const {
   auto& d = data_of(dd);
   const int n = dof(), r = num_params();
-  load(q, qdot, n, d.dq), load(qdot, qddot, n, d.dqdot), load(qddot, qdddot, n, d.dqddot);
-  rc::forward_pass(c_, d.dq, d.dqdot, d.dqddot, true, d.kd);
-  Y_out.setZero(n, r);
-  Y_dot_out.setZero(n, r);
-  rc::regressor_to(c_, d.kd, d.dqdot, d.dqddot, d.col_map.data(),
-                   [&](int i, int oc, const Dual& x) {
-                     Y_out(i, oc) = x.v;
-                     Y_dot_out(i, oc) = x.d;
-                   });
+  if (planar_) {
+    planar_->regressor_and_derivative(q, qdot, qddot, qdddot, d.col_map.data(), r, d.planar, Y_out,
+                                      Y_dot_out);
+  } else {
+    load(q, qdot, n, d.dq), load(qdot, qddot, n, d.dqdot), load(qddot, qdddot, n, d.dqddot);
+    rc::forward_pass(c_, d.dq, d.dqdot, d.dqddot, true, d.kd);
+    Y_out.setZero(n, r);
+    Y_dot_out.setZero(n, r);
+    rc::regressor_to(c_, d.kd, d.dqdot, d.dqddot, d.col_map.data(),
+                     [&](int i, int oc, const Dual& x) {
+                       Y_out(i, oc) = x.v;
+                       Y_dot_out(i, oc) = x.d;
+                     });
+  }
   load(q, n, d.cq), load(qdot, n, d.cqdot), load(qddot, n, d.cqddot);
   d.Yc = Y_out;
   d.cached = true;
@@ -218,6 +233,7 @@ static void mass_matrix_placed(const ChainDescription& c, recursion::Kinematics<
 
 void SerialChain::M(const Vec& q, ManipulatorData& dd, Mat& M_out) const {
   auto& d = data_of(dd);
+  if (planar_) return planar_->mass_matrix(q, d.planar, M_out);
   const int n = dof();
   load(q, n, d.q);
   rc::placements(c_, d.q, d.k);
@@ -228,6 +244,7 @@ void SerialChain::M(const Vec& q, ManipulatorData& dd, Mat& M_out) const {
 
 void SerialChain::G(const Vec& q, ManipulatorData& dd, Vec& G_out) const {
   auto& d = data_of(dd);
+  if (planar_) return planar_->gravity(q, d.planar, G_out);
   const int n = dof();
   load(q, n, d.q), load_zero(n, d.qdot), load_zero(n, d.qddot);
   rc::rnea(c_, d.q, d.qdot, d.qddot, true, d.k, d.tau);
@@ -237,6 +254,7 @@ void SerialChain::G(const Vec& q, ManipulatorData& dd, Vec& G_out) const {
 
 void SerialChain::Vm(const Vec& q, const Vec& qdot, ManipulatorData& dd, Mat& V) const {
   auto& d = data_of(dd);
+  if (planar_) return planar_->coriolis(q, qdot, d.planar, V);
   const int n = dof();
   Mat Mdot(n, n), D(n, n);
   // M' = dM/dq qdot: M's columns on q + eps qdot.
@@ -262,6 +280,7 @@ void SerialChain::Vm(const Vec& q, const Vec& qdot, ManipulatorData& dd, Mat& V)
 void SerialChain::forward_dynamics(const Vec& q, const Vec& qdot, const Vec& tau,
                                    ManipulatorData& dd, Vec& qddot_out) const {
   auto& d = data_of(dd);
+  if (planar_) return planar_->forward_dynamics(q, qdot, tau, d.planar, qddot_out);
   const int n = dof();
   load(q, n, d.q), load(qdot, n, d.qdot);
   for (int i = 0; i < n; ++i) {
@@ -335,7 +354,7 @@ std::shared_ptr<const Manipulator> SerialChain::with_payload(const Payload& payl
     throw InputError("", "payload: inertia is not positive semi-definite");
   ChainDescription c = c_;
   c.pi[link] += inertial_parameters(payload.mass, payload.com, payload.inertia);
-  return std::make_shared<SerialChain>(c, kind_);
+  return std::make_shared<SerialChain>(c, kind_, detection_);
 }
 
 std::shared_ptr<const Manipulator> SerialChain::with_link_bodies(
@@ -350,7 +369,7 @@ std::shared_ptr<const Manipulator> SerialChain::with_link_bodies(
       throw InputError(c_.source, fmt::format("link {} ({}) is not a rigid body: {}", k + 1,
                                               c.joints[k].link, *why));
   }
-  return std::make_shared<SerialChain>(std::move(c), kind_);
+  return std::make_shared<SerialChain>(std::move(c), kind_, detection_);
 }
 
 }  // namespace armctl::model

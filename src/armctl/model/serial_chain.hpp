@@ -6,12 +6,14 @@
 /// Christoffel-consistent Vm, G and forward dynamics. The controllers adapt the base parameters
 /// (default) or the full set. docs/model.md, "Serial chains".
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "armctl/model/base_parameters.hpp"
 #include "armctl/model/manipulator.hpp"
 #include "armctl/model/serial_chain_description.hpp"
+#include "armctl/model/serial_chain_planar.hpp"
 
 namespace armctl::model {
 
@@ -19,6 +21,12 @@ namespace armctl::model {
 enum class ParameterSetKind {
   base,  ///< base parameters (model/base_parameters.hpp): the regressor Y_b has full rank
   full   ///< the 10 per link plus the extra columns, regressor rank-deficient
+};
+
+/// Whether SerialChain looks for a planar chain (model/serial_chain_planar.hpp) at construction.
+enum class PlanarDetection {
+  on,  ///< take the planar path when every joint turns about one fixed axis (the default)
+  off  ///< always the generic 3-D pass (to compare the two)
 };
 
 /// A serial chain as a Manipulator (Newton-Euler on the description; docs/model.md). Thread
@@ -29,9 +37,11 @@ class SerialChain final : public Manipulator {
   /// up to a second on a 7-joint arm.
   /// @param c     the chain; its `source` names it in errors
   /// @param kind  which parameter set theta() and Y() use
+  /// @param planar  whether to detect a planar chain and take its path (same results to round-off)
   /// @throws InputError when the chain has no joint, more than kMaxDof joints, or more than
   ///         kMaxParams parameters
-  SerialChain(ChainDescription c, ParameterSetKind kind = ParameterSetKind::base);
+  SerialChain(ChainDescription c, ParameterSetKind kind = ParameterSetKind::base,
+              PlanarDetection planar = PlanarDetection::on);
 
   std::string type() const override { return "urdf"; }
   int dof() const override { return c_.dof(); }
@@ -95,6 +105,8 @@ class SerialChain final : public Manipulator {
   const Eigen::VectorXd& pi_full() const { return pi_full_; }
   /// Names of pi_full's entries, e.g. "m1", "Izz3", "fv2".
   std::vector<std::string> full_param_names() const;
+  /// True when the dynamics take the planar path (every joint revolute about one fixed axis).
+  bool planar() const { return planar_.has_value(); }
 
  private:
   ChainDescription c_;
@@ -104,6 +116,8 @@ class SerialChain final : public Manipulator {
   ParamVec theta_;
   Vec Fd_;
   std::vector<std::string> names_;
+  PlanarDetection detection_;
+  std::optional<planar::PlanarChain> planar_;
 };
 
 }  // namespace armctl::model

@@ -66,7 +66,7 @@ std::shared_ptr<const Manipulator> SerialChain::with_physical_parameters(
       throw InputError(c_.source, fmt::format("fv{} = {} is not a non-negative number", k + 1, fv));
     c.joints[k].damping = fv;
   }
-  return std::make_shared<SerialChain>(std::move(c), kind_);
+  return std::make_shared<SerialChain>(std::move(c), kind_, detection_);
 }
 
 void set_armature(ChainDescription& c, const Eigen::VectorXd& armature, const std::string& where) {

@@ -2,7 +2,9 @@
 // the same chain (PlanarDetection::off): Y, Y_dot, the full regressor, M, G, Vm, inverse and
 // forward dynamics. And the detector: an arm whose joints do not all turn about one fixed axis must
 // keep the generic pass (a wrong detector would silently drop the dynamics out of the plane).
+#include <algorithm>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -64,6 +66,14 @@ std::vector<std::pair<std::string, model::ChainDescription>> planar_chains() {
 constexpr double kTol = 1e-12;
 
 TEST(SerialChainPlanar, MatchesTheGenericPassOnRandomStates) {
+  // The largest differences, printed (docs/model.md quotes them): relative (scaled_error) for Y,
+  // Y_dot, M, G, Vm; as a fraction of its tolerance for the forward dynamics.
+  double worst = 0.0, worst_fd = 0.0;
+  auto expect_close = [&](double err, const std::string& what) {
+    worst = std::max(worst, err);
+    ASSERT_LE(err, kTol) << what;
+  };
+
   for (const auto& [name, c] : planar_chains()) {
     for (auto kind : {model::ParameterSetKind::base, model::ParameterSetKind::full}) {
       const model::SerialChain fast(c, kind), slow(c, kind, model::PlanarDetection::off);
@@ -76,24 +86,28 @@ TEST(SerialChainPlanar, MatchesTheGenericPassOnRandomStates) {
         Regressor Yf, Ydf, Ys, Yds;
         fast.Y_and_Y_dot(s.q, s.qdot, s.qddot, s.qdddot, *df, Yf, Ydf);
         slow.Y_and_Y_dot(s.q, s.qdot, s.qddot, s.qdddot, *ds, Ys, Yds);
-        ASSERT_LE(scaled_error(Yf, Ys), kTol) << name;
-        ASSERT_LE(scaled_error(Ydf, Yds), kTol) << name;
-        ASSERT_LE(scaled_error(fast.Y(s.q, s.qdot, s.qddot), slow.Y(s.q, s.qdot, s.qddot)), kTol);
+        expect_close(scaled_error(Yf, Ys), name + " Y");
+        expect_close(scaled_error(Ydf, Yds), name + " Y_dot");
+        expect_close(scaled_error(fast.Y(s.q, s.qdot, s.qddot), slow.Y(s.q, s.qdot, s.qddot)),
+                     name + " Y alone");
         fast.Y_full(s.q, s.qdot, s.qddot, *df, Yf);
         slow.Y_full(s.q, s.qdot, s.qddot, *ds, Ys);
-        ASSERT_LE(scaled_error(Yf, Ys), kTol) << name;
-        ASSERT_LE(scaled_error(fast.M(s.q), slow.M(s.q)), kTol) << name;
-        ASSERT_LE(scaled_error(fast.G(s.q), slow.G(s.q)), kTol) << name;
-        ASSERT_LE(scaled_error(fast.Vm(s.q, s.qdot), slow.Vm(s.q, s.qdot)), kTol) << name;
+        expect_close(scaled_error(Yf, Ys), name + " Y_full");
+        expect_close(scaled_error(fast.M(s.q), slow.M(s.q)), name + " M");
+        expect_close(scaled_error(fast.G(s.q), slow.G(s.q)), name + " G");
+        expect_close(scaled_error(fast.Vm(s.q, s.qdot), slow.Vm(s.q, s.qdot)), name + " Vm");
         const Vec tau = Ys.leftCols(c.num_full_params()) * slow.pi_full();
         const Vec x_fast = fast.forward_dynamics(s.q, s.qdot, tau);
         const Vec x_slow = slow.forward_dynamics(s.q, s.qdot, tau);
-        ASSERT_LE((x_fast - x_slow).cwiseAbs().maxCoeff(),
-                  test::forward_dynamics_tolerance(slow, s.q, s.qdot, tau, x_slow))
-            << name;
+        const double err = (x_fast - x_slow).cwiseAbs().maxCoeff(),
+                     tol = test::forward_dynamics_tolerance(slow, s.q, s.qdot, tau, x_slow);
+        worst_fd = std::max(worst_fd, err / tol);
+        ASSERT_LE(err, tol) << name << " forward dynamics";
       }
     }
   }
+  std::cout << "largest relative difference " << worst << ", forward dynamics " << worst_fd
+            << " of its tolerance\n";
 }
 
 // The planar inverse dynamics (rigid bodies: no armature, no friction) against the generic

@@ -194,6 +194,17 @@ void mass_matrix_crba(const PlanarChain& pc, const Kinematics<S>& k, Set&& set) 
   }
 }
 
+// The double placements at q into ws.k, unless they are there already (the same bits of q).
+void place(const PlanarChain& pc, const Vec& q, Workspace& ws) {
+  bool same = ws.placed;
+  for (int i = 0; i < pc.n && same; ++i)
+    same = q(i) == ws.placed_q[i] && std::signbit(q(i)) == std::signbit(ws.placed_q[i]);
+  if (same) return;
+  for (int i = 0; i < pc.n; ++i) ws.placed_q[i] = q(i);
+  placements(pc, ws.placed_q, ws.k);
+  ws.placed = true;
+}
+
 void load(const Vec& v, int n, std::array<double, kMaxDof>& a) {
   for (int i = 0; i < n; ++i) a[i] = v(i);
 }
@@ -201,26 +212,26 @@ void load(const Vec& v, const Vec& vdot, int n, std::array<Dual, kMaxDof>& a) {
   for (int i = 0; i < n; ++i) a[i] = Dual(v(i), vdot(i));
 }
 
-// L L^T = A in place (lower triangle, column-major n x n, A positive definite), then x = A^-1 b.
-void cholesky_solve(int n, double* A, double* b) {
+// A = L D L^T in place (unit lower L below the diagonal, 1 / D on it; column-major n x n, A
+// symmetric positive definite), then b = A^-1 b: n divisions, no square root.
+void ldlt_solve(int n, double* A, double* b) {
+  std::array<double, kMaxDof> D;
   for (int j = 0; j < n; ++j) {
-    double d = A[j + n * j];
-    for (int k = 0; k < j; ++k) d -= A[j + n * k] * A[j + n * k];
-    d = std::sqrt(d);
-    A[j + n * j] = d;
+    D[j] = A[j + n * j];
+    for (int k = 0; k < j; ++k) D[j] -= A[j + n * k] * A[j + n * k] * D[k];
+    const double d_inv = 1.0 / D[j];
+    A[j + n * j] = d_inv;
     for (int i = j + 1; i < n; ++i) {
       double x = A[i + n * j];
-      for (int k = 0; k < j; ++k) x -= A[i + n * k] * A[j + n * k];
-      A[i + n * j] = x / d;
+      for (int k = 0; k < j; ++k) x -= A[i + n * k] * A[j + n * k] * D[k];
+      A[i + n * j] = x * d_inv;
     }
   }
-  for (int i = 0; i < n; ++i) {  // L y = b
+  for (int i = 0; i < n; ++i)  // L y = b
     for (int k = 0; k < i; ++k) b[i] -= A[i + n * k] * b[k];
-    b[i] /= A[i + n * i];
-  }
-  for (int i = n - 1; i >= 0; --i) {  // L^T x = y
+  for (int i = n - 1; i >= 0; --i) {  // D L^T x = y
+    b[i] *= A[i + n * i];
     for (int k = i + 1; k < n; ++k) b[i] -= A[k + n * i] * b[k];
-    b[i] /= A[i + n * i];
   }
 }
 
@@ -262,8 +273,8 @@ std::optional<PlanarChain> PlanarChain::detect(const ChainDescription& c) {
 
 void PlanarChain::regressor(const Vec& q, const Vec& qdot, const Vec& qddot, const int* col_map,
                             int r, Workspace& ws, Regressor& Y) const {
-  load(q, n, ws.rq), load(qdot, n, ws.rqdot), load(qddot, n, ws.rqddot);
-  placements(*this, ws.rq, ws.k);
+  load(qdot, n, ws.rqdot), load(qddot, n, ws.rqddot);
+  place(*this, q, ws);
   motion(*this, ws.rqdot, ws.rqddot, true, ws.k);
   Y.setZero(n, r);
   regressor_to(*this, ws.k, ws.rqdot, ws.rqddot, col_map,
@@ -285,8 +296,7 @@ void PlanarChain::regressor_and_derivative(const Vec& q, const Vec& qdot, const 
 }
 
 void PlanarChain::mass_matrix(const Vec& q, Workspace& ws, Mat& M) const {
-  load(q, n, ws.rq);
-  placements(*this, ws.rq, ws.k);
+  place(*this, q, ws);
   M.resize(n, n);
   mass_matrix_crba(*this, ws.k, [&](int i, int j, double x) { M(i, j) = M(j, i) = x; });
   for (int i = 0; i < n; ++i) M(i, i) += armature[i];
@@ -295,8 +305,7 @@ void PlanarChain::mass_matrix(const Vec& q, Workspace& ws, Mat& M) const {
 // G_i = sum over bodies b >= i of the moment of m_b g about joint i: the pass at rest, where the
 // origins' accelerations are -g turned into each frame.
 void PlanarChain::gravity(const Vec& q, Workspace& ws, Vec& G) const {
-  load(q, n, ws.rq);
-  placements(*this, ws.rq, ws.k);
+  place(*this, q, ws);
   for (int i = 0; i < n; ++i) ws.rqdot[i] = 0.0;
   rnea_placed(*this, ws.rqdot, ws.rqdot, true, ws.k, ws.rtau);
   G.resize(n);
@@ -324,19 +333,19 @@ void PlanarChain::coriolis(const Vec& q, const Vec& qdot, Workspace& ws, Mat& V)
 
 void PlanarChain::inverse_dynamics(const Vec& q, const Vec& qdot, const Vec& qddot, Workspace& ws,
                                    Vec& tau) const {
-  load(q, n, ws.rq), load(qdot, n, ws.rqdot), load(qddot, n, ws.rqddot);
-  placements(*this, ws.rq, ws.k);
+  load(qdot, n, ws.rqdot), load(qddot, n, ws.rqddot);
+  place(*this, q, ws);
   rnea_placed(*this, ws.rqdot, ws.rqddot, true, ws.k, ws.rtau);
   tau.resize(n);
   for (int i = 0; i < n; ++i) tau(i) = ws.rtau[i];
 }
 
 // M qddot = tau - friction - (c + G): the bias is the inverse dynamics at qddot = 0 on the same
-// placements as M; M (armature included) is symmetric positive definite, so Cholesky.
+// placements as M; M (armature included) is symmetric positive definite, so L D L^T.
 void PlanarChain::forward_dynamics(const Vec& q, const Vec& qdot, const Vec& tau, Workspace& ws,
                                    Vec& qddot) const {
-  load(q, n, ws.rq), load(qdot, n, ws.rqdot);
-  placements(*this, ws.rq, ws.k);
+  load(qdot, n, ws.rqdot);
+  place(*this, q, ws);
   mass_matrix_crba(*this, ws.k,
                    [&](int i, int j, double x) { ws.L[i + n * j] = ws.L[j + n * i] = x; });
   for (int i = 0; i < n; ++i) ws.L[i + n * i] += armature[i], ws.rqddot[i] = 0.0;
@@ -345,7 +354,7 @@ void PlanarChain::forward_dynamics(const Vec& q, const Vec& qdot, const Vec& tau
     ws.rtau[i] = tau(i) - damping[i] * qdot(i) - ws.rtau[i];
     if (extra.coulomb) ws.rtau[i] -= friction[i] * std::tanh(qdot(i) / extra.coulomb_eps);
   }
-  cholesky_solve(n, ws.L.data(), ws.rtau.data());
+  ldlt_solve(n, ws.L.data(), ws.rtau.data());
   qddot.resize(n);
   for (int i = 0; i < n; ++i) qddot(i) = ws.rtau[i];
 }

@@ -5,7 +5,7 @@
 /// normal to it. Its joint torques then depend only on each link's mass, first moment in the plane
 /// and moment of inertia about the axis, and the dynamics reduce to scalar angles and 2-D vectors:
 /// Newton-Euler, the regressor (templated on the scalar, so Y_dot is one pass on dual numbers), M
-/// by composite bodies, G, Vm and forward dynamics by a Cholesky solve. SerialChain takes this path
+/// by composite bodies, G, Vm and forward dynamics by an L D L^T solve. SerialChain takes this path
 /// when detect() finds one (docs/model.md, "Planar chains"); it rounds differently from the
 /// generic 3-D pass.
 #include <array>
@@ -55,11 +55,15 @@ struct Kinematics {
 
 /// The planar passes' scratch (in the arm's ManipulatorData: nothing allocated per call).
 struct Workspace {
-  Kinematics<double> k;                                 ///< double passes
-  Kinematics<Dual> kd;                                  ///< dual passes
-  std::array<Dual, kMaxDof> q, qdot, qddot, tau;        ///< dual inputs and output
-  std::array<double, kMaxDof> rq, rqdot, rqddot, rtau;  ///< double inputs and output
-  std::array<double, kMaxDof * kMaxDof> L;              ///< forward dynamics: M, then its factor
+  Kinematics<double> k;                             ///< double passes
+  Kinematics<Dual> kd;                              ///< dual passes
+  std::array<Dual, kMaxDof> q, qdot, qddot, tau;    ///< dual inputs and output
+  std::array<double, kMaxDof> rqdot, rqddot, rtau;  ///< double inputs and output
+  std::array<double, kMaxDof * kMaxDof> L;          ///< forward dynamics: M, then its factor
+  /// The q of the last double placements in `k` (M then G at one q place it once), valid when
+  /// `placed`.
+  std::array<double, kMaxDof> placed_q;
+  bool placed = false;  ///< `k.c`, `k.s` hold the placements at `placed_q`
 };
 
 /// The chain reduced to its plane (detect() builds it).
@@ -117,7 +121,7 @@ struct PlanarChain {
   /// @param tau             joint torques
   void inverse_dynamics(const Vec& q, const Vec& qdot, const Vec& qddot, Workspace& ws,
                         Vec& tau) const;
-  /// qddot = M^-1 (tau - c - G - friction), M with armature, by a Cholesky solve.
+  /// qddot = M^-1 (tau - c - G - friction), M with armature, by L D L^T.
   /// @param q, qdot  the state
   /// @param tau      joint torques
   /// @param ws       scratch

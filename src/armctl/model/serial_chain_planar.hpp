@@ -55,11 +55,16 @@ struct Kinematics {
 
 /// The planar passes' scratch (in the arm's ManipulatorData: nothing allocated per call).
 struct Workspace {
-  Kinematics<double> k;                             ///< double passes
-  Kinematics<Dual> kd;                              ///< dual passes
-  std::array<Dual, kMaxDof> q, qdot, qddot, tau;    ///< dual inputs and output
-  std::array<double, kMaxDof> rqdot, rqddot, rtau;  ///< double inputs and output
-  std::array<double, kMaxDof * kMaxDof> L;          ///< forward dynamics: M, then its factor
+  Kinematics<double> k;                     ///< double passes
+  Kinematics<Dual> kd;                      ///< dual passes
+  std::array<Dual, kMaxDof> q;              ///< dual q + eps qdot
+  std::array<Dual, kMaxDof> qdot;           ///< dual qdot + eps qddot
+  std::array<Dual, kMaxDof> qddot;          ///< dual qddot + eps qdddot
+  std::array<Dual, kMaxDof> tau;            ///< dual torques
+  std::array<double, kMaxDof> rqdot;        ///< double qdot
+  std::array<double, kMaxDof> rqddot;       ///< double qddot
+  std::array<double, kMaxDof> rtau;         ///< double torques
+  std::array<double, kMaxDof * kMaxDof> L;  ///< forward dynamics: M, then its factor
   /// The q of the last double placements in `k` (M then G at one q place it once), valid when
   /// `placed`.
   std::array<double, kMaxDof> placed_q;

@@ -247,7 +247,8 @@ TEST(Figures, ColumnNamesAreLookedUpInTheFileRead) {
   std::string lookup;
   std::istringstream in(gp);
   for (std::string line; std::getline(in, line);)
-    if (line.rfind("logfile_header =", 0) == 0 || line.rfind("col(name) =", 0) == 0)
+    if (line.rfind("logfile_header =", 0) == 0 || line.rfind("col(name) =", 0) == 0 ||
+        line.rfind("if (strstrt(logfile,", 0) == 0)
       lookup += line + "\n";
   ASSERT_FALSE(lookup.empty()) << gp;
   const auto header_index = [](const fs::path& csv, const std::string& name) {
@@ -272,6 +273,14 @@ TEST(Figures, ColumnNamesAreLookedUpInTheFileRead) {
     EXPECT_GT(e2, 1) << csv;
     EXPECT_EQ(missing, 1000000) << "past the last column, which gnuplot rejects: " << csv;
   }
+  // The header is read through a shell: a logfile whose name closes the shell's quotes must be
+  // refused, not run. Catches the guard missing or the name reaching the shell unquoted.
+  const fs::path marker = run / "figures/marker";
+  std::ofstream(run / "figures/probe.gp")
+      << "logfile = \"x'; touch " << marker.string() << "; '\"\n"
+      << lookup << "print col('t')\n";
+  EXPECT_THROW(io::run_gnuplot("probe.gp", (run / "figures").string()), std::exception);
+  EXPECT_FALSE(fs::exists(marker)) << "a file name ran a command";
 }
 
 TEST(Figures, RelativeRunAndOutputDirectories) {

@@ -774,7 +774,11 @@ void draw_all(const std::vector<Script>& scripts, const std::vector<Figure>& fig
 // in the kernel); a column number is read at once. col('name') gives the number from logfile's
 // header line, once per plot clause, so a script still reads another file by its names. A name the
 // header lacks gives a column past the end, which gnuplot rejects as it rejects an unknown name.
+// The header is read by a shell (`head`) with logfile inside single quotes, where only a single
+// quote is special: a logfile naming one is refused, so no path can run a command.
 constexpr const char* kColumnLookup =
+    "if (strstrt(logfile, \"'\") > 0) exit error \"logfile: a file name with a single quote "
+    "cannot be read by column name\"\n"
     "logfile_header = system(\"head -n 1 '\" . logfile . \"' | tr , ' '\")  # for col('name')\n"
     "col(name) = (col_k = sum [c=1:words(logfile_header)] (word(logfile_header, c) eq name ? c : "
     "0), col_k > 0 ? col_k : 1000000)\n";

@@ -54,6 +54,25 @@ struct ExtraColumns {
   int groups() const { return int(armature) + int(viscous) + int(coulomb); }
 };
 
+/// The extra columns of a regressor pass (full columns 10 n onwards, in the order above) through
+/// emit(row, out_col, value) for each full column f with out_col = col_map[f] >= 0, as the
+/// inertial columns are emitted. S is the scalar (double or a dual number); qdot and qddot are
+/// indexable by joint.
+template <typename S, typename Joints, typename Emit>
+void extra_columns_to(const ExtraColumns& extra, int n, const Joints& qdot, const Joints& qddot,
+                      const int* col_map, Emit&& emit) {
+  int col = 10 * n;
+  using std::tanh;
+  auto group = [&](auto value) {
+    for (int j = 0; j < n; ++j)
+      if (const int oc = col_map[col + j]; oc >= 0) emit(j, oc, value(j));
+    col += n;
+  };
+  if (extra.armature) group([&](int j) { return qddot[j]; });
+  if (extra.viscous) group([&](int j) { return qdot[j]; });
+  if (extra.coulomb) group([&](int j) { return tanh(qdot[j] / S(extra.coulomb_eps)); });
+}
+
 /// A whole chain from base to tip: its joints, the inertial parameters of the links they move,
 /// gravity and the extra columns. Plain data (model::load_urdf fills it; SerialChain uses it).
 struct ChainDescription {

@@ -121,16 +121,7 @@ void regressor_to(const PlanarChain& pc, const Kinematics<S>& k, const std::arra
       }
     }
   }
-  int col = 10 * n;
-  using std::tanh;
-  auto group = [&](auto value) {
-    for (int j = 0; j < n; ++j)
-      if (const int oc = col_map[col + j]; oc >= 0) emit(j, oc, value(j));
-    col += n;
-  };
-  if (pc.extra.armature) group([&](int j) { return qddot[j]; });
-  if (pc.extra.viscous) group([&](int j) { return qdot[j]; });
-  if (pc.extra.coulomb) group([&](int j) { return tanh(qdot[j] / S(pc.extra.coulomb_eps)); });
+  extra_columns_to<S>(pc.extra, n, qdot, qddot, col_map, emit);
 }
 
 // Rigid-body inverse dynamics on placed kinematics (Newton-Euler, tip to base): F = m a +

@@ -300,16 +300,7 @@ void regressor_to(const ChainDescription& c, const Kinematics<S>& k, const Joint
         if (const int oc = col_map[10 * b + t]; oc >= 0) emit(j, oc, row(t));
     }
   }
-  int col = 10 * n;
-  using std::tanh;
-  auto group = [&](auto value) {
-    for (int j = 0; j < n; ++j)
-      if (const int oc = col_map[col + j]; oc >= 0) emit(j, oc, value(j));
-    col += n;
-  };
-  if (c.extra.armature) group([&](int j) { return qddot[j]; });
-  if (c.extra.viscous) group([&](int j) { return qdot[j]; });
-  if (c.extra.coulomb) group([&](int j) { return tanh(qdot[j] / S(c.extra.coulomb_eps)); });
+  extra_columns_to<S>(c.extra, n, qdot, qddot, col_map, emit);
 }
 
 /// The full regressor (every column, in order) into Y.

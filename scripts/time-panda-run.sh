@@ -14,25 +14,13 @@ ref=${2:-}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 python3 - "$n" "$out" "$ref" <<'PY'
-import os, subprocess, statistics, sys, time
+import os, statistics, sys
+sys.path.insert(0, "scripts")
+from interleaved_runs import binaries, interleaved, medians
 n, out, ref = int(sys.argv[1]), sys.argv[2], sys.argv[3]
-def timed(cmd):
-    t0 = time.monotonic()
-    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    _, status, ru = os.wait4(p.pid, 0)
-    return time.monotonic() - t0, ru.ru_utime + ru.ru_stime
 for scen in ["bench/panda/panda-ofb-sampled.yaml", "bench/panda/panda-pd-gravity-sampled.yaml"]:
-    bins = [("this", "./build/armctl")] + ([("ref", ref)] if ref else [])
-    res = {k: ([], []) for k, _ in bins}
-    for k, b in bins:  # warm-up: the admissibility cache and the page cache
-        timed([b, "run", scen, "--quiet", "--out", f"{out}/{k}"])
-    for _ in range(n):
-        for k, b in bins:
-            w, c = timed([b, "run", scen, "--quiet", "--out", f"{out}/{k}"])
-            res[k][0].append(w); res[k][1].append(c)
-    line = os.path.basename(scen) + ":"
-    for k, _ in bins:
-        line += f"  {k} wall {statistics.median(res[k][0]):.3f} s, CPU {statistics.median(res[k][1]):.3f} s;"
+    res = interleaved(scen, binaries(ref), n, out)  # after a warm-up run of each
+    line = os.path.basename(scen) + ":" + medians(res)
     if ref:
         r = [a / b for a, b in zip(res["this"][1], res["ref"][1])]
         line += f"  CPU ratio this/ref {statistics.median(r):.2f}"

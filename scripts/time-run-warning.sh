@@ -12,31 +12,17 @@ ref=${2:-}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 python3 - "$n" "$out" "$ref" <<'PY'
-import os, statistics, subprocess, sys, time
+import os, sys
+sys.path.insert(0, "scripts")
+from interleaved_runs import binaries, interleaved, medians
 n, out, ref = int(sys.argv[1]), sys.argv[2], sys.argv[3]
-bins = [("this", "./build/armctl")] + ([("ref", ref)] if ref else [])
-def timed(cmd, cache):
-    env = dict(os.environ, ARMCTL_CACHE_DIR=cache)
-    t0 = time.monotonic()
-    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
-    _, status, ru = os.wait4(p.pid, 0)
-    return time.monotonic() - t0, ru.ru_utime + ru.ru_stime
+bins = binaries(ref)
 print("load average before: %.2f %.2f %.2f" % os.getloadavg())
 for scen in ["scenarios/panda-paper-tuned.yaml", "scenarios/puma560-paper-tuned.yaml",
              "scenarios/paper.yaml"]:
     for mode in ["cache off", "cache warm"]:
-        res = {k: ([], []) for k, _ in bins}
-        caches = {k: "off" if mode == "cache off" else f"{out}/cache-{k}" for k, _ in bins}
-        if mode == "cache warm":
-            for k, b in bins:
-                timed([b, "run", scen, "--quiet", "--out", f"{out}/{k}"], caches[k])
-        for _ in range(n):
-            for k, b in bins:
-                w, c = timed([b, "run", scen, "--quiet", "--out", f"{out}/{k}"], caches[k])
-                res[k][0].append(w); res[k][1].append(c)
-        line = f"{os.path.basename(scen)}, {mode}:"
-        for k, _ in bins:
-            line += f"  {k} wall {statistics.median(res[k][0]):.3f} s, CPU {statistics.median(res[k][1]):.3f} s;"
-        print(line + f" (n={n})", flush=True)
+        cache = (lambda k: "off") if mode == "cache off" else (lambda k: f"{out}/cache-{k}")
+        res = interleaved(scen, bins, n, out, cache, warm_up=(mode == "cache warm"))
+        print(f"{os.path.basename(scen)}, {mode}:" + medians(res) + f" (n={n})", flush=True)
 print("load average after: %.2f %.2f %.2f" % os.getloadavg())
 PY

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <memory>
 #include <random>
@@ -105,14 +106,23 @@ struct Setting {
   ConstantsOptions o;
 };
 
-// sup (or inf) over q in the box and `spheres` unit vectors of R^n of f(q, u_1..u_s). `at(eval, q)`
-// does the per-q work once (in eval's workspace) and returns the function of the directions.
+// sup (or inf) over q in the box and `spheres` unit vectors of R^n of f(q, u_1..u_s). `at(eval, q,
+// data)` does the per-q work once (in eval's workspace) and returns the function of the directions;
+// when `data` is given, a problem with directions appends to it every number that function depends
+// on, so that a q whose numbers equal the previous q's bit for bit can reuse its values.
 using DirFn = std::function<double(const std::vector<Vec>&)>;
 struct Problem {
   int n = 0, spheres = 0;
   bool maximize = true;
-  std::function<DirFn(const ArmEval&, const Vec&)> at;
+  std::function<DirFn(const ArmEval&, const Vec&, std::vector<double>*)> at;
 };
+
+// Appends the entries of `mats` to `data` (when given): the numbers a function of the directions
+// depends on.
+void append_data(const std::vector<Mat>& mats, std::vector<double>* data) {
+  if (!data) return;
+  for (const Mat& m : mats) data->insert(data->end(), m.data(), m.data() + m.size());
+}
 
 struct Candidate {
   double value;
@@ -246,44 +256,103 @@ void poll_stop(const std::atomic<bool>* stop) {
     throw Interrupted("interrupted while computing the model constants");
 }
 
+// The values f(u) of every direction tuple (index c: sphere s takes direction (c / count^s) % count).
+void direction_values(const DirFn& f, const Directions& D, int spheres, long combos,
+                      std::vector<Vec>& u, std::vector<double>& values) {
+  values.resize(static_cast<std::size_t>(combos));
+  for (long c = 0; c < combos; ++c) {
+    long r2 = c;
+    for (int s = 0; s < spheres; ++s) {
+      u[s] = D.dirs[r2 % D.count];
+      r2 /= D.count;
+    }
+    values[static_cast<std::size_t>(c)] = f(u);
+  }
+}
+
+// The per-q numbers of the previous q sample of a block, the direction values they gave, and the
+// best of those values.
+struct Reuse {
+  std::vector<double> data, last;
+  std::vector<double> values;
+  double best = 0;
+  bool valid = false;
+  // true when `data` (this q's) equals `last` bit for bit: the values are those of the last q (f
+  // is a function of these numbers and the directions only). Otherwise this q's become the last.
+  bool same_as_last() {
+    const bool same = valid && data.size() == last.size() &&
+                      std::memcmp(data.data(), last.data(), data.size() * sizeof(double)) == 0;
+    if (!same) last.swap(data), valid = !last.empty();
+    data.clear();
+    return same;
+  }
+};
+
+// The largest (maximize) or smallest value; NaN when one is NaN (a NaN is offered like any value,
+// so it must not let the scan be skipped).
+double best_of(const std::vector<double>& values, bool maximize) {
+  double top = values.front();
+  for (double v : values) {
+    if (std::isnan(v)) return v;
+    top = maximize ? std::max(top, v) : std::min(top, v);
+  }
+  return top;
+}
+
+// Offers the candidates of q sample k (values of every direction tuple) to a block's best K.
+// `top`: the best of the values; when the full best K already holds one at least as good, no value
+// of this sample can enter (a later sample loses ties), and the scan of the values is skipped.
+void offer_sample(std::vector<Candidate>& best, const Problem& p, const Directions& D, long k,
+                  const Vec& q, const std::vector<double>& values, double top, int K) {
+  const double sign = p.maximize ? 1.0 : -1.0;
+  if (static_cast<int>(best.size()) == K && sign * top <= sign * best.back().value) return;
+  for (long c = 0; c < static_cast<long>(values.size()); ++c) {
+    const double v = values[static_cast<std::size_t>(c)];
+    if (static_cast<int>(best.size()) == K && sign * v <= sign * best.back().value) continue;
+    Candidate cand{v, k, c, std::vector<double>(q.data(), q.data() + p.n)};
+    long r2 = c;
+    for (int s = 0; s < p.spheres; ++s) {
+      const auto& a = D.angle_sets[r2 % D.count];
+      r2 /= D.count;
+      cand.x.insert(cand.x.end(), a.begin(), a.end());
+    }
+    offer(best, std::move(cand), K, sign);
+  }
+}
+
 // The best K of the q samples x direction tuples, best first. Blocks of samples run in parallel
 // (oneTBB), each range with its own workspace; the blocks' best K merge in block order, so the
-// result is the serial scan's whatever the thread count.
+// result is the serial scan's whatever the thread count. With reuse_equal_samples, a q sample whose
+// per-q numbers equal the previous sample's bit for bit (an arm whose M and Vm do not depend on
+// q_1, on a grid whose first axis varies fastest) takes that sample's direction values: the same
+// bits the evaluation would give, without the evaluation.
 std::vector<Candidate> sample_search(const Setting& S, const Problem& p, const Directions& D,
                                      const QSamples& Q, long combos, int K) {
-  const double sign = p.maximize ? 1.0 : -1.0;
   constexpr long kBlock = 32;
   const long blocks = (Q.total + kBlock - 1) / kBlock;
   std::vector<std::vector<Candidate>> per_block(static_cast<std::size_t>(blocks));
+  const bool reuse = S.o.reuse_equal_samples && p.spheres > 0;
   tbb::parallel_for(tbb::blocked_range<long>(0, blocks), [&](const tbb::blocked_range<long>& r) {
     const ArmEval eval(S.arm);
     std::vector<Vec> u(static_cast<std::size_t>(p.spheres));
-    std::vector<long> di(static_cast<std::size_t>(p.spheres));
+    Reuse memo;
     for (long b = r.begin(); b != r.end(); ++b) {
       if (S.o.stop && S.o.stop->load(std::memory_order_relaxed)) return;  // thrown below
       std::vector<Candidate>& best = per_block[static_cast<std::size_t>(b)];
       for (long k = b * kBlock; k < std::min(Q.total, (b + 1) * kBlock); ++k) {
         const Vec q = Q.point(k, S.box);
-        const DirFn f = p.at(eval, q);
-        for (long c = 0; c < combos; ++c) {
-          long r2 = c;
-          for (int s = 0; s < p.spheres; ++s) {
-            di[s] = r2 % D.count;
-            r2 /= D.count;
-            u[s] = D.dirs[di[s]];
-          }
-          const double v = f(u);
-          if (static_cast<int>(best.size()) == K && sign * v <= sign * best.back().value) continue;
-          Candidate cand{v, k, c, std::vector<double>(q.data(), q.data() + p.n)};
-          for (long d : di)
-            cand.x.insert(cand.x.end(), D.angle_sets[d].begin(), D.angle_sets[d].end());
-          offer(best, std::move(cand), K, sign);
+        const DirFn f = p.at(eval, q, reuse ? &memo.data : nullptr);
+        if (!(reuse && memo.same_as_last())) {
+          direction_values(f, D, p.spheres, combos, u, memo.values);
+          memo.best = best_of(memo.values, p.maximize);
         }
+        offer_sample(best, p, D, k, q, memo.values, memo.best, K);
       }
     }
   });
   poll_stop(S.o.stop);
   std::vector<Candidate> best;
+  const double sign = p.maximize ? 1.0 : -1.0;
   for (auto& block : per_block)
     for (auto& c : block) offer(best, std::move(c), K, sign);
   return best;
@@ -321,7 +390,7 @@ double refine(const Setting& S, const Problem& p, const Candidate& c, const Vec&
         uu[s] = unit_from_angles(x + c.n + s * c.na, c.n);
       }
     }
-    return c.p->at(*c.eval, qq)(uu);
+    return c.p->at(*c.eval, qq, nullptr)(uu);
   };
   if (p.maximize)
     opt.set_max_objective(obj, &ctx);
@@ -399,7 +468,7 @@ Vec shifted(const Vec& q, int k, double s, double h) {
 // lambda_min_M, lambda_max_M and k2 = lambda_max_M (5).
 void inertia_constants(const Setting& S, ModelConstants& c) {
   Problem p{S.arm.dof(), 0, false, nullptr};
-  p.at = [](const ArmEval& arm, const Vec& q) {
+  p.at = [](const ArmEval& arm, const Vec& q, std::vector<double>*) {
     Eigen::SelfAdjointEigenSolver<Mat> es(arm.M(q), Eigen::EigenvaluesOnly);
     const double v = es.eigenvalues()(0);
     return DirFn([v](const std::vector<Vec>&) { return v; });
@@ -407,7 +476,7 @@ void inertia_constants(const Setting& S, ModelConstants& c) {
   c.lambda_min_M = solve(S, p, "lambda_min(M(q))");
 
   p.maximize = true;
-  p.at = [](const ArmEval& arm, const Vec& q) {
+  p.at = [](const ArmEval& arm, const Vec& q, std::vector<double>*) {
     Eigen::SelfAdjointEigenSolver<Mat> es(arm.M(q), Eigen::EigenvaluesOnly);
     const double v = es.eigenvalues()(es.eigenvalues().size() - 1);
     return DirFn([v](const std::vector<Vec>&) { return v; });
@@ -423,13 +492,13 @@ void gravity_constants(const Setting& S, ModelConstants& c) {
   const int n = S.arm.dof();
   const double h = S.o.fd_step;
   Problem p{n, 0, true, nullptr};
-  p.at = [](const ArmEval& arm, const Vec& q) {
+  p.at = [](const ArmEval& arm, const Vec& q, std::vector<double>*) {
     const double v = arm.G(q).norm();
     return DirFn([v](const std::vector<Vec>&) { return v; });
   };
   c.k1 = solve(S, p, "||G(q)||");
 
-  p.at = [n, h](const ArmEval& arm, const Vec& q) {
+  p.at = [n, h](const ArmEval& arm, const Vec& q, std::vector<double>*) {
     Mat J(n, n);
     for (int k = 0; k < n; ++k)
       J.col(k) = (arm.G(shifted(q, k, 1, h)) - arm.G(shifted(q, k, -1, h))) / (2 * h);
@@ -444,10 +513,11 @@ Estimate inertia_lipschitz(const Setting& S) {
   const int n = S.arm.dof();
   const double h = S.o.fd_step;
   Problem p{n, 1, true, nullptr};
-  p.at = [n, h](const ArmEval& arm, const Vec& q) {
+  p.at = [n, h](const ArmEval& arm, const Vec& q, std::vector<double>* data) {
     std::vector<Mat> dM(n);
     for (int k = 0; k < n; ++k)
       dM[k] = (arm.M(shifted(q, k, 1, h)) - arm.M(shifted(q, k, -1, h))) / (2 * h);
+    append_data(dM, data);
     return DirFn([dM, n](const std::vector<Vec>& u) {
       Mat J(n, n);
       for (int k = 0; k < n; ++k) J.col(k) = dM[k] * u[0];
@@ -461,9 +531,10 @@ Estimate inertia_lipschitz(const Setting& S) {
 Estimate coriolis_bound(const Setting& S) {
   const int n = S.arm.dof();
   Problem p{n, 1, true, nullptr};
-  p.at = [n](const ArmEval& arm, const Vec& q) {
+  p.at = [n](const ArmEval& arm, const Vec& q, std::vector<double>* data) {
     std::vector<Mat> V(n);
     for (int j = 0; j < n; ++j) V[j] = arm.Vm(q, Vec::Unit(n, j));
+    append_data(V, data);
     return DirFn([V, n](const std::vector<Vec>& u) {
       Mat S = Mat::Zero(n, n);
       for (int j = 0; j < n; ++j) S += u[0](j) * V[j];
@@ -478,13 +549,14 @@ Estimate coriolis_lipschitz(const Setting& S) {
   const int n = S.arm.dof();
   const double h = S.o.fd_step;
   Problem p{n, 2, true, nullptr};
-  p.at = [n, h](const ArmEval& arm, const Vec& q) {
+  p.at = [n, h](const ArmEval& arm, const Vec& q, std::vector<double>* data) {
     std::vector<Mat> T(n * n);  // T[k*n+j] = d Vm(q, e_j) / dq_k
     for (int k = 0; k < n; ++k)
       for (int j = 0; j < n; ++j)
         T[k * n + j] = (arm.Vm(shifted(q, k, 1, h), Vec::Unit(n, j)) -
                         arm.Vm(shifted(q, k, -1, h), Vec::Unit(n, j))) /
                        (2 * h);
+    append_data(T, data);
     return DirFn([T, n](const std::vector<Vec>& u) {
       Mat S = Mat::Zero(n, n);
       for (int k = 0; k < n; ++k)
@@ -514,7 +586,7 @@ Vec gravity_component_sup(const model::Manipulator& arm, const ConstantsOptions&
   Vec sup = arm.gravity_bound();
   for (int i = 0; i < n; ++i) {
     Problem p{n, 0, true, nullptr};
-    p.at = [i](const ArmEval& eval, const Vec& q) {
+    p.at = [i](const ArmEval& eval, const Vec& q, std::vector<double>*) {
       const double v = std::abs(eval.G(q)(i));
       return DirFn([v](const std::vector<Vec>&) { return v; });
     };

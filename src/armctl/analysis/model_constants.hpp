@@ -68,6 +68,11 @@ struct ConstantsOptions {
   int refine_starts = 4;
   int refine_evals = 400;  ///< NLopt evaluations per refinement at most
   double fd_step = 1e-5;   ///< rad, central differences (truncation ~h^2, round-off ~1e-16/h)
+  /// A q sample whose per-q numbers (the difference quotients of M or Vm, or Vm's columns) equal
+  /// the previous sample's bit for bit reuses that sample's values over the directions: the same
+  /// result, fewer evaluations (on the 2-link arms M and Vm do not depend on q_1). false: every
+  /// sample evaluated (the tests compare both). Not part of the result (nor a cache key).
+  bool reuse_equal_samples = true;
   /// Set by another thread (Ctrl-C): the computation ends with armctl::Interrupted. Polled once per
   /// block of 32 q samples and before each refinement; not part of the result (nor a cache key).
   const std::atomic<bool>* stop = nullptr;

@@ -518,7 +518,7 @@ Estimate inertia_lipschitz(const Setting& S) {
     for (int k = 0; k < n; ++k)
       dM[k] = (arm.M(shifted(q, k, 1, h)) - arm.M(shifted(q, k, -1, h))) / (2 * h);
     append_data(dM, data);
-    return DirFn([dM, n](const std::vector<Vec>& u) {
+    return DirFn([dM = std::move(dM), n](const std::vector<Vec>& u) {
       Mat J(n, n);
       for (int k = 0; k < n; ++k) J.col(k) = dM[k] * u[0];
       return norm2(J);
@@ -535,7 +535,7 @@ Estimate coriolis_bound(const Setting& S) {
     std::vector<Mat> V(n);
     for (int j = 0; j < n; ++j) V[j] = arm.Vm(q, Vec::Unit(n, j));
     append_data(V, data);
-    return DirFn([V, n](const std::vector<Vec>& u) {
+    return DirFn([V = std::move(V), n](const std::vector<Vec>& u) {
       Mat S = Mat::Zero(n, n);
       for (int j = 0; j < n; ++j) S += u[0](j) * V[j];
       return norm2(S);
@@ -557,7 +557,7 @@ Estimate coriolis_lipschitz(const Setting& S) {
                         arm.Vm(shifted(q, k, -1, h), Vec::Unit(n, j))) /
                        (2 * h);
     append_data(T, data);
-    return DirFn([T, n](const std::vector<Vec>& u) {
+    return DirFn([T = std::move(T), n](const std::vector<Vec>& u) {
       Mat S = Mat::Zero(n, n);
       for (int k = 0; k < n; ++k)
         for (int j = 0; j < n; ++j) S += (u[0](k) * u[1](j)) * T[k * n + j];

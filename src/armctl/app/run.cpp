@@ -1,5 +1,7 @@
 #include "armctl/app/run.hpp"
 
+#include <future>
+
 #include <fmt/format.h>
 
 #include "armctl/app/check.hpp"
@@ -167,19 +169,24 @@ RunOutcome run_file(const RunRequest& rq, std::ostream* warnings) {
   // Admissibility: warn, never refuse. 3+ joints: the quick estimate (analysis::quick_options),
   // the full one of `armctl check` costs seconds there. The model part is cached per arm +
   // trajectory + budget (check_scenario_cached); `armctl check` always computes it afresh.
+  // The check runs on its own thread beside the simulation (both read the scenario's const
+  // objects only); its warning is printed once both are done. A run that throws waits for the
+  // check (the future's destructor) and drops its result.
   analysis::AdmissibilityOptions quick = analysis::quick_options(o.scenario.robot->dof());
   quick.constants.stop = quick.trajectory.stop = rq.interrupt;
-  const analysis::AdmissibilityReport report =
-      check_scenario_cached(o.scenario, default_cache_dir(), quick);
+  std::future<analysis::AdmissibilityReport> check = std::async(std::launch::async, [&] {
+    return check_scenario_cached(o.scenario, default_cache_dir(), quick);
+  });
+  // name: a safe path component
+  o.out_dir = rq.out_dir.empty() ? "runs/" + o.scenario.name : rq.out_dir;
+  o.result = run_into_dir(o.out_dir, o.scenario, rq.interrupt);
+  const analysis::AdmissibilityReport report = check.get();
   o.admissibility_failures = analysis::failure_summary(report);
   const bool reduced = report.constants.kC2.refined_starts == 0;  // no refinement: the quick one
   if (warnings && !o.admissibility_failures.empty())
     *warnings << "armctl: warning: outside the paper's guarantees"
               << (reduced ? " by a quick estimate" : "") << ", fails " << o.admissibility_failures
               << (reduced ? " (the full estimate: armctl check)" : " (see armctl check)") << "\n";
-  // name: a safe path component
-  o.out_dir = rq.out_dir.empty() ? "runs/" + o.scenario.name : rq.out_dir;
-  o.result = run_into_dir(o.out_dir, o.scenario, rq.interrupt);
   return o;
 }
 

@@ -20,12 +20,12 @@ def binaries(ref):
     return [("this", "./build/armctl")] + ([("ref", ref)] if ref else [])
 
 
-def interleaved(scen, bins, n, out, cache=None, warm_up=True):
-    """n rounds of `armctl run scen`, each binary once per round, into out/<name>; with
-    cache(name) the ARMCTL_CACHE_DIR of that binary. A warm-up run of each first (the
+def interleaved(scen, bins, n, out, cache=None, warm_up=True, extra=()):
+    """n rounds of `armctl run scen [extra...]`, each binary once per round, into out/<name>;
+    with cache(name) the ARMCTL_CACHE_DIR of that binary. A warm-up run of each first (the
     admissibility cache and the page cache). Returns {name: (walls, cpus)}."""
     env = lambda k: dict(os.environ, ARMCTL_CACHE_DIR=cache(k)) if cache else None
-    cmd = lambda k, b: [b, "run", scen, "--quiet", "--out", f"{out}/{k}"]
+    cmd = lambda k, b: [b, "run", scen, "--quiet", "--out", f"{out}/{k}", *extra]
     if warm_up:
         for k, b in bins:
             timed(cmd(k, b), env(k))

@@ -59,7 +59,15 @@ void BoundedAdaptiveOFB::law_sized(double t, const Vec& q, const StateVec& s,
   desired_->evaluate(t, d);
   Regressor Yd, Yd_dot;
   model_->Y_and_Y_dot(d.q, d.qdot, d.qddot, d.qdddot, md, Yd, Yd_dot);
-  law_core<N, R>(d.q.data(), Yd, Yd_dot, q, s, tau_cmd, s_dot, out);
+  if (n_ == 2 || !out) {
+    law_core<N, R>(d.q.data(), Yd, Yd_dot, q, s, tau_cmd, s_dot, out);
+    return;
+  }
+  // More than two joints: the law's sums may round differently from signals()'s Eigen product, so
+  // the signals are formed as signals() forms them, from the same desired state (evaluating it
+  // again at t gives the same bits; this saves that second evaluation).
+  law_core<N, R>(d.q.data(), Yd, Yd_dot, q, s, tau_cmd, s_dot, nullptr);
+  signals_at(d, q, s, md, *out);
 }
 
 void BoundedAdaptiveOFB::law_fixed_2x5(double t, const Vec& q, const StateVec& s, Vec& tau_cmd,
@@ -132,8 +140,8 @@ void BoundedAdaptiveOFB::law_and_signals(double t, const Vec& q, const Vec& qdot
                                          SignalVec& out) const {
   // For two joints Yd^T e is one rounded sum in the law's loop and in signals()'s Eigen product
   // alike, so the fused signals are the same bits; for more joints Eigen's product may sum in
-  // another order, so those arms keep the separate signals() pass.
-  if (n_ != 2) return Controller::law_and_signals(t, q, qdot, s, md, tau_cmd, s_dot, out);
+  // another order, so those arms form the signals as signals() does (law_sized).
+  if (n_ != 2) return law_sized<0, 0>(t, q, s, md, tau_cmd, s_dot, &out);
   out.resize(r_ + n_);
   if (fixed_2x5_)
     law_fixed_2x5(t, q, s, tau_cmd, s_dot, &out);
@@ -147,6 +155,11 @@ void BoundedAdaptiveOFB::signals(double t, const Vec& q, const StateVec& s,
                                  model::ManipulatorData& md, SignalVec& out) const {
   trajectory::Desired d;
   desired_->evaluate(t, d);
+  signals_at(d, q, s, md, out);
+}
+
+void BoundedAdaptiveOFB::signals_at(const trajectory::Desired& d, const Vec& q, const StateVec& s,
+                                    model::ManipulatorData& md, SignalVec& out) const {
   const Vec e = d.q - q;
   Regressor Yd;
   model_->Y(d.q, d.qdot, d.qddot, md, Yd);

@@ -44,7 +44,19 @@ struct Workspace {
 };
 
 // Small products written out: Eigen's fixed-size product kernels are not always inlined here, and
-// these run 50-odd times per call.
+// these run 50-odd times per call. Sums and scalings of 3-vectors are written out too: Eigen's
+// operator+ on a Vector3d adds its first two entries as one SIMD pair loaded from memory, and
+// where those entries were just stored one by one (every product below) the load waits for the
+// two stores (a failed store-to-load forward, the largest cost of these passes in a profile). The
+// entry-wise sums are the same operations, so every result keeps its bits.
+/// a + b.
+inline Vector3d add(const Vector3d& a, const Vector3d& b) {
+  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
+}
+/// s x (the product of each entry, as Eigen's s * x).
+inline Vector3d scale(double s, const Vector3d& x) { return {s * x[0], s * x[1], s * x[2]}; }
+/// x += y.
+inline void add_to(Vector3d& x, const Vector3d& y) { x[0] += y[0], x[1] += y[1], x[2] += y[2]; }
 /// M x.
 inline Vector3d mul(const Matrix3d& M, const Vector3d& x) {
   return {M(0, 0) * x[0] + M(0, 1) * x[1] + M(0, 2) * x[2],
@@ -114,26 +126,29 @@ inline void velocities(const ChainDescription& c, const recursion::Kinematics<do
   Vector3d w_par = Vector3d::Zero(), v_par = Vector3d::Zero();
   for (int i = 0; i < c.dof(); ++i) {
     const ChainJoint& j = c.joints[i];
-    Vector3d w = mul_t(k.R[i], w_par), v = mul_t(k.R[i], v_par + cross(w_par, k.p[i]));
-    const Vector3d sq = j.axis * qdot[i];
+    Vector3d w = mul_t(k.R[i], w_par), v = mul_t(k.R[i], add(v_par, cross(w_par, k.p[i])));
     if (z_revolute(j)) {  // the same with the zero products left out: S qdot = (0, 0, qdot)
       w[2] += qdot[i];
       ws.cw[i] = {w[1] * qdot[i], -(w[0] * qdot[i]), 0.0};
       ws.cv[i] = {v[1] * qdot[i], -(v[0] * qdot[i]), 0.0};
     } else if (j.kind == JointKind::revolute) {
-      w += sq;
+      const Vector3d sq = scale(qdot[i], j.axis);
+      add_to(w, sq);
       ws.cw[i] = cross(w, sq), ws.cv[i] = cross(v, sq);
     } else {
-      v += sq;
+      const Vector3d sq = scale(qdot[i], j.axis);
+      add_to(v, sq);
       ws.cw[i].setZero(), ws.cv[i] = cross(w, sq);
     }
     const Vector10d& pi = c.pi[i];
-    const Vector3d h = pi.segment<3>(1);
-    ws.A[i] = {{pi(4), pi(5), pi(7), pi(6), pi(8), pi(9)}};
+    const Vector3d h(pi(1), pi(2), pi(3));
+    const Sym3 A = {{pi(4), pi(5), pi(7), pi(6), pi(8), pi(9)}};
+    ws.A[i] = A;
     ws.B[i] << 0.0, -h.z(), h.y(), h.z(), 0.0, -h.x(), -h.y(), h.x(), 0.0;  // h x
     ws.C[i] = {{pi(0), 0.0, 0.0, pi(0), 0.0, pi(0)}};
-    const Vector3d L = mul(ws.A[i], w) + cross(h, v), P = pi(0) * v + cross(w, h);  // I_i v_i
-    ws.pn[i] = cross(w, L) + cross(v, P), ws.pf[i] = cross(w, P);
+    const Vector3d L = add(mul(A, w), cross(h, v)),
+                   P = add(scale(pi(0), v), cross(w, h));  // I_i v_i
+    ws.pn[i] = add(cross(w, L), cross(v, P)), ws.pf[i] = cross(w, P);
     w_par = w, v_par = v;
   }
 }
@@ -146,21 +161,22 @@ inline void add_to_parent(const recursion::Kinematics<double>& k, int i, Workspa
   const Vector3d &Uw = ws.Uw[i], &Uv = ws.Uv[i];
   const double Di = ws.D_inv[i];
   const Sym3 A = minus_outer(ws.A[i], Di, Uw), C = minus_outer(ws.C[i], Di, Uv);
-  Matrix3d B = ws.B[i];
+  Matrix3d B;  // B_i - Di Uw Uv^T (copying B_i first made the subtraction's loads wait for it)
   for (int r = 0; r < 3; ++r)
-    for (int s = 0; s < 3; ++s) B(r, s) -= Di * Uw[r] * Uv[s];
+    for (int s = 0; s < 3; ++s) B(r, s) = ws.B[i](r, s) - Di * Uw[r] * Uv[s];
   const double Du = Di * ws.u[i];
-  const Vector3d n = ws.pn[i] + mul(A, ws.cw[i]) + mul(B, ws.cv[i]) + Du * Uw;
-  const Vector3d f = ws.pf[i] + mul_t(B, ws.cw[i]) + mul(C, ws.cv[i]) + Du * Uv;
+  const Vector3d n = add(add(add(ws.pn[i], mul(A, ws.cw[i])), mul(B, ws.cv[i])), scale(Du, Uw));
+  const Vector3d f = add(add(add(ws.pf[i], mul_t(B, ws.cw[i])), mul(C, ws.cv[i])), scale(Du, Uv));
   const Matrix3d& R = k.R[i];
   const Vector3d& p = k.p[i];
   const Sym3 Ar = congruence(R, A), Cr = congruence(R, C);
   const Matrix3d Br = congruence(R, B);
-  Matrix3d T, Q;  // T = Br P (rows: Br_r x p), Q = P Cr (columns: p x Cr_k)
-  for (int r = 0; r < 3; ++r) {
-    T.row(r) = cross(Br.row(r).transpose(), p).transpose();
-    Q.col(r) = cross(p, Vector3d(Cr(0, r), Cr(1, r), Cr(2, r)));
-  }
+  Matrix3d T;  // T = Br P (rows: Br_r x p)
+  for (int r = 0; r < 3; ++r) T.row(r) = cross(Br.row(r).transpose(), p).transpose();
+  const Vector3d Q0 = cross(p, Vector3d(Cr(0, 0), Cr(1, 0), Cr(2, 0)));  // Q = P Cr by columns
+  const Vector3d Q1 = cross(p, Vector3d(Cr(0, 1), Cr(1, 1), Cr(2, 1)));
+  const Vector3d Q2 = cross(p, Vector3d(Cr(0, 2), Cr(1, 2), Cr(2, 2)));
+  auto Q = [&](int r, int c) { return (c == 0 ? Q0 : c == 1 ? Q1 : Q2)[r]; };
   // (Q P)(r, s) = component s of Q_r x p, on the upper triangle only (it is symmetric)
   auto QP = [&](int r, int s) {
     const int s1 = (s + 1) % 3, s2 = (s + 2) % 3;
@@ -172,10 +188,11 @@ inline void add_to_parent(const recursion::Kinematics<double>& k, int i, Workspa
     ws.A[i - 1].v[e] += Ar.v[e] - T(r, s) - T(s, r) - QP(r, s);
     ws.C[i - 1].v[e] += Cr.v[e];
   }
-  ws.B[i - 1] += Br + Q;
+  for (int r = 0; r < 3; ++r)
+    for (int s = 0; s < 3; ++s) ws.B[i - 1](r, s) += Br(r, s) + Q(r, s);  // B += (Br + Q)
   const Vector3d fr = mul(R, f);
-  ws.pn[i - 1] += mul(R, n) + cross(p, fr);
-  ws.pf[i - 1] += fr;
+  add_to(ws.pn[i - 1], add(mul(R, n), cross(p, fr)));
+  add_to(ws.pf[i - 1], fr);
 }
 
 /// Pass 2 (Table 7.1, second loop), tip to base: U_i, D_i (+ armature), u_i from the joint force
@@ -210,15 +227,15 @@ void accelerations(const ChainDescription& c, const recursion::Kinematics<double
   Vector3d aw = Vector3d::Zero(), av = -c.gravity;
   for (int i = 0; i < c.dof(); ++i) {
     const ChainJoint& j = c.joints[i];
-    const Vector3d aw_i = mul_t(k.R[i], aw) + ws.cw[i];
-    const Vector3d av_i = mul_t(k.R[i], av + cross(aw, k.p[i])) + ws.cv[i];
+    const Vector3d aw_i = add(mul_t(k.R[i], aw), ws.cw[i]);
+    const Vector3d av_i = add(mul_t(k.R[i], add(av, cross(aw, k.p[i]))), ws.cv[i]);
     const double qdd = ws.D_inv[i] * (ws.u[i] - dot(ws.Uw[i], aw_i) - dot(ws.Uv[i], av_i));
     qddot(i) = qdd;
     aw = aw_i, av = av_i;
     if (z_revolute(j))
       aw[2] += qdd;
     else
-      (j.kind == JointKind::revolute ? aw : av) += j.axis * qdd;
+      add_to(j.kind == JointKind::revolute ? aw : av, scale(qdd, j.axis));
   }
 }
 

@@ -17,6 +17,7 @@
 #include "armctl/app/run.hpp"
 #include "armctl/error.hpp"
 #include "armctl/io/gnuplot.hpp"
+#include "armctl/io/log_csv.hpp"
 #include "armctl/io/scenario.hpp"
 
 namespace fs = std::filesystem;
@@ -383,4 +384,100 @@ TEST(Figures, DraftsReadTheLogItself) {
   EXPECT_NE(slurp(run / "figures/errors.gp").find("logfile = '../log.csv'"), std::string::npos);
   EXPECT_NE(slurp(run / "figures/errors.gp").find("every_n = 2"), std::string::npos);
   EXPECT_FALSE(fs::exists(run / "figures/errors.csv"));
+}
+
+namespace {
+
+// What each curve of a kept script draws, as gnuplot reads it (`set table`, no image): per curve
+// the number of points and its lowest and highest y, in the script's order.
+struct Drawn {
+  std::size_t points = 0;
+  double lo = INFINITY, hi = -INFINITY;  // as gnuplot prints them (6 digits)
+};
+std::vector<Drawn> drawn_curves(const fs::path& dir, const std::string& id,
+                                const std::string& logfile) {
+  std::istringstream gp(slurp(dir / (id + ".gp")));
+  std::ofstream probe(dir / "probe.gp");
+  if (!logfile.empty()) probe << "logfile = '" << logfile << "'\n";
+  for (std::string line; std::getline(gp, line);)
+    probe << (line.rfind("set terminal", 0) == 0 ? "set terminal unknown"
+              : line.rfind("set output", 0) == 0 ? "set table 'probe.txt'"
+                                                 : line)
+          << "\n";
+  probe << "unset table\n";
+  probe.close();
+  io::run_gnuplot("probe.gp", dir.string());
+  std::vector<Drawn> out;
+  std::istringstream table(slurp(dir / "probe.txt"));
+  for (std::string line; std::getline(table, line);) {
+    if (line.rfind("# Curve title", 0) == 0) continue;
+    if (line.rfind("# Curve", 0) == 0) out.emplace_back();
+    double x, y;
+    if (out.empty() || line.empty() || line[0] == '#' ||
+        std::sscanf(line.c_str(), "%lf %lf", &x, &y) != 2)
+      continue;
+    Drawn& c = out.back();
+    ++c.points;
+    c.lo = std::min(c.lo, y);
+    c.hi = std::max(c.hi, y);
+  }
+  return out;
+}
+
+}  // namespace
+
+// Each curve reads its own data block, which keeps that curve's extrema per pixel column: a
+// single-sample spike of one curve (tau_cmd2, qdot1 in the velocity figure, vartheta1) is drawn as
+// in the whole log.csv, and a curve without one keeps few rows. gnuplot reads both the kept files
+// and the whole log (logfile='log.csv'); every curve of every figure must reach the same lowest and
+// highest value. Catches a block that keeps only the union's rows thinned again
+// (the spike of a curve lost when another curve's extrema were kept instead), a curve pointed at
+// another curve's block, and a block whose columns were left empty.
+TEST(Figures, EachCurveKeepsItsOwnExtremaPerPixelColumn) {
+  const fs::path dir = armctl::test::scratch_dir("figures-test-curve-blocks");
+  fs::remove_all(dir);
+  const io::Scenario sc =
+      io::load_scenario(std::string(ARMCTL_SOURCE_DIR) + "/scenarios/paper.yaml",
+                        {"simulation.duration=4", "simulation.log_dt=0.001"});
+  io::write_run_dir(dir.string(), sc, app::run_scenario(sc));
+  io::RunData run = io::load_run_dir(dir.string());
+  simulation::Log spiked(run.log.dof(), run.log.channels(), run.log.has_velocity());
+  for (std::size_t r = 0; r < run.log.rows(); ++r) {
+    std::vector<double> row(run.log.row_data(r), run.log.row_data(r) + run.log.width());
+    if (r == 1234) row[run.log.col_tau_cmd(1)] += 1e4;  // one sample, one curve
+    if (r == 2345) row[run.log.col_qdot(0)] -= 50;
+    if (r == 3001) row[run.log.col_channel("vartheta")] += 7;
+    spiked.append_raw(row);
+  }
+  run.log = spiked;
+  io::write_log_csv(run.log, run.log_path);
+  app::FigureOptions o;
+  o.render = false;
+  o.width = 400;  // 10 rows per bucket: a thinned block is far smaller than the log
+  const auto figs = app::plot_run(run, (dir / "figures").string(), o);
+  ASSERT_GE(figs.size(), 6u);
+  int curves = 0;
+  for (const auto& f : figs) {
+    SCOPED_TRACE(f.id);
+    const auto kept = drawn_curves(dir / "figures", f.id, "");
+    const auto full = drawn_curves(dir / "figures", f.id, run.log_path);
+    ASSERT_EQ(kept.size(), full.size());
+    for (std::size_t k = 0; k < kept.size(); ++k) {
+      EXPECT_EQ(kept[k].hi, full[k].hi) << "curve " << k;  // exact: the same samples
+      EXPECT_EQ(kept[k].lo, full[k].lo) << "curve " << k;
+      if (full[k].points != run.log.rows()) {  // a constant (a bound, the band): sampled
+        EXPECT_EQ(kept[k].points, full[k].points) << "curve " << k;
+        continue;
+      }
+      ++curves;
+      // first, last, min, max per bucket (and min |x| for |x|), plus the ends and one spike
+      EXPECT_LE(kept[k].points, 5u * 400 + 4) << "curve " << k;
+    }
+  }
+  EXPECT_GE(curves, 14);
+  const auto torque = drawn_curves(dir / "figures", "torque2", "");
+  ASSERT_EQ(torque.size(), 6u);                     // tau2 and tau_cmd2, each with its two bounds
+  EXPECT_GT(torque[3].hi, 1e3);                     // the commanded torque's spike is drawn
+  EXPECT_LT(torque[0].hi, 1e3);                     // not the applied torque's (the bound)
+  EXPECT_LT(torque[0].points, run.log.rows() / 2);  // which is thinned
 }

@@ -135,10 +135,11 @@ std::string channel_caption(const std::string& name) {
 const std::string L = "logfile";
 
 // The true error rate qd_dot_i - qdot_i (i from 0) as a series whose extrema the data file keeps.
-std::function<double(std::size_t)> error_rate(const RunData& r, int i) {
-  return [log = &r.log, a = r.log.col_qd_dot(i), b = r.log.col_qdot(i)](std::size_t k) {
-    return log->at(k, a) - log->at(k, b);
-  };
+Series error_rate(const RunData& r, int i) {
+  return {fmt::format("qd_dot{}", i + 1),
+          [log = &r.log, a = r.log.col_qd_dot(i), b = r.log.col_qdot(i)](std::size_t k) {
+            return log->at(k, a) - log->at(k, b);
+          }};
 }
 
 // Fig. 4: positions against desired, one panel per joint, degrees.
@@ -609,15 +610,15 @@ Script params_stack(const RunData& r, const control::Channel& ch, const FigureOp
             (truth ? fmt::format("({}-({}))**2", c, fmt_num(r.theta_true[k - 1])) : c + "**2");
     if (truth) ref_value += r.theta_true[k - 1] * r.theta_true[k - 1];
   }
-  s.series.push_back([&r, &ch, truth](std::size_t row) {  // the norm drawn in the first panel
-    const int c = r.log.col_channel(ch.name);
-    double sum = 0;
-    for (int k = 0; k < ch.size; ++k) {
-      const double d = r.log.at(row, c + k) - (truth ? r.theta_true[k] : 0.0);
-      sum += d * d;
-    }
-    return std::sqrt(sum);
-  });
+  s.series.push_back({ch.name + "1", [&r, &ch, truth](std::size_t row) {  // the first panel's norm
+                        const int c = r.log.col_channel(ch.name);
+                        double sum = 0;
+                        for (int k = 0; k < ch.size; ++k) {
+                          const double d = r.log.at(row, c + k) - (truth ? r.theta_true[k] : 0.0);
+                          sum += d * d;
+                        }
+                        return std::sqrt(sum);
+                      }});
   s.body =
       stack_begin(st, fmt::format("Parameter estimates ({} parameters), run {}", ch.size, r.label));
   s.body += panel_at(st, 0) + panel_label(truth ? "||theta - theta_hat||" : "||theta_hat||") +
@@ -785,8 +786,8 @@ constexpr const char* kColumnLookup =
 
 // logfile's `using 'a':'b'` and `using 'a':(...)` read through col() (kColumnLookup).
 std::string columns_once(const std::string& body) {
-  static const std::regex both("(logfile every every_n using )'(\\w+)':'(\\w+)'");
-  static const std::regex first("(logfile every every_n using )'(\\w+)':");
+  static const std::regex both("(logfile (?:index \\S+ )?every every_n using )'(\\w+)':'(\\w+)'");
+  static const std::regex first("(logfile (?:index \\S+ )?every every_n using )'(\\w+)':");
   return std::regex_replace(std::regex_replace(body, both, "$1col('$2'):col('$3')"), first,
                             "$1col('$2'):");
 }
@@ -803,14 +804,9 @@ std::vector<Figure> render(const std::vector<Script>& scripts, const std::string
              (fs::path(out_dir) / (s.id + "." + extension(o.format))).string(),
              (fs::path(out_dir) / (s.id + ".gp")).string(),
              s.panels};
-    std::string body = s.body;  // every data clause honours every_n
-    for (const std::string from : {"logfile using ", "logs[k] using "}) {
-      const std::string to = from.substr(0, from.size() - 6) + "every every_n using ";
-      for (auto pos = body.find(from); pos != std::string::npos;
-           pos = body.find(from, pos + to.size()))
-        body.replace(pos, from.size(), to);
-    }
-    body = columns_once(body);
+    static const std::regex clause("((?:logfile|logs\\[\\w+\\])(?: index \\S+)?) using ");
+    // every data clause honours every_n
+    std::string body = columns_once(std::regex_replace(s.body, clause, "$1 every every_n using "));
     std::string vars = s.data_vars.empty() ? data_vars : s.data_vars;
     if (body.find("col('") != std::string::npos) vars += kColumnLookup;
     const std::string text = preamble(s, o, source, vars) + body;
@@ -824,17 +820,44 @@ std::vector<Figure> render(const std::vector<Script>& scripts, const std::string
   return figs;
 }
 
+// The curves of a figure that read logfile, in order: each rewritten to read its own data block
+// (`logfile index block(k) using`), and the block of rows that keep that curve's extrema.
+std::vector<Block> curve_blocks(Script& s, const simulation::Log& log, int buckets) {
+  static const std::string from = "logfile using ";
+  std::vector<Block> blocks;
+  std::vector<std::string> specs;  // a curve drawn again (the zoom panel) reads the same block
+  for (auto pos = s.body.find(from); pos != std::string::npos; pos = s.body.find(from, pos)) {
+    const std::size_t at = pos + from.size();
+    const std::string spec = s.body.substr(at, s.body.find(" with ", at) - at);
+    const auto k =
+        static_cast<std::size_t>(std::find(specs.begin(), specs.end(), spec) - specs.begin());
+    const std::string to = fmt::format("logfile index block({}) using ", k);
+    s.body.replace(pos, from.size(), to);
+    pos += to.size();
+    if (k < specs.size()) continue;
+    specs.push_back(spec);
+    Decimation d{buckets, columns_named(log, spec), {}, s.keep_all};
+    d.keep_small = spec.find("abs(") != std::string::npos;  // |x| on a log axis keeps its dips
+    for (const auto& x : s.series)  // an expression of several columns keeps its own extrema
+      if (d.columns.size() > 1 && std::count(d.columns.begin(), d.columns.end(), log.col(x.column)))
+        d.series.push_back(x.value);
+    blocks.push_back({d.columns, decimate_rows(log, d)});
+  }
+  return blocks;
+}
+
 void attach_data(std::vector<Script>& scripts, const RunData& run, const std::string& out_dir,
                  const FigureOptions& o) {
   if (o.every > 1) return;
   for (auto& s : scripts) {
-    Decimation d{o.width, columns_named(run.log, s.body), s.series, s.keep_all};
+    const std::vector<int> columns = columns_named(run.log, s.body);
+    const std::vector<Block> blocks = curve_blocks(s, run.log, o.width);
     const std::string file = s.id + ".csv";
-    write_figure_data((fs::path(out_dir) / file).string(), run.log, d.columns,
-                      decimate_rows(run.log, d));
+    write_figure_blocks((fs::path(out_dir) / file).string(), run.log, columns, blocks);
     s.data_vars = fmt::format(
-        "if (!exists(\"logfile\")) logfile = {}  # the rows of {} that keep every extremum "
-        "per pixel column; the whole log: logfile='{}'\n",
+        "if (!exists(\"logfile\")) logfile = {0}  # one block per curve: the rows of {1} that keep "
+        "its extrema per pixel column; the whole log: logfile='{2}'\n"
+        "block(k) = logfile eq {0} ? k : 0  # the data block of curve k (0: all of another file)\n",
         gnuplot_quote(file), io::gnuplot_text(run.log_path),
         io::gnuplot_text(rel(run.log_path, out_dir)));
   }
@@ -873,9 +896,9 @@ Script compare_errors_script(int n, const CompareMarks& m) {
   for (int i = 1; i <= n; ++i) {
     s.body += fmt::format(
         "set title 'Joint {0}'\nset ylabel '|e{0}| [rad]'\n"
-        "plot for [k=1:|logs|] logs[k] using 't':(abs(column('e{0}'))) with lines ls ((k-1)%8+1) "
-        "title names[k]",
-        i);
+        "plot for [k=1:|logs|] logs[k] index block({1}) using 't':(abs(column('e{0}'))) with lines "
+        "ls ((k-1)%8+1) title names[k]",
+        i, i - 1);
     if (m.band)
       s.body += fmt::format(", \\\n     {0} with lines ls 21 title 'settle band {0} rad'",
                             fmt_num(*m.band));
@@ -897,8 +920,9 @@ Script compare_torques_script(int n, const CompareMarks& m) {
   for (int i = 1; i <= n; ++i) {
     s.body += fmt::format(
         "set title 'Joint {0}'\nset ylabel 'tau{0} [N m]'\n"
-        "plot for [k=1:|logs|] logs[k] using 't':'tau{0}' with lines ls ((k-1)%8+1) title names[k]",
-        i);
+        "plot for [k=1:|logs|] logs[k] index block({1}) using 't':'tau{0}' with lines ls "
+        "((k-1)%8+1) title names[k]",
+        i, n + i - 1);
     if (!m.tau_max.empty()) {
       const std::string tm = fmt_num(m.tau_max[i - 1]);
       s.body += fmt::format(
@@ -988,9 +1012,10 @@ Script compare_grid_script(const std::vector<RunData>& runs, const CompareMarks&
                          : fmt::format("set ylabel 'tau{} [N m]'\n", i);
       s.body +=
           i == 1 ? "set title names[" + std::to_string(k) + "] noenhanced\n" : "unset title\n";
-      s.body += fmt::format(
-          "plot logs[{0}] using 't':{1} with lines ls {2} notitle", k,
-          errors ? fmt::format("(abs(column('e{}')))", i) : fmt::format("'tau{}'", i), ls(k - 1));
+      s.body +=
+          fmt::format("plot logs[{0}] index block({3}) using 't':{1} with lines ls {2} notitle", k,
+                      errors ? fmt::format("(abs(column('e{}')))", i) : fmt::format("'tau{}'", i),
+                      ls(k - 1), errors ? i - 1 : n + i - 1);
       if (errors && m.band)
         s.body += fmt::format(", {} with lines ls 21 notitle", fmt_num(*m.band));
       if (!errors && !m.tau_max.empty())
@@ -1006,19 +1031,25 @@ Script compare_grid_script(const std::vector<RunData>& runs, const CompareMarks&
 
 // The gnuplot arrays logs[k], names[k] (labels: scenario names, made unique); `source` lists the logs.
 // Each run's data once for both compare figures (unless drafts thin log.csv): out_dir/run<k>.csv
-// with t, e_i and tau_i, the rows that keep every extremum per pixel column. Returns the files.
+// with t, e_i and tau_i, one block per column (e_1..e_n, then tau_1..tau_n: block(i-1) and
+// block(n+i-1)) with the rows that keep its extrema per pixel column. Returns the files.
 std::vector<std::string> compare_data(const std::vector<RunData>& runs, const std::string& out_dir,
                                       const FigureOptions& o) {
   std::vector<std::string> files;
   if (o.every > 1) return files;
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const auto& log = runs[k].log;
-    Decimation d{o.width, {}, {}, {}};
-    for (int i = 0; i < log.dof(); ++i) d.columns.push_back(log.col_e(i));
-    for (int i = 0; i < log.dof(); ++i) d.columns.push_back(log.col_tau(i));
+    std::vector<int> columns;
+    for (int i = 0; i < log.dof(); ++i) columns.push_back(log.col_e(i));
+    for (int i = 0; i < log.dof(); ++i) columns.push_back(log.col_tau(i));
+    std::vector<Block> blocks;
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      Decimation d{o.width, {columns[c]}, {}, {}};
+      d.keep_small = c < static_cast<std::size_t>(log.dof());  // |e| on a log axis
+      blocks.push_back({{columns[c]}, decimate_rows(log, d)});
+    }
     files.push_back(fmt::format("run{}.csv", k + 1));
-    write_figure_data((fs::path(out_dir) / files.back()).string(), log, d.columns,
-                      decimate_rows(log, d));
+    write_figure_blocks((fs::path(out_dir) / files.back()).string(), log, columns, blocks);
   }
   return files;
 }
@@ -1032,7 +1063,11 @@ std::string compare_vars(const std::vector<RunData>& runs, const std::string& ou
     labels.push_back(l);
   }
   const int K = static_cast<int>(runs.size());
-  std::string vars = fmt::format("array logs[{}]\narray names[{}]\n", K, K);
+  std::string vars = fmt::format(
+      "array logs[{0}]\narray names[{0}]\n"
+      "blocks = {1}  # 1: logs[k] hold one data block per column; 0: whole log.csv files\n"
+      "block(k) = blocks ? k : 0\n",
+      K, data.empty() ? 0 : 1);
   for (int k = 0; k < K; ++k) {
     vars += fmt::format("logs[{}] = {}; names[{}] = {}\n", k + 1,
                         gnuplot_quote(data.empty() ? rel(runs[k].log_path, out_dir) : data[k]),

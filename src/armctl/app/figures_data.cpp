@@ -50,7 +50,8 @@ std::vector<std::size_t> decimate_rows(const simulation::Log& log, const Decimat
   std::vector<Extrema> ex(nseries);
   const auto flush = [&] {
     for (auto& e : ex) {
-      if (e.any) keep[e.first] = keep[e.last] = keep[e.lo] = keep[e.hi] = keep[e.small] = 1;
+      if (e.any) keep[e.first] = keep[e.last] = keep[e.lo] = keep[e.hi] = 1;
+      if (e.any && d.keep_small) keep[e.small] = 1;
       e = Extrema{};
     }
   };
@@ -87,6 +88,29 @@ void write_figure_data(const std::string& path, const simulation::Log& log,
         os.write(buf, io::write_shortest(buf, log.at(r, c)) - buf);
       }
       os << '\n';
+    }
+  });
+}
+
+void write_figure_blocks(const std::string& path, const simulation::Log& log,
+                         const std::vector<int>& columns, const std::vector<Block>& blocks) {
+  io::write_file_atomically(path, [&](std::ostream& os) {
+    char buf[io::kShortestScratch];
+    std::vector<char> filled(log.width(), 0);
+    for (std::size_t b = 0; b < blocks.size(); ++b) {
+      os << (b ? "\n\n" : "") << "t";
+      for (int c : columns) os << ',' << log.columns()[c];
+      os << '\n';
+      std::fill(filled.begin(), filled.end(), 0);
+      for (int c : blocks[b].columns) filled[c] = 1;
+      for (std::size_t r : blocks[b].rows) {
+        os.write(buf, io::write_shortest(buf, log.t(r)) - buf);
+        for (int c : columns) {
+          os << ',';
+          if (filled[c]) os.write(buf, io::write_shortest(buf, log.at(r, c)) - buf);
+        }
+        os << '\n';
+      }
     }
   });
 }

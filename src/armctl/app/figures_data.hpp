@@ -29,6 +29,14 @@ struct Decimation {
   std::vector<std::function<double(std::size_t)>>
       series;                                       ///< derived values (row -> value), also kept
   std::vector<std::pair<double, double>> keep_all;  ///< [t0, t1] windows kept row by row
+  bool keep_small =
+      true;  ///< keep each bucket's smallest |value| too (a curve of |x| on a log axis)
+};
+
+/// One data block of a figure's file: the rows one curve keeps and the log columns it fills.
+struct Block {
+  std::vector<int> columns;       ///< log columns (t excluded) this block's rows fill
+  std::vector<std::size_t> rows;  ///< ascending row indices (decimate_rows)
 };
 
 /// Ascending row indices.
@@ -38,6 +46,12 @@ std::vector<std::size_t> decimate_rows(const simulation::Log& log, const Decimat
 /// numbers in log.csv's format, atomically.
 void write_figure_data(const std::string& path, const simulation::Log& log,
                        const std::vector<int>& columns, const std::vector<std::size_t>& rows);
+
+/// Writes one block per curve, separated by two blank lines (gnuplot's `index`), each with the
+/// header `t` and `columns` and its rows, which fill only the block's own columns (the others are
+/// left empty, so gnuplot parses little of a row it does not draw); numbers as log.csv, atomically.
+void write_figure_blocks(const std::string& path, const simulation::Log& log,
+                         const std::vector<int>& columns, const std::vector<Block>& blocks);
 
 /// The log columns a gnuplot script names in quotes ('e1', column('q2')), in log order, t excluded.
 std::vector<int> columns_named(const simulation::Log& log, const std::string& script);

@@ -15,6 +15,12 @@
 
 namespace armctl::app::figures_detail {
 
+/// A value derived from a log row that a curve draws (an expression of several columns).
+struct Series {
+  std::string column;                        ///< a log column the curve's expression reads
+  std::function<double(std::size_t)> value;  ///< row -> value
+};
+
 /// A figure's gnuplot script before its preamble, with its layout.
 struct Script {
   std::string id;         ///< file stem
@@ -30,8 +36,9 @@ struct Script {
   std::string hint = {};
   std::string data_vars = {};  ///< this figure's data variables; "": render()'s common ones
   /// For the figure's data file (app/figures_data.hpp): derived values whose extrema must survive
-  /// (e.g. qd_dot - qdot), and time windows kept row by row (a zoom panel).
-  std::vector<std::function<double(std::size_t)>> series = {};
+  /// (e.g. qd_dot - qdot), each kept in the block of a curve that reads its `column` and at least
+  /// one more, and time windows kept row by row (a zoom panel).
+  std::vector<Series> series = {};
   std::vector<std::pair<double, double>> keep_all = {};  ///< [t0, t1] windows kept row by row
 };
 
@@ -64,8 +71,10 @@ std::string panel_label(const std::string& text);  ///< a label in the panel's t
 /// An empty script laid out as `st`.
 Script stack_script(std::string id, std::string caption, std::string ref, const Stack& st);
 
-/// Each script's data written once beside it (`out_dir/<id>.csv`: the columns it names, the rows that
-/// keep every extremum per pixel column; app/figures_data.hpp) and its `logfile` pointed there.
+/// Each script's data written once beside it (`out_dir/<id>.csv`: the columns it names, one data
+/// block per curve with the rows that keep that curve's extrema per pixel column;
+/// app/figures_data.hpp), its `logfile` pointed there and each curve reading its own block
+/// (`index block(k)`; block(k) is 0, the whole file, when logfile is set to another file).
 /// Not with o.every > 1 (drafts thin log.csv itself).
 void attach_data(std::vector<Script>& scripts, const RunData& run, const std::string& out_dir,
                  const FigureOptions& o);

@@ -6,7 +6,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
+#include <sstream>
 #include <string>
 
 #include "../support/test_support.hpp"
@@ -36,12 +38,14 @@ fs::path small_scenarios(const std::string& name) {
   return dir;
 }
 
-app::ReproduceOptions quick(const fs::path& dir, const std::string& out, int jobs) {
+app::ReproduceOptions quick(const fs::path& dir, const std::string& out, int jobs,
+                            int simulations = 1) {
   app::ReproduceOptions o;
   o.scenarios_dir = (dir / "scenarios").string();
   o.out_dir = (dir / out).string();
   o.quick = true;
   o.figure_jobs = jobs;
+  o.simulation_jobs = simulations;
   return o;
 }
 
@@ -127,4 +131,87 @@ TEST(ReproduceFigures, AFigureThatCannotBeDrawnFailsWithTheFirstErrorInOrder) {
     EXPECT_FALSE(fs::exists(dir / out / "report.html"));
   }
   ::unsetenv("ARMCTL_GNUPLOT");
+}
+
+namespace {
+
+// Every file of OUT/runs/ (log.csv, summary.json, manifest.json) by its path under runs/, with
+// what is measured blanked: wall times ("wall_s") and so summary.json's size and hash in the
+// manifest.
+std::map<std::string, std::string> run_files(const fs::path& out) {
+  static const std::regex wall("(\"wall[a-z_]*\": )[0-9.e+-]+");
+  static const std::regex summary(
+      "(\"summary.json\": \\{\\s*\"bytes\": )[0-9]+(,\\s*\"xxh64\": \")[0-9a-f]+");
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(out / "runs"))
+    if (e.is_regular_file())
+      files[fs::relative(e.path(), out).generic_string()] =
+          std::regex_replace(std::regex_replace(slurp(e.path()), wall, "$1-"), summary, "$1-$2-");
+  return files;
+}
+
+}  // namespace
+
+// Scenarios simulated two or three at once are taken back in the list's order: the report, every
+// run directory's files, the figures and their order, and the progress lines are those of the
+// serial order. Catches runs stored or printed in completion order (a shorter run finishing
+// first), a run lost or taken twice, and two simulations sharing state (their logs would differ).
+TEST(ReproduceFigures, ScenariosSimulatedAtOnceGiveTheSerialOutputs) {
+  const fs::path dir = small_scenarios("reproduce-simulations-at-once");
+  std::ostringstream serial_lines, parallel_lines;
+  app::ReproduceOptions so = quick(dir, "serial", 1, 1), po = quick(dir, "parallel", 2, 3);
+  so.progress = &serial_lines;
+  po.progress = &parallel_lines;
+  const auto serial = app::reproduce(so);
+  const auto parallel = app::reproduce(po);
+  EXPECT_EQ(comparable(slurp(serial.report_path), (dir / "serial").string()),
+            comparable(slurp(parallel.report_path), (dir / "parallel").string()));
+  EXPECT_EQ(comparable(slurp(serial.html_path), (dir / "serial").string()),
+            comparable(slurp(parallel.html_path), (dir / "parallel").string()));
+  const auto a = run_files(dir / "serial"), b = run_files(dir / "parallel");
+  EXPECT_EQ(a.size(), b.size());
+  EXPECT_GE(a.size(), 6u);  // log.csv and summary.json of the three runs at least
+  for (const auto& [name, text] : a) {
+    ASSERT_TRUE(b.count(name)) << name;
+    EXPECT_TRUE(text == b.at(name)) << name << " differs";
+  }
+  ASSERT_EQ(serial.runs.size(), parallel.runs.size());
+  for (std::size_t k = 0; k < serial.runs.size(); ++k) {
+    EXPECT_EQ(serial.runs[k].spec.file, parallel.runs[k].spec.file);
+    ASSERT_EQ(serial.runs[k].figures.size(), parallel.runs[k].figures.size());
+    for (std::size_t f = 0; f < serial.runs[k].figures.size(); ++f)
+      EXPECT_EQ(serial.runs[k].figures[f].id, parallel.runs[k].figures[f].id);
+  }
+  const auto lines = [](const std::string& text, const std::string& out) {
+    std::string t = std::regex_replace(text, std::regex("in [0-9.e+-]+ s wall"), "in - s wall");
+    for (auto p = t.find(out); p != std::string::npos; p = t.find(out, p))
+      t.replace(p, out.size(), "OUT");
+    return t;
+  };
+  EXPECT_EQ(lines(serial_lines.str(), (dir / "serial").string()),
+            lines(parallel_lines.str(), (dir / "parallel").string()));
+  EXPECT_NE(serial_lines.str().find("run  armctl run"), std::string::npos);
+}
+
+// Two scenarios whose run directories cannot be written (a file stands where each goes): with
+// three simulated at once the later one may fail first, but the error is the earlier one's, as
+// in the serial order, and no report is written. Catches the first error to finish reported.
+TEST(ReproduceFigures, ScenariosSimulatedAtOnceFailWithTheFirstErrorInOrder) {
+  const fs::path dir = small_scenarios("reproduce-simulations-error");
+  for (const int jobs : {1, 3}) {
+    SCOPED_TRACE(jobs);
+    const fs::path out = dir / ("out" + std::to_string(jobs));
+    fs::create_directories(out / "runs");
+    std::ofstream(out / "runs" / "paper-zero-error") << "in the way\n";
+    std::ofstream(out / "runs" / "compare-dcal") << "in the way\n";
+    try {
+      app::reproduce(quick(dir, out.filename().string(), 1, jobs));
+      ADD_FAILURE() << "a run directory that cannot be written did not fail the reproduction";
+    } catch (const std::exception& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("paper-zero-error"), std::string::npos) << what;
+      EXPECT_EQ(what.find("compare-dcal"), std::string::npos) << what;
+    }
+    EXPECT_FALSE(fs::exists(out / "report.md"));
+  }
 }

@@ -1,10 +1,15 @@
 #include "armctl/app/reproduce.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <deque>
 #include <filesystem>
+#include <future>
 #include <optional>
 #include <ostream>
+#include <sstream>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -196,22 +201,58 @@ void take_figures(Reproduction& rep, FigureQueue& q, Drawings& d, bool wait) {
   }
 }
 
-// Simulates each scenario and hands its figures to the queue (when there is one), which draws
-// them while the next scenario runs; stops early once a drawing failed (take_figures raises it).
+// One scenario loaded, simulated and its run directory written (by a worker thread), with the
+// progress lines it would have printed; `ran`: it has a run directory whose figures are drawn.
+struct Simulated {
+  ReproRun run;
+  std::string progress;
+  bool ran = false;
+};
+
+Simulated simulate(const ReproduceOptions& o, const ReproScenario& spec) {
+  Simulated s;
+  s.run.spec = spec;
+  std::ostringstream lines;
+  ReproduceOptions local = o;  // the lines are printed when the run is taken back, in order
+  local.progress = o.progress ? &lines : nullptr;
+  if (!load_run(local, s.run)) {
+    if (o.progress) lines << "skip " << spec.file << ": " << s.run.skipped << "\n";
+  } else {
+    s.ran = run_and_write(local, s.run);
+  }
+  s.progress = lines.str();
+  return s;
+}
+
+unsigned simulation_jobs(int requested) {
+  if (requested > 0) return static_cast<unsigned>(requested);
+  return std::clamp(std::thread::hardware_concurrency(), 1u, 2u);
+}
+
+// Simulates the scenarios, up to simulation_jobs at once, and takes each back in the list's order:
+// its progress printed, its run stored and its figures handed to the queue (when there is one),
+// which draws them while the next scenarios run. An error (or Ctrl-C) is raised for the first
+// scenario in order that has one, after the runs already started have finished (their run
+// directories stay, complete). Stops starting runs once a drawing failed (take_figures raises it).
 void run_scenarios(Reproduction& rep, const std::vector<ReproScenario>& specs, FigureQueue* q,
                    Drawings& d) {
   const ReproduceOptions& o = rep.options;
+  const std::size_t jobs = simulation_jobs(o.simulation_jobs);
+  std::deque<std::future<Simulated>> ahead;  // in the list's order; joined when dropped
+  std::size_t next = 0;
   for (const auto& spec : specs) {
     if (q && q->failed()) return;
     if (o.stop && *o.stop) throw Interrupted("interrupted before the run of " + spec.file);
-    ReproRun r;
-    r.spec = spec;
-    if (!load_run(o, r)) {
-      if (o.progress) *o.progress << "skip " << spec.file << ": " << r.skipped << "\n";
-    } else if (run_and_write(o, r) && q) {
-      d.items.push_back({Drawings::Kind::run, rep.runs.size(), submit_run_figures(o, r, *q)});
-    }
-    rep.runs.push_back(std::move(r));
+    while (next < specs.size() && ahead.size() < jobs && !(q && q->failed()))
+      ahead.push_back(
+          std::async(std::launch::async, simulate, std::cref(o), std::cref(specs[next++])));
+    if (ahead.empty()) return;
+    Simulated s = ahead.front().get();
+    ahead.pop_front();
+    if (o.progress) *o.progress << s.progress << std::flush;
+    if (s.ran && q)
+      d.items.push_back({Drawings::Kind::run, rep.runs.size(), submit_run_figures(o, s.run, *q)});
+    rep.runs.push_back(std::move(s.run));
     if (q) take_figures(rep, *q, d, false);
   }
 }

@@ -94,6 +94,11 @@ struct ReproduceOptions {
   /// Drawings (one gnuplot process each) at once, while the next scenario simulates; 0: one per
   /// core. The report is the same for any number (figures are taken back in the runs' order).
   int figure_jobs = 0;
+  /// Scenarios simulated at once (each writes its run directory); 0: 2, or 1 on a single core.
+  /// Runs are taken back in the list's order, so the report, the progress lines, the figures'
+  /// order and the error reproduce() stops on (the first failing scenario in the list) are those of
+  /// simulating them one after another.
+  int simulation_jobs = 0;
   FigureFormat format = FigureFormat::png;  ///< image format of the figures
   std::ostream* progress = nullptr;         ///< one line per step, or nothing
   /// Set (Ctrl-C): the running simulation stops at its next sample, running drawings are killed

@@ -16,8 +16,8 @@ while IFS= read -r f; do
   rmse=$(compare -metric RMSE "$a/$f" "$b/$f" null: 2>&1 | sed -E 's/.*\((.*)\)/\1/' || true)
   awk -v f="$f" -v ae="$ae" -v px="$px" -v r="$rmse" 'BEGIN { printf "%-70s %8.4f %% %.5f\n", f, 100 * ae / px, r }'
 done < <(cd "$a" && find . -name '*.png' | sort) | tee "$table"
-awk '{ ae[NR] = $2; if ($4 > rm) rm = $4; r[NR] = $4 } END {
-  n = asort(r); m = asort(ae); if (m == 0) exit;
-  printf "%d images: differing pixels median %.4f %%, max %.4f %%; RMSE median %.5f, max %.5f\n",
-         m, ae[int((m + 1) / 2)], ae[m], r[int((n + 1) / 2)], r[n] }'
+median_max() {  # column $1 of the table: median and maximum
+  sort -g -k"$1" "$table" | awk -v c="$1" '{ v[NR] = $c } END { if (NR) printf "median %s, max %s", v[int((NR + 1) / 2)], v[NR] }'
+}
+echo "$(wc -l < "$table") images: differing pixels (%) $(median_max 2); RMSE $(median_max 4)"
 [[ $missing -eq 0 ]]

@@ -1,11 +1,13 @@
 #include "armctl/app/reproduce.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <ctime>
-#include <deque>
+#include <exception>
 #include <filesystem>
-#include <future>
+#include <mutex>
 #include <optional>
 #include <ostream>
 #include <sstream>
@@ -229,29 +231,96 @@ unsigned simulation_jobs(int requested) {
   return std::clamp(std::thread::hardware_concurrency(), 1u, 2u);
 }
 
+// The scenarios of the list simulated by `jobs` worker threads, each taking the next scenario of
+// the list when it is free (a long run does not hold the others back); the owner waits for them by
+// index. After a scenario failed, or halt(), no further scenario is started.
+class Simulations {
+ public:
+  Simulations(const ReproduceOptions& o, const std::vector<ReproScenario>& specs, std::size_t jobs)
+      : o_(o), specs_(specs), done_(specs.size()), errors_(specs.size()) {
+    for (std::size_t k = 0; k < std::min(jobs, specs.size()); ++k)
+      workers_.emplace_back([this] { work(); });
+  }
+  ~Simulations() { halt(); }  // the workers finish the runs they started and are joined
+  Simulations(const Simulations&) = delete;
+  Simulations& operator=(const Simulations&) = delete;
+  void halt() { halt_ = true; }
+  // Waits until scenario k is finished, or another one not yet seen (returned in `fresh`).
+  // True when k is finished.
+  bool wait(std::size_t k, std::vector<std::size_t>& fresh) {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return finished(k) || !unseen_.empty(); });
+    fresh.swap(unseen_);
+    unseen_.clear();
+    return finished(k);
+  }
+  // The finished scenario k; rethrows its error.
+  Simulated& result(std::size_t k) {
+    if (errors_[k]) std::rethrow_exception(errors_[k]);
+    return *done_[k];
+  }
+  const Simulated* peek(std::size_t k) const { return done_[k] ? &*done_[k] : nullptr; }
+
+ private:
+  bool finished(std::size_t k) const { return done_[k] || errors_[k]; }
+  void work() {
+    for (;;) {
+      const std::size_t k = next_++;
+      if (k >= specs_.size() || halt_) return;
+      std::optional<Simulated> s;
+      std::exception_ptr error;
+      try {
+        s = simulate(o_, specs_[k]);
+      } catch (...) {
+        error = std::current_exception();
+        halt_ = true;
+      }
+      const std::lock_guard lock(mutex_);
+      done_[k] = std::move(s);
+      errors_[k] = error;
+      unseen_.push_back(k);
+      changed_.notify_all();
+    }
+  }
+  const ReproduceOptions& o_;
+  const std::vector<ReproScenario>& specs_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<std::optional<Simulated>> done_;  // by index, set under mutex_
+  std::vector<std::exception_ptr> errors_;
+  std::vector<std::size_t> unseen_;  // finished since the owner last looked
+  std::atomic<std::size_t> next_{0};
+  std::atomic<bool> halt_{false};
+  std::vector<std::jthread> workers_;  // last: joined first
+};
+
 // Simulates the scenarios, up to simulation_jobs at once, and takes each back in the list's order:
-// its progress printed, its run stored and its figures handed to the queue (when there is one),
-// which draws them while the next scenarios run. An error (or Ctrl-C) is raised for the first
-// scenario in order that has one, after the runs already started have finished (their run
-// directories stay, complete). Stops starting runs once a drawing failed (take_figures raises it).
+// its progress printed and its run stored. Each run's figures are handed to the queue (when there
+// is one) as soon as its run directory is written, even ahead of an earlier run still simulating,
+// but taken back in the list's order. An error (or Ctrl-C) is raised for the first scenario in
+// order that has one, after the runs already started have finished (their run directories stay,
+// complete); no run starts after a scenario or a drawing failed (take_figures raises the latter).
 void run_scenarios(Reproduction& rep, const std::vector<ReproScenario>& specs, FigureQueue* q,
                    Drawings& d) {
   const ReproduceOptions& o = rep.options;
-  const std::size_t jobs = simulation_jobs(o.simulation_jobs);
-  std::deque<std::future<Simulated>> ahead;  // in the list's order; joined when dropped
-  std::size_t next = 0;
-  for (const auto& spec : specs) {
-    if (q && q->failed()) return;
-    if (o.stop && *o.stop) throw Interrupted("interrupted before the run of " + spec.file);
-    while (next < specs.size() && ahead.size() < jobs && !(q && q->failed()))
-      ahead.push_back(
-          std::async(std::launch::async, simulate, std::cref(o), std::cref(specs[next++])));
-    if (ahead.empty()) return;
-    Simulated s = ahead.front().get();
-    ahead.pop_front();
+  Simulations sims(o, specs, simulation_jobs(o.simulation_jobs));
+  std::vector<std::optional<std::size_t>> tickets(specs.size());
+  std::vector<std::size_t> fresh;
+  for (std::size_t k = 0; k < specs.size(); ++k) {
+    if (q && q->failed()) return sims.halt();
+    if (o.stop && *o.stop) {
+      sims.halt();
+      throw Interrupted("interrupted before the run of " + specs[k].file);
+    }
+    for (bool ready = false; !ready;) {
+      ready = sims.wait(k, fresh);
+      for (std::size_t j : fresh)  // a run directory written: its figures can be drawn
+        if (const Simulated* s = sims.peek(j); s && s->ran && q && !(q->failed()))
+          tickets[j] = submit_run_figures(o, s->run, *q);
+    }
+    Simulated& s = sims.result(k);
     if (o.progress) *o.progress << s.progress << std::flush;
-    if (s.ran && q)
-      d.items.push_back({Drawings::Kind::run, rep.runs.size(), submit_run_figures(o, s.run, *q)});
+    if (tickets[k]) d.items.push_back({Drawings::Kind::run, rep.runs.size(), *tickets[k]});
     rep.runs.push_back(std::move(s.run));
     if (q) take_figures(rep, *q, d, false);
   }

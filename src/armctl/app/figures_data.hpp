@@ -1,17 +1,18 @@
 #pragma once
 /// @file
-/// The data a figure draws: the rows of a log that keep every extremum per pixel column, and the
-/// columns its script uses, written once beside the script (`out_dir/<figure>.csv`) so gnuplot reads
-/// a small file per curve instead of the whole log.csv.
+/// The data a figure draws: for each curve the rows of a log that keep its extrema per pixel
+/// column, written once beside the script (`out_dir/<figure>.csv`, one data block per curve) with
+/// the columns the script uses, so gnuplot reads a few rows per pixel column per curve instead of
+/// the whole log.csv.
 ///
 /// Bucket rule: the log's time span [t_first, t_last] is cut into `buckets` equal intervals (at
 /// least one per pixel column: buckets = the image width in px, wider than any plot area). In each
-/// bucket, for every column (and every extra series) the rows of its first and last sample, its
-/// minimum, its maximum and its smallest |value| are kept (the last one keeps the dips of |e| on a
-/// log axis); rows with a non-finite value and rows inside a keep-all window (a zoom panel) are
-/// all kept. So each pixel column draws the same vertical extent as the full log, and the global
-/// max/min of every column and the first and last rows are always in the file. (M4 aggregation,
-/// Jugel et al., VLDB 2014, plus the |value| minimum.)
+/// bucket, for every column (and every extra series) of a curve the rows of its first and last
+/// sample, its minimum and its maximum are kept, and its smallest |value| when asked (a curve of
+/// |x| on a log axis keeps its dips); rows with a non-finite value and rows inside a keep-all
+/// window (a zoom panel) are all kept. So each pixel column draws the same vertical extent as the
+/// full log, and the global max/min of every column and the first and last rows are always in the
+/// file. (M4 aggregation, Jugel et al., VLDB 2014, plus the |value| minimum.)
 #include <cstddef>
 #include <functional>
 #include <string>

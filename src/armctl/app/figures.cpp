@@ -81,6 +81,14 @@ std::string rel(const std::string& path, const std::string& from_dir) {
   return fs::relative(fs::absolute(path), fs::absolute(from_dir)).generic_string();
 }
 
+const std::string& csv_log_path(const RunData& run) {
+  if (!run.log_is_csv)
+    throw InputError(run.log_path,
+                     "--every needs the run's log.csv (this run wrote log.npy only: "
+                     "run it again with --log-format csv or both)");
+  return run.log_path;
+}
+
 // Header, variables a user may override with -e, terminal, styles, multiplot layout.
 std::string preamble(const Script& s, const FigureOptions& o, const std::string& source,
                      const std::string& data_vars) {
@@ -836,7 +844,8 @@ void attach_data(std::vector<Script>& scripts, const RunData& run, const std::st
         "if (!exists(\"logfile\")) logfile = {}  # the rows of {} that keep every extremum "
         "per pixel column; the whole log: logfile='{}'\n",
         gnuplot_quote(file), io::gnuplot_text(run.log_path),
-        io::gnuplot_text(rel(run.log_path, out_dir)));
+        run.log_is_csv ? io::gnuplot_text(rel(run.log_path, out_dir))
+                       : std::string("(log.csv: output.log_format csv or both)"));
   }
 }
 
@@ -1035,7 +1044,7 @@ std::string compare_vars(const std::vector<RunData>& runs, const std::string& ou
   std::string vars = fmt::format("array logs[{}]\narray names[{}]\n", K, K);
   for (int k = 0; k < K; ++k) {
     vars += fmt::format("logs[{}] = {}; names[{}] = {}\n", k + 1,
-                        gnuplot_quote(data.empty() ? rel(runs[k].log_path, out_dir) : data[k]),
+                        gnuplot_quote(data.empty() ? rel(csv_log_path(runs[k]), out_dir) : data[k]),
                         k + 1, gnuplot_quote(labels[k]));
     source += (k ? ", " : "") + runs[k].log_path;
   }
@@ -1050,8 +1059,9 @@ std::vector<Figure> plot_run(const RunData& run, const std::string& out_dir,
                              const FigureOptions& o) {
   if (o.render) find_gnuplot();  // fail before writing anything
   ensure_directory(out_dir);
-  const std::string vars = fmt::format("if (!exists(\"logfile\")) logfile = {}\n",
-                                       gnuplot_quote(rel(run.log_path, out_dir)));
+  const std::string vars =
+      fmt::format("if (!exists(\"logfile\")) logfile = {}\n",
+                  gnuplot_quote(rel(o.every > 1 ? csv_log_path(run) : run.log_path, out_dir)));
   std::vector<Script> scripts = run_scripts(run, o);
   attach_data(scripts, run, out_dir, o);
   return render(scripts, out_dir, o, run.log_path, vars);

@@ -39,6 +39,9 @@ std::string fmt_num(double x);  ///< %.10g: numbers written into scripts
 std::string ls(int k);          ///< line style of joint/run k (from 0)
 std::string rel(const std::string& path,
                 const std::string& from_dir);  ///< path relative to a directory
+/// The run's log.csv, which drafts (o.every > 1) hand to gnuplot whole; InputError for a run
+/// that has only log.npy (gnuplot does not read it by column name).
+const std::string& csv_log_path(const RunData& run);
 std::string multiplot(const Script& s,
                       const std::string& title);  ///< `set multiplot layout` + title
 

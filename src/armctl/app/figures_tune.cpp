@@ -145,13 +145,15 @@ PlotDirKind plot_dir_kind(const std::string& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw InputError(dir, "no such directory");
   if (fs::exists(fs::path(dir) / "tune.json", ec)) return PlotDirKind::tune;
-  if (fs::exists(fs::path(dir) / "log.csv", ec)) return PlotDirKind::run;
+  if (fs::exists(fs::path(dir) / "log.csv", ec) || fs::exists(fs::path(dir) / "log.npy", ec))
+    return PlotDirKind::run;
   if (fs::exists(fs::path(dir) / "results.csv", ec)) return PlotDirKind::sweep;
   throw InputError(
-      dir, fmt::format("neither a run directory (no {0}/log.csv, from `armctl run`) nor a tune "
-                       "directory (no {0}/tune.json, from `armctl tune`) nor a merged sweep (no "
-                       "{0}/results.csv, from `armctl sweep merge`)",
-                       dir));
+      dir, fmt::format(
+               "neither a run directory (no {0}/log.csv or log.npy, from `armctl run`) nor a tune "
+               "directory (no {0}/tune.json, from `armctl tune`) nor a merged sweep (no "
+               "{0}/results.csv, from `armctl sweep merge`)",
+               dir));
 }
 
 namespace {
@@ -402,7 +404,7 @@ std::optional<RunData> view_run(const std::string& tune_dir, const std::string& 
   const fs::path dir = fs::path(tune_dir) / sub;
   std::error_code ec;
   std::string why;
-  if (!fs::exists(dir / "log.csv", ec)) {
+  if (!fs::exists(dir / "log.csv", ec) && !fs::exists(dir / "log.npy", ec)) {
     why = dir.string() + "/ is missing (" + if_missing + ")";
   } else {
     try {
@@ -419,7 +421,7 @@ std::optional<RunData> view_run(const std::string& tune_dir, const std::string& 
 // app/figures_data.hpp), unless drafts thin log.csv itself; the file the script reads.
 std::string error_data(const RunData& r, const std::string& out_dir, const std::string& name,
                        const FigureOptions& o) {
-  if (o.every > 1) return rel(r.log_path, out_dir);
+  if (o.every > 1) return rel(csv_log_path(r), out_dir);
   Decimation d{o.width, {}, {}, {}};
   for (int i = 0; i < r.log.dof(); ++i) d.columns.push_back(r.log.col_e(i));
   write_figure_data((fs::path(out_dir) / name).string(), r.log, d.columns, decimate_rows(r.log, d));

@@ -7,6 +7,7 @@
 #include "armctl/io/files.hpp"
 #include "armctl/io/limits.hpp"
 #include "armctl/io/log_csv.hpp"
+#include "armctl/io/run_dir.hpp"
 
 namespace armctl::app {
 
@@ -89,7 +90,7 @@ RunResult run_scenario(const io::Scenario& sc, const model::Manipulator& plant) 
 namespace {
 
 // Runs `sc` with its rows going to the metrics and to `csv` (when given), none kept.
-RunResult run_without_rows(const io::Scenario& sc, io::LogCsvWriter* csv,
+RunResult run_without_rows(const io::Scenario& sc, simulation::LogSink* csv,
                            const simulation::StopFlag* stop) {
   RunResult r;
   analysis::MetricsAccumulator metrics(metrics_options(sc));
@@ -107,9 +108,9 @@ RunResult run_without_rows(const io::Scenario& sc, io::LogCsvWriter* csv,
 
 }  // namespace
 
-RunResult run_scenario_streamed(const io::Scenario& sc, io::LogCsvWriter& csv,
+RunResult run_scenario_streamed(const io::Scenario& sc, simulation::LogSink& logs,
                                 const simulation::StopFlag* stop) {
-  return run_without_rows(sc, &csv, stop);
+  return run_without_rows(sc, &logs, stop);
 }
 
 RunResult run_scenario_metrics(const io::Scenario& sc) {
@@ -120,11 +121,12 @@ RunResult run_into_dir(const std::string& dir, const io::Scenario& sc,
                        const simulation::StopFlag* stop) {
   io::ensure_directory(dir);    // fail on a bad directory before spending the simulation
   const io::DirLock lock(dir);  // a second writer is refused until this run has written
-  // log.csv streams into a temporary file as the loop runs (no rows kept in memory); it gets its
-  // name only once the run is over and summary.json follows (io/run_dir.hpp).
-  io::LogCsvWriter csv(dir + "/log.csv");
-  RunResult r = run_scenario_streamed(sc, csv, stop);  // Interrupted: csv removed
-  io::finish_run_dir(dir, sc, r, csv);
+  // The log (log.csv and/or log.npy) streams into temporary files as the loop runs (no rows kept
+  // in memory); they get their names only once the run is over and summary.json follows
+  // (io/run_dir.hpp).
+  io::RunLogFiles logs(dir, sc.log_format);
+  RunResult r = run_scenario_streamed(sc, logs, stop);  // Interrupted: temporaries removed
+  io::finish_run_dir(dir, sc, r, logs);
   return r;
 }
 

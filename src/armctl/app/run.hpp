@@ -30,19 +30,21 @@ RunResult run_scenario(const io::Scenario& sc, const model::Manipulator& plant);
 /// section); theta_hat is measured against the plant's final_theta() when it has one.
 RunResult run_scenario(const io::Scenario& sc, const simulation::Plant& plant);
 
-/// The same without keeping the rows: they stream into `csv` (not committed here) and into the
+/// The same without keeping the rows: they stream into `logs` (an io::LogCsvWriter or
+/// io::RunLogFiles, not committed here) and into the
 /// metrics accumulator; the result's log has the columns and status only (stats.rows counts the
 /// rows). Not bounded by max_log_rows.
-/// @throws armctl::Interrupted when `stop` is set (`csv` is then left uncommitted)
-RunResult run_scenario_streamed(const io::Scenario& sc, io::LogCsvWriter& csv,
+/// @throws armctl::Interrupted when `stop` is set (`logs` is then left uncommitted)
+RunResult run_scenario_streamed(const io::Scenario& sc, simulation::LogSink& logs,
                                 const simulation::StopFlag* stop = nullptr);
 /// The same with the rows going to the metrics only (sweep tasks): no log kept or written.
 RunResult run_scenario_metrics(const io::Scenario& sc);
-/// A run directory, streamed: DIR/log.csv, summary.json and manifest.json (DIR made if missing,
+/// A run directory, streamed: DIR/log.csv and/or log.npy + log.columns.json (output.log_format),
+/// summary.json and manifest.json (DIR made if missing,
 /// locked against a second writer while this one writes; compare's runs, `armctl run`).
 /// @throws InputError for an unusable DIR or a limit reached while writing (nothing is left
 ///         under a final name)
-/// @throws armctl::Interrupted when `stop` is set (the streamed log.csv is removed)
+/// @throws armctl::Interrupted when `stop` is set (the streamed log files are removed)
 RunResult run_into_dir(const std::string& dir, const io::Scenario& sc,
                        const simulation::StopFlag* stop = nullptr);
 

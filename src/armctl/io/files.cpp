@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <streambuf>
 #include <system_error>
+#include <vector>
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -77,7 +78,7 @@ std::pair<int, fs::path> open_temporary(const fs::path& target) {
   const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   for (int attempt = 0; attempt < 16; ++attempt) {
     const fs::path tmp = dir / (".tmp-" + random_suffix() + "-" + target.filename().string());
-    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+    const int fd = ::open(tmp.c_str(), O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
     if (fd >= 0) return {fd, tmp};
     if (errno != EEXIST)
       throw InputError(target.string(),
@@ -222,6 +223,30 @@ void TemporaryFile::write(const char* p, std::size_t n) {
     }
     p += w;
     n -= static_cast<std::size_t>(w);
+  }
+}
+
+void TemporaryFile::rewrite(std::uint64_t offset, const char* p, std::size_t n) {
+  if (fd_ < 0) throw std::logic_error("TemporaryFile::rewrite after commit");
+  if (offset + n > bytes_) throw std::logic_error("TemporaryFile::rewrite past the end");
+  const auto fail = [&](int e) {
+    discard();
+    throw InputError(target_, std::string("write failed: ") + std::strerror(e));
+  };
+  for (std::size_t done = 0; done < n;) {
+    const ssize_t w = ::pwrite(fd_, p + done, n - done, static_cast<off_t>(offset + done));
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) fail(w < 0 ? errno : ENOSPC);
+    done += static_cast<std::size_t>(w);
+  }
+  hash_ = Xxh64();
+  std::vector<char> buf(1 << 20);
+  for (std::uint64_t at = 0; at < bytes_;) {
+    const ssize_t r = ::pread(fd_, buf.data(), buf.size(), static_cast<off_t>(at));
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) fail(r < 0 ? errno : EIO);
+    hash_.update(buf.data(), static_cast<std::size_t>(r));
+    at += static_cast<std::uint64_t>(r);
   }
 }
 

@@ -41,6 +41,10 @@ class TemporaryFile {
   TemporaryFile& operator=(const TemporaryFile&) = delete;
   /// Writes all of [p, p + n) (retrying short writes); InputError naming the target on failure.
   void write(const char* p, std::size_t n);
+  /// Overwrites [offset, offset + n) of what was written (a header finished last) and takes the
+  /// hash again from the file (reading it back once).
+  /// @throws InputError naming the target when the range was not written or a write/read fails
+  void rewrite(std::uint64_t offset, const char* p, std::size_t n);
   void commit();  ///< closes and renames onto the target; InputError on failure (file removed)
   /// The final name.
   const std::string& target() const { return target_; }

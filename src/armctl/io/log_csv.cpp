@@ -282,6 +282,11 @@ double parse_cell(const std::string& cell, bool& ok) {
 
 }  // namespace
 
+simulation::Log log_of_columns(const std::vector<std::string>& cols, const std::string& path) {
+  check_column_names(cols, path);
+  return log_of_header(cols, path);
+}
+
 simulation::Log read_log_csv(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
@@ -302,8 +307,7 @@ simulation::Log read_log_csv(std::istream& in, const std::string& path) {
   if (!std::getline(in, header)) throw InputError(path, "empty file: expected a header row");
   if (!header.empty() && header.back() == '\r') header.pop_back();
   const auto cols = split(header);
-  check_column_names(cols, path);
-  simulation::Log log = log_of_header(cols, path);
+  simulation::Log log = log_of_columns(cols, path);
   std::string line;
   std::vector<double> row(cols.size());
   long line_no = 1;

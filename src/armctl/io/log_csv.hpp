@@ -5,6 +5,7 @@
 #include <istream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "armctl/io/files.hpp"
 #include "armctl/simulation/log.hpp"
@@ -57,5 +58,8 @@ void write_log_csv(const simulation::Log& log, const std::string& path);
 simulation::Log read_log_csv(const std::string& path);
 /// The same from a stream; `path` names it in errors.
 simulation::Log read_log_csv(std::istream& in, const std::string& path);
+/// An empty log of the columns a header names (log.csv's first row, log.npy's log.columns.json),
+/// with read_log_csv's checks of the names and their order; `path` names the file in errors.
+simulation::Log log_of_columns(const std::vector<std::string>& cols, const std::string& path);
 
 }  // namespace armctl::io

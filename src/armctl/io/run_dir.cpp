@@ -1,5 +1,6 @@
 #include "armctl/io/run_dir.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -52,22 +53,73 @@ Json summary_json(const Scenario& sc, const RunResult& run) {
   return j;
 }
 
+namespace {
+constexpr const char* kCsv = "log.csv";
+constexpr const char* kNpy = "log.npy";
+constexpr const char* kColumns = "log.columns.json";
+}  // namespace
+
+RunLogFiles::RunLogFiles(const std::string& dir, LogFormat format) : dir_(dir) {
+  if (format != LogFormat::npy) csv_ = std::make_unique<LogCsvWriter>(dir + "/" + kCsv);
+  if (format != LogFormat::csv) npy_ = std::make_unique<LogNpyWriter>(dir + "/" + kNpy);
+}
+
+void RunLogFiles::begin(const simulation::LogLayout& layout, std::size_t expected_rows) {
+  if (csv_) csv_->begin(layout, expected_rows);
+  if (npy_) npy_->begin(layout, expected_rows);
+}
+
+void RunLogFiles::row(const double* values) {
+  if (csv_) csv_->row(values);
+  if (npy_) npy_->row(values);
+}
+
+void RunLogFiles::end(const simulation::LogEnd& how) {
+  if (csv_) csv_->end(how);
+  if (npy_) npy_->end(how);
+}
+
+std::vector<FileDigest> RunLogFiles::commit() {
+  std::vector<FileDigest> d;
+  if (csv_) csv_->commit(), d.push_back(csv_->digest(kCsv));
+  if (npy_) {
+    npy_->commit(), d.push_back(npy_->digest(kNpy));
+    write_log_columns(dir_ + "/" + kColumns, npy_->columns());  // hashed by write_manifest
+  }
+  return d;
+}
+
+std::vector<std::string> RunLogFiles::files(LogFormat format) {
+  std::vector<std::string> f;
+  if (format != LogFormat::npy) f.push_back(kCsv);
+  if (format != LogFormat::csv) f.insert(f.end(), {kNpy, kColumns});
+  return f;
+}
+
 void write_run_dir(const std::string& dir, const Scenario& sc, const RunResult& run) {
   ensure_directory(dir);
-  LogCsvWriter csv(dir + "/log.csv");
-  csv.begin(run.log.layout(), run.log.rows());
-  for (std::size_t r = 0; r < run.log.rows(); ++r) csv.row(run.log.row_data(r));
-  finish_run_dir(dir, sc, run, csv);
+  RunLogFiles logs(dir, sc.log_format);
+  logs.begin(run.log.layout(), run.log.rows());
+  for (std::size_t r = 0; r < run.log.rows(); ++r) logs.row(run.log.row_data(r));
+  finish_run_dir(dir, sc, run, logs);
 }
 
 void finish_run_dir(const std::string& dir, const Scenario& sc, const RunResult& run,
-                    LogCsvWriter& csv) {
+                    RunLogFiles& logs) {
   begin_outputs(dir);  // before the first output changes
-  csv.commit();
+  const std::vector<FileDigest> digests = logs.commit();
+  // A log of the other format from an earlier run would be read in place of this one's.
+  const std::vector<std::string> mine = RunLogFiles::files(sc.log_format);
+  for (const char* f : {kCsv, kNpy, kColumns}) {
+    std::error_code ec;
+    if (std::find(mine.begin(), mine.end(), f) == mine.end()) fs::remove(fs::path(dir) / f, ec);
+  }
   const Json s = summary_json(sc, run);
   write_file_atomically(dir + "/summary.json",
                         [&](std::ostream& out) { out << s.dump(2) << '\n'; });
-  write_manifest(dir, {"log.csv", "summary.json"}, {csv.digest("log.csv")});
+  std::vector<std::string> files = mine;
+  files.push_back("summary.json");
+  write_manifest(dir, files, digests);
 }
 
 namespace {
@@ -126,12 +178,21 @@ RunData load_run_dir(const std::string& dir) {
   r.dir = dir;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw InputError(dir, "no such run directory");
-  r.log_path = (fs::path(dir) / "log.csv").string();
-  if (!fs::exists(r.log_path, ec))
-    throw InputError(r.log_path,
-                     "missing: a run directory holds log.csv (written by `armctl run`)");
-  verify_manifest(dir, {"log.csv", "summary.json"}, "armctl run");
-  r.log = read_log_csv(r.log_path);
+  const fs::path csv = fs::path(dir) / kCsv, npy = fs::path(dir) / kNpy;
+  const bool has_csv = fs::exists(csv, ec), has_npy = fs::exists(npy, ec);
+  if (!has_csv && !has_npy)
+    throw InputError(csv.string(),
+                     "missing: a run directory holds log.csv or log.npy (written "
+                     "by `armctl run`)");
+  const LogFormat format = has_csv ? (has_npy ? LogFormat::both : LogFormat::csv) : LogFormat::npy;
+  std::vector<std::string> files = RunLogFiles::files(format);
+  files.push_back("summary.json");
+  verify_manifest(dir, files, "armctl run");
+  r.log_is_csv = has_csv;
+  r.log_path = (has_csv ? csv : npy).string();
+  // log.npy when there: the same doubles as log.csv, without parsing decimals
+  r.log = has_npy ? read_log_npy(npy.string(), (fs::path(dir) / kColumns).string())
+                  : read_log_csv(r.log_path);
   r.label = fs::path(dir).lexically_normal().filename().string();
   if (r.label.empty() || r.label == ".")
     r.label = fs::absolute(dir).lexically_normal().parent_path().filename().string();

@@ -181,6 +181,11 @@ Scenario build_scenario(const YAML::Node& doc_in, const std::string& label) {
   auto sensor = root.section("sensor");
   read_sensor(sensor, sc);
   if (auto plant = root.optional_child("plant")) sc.plant = read_plant(*plant, sc);
+  // Absent unless given: a scenario without it resolves (summary.json) as before the key existed.
+  if (auto output = root.optional_child("output")) {
+    sc.log_format = output->choice("log_format", kLogFormatNames, LogFormat::csv);
+    output->finish();
+  }
 
   // Sections other commands read; `run` leaves them alone.
   root.skip("tuning");

@@ -23,6 +23,10 @@ namespace armctl::io {
 /// JSON documents (resolved scenarios, summaries, reports), with keys in insertion order.
 using Json = nlohmann::ordered_json;
 
+/// Which files `armctl run` writes the log to (`output.log_format`): log.csv (decimal, the
+/// default), log.npy with log.columns.json (NumPy binary, io/log_npy.hpp), or both.
+enum class LogFormat { csv, npy, both };
+
 /// A validated scenario: the objects it describes, built and ready to simulate.
 ///
 /// Plain data; the objects are immutable and shared, so a Scenario may be copied and used from
@@ -47,7 +51,8 @@ struct Scenario {
   /// `plant:` the simulated robot when it differs from `robot` (simulation/plant.hpp); null when
   /// the section is absent (the plant is then the nominal robot).
   std::shared_ptr<const simulation::Plant> plant;
-  analysis::MetricsOptions metrics;  ///< claim window and band
+  analysis::MetricsOptions metrics;       ///< claim window and band
+  LogFormat log_format = LogFormat::csv;  ///< `output.log_format`: the run directory's log files
   Json resolved;      ///< every key with the value used, defaults filled in (angles in rad)
   YAML::Node source;  ///< the document after --set overrides (tune edits and rebuilds it)
 };

@@ -1,7 +1,7 @@
 // The 7-joint Franka Panda (models/panda.urdf, 43 base parameters) through the paper's controller
 // and the sampled closed loop: one digital update() of bounded_adaptive_ofb (target <= 5 us), the
 // 20 s run sampled at 1 kHz with the RK4 plant in-process (target <= 100 ms), and its parts (the
-// simulation alone, writing log.csv). The 2-link paper run is measured beside it as the in-run
+// simulation alone, writing log.csv or log.npy). The 2-link paper run is measured beside it as the in-run
 // reference for ratios. Scenarios: bench/panda/*.yaml. Results: docs/performance.md.
 #include <filesystem>
 
@@ -10,6 +10,7 @@
 #include "armctl/app/run.hpp"
 #include "armctl/io/files.hpp"
 #include "armctl/io/log_csv.hpp"
+#include "armctl/io/run_dir.hpp"
 #include "armctl/io/scenario.hpp"
 #include "armctl/simulation/simulator.hpp"
 
@@ -100,6 +101,25 @@ void StreamLogCsvAndManifest(benchmark::State& state, const char* file) {
   std::filesystem::remove_all(dir);
 }
 
+// The same for log.npy (output.log_format: npy): the rows copied into the writer's buffer as raw
+// float64, committed, log.columns.json and the manifest written.
+void StreamLogNpyAndManifest(benchmark::State& state, const char* file) {
+  const auto sc = scenario(file);
+  const auto log = simulation::simulate(*sc.robot, *sc.controller, *sc.trajectory, sc.initial,
+                                        sc.simulation, sc.sensor);
+  const auto dir = std::filesystem::temp_directory_path() / "armctl-panda-bench-npy";
+  std::filesystem::create_directories(dir);
+  for (auto _ : state) {
+    io::RunLogFiles logs(dir.string(), io::LogFormat::npy);
+    logs.begin(log.layout(), log.rows());
+    for (std::size_t r = 0; r < log.rows(); ++r) logs.row(log.row_data(r));
+    const auto digests = logs.commit();
+    io::write_manifest(dir.string(), io::RunLogFiles::files(io::LogFormat::npy), digests);
+  }
+  state.counters["bytes"] = static_cast<double>(std::filesystem::file_size(dir / "log.npy"));
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 
 BENCHMARK_CAPTURE(Update, panda_ofb, kOfb);
@@ -111,3 +131,6 @@ BENCHMARK_CAPTURE(RunScenario, panda_ofb_sampled_1kHz, kOfb)->Unit(benchmark::kM
 BENCHMARK_CAPTURE(WriteLogCsv, panda_ofb, kOfb)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(WriteLogCsv, panda_pd_gravity, kPd)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(StreamLogCsvAndManifest, panda_ofb, kOfb)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(StreamLogNpyAndManifest, panda_ofb, kOfb)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(StreamLogCsvAndManifest, panda_pd_gravity, kPd)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(StreamLogNpyAndManifest, panda_pd_gravity, kPd)->Unit(benchmark::kMillisecond);

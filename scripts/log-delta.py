@@ -4,7 +4,8 @@ and joint (and the first time it exceeds 1e-12), max |delta| over all shared log
 largest relative difference of a summary.json metric. For arithmetic changes that move a log in its last bits (docs/performance.md).
 
 Usage: scripts/log-delta.py RUN_DIR_A RUN_DIR_B [more pairs ...]
-Each RUN_DIR holds log.csv and summary.json (as written by `armctl run --out`).
+Each RUN_DIR holds log.csv or log.npy (with log.columns.json) and summary.json (as written by
+`armctl run --out`); log.npy is read when present (it needs NumPy).
 """
 import csv
 import json
@@ -13,8 +14,14 @@ import os
 import sys
 
 
-def read_log(path):
-    with open(path, newline="") as f:
+def read_log(run_dir):
+    npy = os.path.join(run_dir, "log.npy")
+    if os.path.isfile(npy):  # the same doubles as log.csv would hold
+        import numpy as np
+        with open(os.path.join(run_dir, "log.columns.json")) as f:
+            header = json.load(f)["columns"]
+        return header, np.load(npy).tolist()
+    with open(os.path.join(run_dir, "log.csv"), newline="") as f:
         rows = list(csv.reader(f))
     return rows[0], rows[1:]
 
@@ -33,8 +40,8 @@ def flat(d, p=""):
 
 
 def compare(a, b):
-    ha, ra = read_log(os.path.join(a, "log.csv"))
-    hb, rb = read_log(os.path.join(b, "log.csv"))
+    ha, ra = read_log(a)
+    hb, rb = read_log(b)
     if len(ra) != len(rb):
         return f"row counts differ ({len(ra)} vs {len(rb)})"
     shared = [(i, hb.index(h)) for i, h in enumerate(ha) if h in hb]

@@ -34,8 +34,36 @@ from . import _core
 
 __all__ = [
     "Controller", "InputError", "NumericalFailure", "Result", "Scenario",
-    "check", "load_scenario", "run", "tune", "__version__",
+    "check", "load_log", "load_scenario", "run", "tune", "__version__",
 ]
+
+
+def load_log(run_dir):
+    """The log of a run directory written by `armctl run`, as a dict: column name -> 1-D float64
+    NumPy array, in log order (t, q1.., qd1.., e1.., tau1.., tau_cmd1.., signals, qdot1.., qd_dot1..).
+
+    Reads log.npy with its column names (log.columns.json) when the run wrote them
+    (output.log_format npy or both), else log.csv; the two hold the same doubles bit for bit.
+    Directly with NumPy: np.load(run_dir + "/log.npy") is the (rows, columns) array.
+    """
+    import json
+    import os
+
+    import numpy as np
+
+    npy = os.path.join(str(run_dir), "log.npy")
+    if os.path.isfile(npy):
+        with open(os.path.join(str(run_dir), "log.columns.json")) as f:
+            columns = json.load(f)["columns"]
+        data = np.load(npy)
+    else:
+        path = os.path.join(str(run_dir), "log.csv")
+        with open(path) as f:
+            columns = f.readline().strip().split(",")
+        data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    if data.shape[1] != len(columns):
+        raise ValueError(f"{run_dir}: {data.shape[1]} columns of data but {len(columns)} names")
+    return {c: data[:, k] for k, c in enumerate(columns)}
 
 
 def load_scenario(path, overrides=()):

@@ -384,3 +384,34 @@ TEST(Figures, DraftsReadTheLogItself) {
   EXPECT_NE(slurp(run / "figures/errors.gp").find("every_n = 2"), std::string::npos);
   EXPECT_FALSE(fs::exists(run / "figures/errors.csv"));
 }
+
+// The same run written as log.csv and as log.npy (output.log_format: npy) gives the same figure
+// data byte for byte. Catches a reader of log.npy that loses or reorders a row or a column, a
+// value changed on the way, or a figure path that still needs log.csv; and drafts (--every),
+// which hand gnuplot log.csv itself, refused with a message for a run that has only log.npy.
+TEST(Figures, NpyRunGivesTheSameFigureDataAsCsvRun) {
+  const std::string file = std::string(ARMCTL_SOURCE_DIR) + "/scenarios/paper-zero-error.yaml";
+  const std::vector<std::string> base = {"simulation.duration=2", "simulation.mode=sampled"};
+  std::map<std::string, std::map<std::string, std::string>> data;  // format -> file -> bytes
+  for (const std::string format : {"csv", "npy"}) {
+    const fs::path dir = armctl::test::scratch_dir("figures-test-format-" + format);
+    fs::remove_all(dir);
+    auto set = base;
+    set.push_back("output.log_format=" + format);
+    app::run_into_dir((dir / "run").string(), io::load_scenario(file, set));
+    const io::RunData run = io::load_run_dir((dir / "run").string());
+    EXPECT_EQ(run.log_is_csv, format == "csv");
+    app::FigureOptions o;
+    o.render = false;
+    app::plot_run(run, (dir / "fig").string(), o);
+    for (const auto& e : fs::directory_iterator(dir / "fig"))
+      if (e.path().extension() == ".csv") data[format][e.path().filename()] = slurp(e.path());
+    if (format == "npy") {
+      o.every = 5;
+      EXPECT_THROW(app::plot_run(run, (dir / "draft").string(), o), InputError);
+    }
+  }
+  ASSERT_GE(data["csv"].size(), 4u);
+  ASSERT_EQ(data["csv"].size(), data["npy"].size());
+  for (const auto& [name, bytes] : data["csv"]) EXPECT_TRUE(data["npy"][name] == bytes) << name;
+}

@@ -87,3 +87,23 @@ def test_ctrl_c_leaves_no_npy(binary, source, tmp_path):
     _, err = p.communicate(timeout=60)
     assert p.returncode == 1, err
     assert [f for f in os.listdir(out) if f != ".armctl.lock"] == [], os.listdir(out)
+
+
+# Bug caught: a run that stops early keeping the announced row count in log.npy's header (NumPy
+# would refuse the file: too short for its shape), or a manifest hash of the header before the
+# true count was written (armctl plot would refuse the directory as mixed).
+def test_diverged_run_has_its_true_row_count(binary, source, tmp_path):
+    out = tmp_path / "div"
+    r = subprocess.run([binary, "run", str(source / "scenarios" / "paper.yaml"), "--out", str(out),
+                        "--quiet", "--log-format", "both", "--set", "simulation.max_qdot=0.01"],
+                       capture_output=True, text=True)
+    assert r.returncode == 3, r.stderr  # diverged
+    summary = json.load(open(out / "summary.json"))
+    assert summary["status"] == "diverged"
+    a = np.load(out / "log.npy")
+    c = np.loadtxt(out / "log.csv", delimiter=",", skiprows=1, ndmin=2)
+    assert a.shape == c.shape and a.shape[0] == summary["stats"]["rows"]
+    assert np.array_equal(a.view(np.uint64), c.view(np.uint64))
+    r = subprocess.run([binary, "plot", str(out), "--out", str(tmp_path / "fig"), "--scripts-only"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr

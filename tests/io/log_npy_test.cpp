@@ -148,6 +148,29 @@ TEST(LogNpy, TrueRowCountWrittenAtCommit) {
   }
 }
 
+// Bug caught: a header of another array read as a log: other dtype, Fortran order, one or three
+// dimensions, a count past 64 bits; and NumPy's own spellings (no spaces, a trailing comma) refused.
+TEST(LogNpy, HeaderParserAcceptsOnlyTwoDimensionalCOrderFloat64) {
+  const auto with_dict = [](const std::string& dict) {
+    std::string h = std::string("\x93NUMPY\x01\x00", 8) + "  " + dict;
+    h[8] = static_cast<char>(dict.size() & 0xff), h[9] = static_cast<char>(dict.size() >> 8);
+    return h;
+  };
+  const auto s = parse_npy_header(
+      with_dict("{'descr':'<f8','fortran_order':False,'shape':(3,4,),}\n"), "x.npy");
+  EXPECT_EQ(s.rows, 3u);
+  EXPECT_EQ(s.columns, 4u);
+  for (const char* bad :
+       {"{'descr': '<f4', 'fortran_order': False, 'shape': (3, 4), }",
+        "{'descr': '>f8', 'fortran_order': False, 'shape': (3, 4), }",
+        "{'descr': '<f8', 'fortran_order': True, 'shape': (3, 4), }",
+        "{'descr': '<f8', 'fortran_order': False, 'shape': (12,), }",
+        "{'descr': '<f8', 'fortran_order': False, 'shape': (3, 4, 1), }",
+        "{'descr': '<f8', 'fortran_order': False, 'shape': (18446744073709551616, 4), }",
+        "{'descr': '<f8', 'fortran_order': False}"})
+    EXPECT_THROW(parse_npy_header(with_dict(bad), "x.npy"), armctl::InputError) << bad;
+}
+
 // Bug caught: a file cut short or a header lying about its shape read as a log (rows of garbage
 // or a read past the end), or columns that do not match their names accepted.
 TEST(LogNpy, ReaderRefusesInconsistentFiles) {

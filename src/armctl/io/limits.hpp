@@ -18,10 +18,11 @@ struct Limit {
 /// Input files (scenario, tuning, sweep YAML; summary.json; tune.json).
 inline constexpr Limit kMaxInputBytes{"max_input_bytes", 16.0 * 1024 * 1024,
                                       "bytes in one input file"};
-/// One log.csv, written (`armctl run` streams it to disk: refused before the run when even the
-/// shortest rows could not fit, stopped when the file reaches it) or read back by plot/compare.
+/// One log.csv or log.npy, written (`armctl run` streams it to disk: refused before the run when
+/// even the shortest rows could not fit, stopped when the file reaches it) or read back by
+/// plot/compare.
 inline constexpr Limit kMaxLogBytes{"max_log_bytes", 4.0 * 1024 * 1024 * 1024,
-                                    "bytes in one log.csv"};
+                                    "bytes in one log file (log.csv, log.npy)"};
 /// YAML nodes of one input document.
 inline constexpr Limit kMaxYamlNodes{"max_yaml_nodes", 100'000,
                                      "YAML nodes (keys, values, list entries, aliases expanded)"};

@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <bit>
+#include <charconv>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <regex>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -21,6 +22,49 @@ static_assert(std::endian::native == std::endian::little, "log.npy holds '<f8' a
 namespace {
 constexpr char kMagic[] = "\x93NUMPY";
 constexpr std::size_t kMagicBytes = 6;
+constexpr std::size_t kMaxDictBytes = 10000;  // numpy.lib.format's max_header_size
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
+// The text of the value of 'key' in the header dict, up to the next ',' outside parentheses (or
+// the closing '}'), spaces trimmed; "" when the key is not there.
+std::string value_of(const std::string& dict, const std::string& key) {
+  std::size_t p = dict.find("'" + key + "'");
+  if (p == std::string::npos) return "";
+  p += key.size() + 2;
+  while (p < dict.size() && is_space(dict[p])) ++p;
+  if (p >= dict.size() || dict[p] != ':') return "";
+  std::size_t b = p + 1, depth = 0, e = b;
+  for (; e < dict.size(); ++e) {
+    if (dict[e] == '(') ++depth;
+    if (dict[e] == ')' && depth) --depth;
+    if (!depth && (dict[e] == ',' || dict[e] == '}')) break;
+  }
+  while (b < e && is_space(dict[b])) ++b;
+  while (e > b && is_space(dict[e - 1])) --e;
+  return dict.substr(b, e - b);
+}
+
+// "(rows, columns)": two decimal counts that fit in 64 bits.
+bool read_shape(const std::string& v, NpyShape& s) {
+  if (v.size() < 5 || v.front() != '(' || v.back() != ')') return false;
+  const char* p = v.data() + 1;
+  const char* end = v.data() + v.size() - 1;
+  std::uint64_t n[2];
+  for (int k = 0; k < 2; ++k) {
+    while (p < end && is_space(*p)) ++p;
+    const auto r = std::from_chars(p, end, n[k]);
+    if (r.ec != std::errc()) return false;
+    p = r.ptr;
+    while (p < end && is_space(*p)) ++p;
+    if (k == 0 && (p == end || *p++ != ',')) return false;
+  }
+  if (p < end && *p == ',') ++p;  // (rows, columns,) is a tuple too
+  while (p < end && is_space(*p)) ++p;
+  if (p != end) return false;
+  s.rows = n[0], s.columns = n[1];
+  return true;
+}
 }  // namespace
 
 std::string npy_header(std::uint64_t rows, std::uint64_t columns) {
@@ -52,22 +96,16 @@ NpyShape parse_npy_header(const std::string& bytes, const std::string& path) {
     len |= (std::size_t{byte(10)} << 16) | (std::size_t{byte(11)} << 24);
     start = 12;
   }
+  if (len > kMaxDictBytes) throw bad("header longer than NumPy's own limit of 10000 bytes");
   if (bytes.size() < start + len) throw bad("truncated header");
   const std::string dict = bytes.substr(start, len);
-  std::smatch m;
-  if (!std::regex_search(dict, m, std::regex(R"('descr'\s*:\s*'([^']*)')")) || m[1] != "<f8")
+  if (value_of(dict, "descr") != "'<f8'")
     throw bad("expected 'descr': '<f8' (little-endian float64)");
-  if (!std::regex_search(dict, m, std::regex(R"('fortran_order'\s*:\s*False)")))
+  if (value_of(dict, "fortran_order") != "False")
     throw bad("expected 'fortran_order': False (C order)");
-  if (!std::regex_search(dict, m,
-                         std::regex(R"('shape'\s*:\s*\(\s*(\d{1,20})\s*,\s*(\d{1,20})\s*\))")))
-    throw bad("expected a two-dimensional 'shape': (rows, columns)");
   NpyShape s;
-  try {
-    s.rows = std::stoull(m[1]), s.columns = std::stoull(m[2]);
-  } catch (const std::exception&) {
-    throw bad("a shape entry does not fit in 64 bits");
-  }
+  if (!read_shape(value_of(dict, "shape"), s))
+    throw bad("expected a two-dimensional 'shape': (rows, columns) of 64-bit counts");
   s.data_offset = start + len;
   return s;
 }

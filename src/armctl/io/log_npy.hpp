@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// log.npy: the log as a NumPy array file (`np.load("log.npy")`), the binary alternative to
-/// log.csv (`output.log_format: npy | both`, docs/simulation.md). Format version 1.0: the magic
+/// log.csv (`output.log_format: npy | both`, docs/scenario.md). Format version 1.0: the magic
 /// "\x93NUMPY", version 1 0, a little-endian uint16 header length, the header dict
 /// {'descr': '<f8', 'fortran_order': False, 'shape': (rows, columns), } padded with spaces and a
 /// newline so that the data start at byte kNpyHeaderBytes (a multiple of 64); then the rows,
@@ -73,7 +73,8 @@ class LogNpyWriter final : public simulation::LogSink {
   double max_bytes_;
 };
 
-/// Writes `columns` as DIR-relative log.columns.json ({"columns": [...]}), atomically.
+/// Writes `columns` to `path` (a run directory's log.columns.json) as {"columns": [...]},
+/// atomically.
 void write_log_columns(const std::string& path, const std::vector<std::string>& columns);
 /// Reads log.npy and its column names (log.columns.json); InputError naming the file on a bad
 /// header, a size that does not match the shape, a column count that differs from the names, or a

@@ -840,12 +840,16 @@ void attach_data(std::vector<Script>& scripts, const RunData& run, const std::st
     const std::string file = s.id + ".csv";
     write_figure_data((fs::path(out_dir) / file).string(), run.log, d.columns,
                       decimate_rows(run.log, d));
+    const std::string whole =
+        run.log_is_csv
+            ? fmt::format("the whole log: logfile='{}'",
+                          io::gnuplot_text(rel(run.log_path, out_dir)))
+            : std::string(
+                  "the whole log as gnuplot reads it: log.csv (run --log-format csv or both)");
     s.data_vars = fmt::format(
         "if (!exists(\"logfile\")) logfile = {}  # the rows of {} that keep every extremum "
-        "per pixel column; the whole log: logfile='{}'\n",
-        gnuplot_quote(file), io::gnuplot_text(run.log_path),
-        run.log_is_csv ? io::gnuplot_text(rel(run.log_path, out_dir))
-                       : std::string("(log.csv: output.log_format csv or both)"));
+        "per pixel column; {}\n",
+        gnuplot_quote(file), io::gnuplot_text(run.log_path), whole);
   }
 }
 

@@ -29,7 +29,8 @@ std::string npy_header(std::uint64_t rows, std::uint64_t columns);
 
 /// The shape a .npy header gives, as read back.
 struct NpyShape {
-  std::uint64_t rows = 0, columns = 0;
+  std::uint64_t rows = 0;       ///< the first dimension
+  std::uint64_t columns = 0;    ///< the second dimension
   std::size_t data_offset = 0;  ///< bytes before the first value
 };
 /// Parses the header at the start of `bytes` (version 1.0 or 2.0; '<f8', C order, two dimensions:

@@ -58,6 +58,13 @@ void Simulate(benchmark::State& state, const char* file) {
   }
 }
 
+// The scenario's run, simulated once outside the timed loop (what the log benchmarks write).
+simulation::Log simulated(const char* file) {
+  const auto sc = scenario(file);
+  return simulation::simulate(*sc.robot, *sc.controller, *sc.trajectory, sc.initial, sc.simulation,
+                              sc.sensor);
+}
+
 // io::run_scenario: the simulation plus the metrics (what `armctl run` does before writing).
 void RunScenario(benchmark::State& state, const char* file) {
   const auto sc = scenario(file);
@@ -69,9 +76,7 @@ void RunScenario(benchmark::State& state, const char* file) {
 
 // Writing the run's log.csv (to a temporary directory).
 void WriteLogCsv(benchmark::State& state, const char* file) {
-  const auto sc = scenario(file);
-  const auto log = simulation::simulate(*sc.robot, *sc.controller, *sc.trajectory, sc.initial,
-                                        sc.simulation, sc.sensor);
+  const auto log = simulated(file);
   const auto dir = std::filesystem::temp_directory_path() / "armctl-panda-bench";
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "log.csv").string();
@@ -84,9 +89,7 @@ void WriteLogCsv(benchmark::State& state, const char* file) {
 // streaming writer (as the simulator does), committed, and the manifest written with the hash the
 // writer took on the way (before the log streamed, the manifest read the finished file back).
 void StreamLogCsvAndManifest(benchmark::State& state, const char* file) {
-  const auto sc = scenario(file);
-  const auto log = simulation::simulate(*sc.robot, *sc.controller, *sc.trajectory, sc.initial,
-                                        sc.simulation, sc.sensor);
+  const auto log = simulated(file);
   const auto dir = std::filesystem::temp_directory_path() / "armctl-panda-bench-stream";
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "log.csv").string();
@@ -104,9 +107,7 @@ void StreamLogCsvAndManifest(benchmark::State& state, const char* file) {
 // The same for log.npy (output.log_format: npy): the rows copied into the writer's buffer as raw
 // float64, committed, log.columns.json and the manifest written.
 void StreamLogNpyAndManifest(benchmark::State& state, const char* file) {
-  const auto sc = scenario(file);
-  const auto log = simulation::simulate(*sc.robot, *sc.controller, *sc.trajectory, sc.initial,
-                                        sc.simulation, sc.sensor);
+  const auto log = simulated(file);
   const auto dir = std::filesystem::temp_directory_path() / "armctl-panda-bench-npy";
   std::filesystem::create_directories(dir);
   for (auto _ : state) {

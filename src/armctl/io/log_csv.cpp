@@ -152,11 +152,14 @@ LogCsvWriter::LogCsvWriter(const std::string& path, std::size_t buffer_bytes)
       p_(buf_.get()),
       max_bytes_(limit_value(kMaxLogBytes)) {}
 
+void write_within_log_limit(TemporaryFile& file, const char* p, std::size_t n, double max_bytes) {
+  const double total = static_cast<double>(file.bytes() + n);
+  if (total > max_bytes) throw InputError(file.target(), limit_message(kMaxLogBytes, total));
+  file.write(p, n);
+}
+
 void LogCsvWriter::flush() {
-  const auto n = static_cast<std::size_t>(p_ - buf_.get());
-  const double total = static_cast<double>(file_.bytes() + n);
-  if (total > max_bytes_) throw InputError(file_.target(), limit_message(kMaxLogBytes, total));
-  file_.write(buf_.get(), n);
+  write_within_log_limit(file_, buf_.get(), static_cast<std::size_t>(p_ - buf_.get()), max_bytes_);
   p_ = buf_.get();
 }
 

@@ -49,6 +49,12 @@ class LogCsvWriter final : public simulation::LogSink {
   double max_bytes_;
 };
 
+/// Appends [p, p + n) to a log file (log.csv or log.npy) unless the file would then hold more
+/// than `max_bytes` (the value of max_log_bytes).
+/// @throws InputError naming the file's target with the limit's message (nothing written), or
+///   as TemporaryFile::write does
+void write_within_log_limit(TemporaryFile& file, const char* p, std::size_t n, double max_bytes);
+
 /// The whole in-memory log at once (through LogCsvWriter).
 void write_log_csv(const simulation::Log& log, const std::string& path);
 /// Reads a log written by write_log_csv; InputError (naming the file, line and column) on a

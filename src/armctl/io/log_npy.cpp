@@ -117,10 +117,8 @@ LogNpyWriter::LogNpyWriter(const std::string& path, std::size_t buffer_bytes)
       max_bytes_(limit_value(kMaxLogBytes)) {}
 
 void LogNpyWriter::flush() {
-  const std::size_t n = used_ * sizeof(double);
-  const double total = static_cast<double>(file_.bytes() + n);
-  if (total > max_bytes_) throw InputError(file_.target(), limit_message(kMaxLogBytes, total));
-  file_.write(reinterpret_cast<const char*>(buf_.get()), n);
+  write_within_log_limit(file_, reinterpret_cast<const char*>(buf_.get()), used_ * sizeof(double),
+                         max_bytes_);
   used_ = 0;
 }
 

@@ -9,10 +9,12 @@
 #include <set>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "armctl/error.hpp"
 #include "armctl/io/scenario.hpp"
+#include "armctl/io/xxh64.hpp"
 #include "armctl/tuning/journal.hpp"
 #include "armctl/tuning/spec.hpp"
 #include "armctl/tuning/tuner.hpp"
@@ -280,4 +282,17 @@ TEST(TuneJournal, AnInterruptBeforeTheFirstTrialLeavesOnlyTheJournal) {
   EXPECT_EQ(c.header["dim"], 1);
   stop = false;
   EXPECT_EQ(tune(Problem(8), dir, true).evaluations, 8);  // and it resumes from there
+}
+
+// The header's hash is XXH64 of the key's JSON text (docs/tuning.md), so two problems that differ
+// only in one number get different hashes. Catches a hash of something other than the key (e.g.
+// of the scenario file name) and a hash left at a constant.
+TEST(TuneJournal, TheHeaderHashIsXxh64OfTheKeyText) {
+  const Problem a(8), b(8, {"controller.Kp=[240,240.5]"});
+  const io::Json ka = tuning::journal_key(a.sc, a.spec), kb = tuning::journal_key(b.sc, b.spec);
+  const io::Json ha = tuning::journal_header(a.sc, a.spec, ka);
+  const std::string text = ka.dump(-1, ' ', false, io::Json::error_handler_t::replace);
+  EXPECT_EQ(ha["hash"], fmt::format("{:016x}", io::xxh64(text.data(), text.size())));
+  EXPECT_EQ(ha["key"], ka);
+  EXPECT_NE(ha["hash"], tuning::journal_header(b.sc, b.spec, kb)["hash"]);
 }

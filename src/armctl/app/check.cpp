@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "armctl/io/files.hpp"
+#include "armctl/io/xxh64.hpp"
 #include "armctl/version.hpp"
 
 namespace armctl::app {
@@ -87,12 +88,6 @@ std::string key_material(const io::Scenario& sc, const analysis::AdmissibilityOp
   }
   k["probe"] = probe;
   return k.dump();
-}
-
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char ch : s) h = (h ^ ch) * 1099511628211ull;
-  return h;
 }
 
 Json estimate_bits(const analysis::Estimate& e) {
@@ -240,7 +235,8 @@ analysis::AdmissibilityReport check_scenario_cached(const io::Scenario& sc,
   const analysis::AdmissibilityInput in = input_of(sc);
   if (cache_dir.empty()) return with_plant_note(sc, analysis::check_admissibility(in, options));
   const std::string key = key_material(sc, options);
-  const std::string path = fmt::format("{}/admissibility-{:016x}.json", cache_dir, fnv1a(key));
+  const std::string path =
+      fmt::format("{}/admissibility-{:016x}.json", cache_dir, io::xxh64(key.data(), key.size()));
   if (auto m = read_entry(path, key))
     return with_plant_note(sc, analysis::check_admissibility(in, options, *m));
   const analysis::AdmissibilityModel m = analysis::admissibility_model(in, options);

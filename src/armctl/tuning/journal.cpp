@@ -13,6 +13,7 @@
 
 #include "armctl/error.hpp"
 #include "armctl/io/limits.hpp"
+#include "armctl/io/xxh64.hpp"
 #include "armctl/version.hpp"
 
 namespace armctl::tuning {
@@ -40,9 +41,8 @@ io::Json journal_key(const io::Scenario& sc, const TuningSpec& spec) {
 }
 
 std::string journal_hash(const io::Json& key) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : line_text(key)) h = (h ^ c) * 1099511628211ULL;
-  return fmt::format("{:016x}", h);
+  const std::string text = line_text(key);
+  return fmt::format("{:016x}", io::xxh64(text.data(), text.size()));
 }
 
 io::Json journal_header(const io::Scenario& sc, const TuningSpec& spec, const io::Json& key) {

@@ -28,7 +28,7 @@ inline constexpr int kJournalFormat = 1;
 /// a resume may raise), and the nominal arm's physical parameters (which the scenario may take
 /// from a URDF file). In the form it reads back from JSON.
 io::Json journal_key(const io::Scenario& sc, const TuningSpec& spec);
-/// The FNV-1a 64 hash of the key's JSON text, as 16 hex digits (recorded in the header).
+/// The XXH64 (seed 0) hash of the key's JSON text as written in the header, as 16 hex digits.
 std::string journal_hash(const io::Json& key);
 /// The first line of a new journal.
 io::Json journal_header(const io::Scenario& sc, const TuningSpec& spec, const io::Json& key);

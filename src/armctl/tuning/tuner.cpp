@@ -136,6 +136,13 @@ struct Journal {
     notes.push_back(text);
     if (opt.progress) *opt.progress << "note: " << text << "\n" << std::flush;
   }
+  // A journal that could not be written to the end (e.g. a full disk) is said once, after the search.
+  void note_write_error(const TuneOptions& opt) {
+    if (writer->error().empty()) return;
+    note(opt, fmt::format("{}: {}; later trials are in tune.json only, and a --resume from it "
+                          "simulates them again",
+                          path, writer->error()));
+  }
 };
 
 // A fresh search: a new journal holding only its header.
@@ -449,11 +456,7 @@ TuneOutcome tune(const io::Scenario& sc, const TuningSpec& spec, const TuneOptio
   journal.t0 = std::chrono::steady_clock::now();
   Records records;
   const OptimizerResult res = search(spec, ev, oo, opt, records, journal);
-  if (!journal.writer->error().empty())
-    journal.note(opt,
-                 fmt::format("{}: {}; later trials are in tune.json only, and a --resume from it "
-                             "simulates them again",
-                             journal.path, journal.writer->error()));
+  journal.note_write_error(opt);
   if (res.trials.empty()) return nothing_finished(res, journal, opt);
   long replayed = 0;
   for (const auto& t : res.trials) replayed += records.by_id.at(t.id).replayed ? 1 : 0;

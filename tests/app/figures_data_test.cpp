@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <random>
 #include <sstream>
@@ -134,4 +135,44 @@ TEST(FigureData, FileReadsBackExactly) {
       app::columns_named(
           log, "plot f using 't':(abs(column('e2'))) title 'e (x)', f using 't':'q1' title 'q1'"),
       (std::vector<int>{log.col_q(0), log.col_e(1)}));
+}
+
+// The binary blocks hold the log's doubles bit for bit, each block's records `t` and then its own
+// columns in the order given, one block after another at the offsets returned. Bug caught: values
+// narrowed (float32) or rounded, a block's columns swapped or another block's written, an offset or
+// row count that points gnuplot at the wrong records.
+TEST(FigureData, BinaryBlocksHoldTheLogsDoubles) {
+  const simulation::Log log = chattering_log();
+  std::vector<app::Block> blocks;
+  for (const std::vector<int>& cols :
+       {std::vector<int>{log.col_tau_cmd(1), log.col_e(0)}, {log.col_q(1)}}) {
+    blocks.push_back({cols, app::decimate_rows(log, {1200, cols, {}, {}})});
+  }
+  const fs::path dir = armctl::test::scratch_dir("figure-data");
+  fs::create_directories(dir);
+  const auto at = app::write_figure_blocks((dir / "x.bin").string(), log, blocks);
+  const std::string bytes = armctl::test::slurp(dir / "x.bin");
+  ASSERT_EQ(at.size(), blocks.size());
+  std::size_t end = 0;
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    SCOPED_TRACE(b);
+    EXPECT_EQ(at[b].offset, end);
+    EXPECT_EQ(at[b].rows, blocks[b].rows.size());
+    EXPECT_EQ(at[b].fields, static_cast<int>(blocks[b].columns.size()) + 1);
+    std::size_t pos = at[b].offset;
+    const auto next = [&] {
+      double v;
+      std::memcpy(&v, bytes.data() + pos, sizeof v);
+      pos += sizeof v;
+      return v;
+    };
+    for (std::size_t r : blocks[b].rows) {
+      ASSERT_LE(pos + at[b].fields * sizeof(double), bytes.size());
+      EXPECT_EQ(next(), log.t(r));
+      for (int c : blocks[b].columns) EXPECT_EQ(next(), log.at(r, c)) << "row " << r;
+    }
+    end = pos;
+  }
+  EXPECT_EQ(end, bytes.size());
+  EXPECT_GT(blocks[0].rows.size(), 1000u);
 }

@@ -27,12 +27,18 @@ using armctl::test::slurp;
 
 namespace {
 
+// Plot commands, each once: a command written for the data blocks and again for a whole log.csv
+// (`if (blocks) { ... } else { ... }`) counts once.
 int count_plot_commands(const std::string& gp) {
   std::istringstream in(gp);
   std::string line;
   int n = 0;
-  while (std::getline(in, line))
-    if (line.rfind("plot ", 0) == 0) ++n;
+  bool other_branch = false;
+  while (std::getline(in, line)) {
+    if (line == "} else {") other_branch = true;
+    if (line == "}") other_branch = false;
+    if (line.rfind("plot ", 0) == 0 && !other_branch) ++n;
+  }
   return n;
 }
 
@@ -209,10 +215,10 @@ TEST(Figures, RunFiguresHaveTheExpectedPanelsAndArePngFiles) {
     EXPECT_EQ(layout(gp), want.at(f.id).second);
     // The script reads its own data file (the log's rows and columns it draws), and says how to
     // read the whole log instead. Bug caught: a figure still reading all of log.csv per curve.
-    EXPECT_NE(gp.find("logfile = '" + f.id + ".csv'"), std::string::npos)
+    EXPECT_NE(gp.find("logfile = '" + f.id + ".bin'"), std::string::npos)
         << "the script reads its data file";
     EXPECT_NE(gp.find("logfile='../log.csv'"), std::string::npos);
-    EXPECT_TRUE(fs::exists(run / "figures" / (f.id + ".csv")));
+    EXPECT_TRUE(fs::exists(run / "figures" / (f.id + ".bin")));
     const std::string png = slurp(f.image);
     EXPECT_GT(png.size(), 1000u);
     EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
@@ -234,9 +240,10 @@ TEST(Figures, KeptScriptRerunsStandalone) {
 
 // The scripts read logfile's columns by number, col('name') looking the name up in its header
 // line (gnuplot would evaluate a quoted name for every row). Runs the lookup lines of a kept script
-// in gnuplot against its data file and against the run's whole log.csv (other columns). Catches an
+// in gnuplot against the run's whole log.csv and another file (other columns). Catches an
 // off-by-one number, the lookup tied to one file, and an unknown name giving column 0 (the row
-// number, which gnuplot would plot without a word) instead of a column it rejects.
+// number, which gnuplot would plot without a word) instead of a column it rejects; and the header
+// read (a shell started) also when the script reads its binary blocks, which need no names.
 TEST(Figures, ColumnNamesAreLookedUpInTheFileRead) {
   const fs::path run = short_run("column-lookup");
   app::FigureOptions scripts_only;
@@ -261,7 +268,9 @@ TEST(Figures, ColumnNamesAreLookedUpInTheFileRead) {
       if (field == name) return k;
     return -1;
   };
-  for (const fs::path& csv : {run / "figures/errors.csv", run / "log.csv"}) {
+  for (const fs::path& csv : {run / "log.csv", run / "figures/other.csv"}) {
+    if (csv.filename() == "other.csv")  // another file: the same names, other columns
+      std::ofstream(csv) << "e2,t,e1\n0,0,0\n";
     std::ofstream(run / "figures/probe.gp")
         << "logfile = '" << csv.string() << "'\n"
         << lookup << "set print 'probe.txt'\nprint col('t'), col('e2'), col('no_such')\n";
@@ -274,6 +283,11 @@ TEST(Figures, ColumnNamesAreLookedUpInTheFileRead) {
     EXPECT_GT(e2, 1) << csv;
     EXPECT_EQ(missing, 1000000) << "past the last column, which gnuplot rejects: " << csv;
   }
+  std::ofstream(run / "figures/probe.gp")
+      << "logfile = '" << (run / "log.csv").string() << "'\nblocks = 1\n"
+      << lookup << "set print 'probe.txt'\nprint strlen(logfile_header)\n";
+  io::run_gnuplot("probe.gp", (run / "figures").string());
+  EXPECT_EQ(slurp(run / "figures/probe.txt"), "0\n") << "no header read for the binary blocks";
   // The header is read through a shell: a logfile whose name closes the shell's quotes must be
   // refused, not run. Catches the guard missing or the name reaching the shell unquoted.
   const fs::path marker = run / "figures/marker";
@@ -395,13 +409,15 @@ struct Drawn {
   double lo = INFINITY, hi = -INFINITY;  // as gnuplot prints them (6 digits)
 };
 std::vector<Drawn> drawn_curves(const fs::path& dir, const std::string& id,
-                                const std::string& logfile) {
+                                const std::string& logfile,
+                                const std::map<std::string, std::string>& replace = {}) {
   std::istringstream gp(slurp(dir / (id + ".gp")));
   std::ofstream probe(dir / "probe.gp");
   if (!logfile.empty()) probe << "logfile = '" << logfile << "'\n";
   for (std::string line; std::getline(gp, line);)
     probe << (line.rfind("set terminal", 0) == 0 ? "set terminal unknown"
               : line.rfind("set output", 0) == 0 ? "set table 'probe.txt'"
+              : replace.count(line)              ? replace.at(line)
                                                  : line)
           << "\n";
   probe << "unset table\n";
@@ -502,7 +518,7 @@ TEST(Figures, NpyRunGivesTheSameFigureDataAsCsvRun) {
     o.render = false;
     app::plot_run(run, (dir / "fig").string(), o);
     for (const auto& e : fs::directory_iterator(dir / "fig"))
-      if (e.path().extension() == ".csv") data[format][e.path().filename()] = slurp(e.path());
+      if (e.path().extension() == ".bin") data[format][e.path().filename()] = slurp(e.path());
     if (format == "npy") {
       o.every = 5;
       EXPECT_THROW(app::plot_run(run, (dir / "draft").string(), o), InputError);
@@ -511,4 +527,48 @@ TEST(Figures, NpyRunGivesTheSameFigureDataAsCsvRun) {
   ASSERT_GE(data["csv"].size(), 4u);
   ASSERT_EQ(data["csv"].size(), data["npy"].size());
   for (const auto& [name, bytes] : data["csv"]) EXPECT_TRUE(data["npy"][name] == bytes) << name;
+}
+
+// The compare figures read each run's blocks of e_i and tau_i (run<k>.bin, offsets in block_at):
+// every curve reaches the lowest and highest value it reaches from the runs' whole log.csv files.
+// Catches a block offset or row count of another run or column (e1 read as tau1, run 2 as run 1).
+TEST(Figures, CompareCurvesReadTheirOwnBlocks) {
+  std::vector<io::RunData> runs;
+  std::map<std::string, std::string> whole{
+      {"blocks = 1  # 1: logs[k] hold one float64 data block "
+       "per column; 0: whole log.csv files",
+       "blocks = 0"}};
+  for (const char* k : {"1", "2"}) {
+    const fs::path dir = armctl::test::scratch_dir(std::string("figures-test-cmp-blocks-") + k);
+    fs::remove_all(dir);
+    const io::Scenario sc = io::load_scenario(
+        std::string(ARMCTL_SOURCE_DIR) +
+            (k[0] == '1' ? "/scenarios/paper.yaml" : "/scenarios/paper-zero-error.yaml"),
+        {"simulation.duration=2", "simulation.log_dt=0.001"});
+    io::write_run_dir(dir.string(), sc, app::run_scenario(sc));
+    runs.push_back(io::load_run_dir(dir.string()));
+    whole[fmt::format("logs[{0}] = 'run{0}.bin'; names[{0}] = '{1}'", k, runs.back().label)] =
+        fmt::format("logs[{0}] = '{1}'; names[{0}] = '{2}'", k, (dir / "log.csv").string(),
+                    runs.back().label);
+  }
+  const fs::path out = armctl::test::scratch_dir("figures-test-cmp-blocks-out");
+  fs::remove_all(out);
+  app::FigureOptions o;
+  o.render = false;
+  o.width = 200;  // 10 rows per bucket
+  app::plot_compare(runs, out.string(), o);
+  for (const char* id : {"compare_errors", "compare_torques"}) {
+    SCOPED_TRACE(id);
+    const auto kept = drawn_curves(out, id, "");
+    const auto full = drawn_curves(out, id, "", whole);
+    ASSERT_EQ(kept.size(), full.size());
+    ASSERT_GE(kept.size(), 4u);
+    int thinned = 0;
+    for (std::size_t k = 0; k < kept.size(); ++k) {
+      EXPECT_EQ(kept[k].hi, full[k].hi) << "curve " << k;
+      EXPECT_EQ(kept[k].lo, full[k].lo) << "curve " << k;
+      thinned += kept[k].points < full[k].points;
+    }
+    EXPECT_GE(thinned, 4) << "each run's e_i or tau_i read from its block, not the whole log";
+  }
 }

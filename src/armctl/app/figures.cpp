@@ -9,9 +9,12 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <future>
 #include <limits>
+#include <numbers>
 #include <regex>
+#include <sstream>
 #include <thread>
 
 #include <unistd.h>
@@ -788,7 +791,8 @@ void draw_all(const std::vector<Script>& scripts, const std::vector<Figure>& fig
 constexpr const char* kColumnLookup =
     "if (strstrt(logfile, \"'\") > 0) exit error \"logfile: a file name with a single quote "
     "cannot be read by column name\"\n"
-    "logfile_header = system(\"head -n 1 '\" . logfile . \"' | tr , ' '\")  # for col('name')\n"
+    "logfile_header = exists(\"blocks\") && blocks ? \"\" : system(\"head -n 1 '\" . logfile . "
+    "\"' | tr , ' '\")  # for col('name'): not needed (nor a shell started) to read the blocks\n"
     "col(name) = (col_k = sum [c=1:words(logfile_header)] (word(logfile_header, c) eq name ? c : "
     "0), col_k > 0 ? col_k : 1000000)\n";
 
@@ -830,10 +834,11 @@ std::vector<Figure> render(const std::vector<Script>& scripts, const std::string
 
 // The curves of a figure that read logfile, in order: each rewritten to read its own data block
 // (`logfile index block(k) using`), and the block of rows that keep that curve's extrema.
-std::vector<Block> curve_blocks(Script& s, const simulation::Log& log, int buckets) {
+std::vector<Block> curve_blocks(Script& s, const simulation::Log& log, int buckets,
+                                std::vector<std::string>& specs) {
   static const std::string from = "logfile using ";
   std::vector<Block> blocks;
-  std::vector<std::string> specs;  // a curve drawn again (the zoom panel) reads the same block
+  specs.clear();  // a curve drawn again (the zoom panel) reads the same block
   for (auto pos = s.body.find(from); pos != std::string::npos; pos = s.body.find(from, pos)) {
     const std::size_t at = pos + from.size();
     const std::string spec = s.body.substr(at, s.body.find(" with ", at) - at);
@@ -854,14 +859,106 @@ std::vector<Block> curve_blocks(Script& s, const simulation::Log& log, int bucke
   return blocks;
 }
 
+// A curve's `using` spec reading its binary block: each quoted log name ('t', column('e1')) replaced
+// by its field in the block's records (t first, then `columns` in order).
+std::string spec_by_field(const std::string& spec, const simulation::Log& log,
+                          const std::vector<int>& columns) {
+  static const std::regex quoted("'([A-Za-z_][A-Za-z0-9_]*)'");
+  std::string out;
+  auto last = spec.cbegin();
+  for (auto it = std::sregex_iterator(spec.begin(), spec.end(), quoted);
+       it != std::sregex_iterator(); ++it) {
+    const std::string name = (*it)[1].str();
+    const auto c = std::find(columns.begin(), columns.end(), log.col(name));
+    out.append(last, (*it)[0].first);
+    out += name == "t"          ? std::string("1")
+           : c != columns.end() ? std::to_string(c - columns.begin() + 2)
+                                : (*it)[0].str();
+    last = (*it)[0].second;
+  }
+  return out.append(last, spec.cend());
+}
+
+// Each plot command whose curves read data blocks (`SOURCE index block(k) using SPEC with`) as
+// `if (blocks) { ... } else { ... }`: first every such clause as `binary(SOURCE, k, SPEC)` (the
+// binary block, gnuplot parsing no digits), then the clause reading a whole log.csv (no index).
+using BinaryClause = std::function<std::string(const std::string&, int, const std::string&)>;
+std::string binary_branches(const std::string& body, const BinaryClause& binary) {
+  static const std::regex clause(
+      R"(((?:logfile|logs\[[^\]]+\])) index block\((\d+)\) using (.*?) with )");
+  std::string out, cmd;
+  std::istringstream in(body);
+  for (std::string line; std::getline(in, line);) {
+    cmd += line + "\n";
+    if (!line.empty() && line.back() == '\\') continue;
+    if (cmd.rfind("plot ", 0) != 0 || cmd.find(" index block(") == std::string::npos) {
+      out += cmd, cmd.clear();
+      continue;
+    }
+    std::string bin;
+    auto last = cmd.cbegin();
+    for (auto it = std::sregex_iterator(cmd.begin(), cmd.end(), clause);
+         it != std::sregex_iterator(); ++it) {
+      bin.append(last, (*it)[0].first);
+      bin += binary((*it)[1].str(), std::stoi((*it)[2].str()), (*it)[3].str()) + " with ";
+      last = (*it)[0].second;
+    }
+    bin.append(last, cmd.cend());
+    out += "if (blocks) {\n" + bin + "} else {\n" +
+           std::regex_replace(cmd, clause, "$1 using $3 with ") + "}\n";
+    cmd.clear();
+  }
+  return out + cmd;
+}
+
+// A curve `1:(y)` whose y is one of the scripts' simple expressions of its fields (gnuplot
+// evaluates an expression for every row, with two signal system calls each): the same double,
+// computed here in gnuplot's order of operations, for the block to hold instead of its columns.
+std::function<double(std::size_t)> drawn_value(const std::string& spec, const simulation::Log& log,
+                                               const std::vector<int>& columns) {
+  static const std::regex scaled(R"(1:\(column\((\d+)\)\*deg\))");
+  static const std::regex absolute(R"(1:\(abs\(column\((\d+)\)\)\))");
+  static const std::regex difference(R"(1:\(column\((\d+)\)-column\((\d+)\)\))");
+  static const std::regex times(R"(1:\(([0-9][0-9.eE+-]*)\*column\((\d+)\)\))");
+  const auto col = [&](const std::ssub_match& field) {
+    const int j = std::stoi(field.str());
+    return j >= 2 && j - 2 < static_cast<int>(columns.size()) ? columns[j - 2] : -1;
+  };
+  const simulation::Log* L = &log;
+  std::smatch m;
+  constexpr double deg = 180 / std::numbers::pi;  // the scripts' deg = 180/pi
+  if (std::regex_match(spec, m, scaled) && col(m[1]) > 0)
+    return [L, a = col(m[1])](std::size_t r) { return L->at(r, a) * deg; };
+  if (std::regex_match(spec, m, absolute) && col(m[1]) > 0)
+    return [L, a = col(m[1])](std::size_t r) { return std::abs(L->at(r, a)); };
+  if (std::regex_match(spec, m, difference) && col(m[1]) > 0 && col(m[2]) > 0)
+    return [L, a = col(m[1]), b = col(m[2])](std::size_t r) { return L->at(r, a) - L->at(r, b); };
+  if (std::regex_match(spec, m, times) && col(m[2]) > 0)
+    return [L, k = std::strtod(m[1].str().c_str(), nullptr), a = col(m[2])](std::size_t r) {
+      return k * L->at(r, a);
+    };
+  return {};
+}
+
 void attach_data(std::vector<Script>& scripts, const RunData& run, const std::string& out_dir,
                  const FigureOptions& o) {
   if (o.every > 1) return;
   for (auto& s : scripts) {
-    const std::vector<int> columns = columns_named(run.log, s.body);
-    const std::vector<Block> blocks = curve_blocks(s, run.log, o.width);
-    const std::string file = s.id + ".csv";
-    write_figure_blocks((fs::path(out_dir) / file).string(), run.log, columns, blocks);
+    std::vector<std::string> specs;
+    std::vector<Block> blocks = curve_blocks(s, run.log, o.width, specs);
+    for (std::size_t k = 0; k < blocks.size(); ++k) {
+      specs[k] = spec_by_field(specs[k], run.log, blocks[k].columns);
+      if ((blocks[k].value = drawn_value(specs[k], run.log, blocks[k].columns))) specs[k] = "1:2";
+    }
+    const std::string file = s.id + ".bin";
+    const std::vector<BinaryBlock> at =
+        write_figure_blocks((fs::path(out_dir) / file).string(), run.log, blocks);
+    s.body = binary_branches(s.body, [&](const std::string& source, int k, const std::string&) {
+      const BinaryBlock& b = at[k];
+      return fmt::format(
+          "{} binary skip={} record={} format='%{}float64' endian={} every every_n using {}",
+          source, b.offset, b.rows, b.fields, figure_data_endian(), specs[k]);
+    });
     const std::string whole =
         run.log_is_csv
             ? fmt::format("the whole log: logfile='{}'",
@@ -869,9 +966,11 @@ void attach_data(std::vector<Script>& scripts, const RunData& run, const std::st
             : std::string(
                   "the whole log as gnuplot reads it: log.csv (run --log-format csv or both)");
     s.data_vars = fmt::format(
-        "if (!exists(\"logfile\")) logfile = {0}  # one block per curve: the rows of {1} that keep "
-        "its extrema per pixel column; {2}\n"
-        "block(k) = logfile eq {0} ? k : 0  # the data block of curve k (0: all of another file)\n",
+        "if (!exists(\"logfile\")) logfile = {0}  # one block of float64 per curve: the rows of "
+        "{1} "
+        "that keep its extrema per pixel column; {2}\n"
+        "blocks = logfile eq {0}  # 1: each curve reads its block of {0} (binary); 0: logfile is a "
+        "whole log.csv, read by column names\n",
         gnuplot_quote(file), io::gnuplot_text(run.log_path), whole);
   }
 }
@@ -1042,14 +1141,18 @@ Script compare_grid_script(const std::vector<RunData>& runs, const CompareMarks&
   return s;
 }
 
-// The gnuplot arrays logs[k], names[k] (labels: scenario names, made unique); `source` lists the logs.
-// Each run's data once for both compare figures (unless drafts thin log.csv): out_dir/run<k>.csv
-// with t, e_i and tau_i, one block per column (e_1..e_n, then tau_1..tau_n: block(i-1) and
-// block(n+i-1)) with the rows that keep its extrema per pixel column. Returns the files.
-std::vector<std::string> compare_data(const std::vector<RunData>& runs, const std::string& out_dir,
-                                      const FigureOptions& o) {
-  std::vector<std::string> files;
-  if (o.every > 1) return files;
+// Each run's data once for both compare figures (unless drafts thin log.csv): out_dir/run<k>.bin
+// with one float64 block per column (e_1..e_n, then tau_1..tau_n: block(i-1) and block(n+i-1)),
+// records of t and that column for the rows that keep its extrema per pixel column.
+struct CompareData {
+  std::vector<std::string> files;            ///< run<k>.bin, one per run (none: drafts)
+  std::vector<std::vector<BinaryBlock>> at;  ///< per run, where each block lies
+};
+
+CompareData compare_data(const std::vector<RunData>& runs, const std::string& out_dir,
+                         const FigureOptions& o) {
+  CompareData out;
+  if (o.every > 1) return out;
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const auto& log = runs[k].log;
     std::vector<int> columns;
@@ -1061,14 +1164,27 @@ std::vector<std::string> compare_data(const std::vector<RunData>& runs, const st
       d.keep_small = c < static_cast<std::size_t>(log.dof());  // |e| on a log axis
       blocks.push_back({{columns[c]}, decimate_rows(log, d)});
     }
-    files.push_back(fmt::format("run{}.csv", k + 1));
-    write_figure_blocks((fs::path(out_dir) / files.back()).string(), log, columns, blocks);
+    out.files.push_back(fmt::format("run{}.bin", k + 1));
+    out.at.push_back(
+        write_figure_blocks((fs::path(out_dir) / out.files.back()).string(), log, blocks));
   }
-  return files;
+  return out;
 }
 
+// `array NAME[K*B] = [...]`: field `f` of run k's block j at (k-1)*B + j + 1 (j from 0).
+std::string block_array(const std::string& name, const CompareData& data,
+                        std::size_t BinaryBlock::*f) {
+  std::string values;
+  for (const auto& run : data.at)
+    for (const auto& b : run) values += (values.empty() ? "" : ", ") + std::to_string(b.*f);
+  const std::size_t B = data.at.front().size();
+  return fmt::format("array {}[{}] = [{}]\n", name, data.at.size() * B, values);
+}
+
+// The gnuplot arrays logs[k], names[k] (labels: scenario names, made unique); `source` lists the
+// logs; with data files, block_at and block_rows (each run's blocks: byte offset, records).
 std::string compare_vars(const std::vector<RunData>& runs, const std::string& out_dir,
-                         std::string& source, const std::vector<std::string>& data) {
+                         std::string& source, const CompareData& data) {
   std::vector<std::string> labels;
   for (const auto& r : runs) {
     std::string l = r.label;
@@ -1078,16 +1194,38 @@ std::string compare_vars(const std::vector<RunData>& runs, const std::string& ou
   const int K = static_cast<int>(runs.size());
   std::string vars = fmt::format(
       "array logs[{0}]\narray names[{0}]\n"
-      "blocks = {1}  # 1: logs[k] hold one data block per column; 0: whole log.csv files\n"
+      "blocks = {1}  # 1: logs[k] hold one float64 data block per column; 0: whole log.csv files\n"
       "block(k) = blocks ? k : 0\n",
-      K, data.empty() ? 0 : 1);
+      K, data.files.empty() ? 0 : 1);
   for (int k = 0; k < K; ++k) {
-    vars += fmt::format("logs[{}] = {}; names[{}] = {}\n", k + 1,
-                        gnuplot_quote(data.empty() ? rel(csv_log_path(runs[k]), out_dir) : data[k]),
-                        k + 1, gnuplot_quote(labels[k]));
+    vars += fmt::format(
+        "logs[{}] = {}; names[{}] = {}\n", k + 1,
+        gnuplot_quote(data.files.empty() ? rel(csv_log_path(runs[k]), out_dir) : data.files[k]),
+        k + 1, gnuplot_quote(labels[k]));
     source += (k ? ", " : "") + runs[k].log_path;
   }
+  if (!data.files.empty())
+    vars += "# block j (from 0) of logs[k]: bytes before it and records (t, value), at (k-1)*" +
+            std::to_string(data.at.front().size()) + " + j + 1\n" +
+            block_array("block_at", data, &BinaryBlock::offset) +
+            block_array("block_rows", data, &BinaryBlock::rows);
   return vars;
+}
+
+// The binary clause of a compare curve: logs[k]'s block j, records of t and one value.
+BinaryClause compare_clause(std::size_t blocks_per_run) {
+  return [blocks_per_run](const std::string& source, int j, const std::string& spec) {
+    static const std::regex quoted("'([A-Za-z_][A-Za-z0-9_]*)'");
+    const std::string k = source.substr(5, source.size() - 6);  // logs[k]
+    const std::string at = fmt::format("({}-1)*{}+{}", k, blocks_per_run, j + 1);
+    std::string fields = std::regex_replace(spec, std::regex("'t'"), "1");
+    fields = std::regex_replace(fields, quoted, "2");
+    return fmt::format(
+        "{} binary skip=block_at[{}] format='%2float64' endian={} every "
+        "every_n::0::block_rows[{}]-1 "
+        "using {}",
+        source, at, figure_data_endian(), at, fields);
+  };
 }
 
 }  // namespace figures_detail
@@ -1118,14 +1256,18 @@ std::vector<Figure> plot_compare(const std::vector<RunData>& runs, const std::st
   if (o.render) find_gnuplot();
   ensure_directory(out_dir);
   std::string source;
-  const std::string vars = compare_vars(runs, out_dir, source, compare_data(runs, out_dir, o));
+  const CompareData data = compare_data(runs, out_dir, o);
+  const std::string vars = compare_vars(runs, out_dir, source, data);
   const CompareMarks marks = compare_marks(runs);
-  if (static_cast<int>(runs.size()) > o.overlay_max)
-    return render(
-        {compare_grid_script(runs, marks, o, true), compare_grid_script(runs, marks, o, false)},
-        out_dir, o, source, vars);
-  return render({compare_errors_script(n, marks), compare_torques_script(n, marks)}, out_dir, o,
-                source, vars);
+  std::vector<Script> scripts =
+      static_cast<int>(runs.size()) > o.overlay_max
+          ? std::vector<Script>{compare_grid_script(runs, marks, o, true),
+                                compare_grid_script(runs, marks, o, false)}
+          : std::vector<Script>{compare_errors_script(n, marks), compare_torques_script(n, marks)};
+  if (!data.files.empty())
+    for (auto& s : scripts)
+      s.body = binary_branches(s.body, compare_clause(data.at.front().size()));
+  return render(scripts, out_dir, o, source, vars);
 }
 
 }  // namespace armctl::app

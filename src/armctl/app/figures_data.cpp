@@ -1,6 +1,7 @@
 #include "armctl/app/figures_data.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <regex>
 
@@ -92,27 +93,32 @@ void write_figure_data(const std::string& path, const simulation::Log& log,
   });
 }
 
-void write_figure_blocks(const std::string& path, const simulation::Log& log,
-                         const std::vector<int>& columns, const std::vector<Block>& blocks) {
+std::vector<BinaryBlock> write_figure_blocks(const std::string& path, const simulation::Log& log,
+                                             const std::vector<Block>& blocks) {
+  std::vector<BinaryBlock> out;
   io::write_file_atomically(path, [&](std::ostream& os) {
-    char buf[io::kShortestScratch];
-    std::vector<char> filled(log.width(), 0);
-    for (std::size_t b = 0; b < blocks.size(); ++b) {
-      os << (b ? "\n\n" : "") << "t";
-      for (int c : columns) os << ',' << log.columns()[c];
-      os << '\n';
-      std::fill(filled.begin(), filled.end(), 0);
-      for (int c : blocks[b].columns) filled[c] = 1;
-      for (std::size_t r : blocks[b].rows) {
-        os.write(buf, io::write_shortest(buf, log.t(r)) - buf);
-        for (int c : columns) {
-          os << ',';
-          if (filled[c]) os.write(buf, io::write_shortest(buf, log.at(r, c)) - buf);
-        }
-        os << '\n';
+    std::vector<double> values;
+    std::size_t offset = 0;
+    for (const Block& b : blocks) {
+      values.clear();
+      for (std::size_t r : b.rows) {
+        values.push_back(log.t(r));
+        if (b.value)
+          values.push_back(b.value(r));
+        else
+          for (int c : b.columns) values.push_back(log.at(r, c));
       }
+      const std::size_t bytes = values.size() * sizeof(double);
+      os.write(reinterpret_cast<const char*>(values.data()), static_cast<std::streamsize>(bytes));
+      out.push_back({offset, b.rows.size(), b.value ? 2 : static_cast<int>(b.columns.size()) + 1});
+      offset += bytes;
     }
   });
+  return out;
+}
+
+const char* figure_data_endian() {
+  return std::endian::native == std::endian::little ? "little" : "big";
 }
 
 std::vector<int> columns_named(const simulation::Log& log, const std::string& script) {

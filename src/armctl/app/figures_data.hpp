@@ -38,6 +38,9 @@ struct Decimation {
 struct Block {
   std::vector<int> columns;       ///< log columns (t excluded) this block's rows fill
   std::vector<std::size_t> rows;  ///< ascending row indices (decimate_rows)
+  /// When set, each record of the binary block is t and value(row), the curve's drawn value,
+  /// instead of t and `columns`.
+  std::function<double(std::size_t)> value{};
 };
 
 /// Ascending row indices.
@@ -48,11 +51,23 @@ std::vector<std::size_t> decimate_rows(const simulation::Log& log, const Decimat
 void write_figure_data(const std::string& path, const simulation::Log& log,
                        const std::vector<int>& columns, const std::vector<std::size_t>& rows);
 
-/// Writes one block per curve, separated by two blank lines (gnuplot's `index`), each with the
-/// header `t` and `columns` and its rows, which fill only the block's own columns (the others are
-/// left empty, so gnuplot parses little of a row it does not draw); numbers as log.csv, atomically.
-void write_figure_blocks(const std::string& path, const simulation::Log& log,
-                         const std::vector<int>& columns, const std::vector<Block>& blocks);
+/// Where a block of a binary figure data file lies (write_figure_blocks): gnuplot reads it as
+/// `binary skip=offset record=rows format='%<fields>float64'`.
+struct BinaryBlock {
+  std::size_t offset = 0;  ///< bytes before the block's first value
+  std::size_t rows = 0;    ///< records (one per kept row)
+  int fields = 1;          ///< float64 values per record: t, then the block's columns
+};
+
+/// Writes the blocks one after another as raw float64 in the machine's byte order (no header, no
+/// separators; gnuplot's `binary format=`), each row of block b as `t` and then `blocks[b].columns`
+/// in that order (or `t` and `value(row)` for a block with a value), atomically. The values are the log's doubles as they are. Returns each block's
+/// offset, row count and fields.
+std::vector<BinaryBlock> write_figure_blocks(const std::string& path, const simulation::Log& log,
+                                             const std::vector<Block>& blocks);
+
+/// "little" or "big": the byte order write_figure_blocks writes (gnuplot's `endian=`).
+const char* figure_data_endian();
 
 /// The log columns a gnuplot script names in quotes ('e1', column('q2')), in log order, t excluded.
 std::vector<int> columns_named(const simulation::Log& log, const std::string& script);

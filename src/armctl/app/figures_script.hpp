@@ -74,11 +74,12 @@ std::string panel_label(const std::string& text);  ///< a label in the panel's t
 /// An empty script laid out as `st`.
 Script stack_script(std::string id, std::string caption, std::string ref, const Stack& st);
 
-/// Each script's data written once beside it (`out_dir/<id>.csv`: the columns it names, one data
-/// block per curve with the rows that keep that curve's extrema per pixel column;
-/// app/figures_data.hpp), its `logfile` pointed there and each curve reading its own block
-/// (`index block(k)`; block(k) is 0, the whole file, when logfile is set to another file).
-/// Not with o.every > 1 (drafts thin log.csv itself).
+/// Each script's data written once beside it (`out_dir/<id>.bin`: one block of float64 records per
+/// curve, t and the columns that curve names, with the rows that keep its extrema per pixel column;
+/// app/figures_data.hpp), its `logfile` pointed there and each plot command written twice: under
+/// `if (blocks)` each curve reading its own block (`binary skip=... record=...`), else (logfile
+/// set to a whole log.csv) reading logfile by column names. Not with o.every > 1 (drafts thin
+/// log.csv itself).
 void attach_data(std::vector<Script>& scripts, const RunData& run, const std::string& out_dir,
                  const FigureOptions& o);
 

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <map>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -270,7 +271,7 @@ TEST(Figures, ColumnNamesAreLookedUpInTheFileRead) {
   };
   for (const fs::path& csv : {run / "log.csv", run / "figures/other.csv"}) {
     if (csv.filename() == "other.csv")  // another file: the same names, other columns
-      std::ofstream(csv) << "e2,t,e1\n0,0,0\n";
+      std::ofstream(csv) << "e1,x,t,e2\n0,0,0,0\n";
     std::ofstream(run / "figures/probe.gp")
         << "logfile = '" << csv.string() << "'\n"
         << lookup << "set print 'probe.txt'\nprint col('t'), col('e2'), col('no_such')\n";
@@ -406,19 +407,22 @@ namespace {
 // the number of points and its lowest and highest y, in the script's order.
 struct Drawn {
   std::size_t points = 0;
-  double lo = INFINITY, hi = -INFINITY;  // as gnuplot prints them (6 digits)
+  double lo = INFINITY, hi = -INFINITY;    // as gnuplot computed them (printed with 17 digits)
+  std::set<std::pair<double, double>> xy;  // every point drawn
 };
 std::vector<Drawn> drawn_curves(const fs::path& dir, const std::string& id,
                                 const std::string& logfile,
                                 const std::map<std::string, std::string>& replace = {}) {
   std::istringstream gp(slurp(dir / (id + ".gp")));
   std::ofstream probe(dir / "probe.gp");
+  probe << "set format xy '%.17g'\n";  // the table's numbers with every digit
   if (!logfile.empty()) probe << "logfile = '" << logfile << "'\n";
   for (std::string line; std::getline(gp, line);)
-    probe << (line.rfind("set terminal", 0) == 0 ? "set terminal unknown"
-              : line.rfind("set output", 0) == 0 ? "set table 'probe.txt'"
-              : replace.count(line)              ? replace.at(line)
-                                                 : line)
+    probe << (line.rfind("set format", 0) == 0     ? "set format xy '%.17g'"
+              : line.rfind("set terminal", 0) == 0 ? "set terminal unknown"
+              : line.rfind("set output", 0) == 0   ? "set table 'probe.txt'"
+              : replace.count(line)                ? replace.at(line)
+                                                   : line)
           << "\n";
   probe << "unset table\n";
   probe.close();
@@ -436,6 +440,7 @@ std::vector<Drawn> drawn_curves(const fs::path& dir, const std::string& id,
     ++c.points;
     c.lo = std::min(c.lo, y);
     c.hi = std::max(c.hi, y);
+    c.xy.insert({x, y});
   }
   return out;
 }
@@ -481,6 +486,11 @@ TEST(Figures, EachCurveKeepsItsOwnExtremaPerPixelColumn) {
     for (std::size_t k = 0; k < kept.size(); ++k) {
       EXPECT_EQ(kept[k].hi, full[k].hi) << "curve " << k;  // exact: the same samples
       EXPECT_EQ(kept[k].lo, full[k].lo) << "curve " << k;
+      // Every point drawn from the blocks is one gnuplot draws from the whole log, to the last
+      // bit: a value the block holds ready (q*deg, |e|, qd_dot - qdot) is gnuplot's own.
+      const auto stray = std::count_if(kept[k].xy.begin(), kept[k].xy.end(),
+                                       [&](const auto& p) { return !full[k].xy.count(p); });
+      EXPECT_EQ(stray, 0) << "curve " << k << " of " << kept[k].xy.size();
       if (full[k].points != run.log.rows()) {  // a constant (a bound, the band): sampled
         EXPECT_EQ(kept[k].points, full[k].points) << "curve " << k;
         continue;

@@ -933,11 +933,12 @@ std::function<double(std::size_t)> drawn_value(const std::string& spec, const si
     return [L, a = col(m[1])](std::size_t r) { return std::abs(L->at(r, a)); };
   if (std::regex_match(spec, m, difference) && col(m[1]) > 0 && col(m[2]) > 0)
     return [L, a = col(m[1]), b = col(m[2])](std::size_t r) { return L->at(r, a) - L->at(r, b); };
-  if (std::regex_match(spec, m, times) && col(m[2]) > 0)
-    return [L, k = std::strtod(m[1].str().c_str(), nullptr), a = col(m[2])](std::size_t r) {
-      return k * L->at(r, a);
-    };
-  return {};
+  if (!std::regex_match(spec, m, times) || col(m[2]) <= 0) return {};
+  const std::string literal = m[1].str();
+  char* end = nullptr;
+  const double k = std::strtod(literal.c_str(), &end);
+  if (end != literal.c_str() + literal.size()) return {};  // not one number (1-2*x): gnuplot's
+  return [L, k, a = col(m[2])](std::size_t r) { return k * L->at(r, a); };
 }
 
 void attach_data(std::vector<Script>& scripts, const RunData& run, const std::string& out_dir,

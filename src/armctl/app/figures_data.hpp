@@ -52,7 +52,7 @@ void write_figure_data(const std::string& path, const simulation::Log& log,
                        const std::vector<int>& columns, const std::vector<std::size_t>& rows);
 
 /// Where a block of a binary figure data file lies (write_figure_blocks): gnuplot reads it as
-/// `binary skip=offset record=rows format='%<fields>float64'`.
+/// `binary skip=offset record=rows format='%Nfloat64'`, N = fields.
 struct BinaryBlock {
   std::size_t offset = 0;  ///< bytes before the block's first value
   std::size_t rows = 0;    ///< records (one per kept row)

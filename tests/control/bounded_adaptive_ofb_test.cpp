@@ -247,3 +247,73 @@ TEST(BoundedAdaptiveOFB, PaperPathIsTheGenericPathBitForBit) {
     }
   });
 }
+
+// Without a projection box the fixed-size path skips the box's clamp and rate (they are the
+// identity then); it must give what the boxed path gives with a box that never binds (infinite
+// faces), bit for bit, for both update laws. Catches the unboxed branch of the law drifting from
+// the boxed one (a term dropped or reordered in z' or theta_hat).
+TEST(BoundedAdaptiveOFB, NoBoxPathIsTheInfiniteBoxPathBitForBit) {
+  for (const char* law : {"controller.update_law=closed_loop", "controller.update_law=printed"}) {
+    const auto sc = fixture::build_with(fixture::paper_doc(), {law});
+    const auto& unboxed = ofb(sc);
+    ASSERT_FALSE(unboxed.gains().projection.active());
+    auto gains = unboxed.gains();
+    const double inf = std::numeric_limits<double>::infinity();
+    gains.projection.theta_min = ParamVec::Constant(5, -inf);
+    gains.projection.theta_max = ParamVec::Constant(5, inf);
+    gains.projection.layer = ParamVec::Zero(5);
+    const control::BoundedAdaptiveOFB boxed(sc.robot, sc.trajectory, gains, unboxed.tau_max());
+    control::ControllerData a = unboxed.make_data(), b = boxed.make_data();
+    Vec q = sc.initial.q;
+    unboxed.reset(0.0, q, a);
+    boxed.reset(0.0, q, b);
+    std::mt19937 rng(13);
+    std::uniform_real_distribution<double> dq(-0.05, 0.05);
+    for (int k = 0; k < 500; ++k) {
+      q(0) += dq(rng), q(1) += dq(rng);
+      const double t = k * 1e-3;
+      SignalVec sa, sb;
+      k % 2 ? unboxed.update_and_signals(t, q, nullptr, a, sa) : unboxed.update(t, q, a);
+      k % 2 ? boxed.update_and_signals(t, q, nullptr, b, sb) : boxed.update(t, q, b);
+      for (int i = 0; i < sa.size(); ++i)
+        ASSERT_EQ(std::memcmp(&sa(i), &sb(i), sizeof(double)), 0) << law << " signal " << i;
+      for (int i = 0; i < 2; ++i)
+        ASSERT_EQ(std::memcmp(&a.tau_cmd(i), &b.tau_cmd(i), sizeof(double)), 0) << law;
+      ASSERT_EQ(a.s_dot.size(), b.s_dot.size());
+      for (int i = 0; i < a.s_dot.size(); ++i)
+        ASSERT_EQ(std::memcmp(&a.s_dot(i), &b.s_dot(i), sizeof(double)), 0) << law << " " << i;
+    }
+  }
+}
+
+// An update on the fixed-size path leaves qd(t), qd'(t) in the data for the simulator's log row;
+// they must be the trajectory's own values at t bit for bit (else the log would change), and the
+// generic path must not claim any. Catches a wrong or stale entry (another derivative, the
+// previous sample's time).
+TEST(BoundedAdaptiveOFB, UpdateLeavesTheDesiredStateItUsed) {
+  const auto sc = fixture::build_with(fixture::paper_doc(), {});
+  const auto& fast = ofb(sc);
+  ASSERT_EQ(fast.desired_trajectory(), sc.trajectory.get());
+  const control::BoundedAdaptiveOFB generic(sc.robot, std::make_shared<Opaque>(sc.trajectory),
+                                            fast.gains(), fast.tau_max());
+  control::ControllerData a = fast.make_data(), b = generic.make_data();
+  Vec q = sc.initial.q;
+  fast.reset(0.0, q, a);
+  generic.reset(0.0, q, b);
+  EXPECT_FALSE(a.desired_valid);
+  for (int k = 0; k < 50; ++k) {
+    const double t = 0.37 + k * 1e-3;
+    SignalVec sig;
+    k % 2 ? fast.update_and_signals(t, q, nullptr, a, sig) : fast.update(t, q, a);
+    k % 2 ? generic.update_and_signals(t, q, nullptr, b, sig) : generic.update(t, q, b);
+    const auto d = sc.trajectory->at(t);
+    ASSERT_TRUE(a.desired_valid);
+    ASSERT_FALSE(b.desired_valid);
+    ASSERT_EQ(a.qd.size(), 2);
+    ASSERT_EQ(a.qd_dot.size(), 2);
+    for (int i = 0; i < 2; ++i) {
+      ASSERT_EQ(std::memcmp(&a.qd(i), &d.q(i), sizeof(double)), 0) << k;
+      ASSERT_EQ(std::memcmp(&a.qd_dot(i), &d.qdot(i), sizeof(double)), 0) << k;
+    }
+  }
+}

@@ -1,5 +1,6 @@
 #include "armctl/control/bounded_adaptive_ofb.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -60,30 +61,34 @@ void BoundedAdaptiveOFB::law_sized(double t, const Vec& q, const StateVec& s,
   Regressor Yd, Yd_dot;
   model_->Y_and_Y_dot(d.q, d.qdot, d.qddot, d.qdddot, md, Yd, Yd_dot);
   if (n_ == 2 || !out) {
-    law_core<N, R>(d.q.data(), Yd, Yd_dot, q, s, tau_cmd, s_dot, out);
+    law_core<N, R, true>(d.q.data(), Yd, Yd_dot, q, s, tau_cmd, s_dot, out);
     return;
   }
   // More than two joints: the law's sums may round differently from signals()'s Eigen product, so
   // the signals are formed as signals() forms them, from the same desired state (evaluating it
   // again at t gives the same bits; this saves that second evaluation).
-  law_core<N, R>(d.q.data(), Yd, Yd_dot, q, s, tau_cmd, s_dot, nullptr);
+  law_core<N, R, true>(d.q.data(), Yd, Yd_dot, q, s, tau_cmd, s_dot, nullptr);
   signals_at(d, q, s, md, *out);
 }
 
 void BoundedAdaptiveOFB::law_fixed_2x5(double t, const Vec& q, const StateVec& s, Vec& tau_cmd,
-                                       StateVec& s_dot, SignalVec* out) const {
-  double qd[2], qd_dot[2], qd_ddot[2], qd_dddot[2];
+                                       StateVec& s_dot, SignalVec* out,
+                                       double (&desired)[4][2]) const {
+  auto& [qd, qd_dot, qd_ddot, qd_dddot] = desired;
   desired_->evaluate_arrays(t, qd, qd_dot, qd_ddot, qd_dddot);
   double Yd[2][5], Yd_dot[2][5];
   model_->Y_and_Y_dot_2x5(qd, qd_dot, qd_ddot, qd_dddot, Yd, Yd_dot);
-  law_core<2, 5>(qd, Fixed2x5{Yd}, Fixed2x5{Yd_dot}, q, s, tau_cmd, s_dot, out);
+  if (gains_.projection.active())
+    law_core<2, 5, true>(qd, Fixed2x5{Yd}, Fixed2x5{Yd_dot}, q, s, tau_cmd, s_dot, out);
+  else  // no box: clamp and rate are the identity
+    law_core<2, 5, false>(qd, Fixed2x5{Yd}, Fixed2x5{Yd_dot}, q, s, tau_cmd, s_dot, out);
 }
 
 // The law with the joint and parameter counts fixed at compile time when N, R > 0 (the 2-link arm:
 // the loops unroll, no run-time bounds), else n_ and r_. The same operations in the same order
 // either way, so both give the same bits. With `out`, also the logged signals at (t, q, s), as
 // signals() computes them (theta_hat clamped, vartheta), from the same Yd and e.
-template <int N, int R, class Y>
+template <int N, int R, bool Boxed, class Y>
 void BoundedAdaptiveOFB::law_core(const double* qd, const Y& Yd, const Y& Yd_dot, const Vec& q,
                                   const StateVec& s, Vec& tau_cmd, StateVec& s_dot,
                                   SignalVec* out) const {
@@ -110,10 +115,11 @@ void BoundedAdaptiveOFB::law_core(const double* qd, const Y& Yd, const Y& Yd_dot
       Ytdrive += Yd(i, j) * drive[i];
     }
     const double raw = gains_.theta_hat0(j) + gains_.Gamma(j) * (Yte + s(n + j));  // (13)
-    theta_hat[j] = gains_.projection.clamp(j, raw);
+    const double z_dot = gains_.xi * Ytdrive - Ydte;
+    theta_hat[j] = Boxed ? gains_.projection.clamp(j, raw) : raw;
     if (out) (*out)(j) = theta_hat[j];
-    // z', projected when boxed
-    s_dot(n + j) = gains_.projection.rate(j, raw, gains_.xi * Ytdrive - Ydte);
+    s_dot(n + j) =
+        Boxed ? gains_.projection.rate(j, raw, z_dot) : z_dot;  // z', projected when boxed
   }
   tau_cmd.resize(n);
   for (int i = 0; i < n; ++i) {
@@ -124,11 +130,31 @@ void BoundedAdaptiveOFB::law_core(const double* qd, const Y& Yd, const Y& Yd_dot
   }
 }
 
+void BoundedAdaptiveOFB::sample(double t, const Vec& q, const Vec* qdot, ControllerData& d,
+                                SignalVec* signals) const {
+  if (!fixed_2x5_) return Controller::sample(t, q, qdot, d, signals);
+  step_state(t, d);
+  if (signals) signals->resize(r_ + n_);
+  double desired[4][2];
+  law_fixed_2x5(t, q, d.s, d.tau_cmd, d.s_dot, signals, desired);
+  const Vec& tau_max = this->tau_max();
+  d.tau.resize(2);
+  d.qd.resize(2);
+  d.qd_dot.resize(2);
+  for (int i = 0; i < 2; ++i) {  // (16), as saturate()
+    d.tau(i) = std::min(std::max(d.tau_cmd(i), -tau_max(i)), tau_max(i));
+    d.qd(i) = desired[0][i];
+    d.qd_dot(i) = desired[1][i];
+  }
+  d.desired_valid = true;
+}
+
 void BoundedAdaptiveOFB::law(double t, const Vec& q, const Vec& /*qdot: never used*/,
                              const StateVec& s, model::ManipulatorData& md, Vec& tau_cmd,
                              StateVec& s_dot) const {
+  double desired[4][2];
   if (fixed_2x5_)  // e.g. the paper's arm and trajectory
-    law_fixed_2x5(t, q, s, tau_cmd, s_dot, nullptr);
+    law_fixed_2x5(t, q, s, tau_cmd, s_dot, nullptr, desired);
   else if (n_ == 2 && r_ == 5)
     law_sized<2, 5>(t, q, s, md, tau_cmd, s_dot, nullptr);
   else
@@ -143,8 +169,9 @@ void BoundedAdaptiveOFB::law_and_signals(double t, const Vec& q, const Vec& qdot
   // another order, so those arms form the signals as signals() does (law_sized).
   if (n_ != 2) return law_sized<0, 0>(t, q, s, md, tau_cmd, s_dot, &out);
   out.resize(r_ + n_);
+  double desired[4][2];
   if (fixed_2x5_)
-    law_fixed_2x5(t, q, s, tau_cmd, s_dot, &out);
+    law_fixed_2x5(t, q, s, tau_cmd, s_dot, &out, desired);
   else if (r_ == 5)
     law_sized<2, 5>(t, q, s, md, tau_cmd, s_dot, &out);
   else

@@ -82,6 +82,13 @@ class BoundedAdaptiveOFB final : public TrackingController {
   /// The gains it was built with.
   const BoundedAdaptiveOFBGains& gains() const { return gains_; }
 
+ protected:
+  /// On the fixed-size path (law_fixed_2x5), the whole sample in one pass: the forward step of
+  /// the state, the law on fixed arrays, the saturation (16), and qd(t), qd'(t) left in d; the
+  /// same bits as Controller::sample(). Otherwise Controller::sample().
+  void sample(double t, const Vec& q, const Vec* qdot, ControllerData& d,
+              SignalVec* signals) const override;
+
  private:
   template <int N, int R>
   void law_sized(double t, const Vec& q, const StateVec& s, model::ManipulatorData& md,
@@ -89,10 +96,12 @@ class BoundedAdaptiveOFB final : public TrackingController {
   // Two joints, 5 parameters, and an arm and trajectory with the fixed-array hooks
   // (Manipulator::Y_and_Y_dot_2x5, Trajectory::evaluate_arrays; the paper's arm and trajectory):
   // no dynamic sizes, the same bits as law_sized<2, 5>.
+  // `desired` receives qd(t) and its first three derivatives, the state the law used.
   void law_fixed_2x5(double t, const Vec& q, const StateVec& s, Vec& tau_cmd, StateVec& s_dot,
-                     SignalVec* out) const;
-  // (10)-(15) from e's desired position qd and the regressors Yd, Yd' (read as Y(i, j)).
-  template <int N, int R, class Y>
+                     SignalVec* out, double (&desired)[4][2]) const;
+  // (10)-(15) from e's desired position qd and the regressors Yd, Yd' (read as Y(i, j)). Boxed:
+  // the projection box is consulted (clamp, rate); false only when none is set (the same bits).
+  template <int N, int R, bool Boxed, class Y>
   void law_core(const double* qd, const Y& Yd, const Y& Yd_dot, const Vec& q, const StateVec& s,
                 Vec& tau_cmd, StateVec& s_dot, SignalVec* out) const;
   // The logged signals at (q, s) from the desired state d at their time (what signals() computes

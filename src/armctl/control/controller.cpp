@@ -73,6 +73,7 @@ ControllerData Controller::make_data() const {
   d.s_dot = StateVec::Zero(state_size());
   d.tau_cmd = Vec::Zero(dof());
   d.tau = Vec::Zero(dof());
+  d.qd = d.qd_dot = Vec::Zero(dof());
   d.model_data = make_model_data();
   return d;
 }
@@ -82,11 +83,14 @@ void Controller::reset(double t0, const Vec& q0, ControllerData& d) const {
   initial_state(t0, q0, d.s);
   d.t = t0;
   d.started = false;
+  d.desired_valid = false;
 }
 
 const Vec& Controller::update(double t, const Vec& q_measured, ControllerData& d) const {
-  Vec no_velocity = Vec::Constant(dof(), std::numeric_limits<double>::quiet_NaN());
-  return update(t, q_measured, no_velocity, d);
+  sample(t, q_measured, nullptr, d, nullptr);
+  d.t = t;
+  d.started = true;
+  return d.tau;
 }
 
 void Controller::step_state(double t, ControllerData& d) const {
@@ -96,14 +100,23 @@ void Controller::step_state(double t, ControllerData& d) const {
   for (Eigen::Index i = 0; i < d.s.size(); ++i) d.s(i) += h * d.s_dot(i);
 }
 
+void Controller::sample(double t, const Vec& q, const Vec* qdot, ControllerData& d,
+                        SignalVec* signals) const {
+  step_state(t, d);
+  d.desired_valid = false;
+  const Vec no_velocity =
+      qdot ? Vec() : Vec::Constant(dof(), std::numeric_limits<double>::quiet_NaN());
+  const Vec& v = qdot ? *qdot : no_velocity;
+  if (signals)
+    law_and_signals(t, q, v, d.s, *d.model_data, d.tau_cmd, d.s_dot, *signals);
+  else
+    law(t, q, v, d.s, *d.model_data, d.tau_cmd, d.s_dot);
+  saturate(d.tau_cmd, d.tau);
+}
+
 const Vec& Controller::update_and_signals(double t, const Vec& q_measured, const Vec* qdot_measured,
                                           ControllerData& d, SignalVec& signals) const {
-  step_state(t, d);
-  const Vec no_velocity =
-      qdot_measured ? Vec() : Vec::Constant(dof(), std::numeric_limits<double>::quiet_NaN());
-  law_and_signals(t, q_measured, qdot_measured ? *qdot_measured : no_velocity, d.s, *d.model_data,
-                  d.tau_cmd, d.s_dot, signals);
-  saturate(d.tau_cmd, d.tau);
+  sample(t, q_measured, qdot_measured, d, &signals);
   d.t = t;
   d.started = true;
   return d.tau;
@@ -111,9 +124,7 @@ const Vec& Controller::update_and_signals(double t, const Vec& q_measured, const
 
 const Vec& Controller::update(double t, const Vec& q_measured, const Vec& qdot_measured,
                               ControllerData& d) const {
-  step_state(t, d);
-  law(t, q_measured, qdot_measured, d.s, *d.model_data, d.tau_cmd, d.s_dot);
-  saturate(d.tau_cmd, d.tau);
+  sample(t, q_measured, &qdot_measured, d, nullptr);
   d.t = t;
   d.started = true;
   return d.tau;

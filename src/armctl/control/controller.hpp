@@ -19,6 +19,10 @@
 #include "armctl/model/manipulator.hpp"
 #include "armctl/types.hpp"
 
+namespace armctl::trajectory {
+class Trajectory;
+}  // namespace armctl::trajectory
+
 namespace armctl::control {
 
 /// A block of logged signals, e.g. {"theta_hat", 5} gives columns theta_hat1..theta_hat5.
@@ -44,6 +48,12 @@ struct ControllerData {
   Vec tau_cmd;           ///< commanded torque, before saturation
   Vec tau;               ///< applied torque, after saturation (16)
   bool started = false;  ///< reset() was called
+  /// The desired position qd(t) and velocity qd'(t) the last update evaluated, when
+  /// `desired_valid` (a tracking controller's fixed-size path sets them): a caller that logs them
+  /// with the same trajectory (Controller::desired_trajectory()) takes them from here instead of
+  /// evaluating it again at t, which gives the same bits.
+  Vec qd, qd_dot;
+  bool desired_valid = false;  ///< qd and qd_dot hold qd(t), qd'(t) of the last update
   /// The model workspace the controller's law computes in: this data's own, so two threads
   /// running the same controller never share scratch memory.
   std::unique_ptr<model::ManipulatorData> model_data;
@@ -97,6 +107,10 @@ class Controller {
   /// Total size of the channels.
   int num_signals() const;
 
+  /// The desired trajectory the law tracks (the one whose qd(t), qd'(t) an update may leave in
+  /// ControllerData::qd, qd_dot); none by default.
+  virtual const trajectory::Trajectory* desired_trajectory() const { return nullptr; }
+
   /// Admissibility hook (control/admissibility.hpp): conditions on the gains and torque limits
   /// alone (cheap: the tuner checks them before each trial); none by default.
   virtual std::vector<Condition> gain_conditions(const Vec& tau_max) const;
@@ -128,10 +142,19 @@ class Controller {
                                 ControllerData& d, SignalVec& signals) const;
   ///@}
 
- private:
-  // The forward step of the internal state to t (from the second sample on).
+ protected:
+  /// One sample of update() and update_and_signals(): the forward step of the state to t
+  /// (step_state()), the law at (t, q, d.s) into d.tau_cmd and d.s_dot (with the signals into
+  /// `signals` when it is not null, as law_and_signals()), the saturation (16) into d.tau.
+  /// `qdot` may be null (NaN handed to the law). A law may override it with a fused form of the
+  /// same arithmetic (the same bits); update() sets d.t and d.started after it.
+  virtual void sample(double t, const Vec& q, const Vec* qdot, ControllerData& d,
+                      SignalVec* signals) const;
+  /// The forward (explicit Euler) step of the internal state to t, from the second sample on;
+  /// throws std::logic_error unless t is after the previous sample's time.
   void step_state(double t, ControllerData& d) const;
 
+ private:
   Vec tau_max_;
 };
 

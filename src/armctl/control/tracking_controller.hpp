@@ -20,6 +20,8 @@ class TrackingController : public Controller {
   std::unique_ptr<model::ManipulatorData> make_model_data() const override {
     return model_->make_data();
   }
+  /// The trajectory qd the law tracks.
+  const trajectory::Trajectory* desired_trajectory() const override { return desired_.get(); }
 
  protected:
   /// @param who      names the controller in the errors below

@@ -488,6 +488,7 @@ void run_sampled(const Plant& plant, const control::Controller& c,
   trajectory::Desired d;
   SignalVec sig;
   TorqueTracker tracker(torque, c.tau_max(), plant.dof());
+  const bool same_desired = c.desired_trajectory() == &desired;
 
   for (long k = 0; k <= ticks; ++k) {
     const double t = tick_time(k);
@@ -506,9 +507,11 @@ void run_sampled(const Plant& plant, const control::Controller& c,
       throw Diverged{t, "controller produced a non-finite torque or state"};
     rate_limit(plant.effects().torque_rate_max, h, k, tau, applied);
     if (logged) {
-      desired.evaluate(t, d);
-      log.append(t, pd->q, d.q, applied, data.tau_cmd, sig, pd->qdot, d.qdot,
-                 extra ? pd->tau_ext : Vec());
+      // qd(t), qd'(t) as the update evaluated them (the same bits), else evaluated here.
+      const bool shared = same_desired && data.desired_valid;
+      if (!shared) desired.evaluate(t, d);
+      log.append(t, pd->q, shared ? data.qd : d.q, applied, data.tau_cmd, sig, pd->qdot,
+                 shared ? data.qd_dot : d.qdot, extra ? pd->tau_ext : Vec());
     }
     if (k == ticks) {
       tracker.point(applied, data.tau_cmd);

@@ -48,11 +48,12 @@ struct ControllerData {
   Vec tau_cmd;           ///< commanded torque, before saturation
   Vec tau;               ///< applied torque, after saturation (16)
   bool started = false;  ///< reset() was called
-  /// The desired position qd(t) and velocity qd'(t) the last update evaluated, when
-  /// `desired_valid` (a tracking controller's fixed-size path sets them): a caller that logs them
-  /// with the same trajectory (Controller::desired_trajectory()) takes them from here instead of
-  /// evaluating it again at t, which gives the same bits.
-  Vec qd, qd_dot;
+  /// The desired position qd(t) the last update evaluated, when `desired_valid` (a tracking
+  /// controller's fixed-size path sets it): a caller that logs it with the same trajectory
+  /// (Controller::desired_trajectory()) takes it from here instead of evaluating the trajectory
+  /// again at t, which gives the same bits.
+  Vec qd;
+  Vec qd_dot;                  ///< the desired velocity qd'(t) of the last update, as qd
   bool desired_valid = false;  ///< qd and qd_dot hold qd(t), qd'(t) of the last update
   /// The model workspace the controller's law computes in: this data's own, so two threads
   /// running the same controller never share scratch memory.

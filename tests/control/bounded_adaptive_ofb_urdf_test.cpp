@@ -1,12 +1,19 @@
 // The paper's controller on arms read from a URDF (robot type `urdf`, n joints, base parameters):
-// the closed loop of a 3-joint arm from zero initial error, and the integrated velocity-free update
-// law (13) against its derivative form on the URDF arms.
+// the closed loop of a 3-joint arm from zero initial error, the integrated velocity-free update
+// law (13) against its derivative form on the URDF arms, and the fused logged signals on 6 and 7
+// joints.
+#include <cstring>
+#include <random>
+
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 #include <boost/numeric/odeint.hpp>
 
 #include "armctl/app/run.hpp"
 #include "armctl/control/bounded_adaptive_ofb.hpp"
+#include "armctl/model/serial_chain.hpp"
+#include "armctl/model/urdf_loader.hpp"
+#include "armctl/trajectory/cosine.hpp"
 #include "scenario_fixture.hpp"
 #include "update_law_forms.hpp"
 
@@ -91,5 +98,44 @@ TEST(BoundedAdaptiveOfbUrdf, IntegratedUpdateLawMatchesDerivativeForm) {
       // Both are integrals of the same quantity at tolerance 1e-11 over 3 s (as the 2-link test).
       EXPECT_NEAR(f.integrated(i), f.derivative_form(i), 1e-6 * std::max(1.0, scale))
           << law << " theta_hat" << i + 1;
+  }
+}
+
+// On more than two joints a logged sample's signals are formed from the Yd of the update's own
+// Y_and_Y_dot (no second Y). They must be signals() at the same (t, q, s) bit for bit, on the
+// Panda (43 base parameters) and the PUMA 560. Catches signals formed from a Yd other than Y's
+// (e.g. an arm whose Y_and_Y_dot rounds Y differently from Y, or a Yd of another state).
+TEST(BoundedAdaptiveOfbUrdf, FusedSignalsAreSignalsBitForBitOnSevenAndSixJoints) {
+  for (const char* file : {"panda.urdf", "puma560.urdf"}) {
+    const auto arm = std::make_shared<model::SerialChain>(
+        model::load_urdf(std::string(ARMCTL_SOURCE_DIR) + "/models/" + file));
+    const int n = arm->dof(), r = arm->num_params();
+    ASSERT_GT(n, 2) << file;
+    const Vec offset = Vec::Constant(n, 0.4), amplitude = Vec::Constant(n, 0.3);
+    const auto qd = std::make_shared<trajectory::Cosine>(offset, amplitude, Vec::Constant(n, 1.26));
+    control::BoundedAdaptiveOFBGains g;
+    g.Kp = Vec::Constant(n, 10.0), g.Kv = Vec::Constant(n, 5.0);
+    g.A = Vec::Constant(n, 50.0), g.B = Vec::Constant(n, 50.0);
+    g.Gamma = ParamVec::Constant(r, 0.5), g.theta_hat0 = arm->theta();
+    g.sigma = 20.0;
+    const control::BoundedAdaptiveOFB c(arm, qd, g, Vec::Constant(n, 50.0));
+    control::ControllerData a = c.make_data(), b = c.make_data();
+    Vec q = offset;
+    c.reset(0.0, q, a);
+    c.reset(0.0, q, b);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> dq(-0.02, 0.02);
+    for (int k = 0; k < 100; ++k) {
+      for (int i = 0; i < n; ++i) q(i) += dq(rng);
+      const double t = k * 1e-3;
+      SignalVec fused, separate;
+      const Vec tau_fused = c.update_and_signals(t, q, nullptr, a, fused);
+      const Vec tau = c.update(t, q, b);
+      c.signals(t, q, b.s, *b.model_data, separate);
+      ASSERT_EQ(fused.size(), separate.size());
+      for (int i = 0; i < fused.size(); ++i)
+        ASSERT_EQ(std::memcmp(&fused(i), &separate(i), sizeof(double)), 0) << file << " " << i;
+      ASSERT_TRUE((tau_fused.array() == tau.array()).all()) << file;
+    }
   }
 }

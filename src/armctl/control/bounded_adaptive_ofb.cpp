@@ -65,9 +65,10 @@ void BoundedAdaptiveOFB::law_sized(double t, const Vec& q, const StateVec& s,
   }
   // More than two joints: the law's sums may round differently from signals()'s Eigen product, so
   // the signals are formed as signals() forms them, from the same desired state (evaluating it
-  // again at t gives the same bits; this saves that second evaluation).
+  // again at t gives the same bits) and the same Yd: an arm's Y_and_Y_dot gives Y's bits at that
+  // state (Manipulator::Y_and_Y_dot), so asking Y again would only copy it.
   law_core<N, R>(d.q.data(), Yd, Yd_dot, q, s, tau_cmd, s_dot, nullptr);
-  signals_at(d, q, s, md, *out);
+  signals_at(d.q, Yd, q, s, *out);
 }
 
 void BoundedAdaptiveOFB::law_fixed_2x5(double t, const Vec& q, const StateVec& s, Vec& tau_cmd,
@@ -155,14 +156,14 @@ void BoundedAdaptiveOFB::signals(double t, const Vec& q, const StateVec& s,
                                  model::ManipulatorData& md, SignalVec& out) const {
   trajectory::Desired d;
   desired_->evaluate(t, d);
-  signals_at(d, q, s, md, out);
-}
-
-void BoundedAdaptiveOFB::signals_at(const trajectory::Desired& d, const Vec& q, const StateVec& s,
-                                    model::ManipulatorData& md, SignalVec& out) const {
-  const Vec e = d.q - q;
   Regressor Yd;
   model_->Y(d.q, d.qdot, d.qddot, md, Yd);
+  signals_at(d.q, Yd, q, s, out);
+}
+
+void BoundedAdaptiveOFB::signals_at(const Vec& qd, const Regressor& Yd, const Vec& q,
+                                    const StateVec& s, SignalVec& out) const {
+  const Vec e = qd - q;
   out.resize(r_ + n_);
   out.head(r_) =
       gains_.theta_hat0 + gains_.Gamma.cwiseProduct(Yd.transpose() * e + s.segment(n_, r_));

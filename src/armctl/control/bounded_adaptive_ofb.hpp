@@ -95,10 +95,10 @@ class BoundedAdaptiveOFB final : public TrackingController {
   template <int N, int R, class Y>
   void law_core(const double* qd, const Y& Yd, const Y& Yd_dot, const Vec& q, const StateVec& s,
                 Vec& tau_cmd, StateVec& s_dot, SignalVec* out) const;
-  // The logged signals at (q, s) from the desired state d at their time (what signals() computes
-  // after evaluating d).
-  void signals_at(const trajectory::Desired& d, const Vec& q, const StateVec& s,
-                  model::ManipulatorData& md, SignalVec& out) const;
+  // The logged signals at (q, s) from the desired position qd at their time and the regressor
+  // Yd = Y(qd, qd', qd'') there (what signals() computes after evaluating both).
+  void signals_at(const Vec& qd, const Regressor& Yd, const Vec& q, const StateVec& s,
+                  SignalVec& out) const;
 
   BoundedAdaptiveOFBGains gains_;
   bool fixed_2x5_ = false;  // law_fixed_2x5 applies

@@ -74,6 +74,8 @@ class Manipulator {
   virtual void Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot, const Vec& qdddot,
                      ManipulatorData& d, Regressor& Y_dot_out) const = 0;
   /// Both at once (the controller needs both each step); arms may share the trigonometry.
+  /// Y_out has the bits Y(q, qdot, qddot, d, .) gives right after on the same workspace (a
+  /// controller's logged signals reuse it instead of asking Y again).
   virtual void Y_and_Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot, const Vec& qdddot,
                            ManipulatorData& d, Regressor& Y_out, Regressor& Y_dot_out) const;
   /// Hook for a controller's fixed-size hot path on a 2-joint arm with 5 parameters: Y and Y'

@@ -1,6 +1,7 @@
-// SerialChain's Y and Y_and_Y_dot zero only the regressor entries their recursion does not write
-// (row j of a body before joint j, the other rows of an extra column) instead of the whole output.
-// Catches an entry that is neither written nor zeroed (a wrong zero_from): it keeps whatever the
+// SerialChain's Y and Y_and_Y_dot write every entry of their outputs: the recursion writes the
+// entries it forms and the rest (row j of a body before joint j, the other rows of an extra
+// column) must be zeroed. Catches an entry that is neither written nor zeroed (zeroing only part
+// of the output, e.g. only the rows the recursion skips, off by one): it keeps whatever the
 // caller's matrix held, here NaN, and the outputs differ from those into zero-filled matrices.
 #include <gtest/gtest.h>
 #include <limits>

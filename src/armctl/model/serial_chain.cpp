@@ -33,18 +33,7 @@ struct SerialChainData final : ManipulatorData {
   Regressor Yc;
   // Y_b = Y P_b as a column map: full regressor column -> adapted column, or -1 (set at make_data).
   std::array<int, kMaxParams> col_map;
-  // Per adapted column: the recursion writes none of its rows from zero_from on (joint j's torque
-  // has no term of a body before j; an extra column is zeroed whole, then its one entry written).
-  std::array<int, kMaxParams> zero_from;
 };
-
-// Y resized to n x r with the entries the recursion does not write set to 0 (zeroing all of Y and
-// Y' was a tenth of an update); the others are written by regressor_to.
-void zero_unwritten(const SerialChainData& d, int n, int r, Regressor& Y) {
-  Y.resize(n, r);
-  for (int oc = 0; oc < r; ++oc)
-    for (int i = d.zero_from[oc]; i < n; ++i) Y(i, oc) = 0.0;
-}
 
 bool same(const Vec& v, int n, const rc::JointArray<double>& a) {
   for (int i = 0; i < n; ++i)
@@ -149,15 +138,12 @@ Vec SerialChain::effort_limits() const {
 std::unique_ptr<ManipulatorData> SerialChain::make_data() const {
   auto d = std::make_unique<SerialChainData>();
   d->Yf.resize(dof(), c_.num_full_params());
-  d->Yc.setZero(dof(), num_params());
+  d->Yc.resize(dof(), num_params());
   d->col_map.fill(-1);
-  d->zero_from.fill(0);
   for (int f = 0; f < c_.num_full_params(); ++f)
     if (kind_ == ParameterSetKind::full) d->col_map[f] = f;
   for (std::size_t k = 0; kind_ == ParameterSetKind::base && k < base_.independent.size(); ++k)
     d->col_map[base_.independent[k]] = static_cast<int>(k);
-  for (int f = 0; f < c_.num_full_params(); ++f)
-    if (const int oc = d->col_map[f]; oc >= 0) d->zero_from[oc] = f < 10 * dof() ? f / 10 + 1 : 0;
   return d;
 }
 
@@ -189,7 +175,7 @@ void SerialChain::Y(const Vec& q, const Vec& qdot, const Vec& qddot, Manipulator
     return planar_->regressor(q, qdot, qddot, d.col_map.data(), num_params(), d.planar, Y_out);
   load(q, n, d.q), load(qdot, n, d.qdot), load(qddot, n, d.qddot);
   rc::forward_pass(c_, d.q, d.qdot, d.qddot, true, d.k);
-  zero_unwritten(d, n, num_params(), Y_out);
+  Y_out.setZero(n, num_params());
   rc::regressor_to(c_, d.k, d.qdot, d.qddot, d.col_map.data(),
                    [&](int i, int oc, double x) { Y_out(i, oc) = x; });
 }
@@ -206,17 +192,16 @@ void SerialChain::Y_and_Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot, c
   } else {
     load(q, qdot, n, d.dq), load(qdot, qddot, n, d.dqdot), load(qddot, qdddot, n, d.dqddot);
     rc::forward_pass(c_, d.dq, d.dqdot, d.dqddot, true, d.kd);
-    zero_unwritten(d, n, r, Y_out);
-    zero_unwritten(d, n, r, Y_dot_out);
-    // The cached Y is written as Y_out is (its unwritten entries stay the zeros of make_data).
+    Y_out.setZero(n, r);
+    Y_dot_out.setZero(n, r);
     rc::regressor_to(c_, d.kd, d.dqdot, d.dqddot, d.col_map.data(),
                      [&](int i, int oc, const Dual& x) {
-                       Y_out(i, oc) = d.Yc(i, oc) = x.v;
+                       Y_out(i, oc) = x.v;
                        Y_dot_out(i, oc) = x.d;
                      });
   }
   load(q, n, d.cq), load(qdot, n, d.cqdot), load(qddot, n, d.cqddot);
-  if (planar_) d.Yc = Y_out;
+  d.Yc = Y_out;
   d.cached = true;
 }
 

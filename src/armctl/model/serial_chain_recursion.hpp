@@ -271,8 +271,7 @@ template <typename S>
 
 /// The joint-torque regressor Y (n x (10 n + extra columns)) from a forward pass (Y theta = tau),
 /// entry by entry: emit(row, out_col, value) for every full column f with out_col = col_map[f] >= 0
-/// (the base-parameter selection Y P_b as a column map; the caller zeroes the entries it does
-/// not write: row j of a body before j, and the other rows of an extra column).
+/// (the base-parameter selection Y P_b as a column map; the caller zeroes its output first).
 /// Joint j's torque is its axis' component of the wrench of every body k >= j about its origin;
 /// the selector (u, v) of joint j is carried out to body k's frame:
 /// u' = R^T (u + v x p), v' = R^T v. Bodies none of whose ten columns are mapped are skipped (their

@@ -15,6 +15,7 @@
 #include <boost/numeric/odeint.hpp>
 
 #include "scenario_fixture.hpp"
+#include "test_support.hpp"
 #include "update_law_forms.hpp"
 
 // Every heap allocation of the process goes through malloc; count them while a flag is set.
@@ -192,9 +193,7 @@ TEST(BoundedAdaptiveOFB, FusedSignalsAreSignalsBitForBit) {
       const Vec tau_fused = c.update_and_signals(t, q, nullptr, a, fused);
       const Vec tau = c.update(t, q, b);
       c.signals(t, q, b.s, *b.model_data, separate);
-      ASSERT_EQ(fused.size(), separate.size());
-      for (int i = 0; i < fused.size(); ++i)
-        ASSERT_EQ(std::memcmp(&fused(i), &separate(i), sizeof(double)), 0) << set << " " << i;
+      ASSERT_EQ(test::first_bit_difference(fused, separate), -1) << set << " sample " << k;
       ASSERT_TRUE((tau_fused.array() == tau.array()).all()) << set;
       ASSERT_TRUE((a.s_dot.array() == b.s_dot.array()).all()) << set;
     }
@@ -212,6 +211,29 @@ struct Opaque final : trajectory::Trajectory {
   void evaluate(double t, trajectory::Desired& out) const override { inner->evaluate(t, out); }
   int continuity() const override { return inner->continuity(); }
 };
+
+// Drives two controllers with the same 500 samples (a random walk of q from q0, update() and
+// update_and_signals() alternately) and requires the same signals, torque and state derivative
+// bit for bit at every sample.
+void expect_same_samples(const control::Controller& x, const control::Controller& y, Vec q,
+                         unsigned seed, const char* label) {
+  control::ControllerData a = x.make_data(), b = y.make_data();
+  x.reset(0.0, q, a);
+  y.reset(0.0, q, b);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> dq(-0.05, 0.05);
+  for (int k = 0; k < 500; ++k) {
+    q(0) += dq(rng), q(1) += dq(rng);
+    const double t = k * 1e-3;
+    SignalVec sa, sb;
+    const Vec tau_a = k % 2 ? x.update_and_signals(t, q, nullptr, a, sa) : x.update(t, q, a);
+    const Vec tau_b = k % 2 ? y.update_and_signals(t, q, nullptr, b, sb) : y.update(t, q, b);
+    ASSERT_EQ(test::first_bit_difference(sa, sb), -1) << label << " signals, sample " << k;
+    ASSERT_EQ(test::first_bit_difference(a.tau_cmd, b.tau_cmd), -1) << label << " sample " << k;
+    ASSERT_EQ(test::first_bit_difference(a.s_dot, b.s_dot), -1) << label << " sample " << k;
+    ASSERT_EQ(test::first_bit_difference(tau_a, tau_b), -1) << label << " sample " << k;
+  }
+}
 }  // namespace
 
 // On the paper's arm and trajectory the law runs on fixed arrays (the two hooks); it must
@@ -223,28 +245,7 @@ TEST(BoundedAdaptiveOFB, PaperPathIsTheGenericPathBitForBit) {
     const auto& fast = ofb(sc);
     const control::BoundedAdaptiveOFB generic(sc.robot, std::make_shared<Opaque>(sc.trajectory),
                                               fast.gains(), fast.tau_max());
-    control::ControllerData a = fast.make_data(), b = generic.make_data();
-    Vec q = sc.initial.q;
-    fast.reset(0.0, q, a);
-    generic.reset(0.0, q, b);
-    std::mt19937 rng(11);
-    std::uniform_real_distribution<double> dq(-0.05, 0.05);
-    for (int k = 0; k < 500; ++k) {
-      q(0) += dq(rng), q(1) += dq(rng);
-      const double t = k * 1e-3;
-      SignalVec sa, sb;
-      const Vec tau_a =
-          k % 2 ? fast.update_and_signals(t, q, nullptr, a, sa) : fast.update(t, q, a);
-      const Vec tau_b =
-          k % 2 ? generic.update_and_signals(t, q, nullptr, b, sb) : generic.update(t, q, b);
-      for (int i = 0; i < sa.size(); ++i)
-        ASSERT_EQ(std::memcmp(&sa(i), &sb(i), sizeof(double)), 0) << set << " signal " << i;
-      for (int i = 0; i < 2; ++i)
-        ASSERT_EQ(std::memcmp(&a.tau_cmd(i), &b.tau_cmd(i), sizeof(double)), 0) << set;
-      for (int i = 0; i < a.s_dot.size(); ++i)
-        ASSERT_EQ(std::memcmp(&a.s_dot(i), &b.s_dot(i), sizeof(double)), 0) << set << " " << i;
-      ASSERT_TRUE((tau_a.array() == tau_b.array()).all()) << set;
-    }
+    expect_same_samples(fast, generic, sc.initial.q, 11, set);
   });
 }
 
@@ -263,26 +264,7 @@ TEST(BoundedAdaptiveOFB, NoBoxPathIsTheInfiniteBoxPathBitForBit) {
     gains.projection.theta_max = ParamVec::Constant(5, inf);
     gains.projection.layer = ParamVec::Zero(5);
     const control::BoundedAdaptiveOFB boxed(sc.robot, sc.trajectory, gains, unboxed.tau_max());
-    control::ControllerData a = unboxed.make_data(), b = boxed.make_data();
-    Vec q = sc.initial.q;
-    unboxed.reset(0.0, q, a);
-    boxed.reset(0.0, q, b);
-    std::mt19937 rng(13);
-    std::uniform_real_distribution<double> dq(-0.05, 0.05);
-    for (int k = 0; k < 500; ++k) {
-      q(0) += dq(rng), q(1) += dq(rng);
-      const double t = k * 1e-3;
-      SignalVec sa, sb;
-      k % 2 ? unboxed.update_and_signals(t, q, nullptr, a, sa) : unboxed.update(t, q, a);
-      k % 2 ? boxed.update_and_signals(t, q, nullptr, b, sb) : boxed.update(t, q, b);
-      for (int i = 0; i < sa.size(); ++i)
-        ASSERT_EQ(std::memcmp(&sa(i), &sb(i), sizeof(double)), 0) << law << " signal " << i;
-      for (int i = 0; i < 2; ++i)
-        ASSERT_EQ(std::memcmp(&a.tau_cmd(i), &b.tau_cmd(i), sizeof(double)), 0) << law;
-      ASSERT_EQ(a.s_dot.size(), b.s_dot.size());
-      for (int i = 0; i < a.s_dot.size(); ++i)
-        ASSERT_EQ(std::memcmp(&a.s_dot(i), &b.s_dot(i), sizeof(double)), 0) << law << " " << i;
-    }
+    expect_same_samples(unboxed, boxed, sc.initial.q, 13, law);
   }
 }
 
@@ -311,9 +293,7 @@ TEST(BoundedAdaptiveOFB, UpdateLeavesTheDesiredStateItUsed) {
     ASSERT_FALSE(b.desired_valid);
     ASSERT_EQ(a.qd.size(), 2);
     ASSERT_EQ(a.qd_dot.size(), 2);
-    for (int i = 0; i < 2; ++i) {
-      ASSERT_EQ(std::memcmp(&a.qd(i), &d.q(i), sizeof(double)), 0) << k;
-      ASSERT_EQ(std::memcmp(&a.qd_dot(i), &d.qdot(i), sizeof(double)), 0) << k;
-    }
+    ASSERT_EQ(test::first_bit_difference(a.qd, d.q), -1) << k;
+    ASSERT_EQ(test::first_bit_difference(a.qd_dot, d.qdot), -1) << k;
   }
 }

@@ -15,6 +15,7 @@
 #include "armctl/model/urdf_loader.hpp"
 #include "armctl/trajectory/cosine.hpp"
 #include "scenario_fixture.hpp"
+#include "test_support.hpp"
 #include "update_law_forms.hpp"
 
 using namespace armctl;
@@ -132,9 +133,7 @@ TEST(BoundedAdaptiveOfbUrdf, FusedSignalsAreSignalsBitForBitOnSevenAndSixJoints)
       const Vec tau_fused = c.update_and_signals(t, q, nullptr, a, fused);
       const Vec tau = c.update(t, q, b);
       c.signals(t, q, b.s, *b.model_data, separate);
-      ASSERT_EQ(fused.size(), separate.size());
-      for (int i = 0; i < fused.size(); ++i)
-        ASSERT_EQ(std::memcmp(&fused(i), &separate(i), sizeof(double)), 0) << file << " " << i;
+      ASSERT_EQ(test::first_bit_difference(fused, separate), -1) << file << " sample " << k;
       ASSERT_TRUE((tau_fused.array() == tau.array()).all()) << file;
     }
   }

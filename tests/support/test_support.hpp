@@ -1,7 +1,9 @@
 #pragma once
 // Small helpers shared by test files: read a file, run a shell command, scratch directories.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -12,6 +14,16 @@
 #include <unistd.h>
 
 namespace armctl::test {
+
+// The first index where two vectors differ in any bit (-0 against 0, another NaN), -1 when they
+// are the same bits; their size when only the sizes differ.
+template <class A, class B>
+long first_bit_difference(const A& a, const B& b) {
+  const long n = std::min<long>(a.size(), b.size());
+  for (long i = 0; i < n; ++i)
+    if (std::memcmp(&a(i), &b(i), sizeof(double)) != 0) return i;
+  return a.size() == b.size() ? -1 : n;
+}
 
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);

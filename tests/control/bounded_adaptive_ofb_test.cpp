@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 #include <boost/numeric/odeint.hpp>
 
+#include "fused_signals.hpp"
 #include "scenario_fixture.hpp"
 #include "test_support.hpp"
 #include "update_law_forms.hpp"
@@ -179,24 +180,7 @@ void for_each_law_variant(F&& f) {
 // changing the law's arithmetic.
 TEST(BoundedAdaptiveOFB, FusedSignalsAreSignalsBitForBit) {
   for_each_law_variant([](const auto& sc, const char* set) {
-    const auto& c = ofb(sc);
-    control::ControllerData a = c.make_data(), b = c.make_data();
-    Vec q = sc.initial.q;
-    c.reset(0.0, q, a);
-    c.reset(0.0, q, b);
-    std::mt19937 rng(7);
-    std::uniform_real_distribution<double> dq(-0.05, 0.05);
-    for (int k = 0; k < 200; ++k) {
-      q(0) += dq(rng), q(1) += dq(rng);
-      const double t = k * 1e-3;
-      SignalVec fused, separate;
-      const Vec tau_fused = c.update_and_signals(t, q, nullptr, a, fused);
-      const Vec tau = c.update(t, q, b);
-      c.signals(t, q, b.s, *b.model_data, separate);
-      ASSERT_EQ(test::first_bit_difference(fused, separate), -1) << set << " sample " << k;
-      ASSERT_TRUE((tau_fused.array() == tau.array()).all()) << set;
-      ASSERT_TRUE((a.s_dot.array() == b.s_dot.array()).all()) << set;
-    }
+    test::expect_fused_signals_are_signals(ofb(sc), sc.initial.q, 7, 200, 0.05, set);
   });
 }
 

@@ -14,6 +14,7 @@
 #include "armctl/model/serial_chain.hpp"
 #include "armctl/model/urdf_loader.hpp"
 #include "armctl/trajectory/cosine.hpp"
+#include "fused_signals.hpp"
 #include "scenario_fixture.hpp"
 #include "test_support.hpp"
 #include "update_law_forms.hpp"
@@ -120,21 +121,6 @@ TEST(BoundedAdaptiveOfbUrdf, FusedSignalsAreSignalsBitForBitOnSevenAndSixJoints)
     g.Gamma = ParamVec::Constant(r, 0.5), g.theta_hat0 = arm->theta();
     g.sigma = 20.0;
     const control::BoundedAdaptiveOFB c(arm, qd, g, Vec::Constant(n, 50.0));
-    control::ControllerData a = c.make_data(), b = c.make_data();
-    Vec q = offset;
-    c.reset(0.0, q, a);
-    c.reset(0.0, q, b);
-    std::mt19937 rng(5);
-    std::uniform_real_distribution<double> dq(-0.02, 0.02);
-    for (int k = 0; k < 100; ++k) {
-      for (int i = 0; i < n; ++i) q(i) += dq(rng);
-      const double t = k * 1e-3;
-      SignalVec fused, separate;
-      const Vec tau_fused = c.update_and_signals(t, q, nullptr, a, fused);
-      const Vec tau = c.update(t, q, b);
-      c.signals(t, q, b.s, *b.model_data, separate);
-      ASSERT_EQ(test::first_bit_difference(fused, separate), -1) << file << " sample " << k;
-      ASSERT_TRUE((tau_fused.array() == tau.array()).all()) << file;
-    }
+    test::expect_fused_signals_are_signals(c, offset, 5, 100, 0.02, file);
   }
 }

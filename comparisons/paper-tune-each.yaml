@@ -8,10 +8,15 @@
 name: paper-tune-each
 description: the paper's controller, DCAL, Slotine-Li (measured velocity) and PD + gravity, each tuned alike
 set:
-  # Every design of every controller gets the same solver step budget: a trial needing more (the
-  # Slotine-Li law winding its estimate up while the torque saturates takes ~7 M steps, ~9 s) counts
-  # as diverged instead of costing seconds.
+  # Every design of every controller is simulated by the same solver at the same tolerance (the
+  # paper's: dopri5, rtol 1e-8; compare-slotine-li.yaml alone runs cvode_bdf, which its stiff
+  # wound-up run needs, but a trial using up a budget of 1 M CVODE steps costs several times one
+  # using up 1 M dopri5 steps) with the same step budget: a trial needing more (the Slotine-Li law winding its estimate up while the torque
+  # saturates takes ~7 M dopri5 steps, ~9 s) counts as diverged instead of costing seconds.
   - simulation.max_steps=1000000
+  - simulation.integrator=dopri5
+  - simulation.rtol=1e-8
+  - simulation.atol=1e-10
 tuning:
   envelope:
     points: [[6, 0.001], [20, 0.001]]

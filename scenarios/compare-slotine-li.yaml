@@ -31,9 +31,13 @@ initial:
 simulation:
   mode: continuous
   duration: 20
-  integrator: dopri5
-  rtol: 1.0e-8
-  atol: 1.0e-10
-  max_steps: 20000000       # the whole run takes ~7.0 M solver steps (stiff sliding phase)
+  # Stiff: while the torque is saturated the wound-up estimate makes the loop decay fast, and
+  # dopri5 needs ~7 M stability-limited steps (13 s) at any rtol. CVODE's BDF takes 56 k steps
+  # (0.2 s) at rtol 1e-12 and agrees with dopri5 at rtol 1e-10 within 6.6e-4 rad over 20 s
+  # (docs/simulation.md, "A stiff loop").
+  integrator: cvode_bdf
+  rtol: 1.0e-12
+  atol: 1.0e-14
+  max_steps: 20000000
   settle_after: 6
   settle_band: 0.001

@@ -88,9 +88,15 @@ void sampled(const io::Scenario& sc, const char* path) {
     const double t = o.t0 + static_cast<double>(k) / o.rate_hz;
     qm << x[0], x[1];
     if (k == 0) c.reset(t, qm, data);
-    tau = c.update(t, qm, data);
-    sc.trajectory->evaluate(t, d);
-    c.signals(t, qm, data.s, *data.model_data, sig);
+    // The signals and qd(t), qd'(t) from the update itself, as armctl's sampled loop takes them:
+    // one trajectory and regressor evaluation a tick.
+    tau = c.update_and_signals(t, qm, nullptr, data, sig);
+    if (data.desired_valid) {
+      d.q = data.qd;
+      d.qdot = data.qd_dot;
+    } else {
+      sc.trajectory->evaluate(t, d);
+    }
     w.row(t, x.data(), d, tau, data.tau_cmd, sig);
     if (k == ticks) break;
     for (int j = 0; j < o.substeps; ++j) rk4.do_step(rhs, x, t + j * dt, dt);

@@ -1,10 +1,16 @@
 // The articulated-body passes (model/serial_chain_articulated.hpp) against their previous form
-// with Eigen's 3-vector sums, bit for bit. The passes write those sums entry by entry (Eigen adds
+// with Eigen's 3-vector sums: bit for bit with the rotations as 3x3 products (a workspace not
+// prepared), and within a few ulps with the two-step rotations prepare() sets (R0 Rz(q) as Rz by
+// the double angle, then a signed permutation). The passes write those sums entry by entry (Eigen adds
 // the first two entries of a Vector3d as a SIMD pair read from memory, which waited on the entries'
 // single stores) and build the parent's terms without copies; every committed run on a `urdf`
 // plant depends on the last bits of forward_dynamics. Catches a sum regrouped (a + (b + c) for
 // (a + b) + c, or B + Br + Q for B + (Br + Q)), a cross product's terms swapped, or a term dropped.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -132,14 +138,38 @@ namespace {
 
 constexpr int kSamples = 2000;
 
-void check_arm(const SerialChain& arm, std::mt19937_64& rng) {
+double max_abs(const double* x, int n) {
+  double m = 0.0;
+  for (int i = 0; i < n; ++i) m = std::max(m, std::abs(x[i]));
+  return m;
+}
+
+// max |x - y| / (eps max(|y|)) over n entries: the difference in ulps of the largest entry.
+double ulps(const double* x, const double* y, int n) {
+  double d = 0.0;
+  for (int i = 0; i < n; ++i) d = std::max(d, std::abs(x[i] - y[i]));
+  const double scale = max_abs(y, n);
+  return scale > 0 ? d / (std::numeric_limits<double>::epsilon() * scale) : d;
+}
+
+// The prepared passes (two-step rotations) against the previous form at random states: the
+// largest difference of the base's articulated inertia (each block in ulps of its largest entry),
+// of its bias (in ulps of the largest entry of any link's bias, the terms the base's sums; the sum
+// itself may cancel) and of qddot (in ulps of its largest entry).
+struct Worst {
+  double inertia = 0.0, bias = 0.0, qddot = 0.0;
+};
+Worst two_step_difference(const SerialChain& arm, std::mt19937_64& rng) {
   const ChainDescription& c = arm.description();
   const int n = c.dof();
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   recursion::JointArray<double> q{}, qdot{}, tau{};
   recursion::Kinematics<double> k;
+  recursion::prepare(c, k);
   Workspace now, before;
   Vec qddot_now(n), qddot_before(n);
+  const double eps = std::numeric_limits<double>::epsilon();
+  Worst w;
   for (int s = 0; s < kSamples; ++s) {
     for (int i = 0; i < n; ++i) q[i] = 2.5 * u(rng), qdot[i] = 3.0 * u(rng), tau[i] = 20.0 * u(rng);
     recursion::placements(c, q, k);
@@ -147,16 +177,20 @@ void check_arm(const SerialChain& arm, std::mt19937_64& rng) {
     previous::velocities(c, k, qdot, before);
     previous::articulated_inertias(c, k, tau, before);
     previous::accelerations(c, k, before, qddot_before);
+    w.inertia = std::max({w.inertia, ulps(now.A[0].v, before.A[0].v, 6),
+                          ulps(now.B[0].data(), before.B[0].data(), 9),
+                          ulps(now.C[0].v, before.C[0].v, 6)});
+    double bias_scale = 0.0, bias_diff = 0.0;
     for (int i = 0; i < n; ++i)
-      ASSERT_EQ(std::memcmp(&qddot_now(i), &qddot_before(i), sizeof(double)), 0)
-          << "joint " << i + 1 << ": " << qddot_now(i) << " vs " << qddot_before(i);
-    // The base's articulated inertia and bias: every link's hand-over summed into them.
-    ASSERT_EQ(std::memcmp(now.A[0].v, before.A[0].v, sizeof now.A[0].v), 0);
-    ASSERT_EQ(std::memcmp(now.B[0].data(), before.B[0].data(), 9 * sizeof(double)), 0);
-    ASSERT_EQ(std::memcmp(now.C[0].v, before.C[0].v, sizeof now.C[0].v), 0);
-    ASSERT_EQ(std::memcmp(now.pn[0].data(), before.pn[0].data(), 3 * sizeof(double)), 0);
-    ASSERT_EQ(std::memcmp(now.pf[0].data(), before.pf[0].data(), 3 * sizeof(double)), 0);
+      bias_scale =
+          std::max({bias_scale, max_abs(before.pn[i].data(), 3), max_abs(before.pf[i].data(), 3)});
+    for (int r = 0; r < 3; ++r)
+      bias_diff = std::max({bias_diff, std::abs(now.pn[0][r] - before.pn[0][r]),
+                            std::abs(now.pf[0][r] - before.pf[0][r])});
+    w.bias = std::max(w.bias, bias_diff / (eps * bias_scale));
+    w.qddot = std::max(w.qddot, ulps(qddot_now.data(), qddot_before.data(), n));
   }
+  return w;
 }
 
 }  // namespace
@@ -186,5 +220,26 @@ TEST(SerialChainArticulated, WrittenOutSumsAreEigensBitForBit) {
     add_to(acc, add(b, c));
     eigen_acc += b + c;
     ASSERT_EQ(std::memcmp(acc.data(), eigen_acc.data(), sizeof acc), 0);
+  }
+}
+
+// The two-step rotation (Rz by the double angle, then R0 as a signed permutation) rounds each
+// rotated entry of a link's hand-over differently from the 3x3 congruence by a few ulps of the
+// block's largest entry (c^2 - s^2 and 2 c s add a rounding each; the 6.1e-17 entries of the URDF's
+// R0 it leaves out are below half an ulp); seven hand-overs and the projections
+// I^A - U D^-1 U^T sum them into the base's blocks (observed: at most 13 ulps on the Panda, 3 on the
+// PUMA, in 2000 states each), and qddot at most 10 ulps of its largest entry. The bounds allow
+// 4x that; a dropped or mis-signed term (the antisymmetric part of B, a sine's sign, the
+// permutation's sign) is off by a sizeable fraction of the entries, 1e13 ulps and more.
+TEST(SerialChainArticulated, TwoStepRotationsAgreeWithTheProducts) {
+  std::mt19937_64 rng(13);
+  for (const auto& file : test::model_files()) {
+    SCOPED_TRACE(file);
+    const Worst w = two_step_difference(*test::load_model(file), rng);
+    EXPECT_LE(w.inertia, 64.0);
+    EXPECT_LE(w.bias, 64.0);
+    EXPECT_LE(w.qddot, 64.0);
+    std::printf("%s: inertia %.1f bias %.1f qddot %.1f ulps\n", file.c_str(), w.inertia, w.bias,
+                w.qddot);
   }
 }

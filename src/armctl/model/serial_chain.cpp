@@ -139,6 +139,7 @@ std::unique_ptr<ManipulatorData> SerialChain::make_data() const {
   auto d = std::make_unique<SerialChainData>();
   d->Yf.resize(dof(), c_.num_full_params());
   d->Yc.resize(dof(), num_params());
+  rc::prepare(c_, d->k), rc::prepare(c_, d->kd);
   d->col_map.fill(-1);
   for (int f = 0; f < c_.num_full_params(); ++f)
     if (kind_ == ParameterSetKind::full) d->col_map[f] = f;

@@ -119,6 +119,81 @@ inline bool z_revolute(const ChainJoint& j) {
   return j.kind == JointKind::revolute && j.axis == Vector3d::UnitZ();
 }
 
+/// Link i's rotation to its parent, transposed, on x: R_i^T x.
+[[gnu::always_inline]] inline Vector3d rotate_t(const recursion::Kinematics<double>& k, int i,
+                                                const Vector3d& x) {
+  return recursion::rotate_t(k, i, x,
+                             [](const Matrix3d& R, const Vector3d& y) { return mul_t(R, y); });
+}
+/// Link i's rotation to its parent on x: R_i x.
+[[gnu::always_inline]] inline Vector3d rotate(const recursion::Kinematics<double>& k, int i,
+                                              const Vector3d& x) {
+  using recursion::Turn;
+  const double c = k.cos_q[i], s = k.sin_q[i];
+  switch (k.turn[i]) {
+    case Turn::z: return recursion::turn<Turn::z>(c, s, x);
+    case Turn::x_plus_z: return recursion::turn<Turn::x_plus_z>(c, s, x);
+    case Turn::x_minus_z: return recursion::turn<Turn::x_minus_z>(c, s, x);
+    default: return mul(k.R[i], x);
+  }
+}
+
+/// Entry (r, q) of R0 X R0^T from X's for R0 of Turn T (a signed permutation: X(col r, col q)
+/// times the two signs).
+template <recursion::Turn T, typename Get>
+[[gnu::always_inline]] inline double permuted(int r, int q, Get&& X) {
+  using recursion::Turn;
+  if constexpr (T == Turn::z) {
+    return X(r, q);
+  } else {
+    constexpr int kCol[3] = {0, 2, 1};
+    constexpr double kPlus[3] = {1.0, -1.0, 1.0}, kMinus[3] = {1.0, 1.0, -1.0};
+    const double* sign = T == Turn::x_plus_z ? kPlus : kMinus;
+    const double x = X(kCol[r], kCol[q]);
+    return sign[r] * sign[q] > 0 ? x : -x;
+  }
+}
+
+/// Rz(q) S Rz(q)^T by the double angle (c2 = cos 2q, s2 = sin 2q), then R0 (.) R0^T. With
+/// S = [a b d; b e f; d f g]: the xy block turns as (a + e) / 2 + (a - e) / 2 (c2, -c2) -+ b s2
+/// and its off-diagonal as (a - e) / 2 s2 + b c2; (d, f) turns by q; g stays.
+template <recursion::Turn T>
+[[gnu::always_inline]] inline Sym3 turn(double c, double s, double c2, double s2, const Sym3& S) {
+  const double* e = S.v;
+  const double m = 0.5 * (e[0] + e[3]), h = 0.5 * (e[0] - e[3]), t = h * c2 - e[1] * s2;
+  const Sym3 Z = {
+      {m + t, h * s2 + e[1] * c2, c * e[2] - s * e[4], m - t, s * e[2] + c * e[4], e[5]}};
+  auto z = [&](int r, int q) { return Z(r, q); };
+  return {{permuted<T>(0, 0, z), permuted<T>(0, 1, z), permuted<T>(0, 2, z), permuted<T>(1, 1, z),
+           permuted<T>(1, 2, z), permuted<T>(2, 2, z)}};
+}
+/// Rz(q) B Rz(q)^T, then R0 (.) R0^T: the xy block's symmetric part turns as a Sym3's, its
+/// antisymmetric part (b01 - b10) / 2 is unchanged by a plane rotation; column and row 2 turn by q.
+template <recursion::Turn T>
+[[gnu::always_inline]] inline Matrix3d turn(double c, double s, double c2, double s2,
+                                            const Matrix3d& B) {
+  const double m = 0.5 * (B(0, 0) + B(1, 1)), h = 0.5 * (B(0, 0) - B(1, 1));
+  const double b = 0.5 * (B(0, 1) + B(1, 0)), k = 0.5 * (B(0, 1) - B(1, 0));
+  const double t = h * c2 - b * s2, o = h * s2 + b * c2;
+  Matrix3d Z;
+  Z << m + t, o + k, c * B(0, 2) - s * B(1, 2), o - k, m - t, s * B(0, 2) + c * B(1, 2),
+      c * B(2, 0) - s * B(2, 1), s * B(2, 0) + c * B(2, 1), B(2, 2);
+  Matrix3d out;
+  auto z = [&](int r, int q) { return Z(r, q); };
+  for (int r = 0; r < 3; ++r)
+    for (int q = 0; q < 3; ++q) out(r, q) = permuted<T>(r, q, z);
+  return out;
+}
+
+/// R A R^T, R C R^T, R B R^T by Turn T (R = R0 Rz(q)).
+template <recursion::Turn T>
+[[gnu::always_inline]] inline void turn_all(const recursion::Kinematics<double>& k, int i,
+                                            const Sym3& A, const Sym3& C, const Matrix3d& B,
+                                            Sym3& Ar, Sym3& Cr, Matrix3d& Br) {
+  const double c = k.cos_q[i], s = k.sin_q[i], c2 = c * c - s * s, s2 = 2.0 * c * s;
+  Ar = turn<T>(c, s, c2, s2, A), Cr = turn<T>(c, s, c2, s2, C), Br = turn<T>(c, s, c2, s2, B);
+}
+
 /// Pass 1 (Table 7.1, first loop): velocities v_i = X_i v_parent + S_i qdot_i, c_i, and each link's
 /// rigid-body inertia and bias force v_i x* I_i v_i as the start of its articulated ones.
 inline void velocities(const ChainDescription& c, const recursion::Kinematics<double>& k,
@@ -126,7 +201,7 @@ inline void velocities(const ChainDescription& c, const recursion::Kinematics<do
   Vector3d w_par = Vector3d::Zero(), v_par = Vector3d::Zero();
   for (int i = 0; i < c.dof(); ++i) {
     const ChainJoint& j = c.joints[i];
-    Vector3d w = mul_t(k.R[i], w_par), v = mul_t(k.R[i], add(v_par, cross(w_par, k.p[i])));
+    Vector3d w = rotate_t(k, i, w_par), v = rotate_t(k, i, add(v_par, cross(w_par, k.p[i])));
     if (z_revolute(j)) {  // the same with the zero products left out: S qdot = (0, 0, qdot)
       w[2] += qdot[i];
       ws.cw[i] = {w[1] * qdot[i], -(w[0] * qdot[i]), 0.0};
@@ -167,10 +242,16 @@ inline void add_to_parent(const recursion::Kinematics<double>& k, int i, Workspa
   const double Du = Di * ws.u[i];
   const Vector3d n = add(add(add(ws.pn[i], mul(A, ws.cw[i])), mul(B, ws.cv[i])), scale(Du, Uw));
   const Vector3d f = add(add(add(ws.pf[i], mul_t(B, ws.cw[i])), mul(C, ws.cv[i])), scale(Du, Uv));
-  const Matrix3d& R = k.R[i];
   const Vector3d& p = k.p[i];
-  const Sym3 Ar = congruence(R, A), Cr = congruence(R, C);
-  const Matrix3d Br = congruence(R, B);
+  Sym3 Ar, Cr;
+  Matrix3d Br;
+  using recursion::Turn;
+  switch (k.turn[i]) {
+    case Turn::z: turn_all<Turn::z>(k, i, A, C, B, Ar, Cr, Br); break;
+    case Turn::x_plus_z: turn_all<Turn::x_plus_z>(k, i, A, C, B, Ar, Cr, Br); break;
+    case Turn::x_minus_z: turn_all<Turn::x_minus_z>(k, i, A, C, B, Ar, Cr, Br); break;
+    default: Ar = congruence(k.R[i], A), Cr = congruence(k.R[i], C), Br = congruence(k.R[i], B);
+  }
   Matrix3d T;  // T = Br P (rows: Br_r x p)
   for (int r = 0; r < 3; ++r) T.row(r) = cross(Br.row(r).transpose(), p).transpose();
   const Vector3d Q0 = cross(p, Vector3d(Cr(0, 0), Cr(1, 0), Cr(2, 0)));  // Q = P Cr by columns
@@ -190,8 +271,8 @@ inline void add_to_parent(const recursion::Kinematics<double>& k, int i, Workspa
   }
   for (int r = 0; r < 3; ++r)
     for (int s = 0; s < 3; ++s) ws.B[i - 1](r, s) += Br(r, s) + Q(r, s);  // B += (Br + Q)
-  const Vector3d fr = mul(R, f);
-  add_to(ws.pn[i - 1], add(mul(R, n), cross(p, fr)));
+  const Vector3d fr = rotate(k, i, f);
+  add_to(ws.pn[i - 1], add(rotate(k, i, n), cross(p, fr)));
   add_to(ws.pf[i - 1], fr);
 }
 
@@ -227,8 +308,8 @@ void accelerations(const ChainDescription& c, const recursion::Kinematics<double
   Vector3d aw = Vector3d::Zero(), av = -c.gravity;
   for (int i = 0; i < c.dof(); ++i) {
     const ChainJoint& j = c.joints[i];
-    const Vector3d aw_i = add(mul_t(k.R[i], aw), ws.cw[i]);
-    const Vector3d av_i = add(mul_t(k.R[i], add(av, cross(aw, k.p[i]))), ws.cv[i]);
+    const Vector3d aw_i = add(rotate_t(k, i, aw), ws.cw[i]);
+    const Vector3d av_i = add(rotate_t(k, i, add(av, cross(aw, k.p[i]))), ws.cv[i]);
     const double qdd = ws.D_inv[i] * (ws.u[i] - dot(ws.Uw[i], aw_i) - dot(ws.Uv[i], av_i));
     qddot(i) = qdd;
     aw = aw_i, av = av_i;

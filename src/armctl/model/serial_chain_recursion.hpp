@@ -4,6 +4,7 @@
 /// Dual for one-pass time derivatives). Body-frame quantities; gravity enters as the base's
 /// acceleration a_0 = -g. Algorithm and conventions: docs/model.md, "Serial chains".
 #include <array>
+#include <cmath>
 #include <type_traits>
 
 #include <Eigen/Core>
@@ -42,15 +43,89 @@ template <typename S>
 using RegressorOf =
     Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxDof, kMaxParams>;
 
+/// How a joint's rotation R = R0 Rz(q) is applied: as the 3x3 product, or (a revolute joint about
+/// z whose R0 is the identity or a quarter turn about x, URDF's rpy = (+-pi/2, 0, 0)) as Rz by
+/// cos q, sin q and then R0 as the signed permutation it is.
+enum class Turn : unsigned char {
+  product,    ///< R as stored
+  z,          ///< R0 = E
+  x_plus_z,   ///< R0 = Rx(+pi/2): R0 x = (x0, -x2, x1)
+  x_minus_z,  ///< R0 = Rx(-pi/2): R0 x = (x0, x2, -x1)
+};
+
 /// Per moving link, in its own frame: placement in the parent frame and the motion of the origin.
+/// Joints that prepare() marks are rotated in two steps (Turn) by the passes that can: motion_dual,
+/// the selector's carry and the articulated-body passes.
 template <typename S>
 struct Kinematics {
-  std::array<M3<S>, kMaxDof> R;   ///< parent-from-link rotation
-  std::array<V3<S>, kMaxDof> p;   ///< link origin in the parent frame
-  std::array<V3<S>, kMaxDof> w;   ///< angular velocity (rad/s)
-  std::array<V3<S>, kMaxDof> wd;  ///< angular acceleration (rad/s^2)
-  std::array<V3<S>, kMaxDof> a;   ///< acceleration of the origin (m/s^2), gravity included
+  std::array<M3<S>, kMaxDof> R;      ///< parent-from-link rotation
+  std::array<V3<S>, kMaxDof> p;      ///< link origin in the parent frame
+  std::array<V3<S>, kMaxDof> w;      ///< angular velocity (rad/s)
+  std::array<V3<S>, kMaxDof> wd;     ///< angular acceleration (rad/s^2)
+  std::array<V3<S>, kMaxDof> a;      ///< acceleration of the origin (m/s^2), gravity included
+  std::array<S, kMaxDof> cos_q;      ///< cos q_i of a revolute joint about z (set by placements)
+  std::array<S, kMaxDof> sin_q;      ///< sin q_i of a revolute joint about z (set by placements)
+  std::array<Turn, kMaxDof> turn{};  ///< how R_i is applied (set by prepare; product by default)
 };
+
+/// R0's Turn for a revolute joint about z: z, x_plus_z or x_minus_z when every entry of R0 is within
+/// 1e-12 of theirs (rpy = +-pi/2 gives cos(pi/2) = 6.1e-17 for a 0: the two-step rotation leaves
+/// out the products with such entries, a change below the rounding of the sums they enter).
+inline Turn turn_of(const ChainJoint& j) {
+  if (j.kind != JointKind::revolute || j.axis != Eigen::Vector3d::UnitZ()) return Turn::product;
+  Eigen::Matrix3d x_plus;
+  x_plus << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+  auto near = [&](const Eigen::Matrix3d& P) { return (j.R0 - P).cwiseAbs().maxCoeff() < 1e-12; };
+  if (near(Eigen::Matrix3d::Identity())) return Turn::z;
+  if (near(x_plus)) return Turn::x_plus_z;
+  if (near(x_plus.transpose())) return Turn::x_minus_z;
+  return Turn::product;
+}
+
+/// Sets each joint's Turn; once, at set-up.
+template <typename S>
+void prepare(const ChainDescription& c, Kinematics<S>& k) {
+  for (int i = 0; i < c.dof(); ++i) k.turn[i] = turn_of(c.joints[i]);
+}
+
+/// R x for R = R0 Rz(q), R0 of Turn T (not product): (c x0 - s x1, s x0 + c x1, x2), then R0.
+template <Turn T, typename S>
+[[gnu::always_inline]] inline V3<S> turn(const S& c, const S& s, const V3<S>& x) {
+  const S y0 = c * x[0] - s * x[1], y1 = s * x[0] + c * x[1];
+  V3<S> r;
+  if constexpr (T == Turn::z)
+    r[0] = y0, r[1] = y1, r[2] = x[2];
+  else if constexpr (T == Turn::x_plus_z)
+    r[0] = y0, r[1] = -x[2], r[2] = y1;
+  else
+    r[0] = y0, r[1] = x[2], r[2] = -y1;
+  return r;
+}
+/// R^T x = Rz(q)^T R0^T x, R0 of Turn T (not product).
+template <Turn T, typename S>
+[[gnu::always_inline]] inline V3<S> turn_t(const S& c, const S& s, const V3<S>& x) {
+  S y1, y2;  // R0^T x = (x0, y1, y2)
+  if constexpr (T == Turn::z)
+    y1 = x[1], y2 = x[2];
+  else if constexpr (T == Turn::x_plus_z)
+    y1 = x[2], y2 = -x[1];
+  else
+    y1 = -x[2], y2 = x[1];
+  V3<S> r;
+  r[0] = c * x[0] + s * y1, r[1] = c * y1 - s * x[0], r[2] = y2;
+  return r;
+}
+/// R_i^T x by Turn (the 3x3 product `product` gives for Turn::product).
+template <typename S, typename Product>
+[[gnu::always_inline]] inline V3<S> rotate_t(const Kinematics<S>& k, int i, const V3<S>& x,
+                                             Product&& product) {
+  switch (k.turn[i]) {
+    case Turn::z: return turn_t<Turn::z>(k.cos_q[i], k.sin_q[i], x);
+    case Turn::x_plus_z: return turn_t<Turn::x_plus_z>(k.cos_q[i], k.sin_q[i], x);
+    case Turn::x_minus_z: return turn_t<Turn::x_minus_z>(k.cos_q[i], k.sin_q[i], x);
+    default: return product(k.R[i], x);
+  }
+}
 
 /// Small products on 3-vectors of Dual written out, in the order Eigen 3.4 evaluates them on a
 /// scalar without SIMD: a cross product as MatrixBase::cross, a 3-term dot product or matrix-vector
@@ -119,6 +194,7 @@ void placements(const ChainDescription& c, const JointArray<S>& q, Kinematics<S>
       using std::cos;
       using std::sin;
       const S s = sin(q[i]), co = cos(q[i]);
+      k.cos_q[i] = co, k.sin_q[i] = s;
       for (int r = 0; r < 3; ++r) {
         k.R[i](r, 0) = j.R0(r, 0) * co + j.R0(r, 1) * s;
         k.R[i](r, 1) = j.R0(r, 1) * co - j.R0(r, 0) * s;
@@ -140,6 +216,15 @@ void placements(const ChainDescription& c, const JointArray<S>& q, Kinematics<S>
   }
 }
 
+namespace dual_ops {
+/// R_i^T x on Dual: two-step for a prepared joint, else as mul_t.
+[[gnu::always_inline]] inline V3<Dual> rotate_t(const Kinematics<Dual>& k, int i,
+                                                const V3<Dual>& x) {
+  return recursion::rotate_t(k, i, x,
+                             [](const M3<Dual>& R, const V3<Dual>& y) { return mul_t(R, y); });
+}
+}  // namespace dual_ops
+
 /// Velocities and accelerations of every link from its placements (research note section 1,
 /// Atkeson et al. 1986). With `gravity` false the base does not accelerate.
 [[gnu::flatten]] inline void motion_dual(const ChainDescription& c, const JointArray<Dual>& qdot,
@@ -150,12 +235,12 @@ void placements(const ChainDescription& c, const JointArray<S>& q, Kinematics<S>
   if (gravity) a_par = (-c.gravity).template cast<Dual>();
   for (int i = 0; i < c.dof(); ++i) {
     const ChainJoint& j = c.joints[i];
-    const M3<Dual>& R = k.R[i];
     const V3<Dual>& p = k.p[i];
-    const V3<Dual> wi = mul_t(R, w_par);
+    auto rt = [&](const V3<Dual>& x) { return rotate_t(k, i, x); };
+    const V3<Dual> wi = rt(w_par);
     V3<Dual> acc = add(add(a_par, cross(wd_par, p)), cross(w_par, cross(w_par, p)));
-    k.a[i] = mul_t(R, acc);
-    k.wd[i] = mul_t(R, wd_par);
+    k.a[i] = rt(acc);
+    k.wd[i] = rt(wd_par);
     k.w[i] = wi;
     const V3<Dual> sq = scale(j.axis, qdot[i]), sqdd = scale(j.axis, qddot[i]);
     if (j.kind == JointKind::revolute) {
@@ -258,8 +343,13 @@ template <typename S>
                                                   V3<S>& v) {
   if constexpr (std::is_same_v<S, Dual>) {
     using namespace dual_ops;
-    const V3<Dual> u_new = mul_t(k.R[b], add(u, cross(v, k.p[b])));
-    v = mul_t(k.R[b], v);
+    const V3<Dual> u_new = rotate_t(k, b, add(u, cross(v, k.p[b])));
+    v = rotate_t(k, b, v);
+    u = u_new;
+  } else if (k.turn[b] != Turn::product) {
+    auto unused = [](const M3<S>& R, const V3<S>& x) { return V3<S>(R.transpose() * x); };
+    const V3<S> u_new = rotate_t(k, b, V3<S>(u + v.cross(k.p[b])), unused);
+    v = rotate_t(k, b, v, unused);
     u = u_new;
   } else {
     const M3<S> Rt = k.R[b].transpose();

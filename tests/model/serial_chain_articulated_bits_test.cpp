@@ -152,6 +152,35 @@ double ulps(const double* x, const double* y, int n) {
   return scale > 0 ? d / (std::numeric_limits<double>::epsilon() * scale) : d;
 }
 
+// The passes on a workspace not prepared (every rotation a 3x3 product) against the previous
+// form, bit for bit.
+void check_arm(const SerialChain& arm, std::mt19937_64& rng) {
+  const ChainDescription& c = arm.description();
+  const int n = c.dof();
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  recursion::JointArray<double> q{}, qdot{}, tau{};
+  recursion::Kinematics<double> k;
+  Workspace now, before;
+  Vec qddot_now(n), qddot_before(n);
+  for (int s = 0; s < kSamples; ++s) {
+    for (int i = 0; i < n; ++i) q[i] = 2.5 * u(rng), qdot[i] = 3.0 * u(rng), tau[i] = 20.0 * u(rng);
+    recursion::placements(c, q, k);
+    forward_dynamics(c, k, qdot, tau, now, qddot_now);
+    previous::velocities(c, k, qdot, before);
+    previous::articulated_inertias(c, k, tau, before);
+    previous::accelerations(c, k, before, qddot_before);
+    for (int i = 0; i < n; ++i)
+      ASSERT_EQ(std::memcmp(&qddot_now(i), &qddot_before(i), sizeof(double)), 0)
+          << "joint " << i + 1 << ": " << qddot_now(i) << " vs " << qddot_before(i);
+    // The base's articulated inertia and bias: every link's hand-over summed into them.
+    ASSERT_EQ(std::memcmp(now.A[0].v, before.A[0].v, sizeof now.A[0].v), 0);
+    ASSERT_EQ(std::memcmp(now.B[0].data(), before.B[0].data(), 9 * sizeof(double)), 0);
+    ASSERT_EQ(std::memcmp(now.C[0].v, before.C[0].v, sizeof now.C[0].v), 0);
+    ASSERT_EQ(std::memcmp(now.pn[0].data(), before.pn[0].data(), 3 * sizeof(double)), 0);
+    ASSERT_EQ(std::memcmp(now.pf[0].data(), before.pf[0].data(), 3 * sizeof(double)), 0);
+  }
+}
+
 // The prepared passes (two-step rotations) against the previous form at random states: the
 // largest difference of the base's articulated inertia (each block in ulps of its largest entry),
 // of its bias (in ulps of the largest entry of any link's bias, the terms the base's sums; the sum
@@ -227,10 +256,10 @@ TEST(SerialChainArticulated, WrittenOutSumsAreEigensBitForBit) {
 // rotated entry of a link's hand-over differently from the 3x3 congruence by a few ulps of the
 // block's largest entry (c^2 - s^2 and 2 c s add a rounding each; the 6.1e-17 entries of the URDF's
 // R0 it leaves out are below half an ulp); seven hand-overs and the projections
-// I^A - U D^-1 U^T sum them into the base's blocks (observed: at most 13 ulps on the Panda, 3 on the
-// PUMA, in 2000 states each), and qddot at most 10 ulps of its largest entry. The bounds allow
-// 4x that; a dropped or mis-signed term (the antisymmetric part of B, a sine's sign, the
-// permutation's sign) is off by a sizeable fraction of the entries, 1e13 ulps and more.
+// I^A - U D^-1 U^T sum them into the base's blocks. Observed in 2000 states each: inertia at most
+// 13 ulps (Panda) / 3 (PUMA), bias 12 / 6 ulps of the largest link bias, qddot 10 / 3 ulps of its
+// largest entry; the bounds allow about 5x that. A dropped or mis-signed term (the antisymmetric
+// part of B, a permutation's sign) is off by a sizeable fraction of the entries: 1e13 ulps and more.
 TEST(SerialChainArticulated, TwoStepRotationsAgreeWithTheProducts) {
   std::mt19937_64 rng(13);
   for (const auto& file : test::model_files()) {

@@ -7,7 +7,10 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -222,8 +225,12 @@ TEST(RunCli, WarnsWhenAConditionFailsButRuns) {
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0);
   const std::string text = read_text(err);
-  EXPECT_NE(text.find("warning: outside the paper's guarantees, fails"), std::string::npos) << text;
-  EXPECT_EQ(text.find("quick"), std::string::npos) << text;  // 2 joints: the full estimate
+  const app::WarningReport w =
+      app::warning_report(io::load_scenario(kPaper, {"simulation.duration=0.2"}), "");
+  EXPECT_FALSE(w.fallback);  // far from every edge: the 16 x 16 grid of warning_options
+  EXPECT_NE(w.estimate.find("an estimate from 256 q samples"), std::string::npos) << w.estimate;
+  EXPECT_EQ(text, "armctl: warning: outside the paper's guarantees by " + w.estimate + ", fails " +
+                      analysis::failure_summary(w.report) + " (the full estimate: armctl check)\n");
   EXPECT_NE(text.find("(18) torque_bound joint 1"), std::string::npos) << text;
   std::ifstream summary(dir + "/run-paper/summary.json");
   EXPECT_TRUE(summary.good());
@@ -237,10 +244,10 @@ TEST(RunCli, WarnsWhenAConditionFailsButRuns) {
   EXPECT_EQ(read_text(err).find("warning"), std::string::npos) << read_text(err);
 }
 
-// Catches: a 3+ joint run warning from an estimate other than `check --quick`'s (the full one, or
-// budgets that differ between the two), a warning that does not say it is the quick one, and a
-// --quick flag that is not wired (its JSON must show no refinement anywhere).
-TEST(RunCli, SevenJointWarningIsTheQuickEstimate) {
+// Catches: a 3+ joint run warning from an estimate other than app::warning_report's, a warning
+// that does not say from how many samples it is, and a --quick flag that is not wired (its JSON
+// must show no refinement anywhere).
+TEST(RunCli, SevenJointWarningIsTheWarningsEstimate) {
   const std::string dir = ::testing::TempDir();
   const std::string scen = kSrc + "/scenarios/panda-paper-tuned.yaml";
   const std::string err = dir + "/run-panda-warn.txt";
@@ -251,16 +258,79 @@ TEST(RunCli, SevenJointWarningIsTheQuickEstimate) {
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0);
   const io::Scenario sc = io::load_scenario(scen, {"simulation.duration=0.05"});
-  const std::string fails =
-      analysis::failure_summary(app::check_scenario(sc, analysis::quick_options(sc.robot->dof())));
+  const app::WarningReport w = app::warning_report(sc, "");
+  const std::string fails = analysis::failure_summary(w.report);
   ASSERT_FALSE(fails.empty());
-  EXPECT_EQ(read_text(err),
-            "armctl: warning: outside the paper's guarantees by a quick estimate, "
-            "fails " +
-                fails + " (the full estimate: armctl check)\n");
+  EXPECT_NE(w.estimate.find(w.fallback ? "512 q samples" : "128 q samples"), std::string::npos)
+      << w.estimate;
+  EXPECT_EQ(read_text(err), "armctl: warning: outside the paper's guarantees by " + w.estimate +
+                                ", fails " + fails + " (the full estimate: armctl check)\n");
   const std::string json = dir + "/panda-quick.json";
   EXPECT_EQ(run_cli("check " + scen + " --set simulation.duration=0.05 --quick --json " + json), 1);
   const Json est = read_json(json)["constants"]["estimation"];
   ASSERT_FALSE(est.empty());
   for (const auto& [name, e] : est.items()) EXPECT_EQ(e["refined_starts"], 0) << name;
+}
+
+namespace {
+
+// Every condition's verdict of a against b, as "label: pass/FAIL vs pass/FAIL" lines (empty: equal).
+std::string verdict_differences(const analysis::AdmissibilityReport& a,
+                                const analysis::AdmissibilityReport& b) {
+  std::string out;
+  if (a.conditions.size() != b.conditions.size()) return "different condition lists";
+  for (std::size_t i = 0; i < a.conditions.size(); ++i)
+    if (a.conditions[i].pass != b.conditions[i].pass)
+      out += a.conditions[i].equation + " " + a.conditions[i].name + "\n";
+  return out;
+}
+
+}  // namespace
+
+// Catches: a cheap estimate of run's warning whose verdicts differ from check's on the 2-link arm
+// (closed form) and the 2-link URDF arm (serial chain): e.g. a constant, sup|G_i| or a trajectory
+// bound of the cheap path scaled so that a condition flips, or budgets so coarse that the grid
+// misses the extremum. The cheap report is taken before its fallback, and none of these scenarios
+// is near an edge (warning_slack: 1 %), so the fallback cannot mask a difference. The last two
+// cases put (16) 3 % above sup|G_i| on both arms, where a cheap sup|G_i| 3 % too high (or a
+// Yd row norm, through (18) with tau_max just above its value) changes a verdict.
+TEST(WarningEstimate, VerdictsEqualChecksOnTheTwoLinkAndUrdfArms) {
+  auto near_gravity = [](const std::string& file) {
+    const io::Scenario sc = io::load_scenario(kSrc + "/scenarios/" + file);
+    const Vec g = app::check_scenario(sc).gravity_sup * 1.03;
+    return std::vector<std::string>{fmt::format("limits.tau_max=[{:.17g}, {:.17g}]", g(0), g(1))};
+  };
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {"paper.yaml", {}},
+      {"paper-zero-error.yaml", {}},
+      {"paper-tuned.yaml", {}},
+      {"admissible-example.yaml", {}},
+      {"urdf-two-link-paper.yaml", {}},
+      {"paper.yaml", near_gravity("paper.yaml")},
+      {"urdf-two-link-paper.yaml", near_gravity("urdf-two-link-paper.yaml")}};
+  for (const auto& [file, set] : cases) {
+    const io::Scenario sc = io::load_scenario(kSrc + "/scenarios/" + file, set);
+    const app::WarningReport w = app::warning_report(sc, "", {}, false);
+    const analysis::AdmissibilityReport full = app::check_scenario(sc);
+    EXPECT_FALSE(w.near_edge) << file;
+    EXPECT_EQ(verdict_differences(w.report, full), "") << file;
+    EXPECT_LT(w.report.constants.kC2.samples, full.constants.kC2.samples) << file;  // cheaper
+  }
+}
+
+// Catches: a fallback that does not happen near an edge. (16) of joint 1 with tau_max 1.005
+// sup|G_1|, within the 1 % slack of 2 joints, must send the warning to check's own estimate (2
+// joints: the full one).
+TEST(WarningEstimate, NearAnEdgeTheWarningTakesChecksEstimate) {
+  const io::Scenario sc0 = io::load_scenario(kPaper);
+  const double g1 = app::check_scenario(sc0).gravity_sup(0);
+  const io::Scenario sc =
+      io::load_scenario(kPaper, {fmt::format("limits.tau_max=[{:.17g}, 35]", 1.005 * g1)});
+  const app::WarningReport w = app::warning_report(sc, "");
+  EXPECT_TRUE(w.near_edge);
+  EXPECT_TRUE(w.fallback);
+  const analysis::AdmissibilityReport full = app::check_scenario(sc);
+  EXPECT_EQ(w.report.constants.kC2.value, full.constants.kC2.value);
+  EXPECT_EQ(analysis::failure_summary(w.report), analysis::failure_summary(full));
+  EXPECT_NE(w.estimate.find("2304 q samples"), std::string::npos) << w.estimate;
 }

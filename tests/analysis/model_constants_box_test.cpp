@@ -303,3 +303,61 @@ TEST(ModelConstantsBox, QuickOptionsLeaveTwoJointsAlone) {
   EXPECT_EQ(q.constants.eval_budget, full.constants.eval_budget);
   EXPECT_EQ(q.constants.refine_starts, full.constants.refine_starts);
 }
+
+// Catches: a cheap estimate of run's warning (analysis::warning_options) that is not a lower
+// estimate of check's suprema (an infimum above it for lambda_min_M) within kWarningTolerance, e.g.
+// a constant halved, a grid that is not a subset of check's or a refinement that runs off. On the
+// 2-link arms (closed form and URDF) the 16 x 16 grid and 6 directions are a subset of check's
+// 48 x 48 and 12, and one refinement of 100 evaluations from the best sample converges, as check's
+// does, to the maximiser (to ~1e-9, model_constants_test): the cheap value then lies within 1e-6
+// of check's from below. The tolerance 1e-3 is the measured gap (docs/admissibility.md, at most
+// 2e-7 on the committed 2-link scenarios) with margin; halving a constant exceeds it by 500x.
+TEST(ModelConstantsBox, WarningEstimateIsALowerEstimateNearChecks) {
+  constexpr double kWarningTolerance = 1e-3;
+  const model::SerialChain urdf(two_link_urdf());
+  const model::TwoLinkPlanar planar;
+  const analysis::ConstantsOptions cheap = analysis::warning_options(2).constants;
+  for (const model::Manipulator* arm : {static_cast<const model::Manipulator*>(&planar),
+                                        static_cast<const model::Manipulator*>(&urdf)}) {
+    const analysis::ModelConstants w = analysis::model_constants(*arm, cheap);
+    const analysis::ModelConstants f = analysis::model_constants(*arm);
+    const auto wa = all(w), fa = all(f);
+    for (std::size_t i = 0; i < wa.size(); ++i) {
+      const auto& [name, e] = wa[i];
+      const double full = fa[i].second->value, rel = (e->value - full) / full;
+      if (name == "lambda_min_M") {
+        EXPECT_GE(rel, -1e-6) << arm->type() << " " << name;
+        EXPECT_LE(rel, kWarningTolerance) << arm->type() << " " << name;
+      } else {
+        EXPECT_LE(rel, 1e-6) << arm->type() << " " << name;
+        EXPECT_GE(rel, -kWarningTolerance) << arm->type() << " " << name;
+      }
+      EXPECT_LT(e->samples, fa[i].second->samples) << name;
+    }
+    const Vec gw = analysis::gravity_component_sup(*arm, cheap);
+    const Vec gf = analysis::gravity_component_sup(*arm);
+    for (int j = 0; j < 2; ++j) {
+      EXPECT_LE(gw(j), gf(j) * (1 + 1e-6)) << j;
+      EXPECT_GE(gw(j), gf(j) * (1 - kWarningTolerance)) << j;
+    }
+  }
+}
+
+// Catches: Christoffel symbols of dM/dq (ConstantsOptions::vm_from_inertia, the warning's path on
+// 3+ joints) that are not the arm's Vm: a transposed or sign-swapped term, a wrong step of the
+// nested differences. The same Sobol points and directions with and without it: kC1 and kC2 must
+// agree to 1e-6 relative (central differences: truncation ~1e-10 and ~1e-8 with the 10x step of
+// the nested ones, round-off ~1e-11 and ~1e-9), on the 3-link planar arm and the 7-joint Panda.
+TEST(ModelConstantsBox, CoriolisFromInertiaDerivativesIsTheArmsVm) {
+  for (const char* file : {"/models/three_link_planar.urdf", "/models/panda.urdf"}) {
+    const model::SerialChain arm(model::load_urdf(std::string(ARMCTL_SOURCE_DIR) + file));
+    analysis::ConstantsOptions o = analysis::warning_options(arm.dof()).constants;
+    const analysis::ModelConstants a = analysis::model_constants(arm, o);
+    o.vm_from_inertia = false;
+    const analysis::ModelConstants b = analysis::model_constants(arm, o);
+    expect_rel(a.kC1.value, b.kC1.value, 1e-6, std::string(file) + " kC1");
+    expect_rel(a.kC2.value, b.kC2.value, 1e-6, std::string(file) + " kC2");
+    EXPECT_EQ(a.kM.value, b.kM.value) << file;  // untouched
+    EXPECT_NE(a.kC1.method.find("from dM/dq"), std::string::npos) << a.kC1.method;
+  }
+}

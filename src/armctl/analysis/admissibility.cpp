@@ -1,5 +1,6 @@
 #include "armctl/analysis/admissibility.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -96,7 +97,7 @@ AdmissibilityModel admissibility_model(const AdmissibilityInput& in,
   const model::Manipulator& arm = *in.arm;
   AdmissibilityModel m;
   m.constants = model_constants(arm, o.constants);
-  m.gravity_sup = gravity_component_sup(arm, o.constants);
+  m.gravity_sup = gravity_component_sup(arm, o.constants, in.gravity_bound);
   m.trajectory = trajectory_bounds(*in.desired, arm, in.t0, in.t0 + in.duration, o.trajectory);
   return m;
 }
@@ -264,6 +265,28 @@ AdmissibilityOptions quick_options(int dof, const AdmissibilityOptions& full) {
   c.sobol_max = 512;     // a prefix of the Sobol sequence
   c.eval_budget = 4096;  // kC2 (8 x 8 direction pairs): 64 points
   c.refine_starts = 0;
+  return o;
+}
+
+AdmissibilityOptions warning_options(int dof, const AdmissibilityOptions& full) {
+  AdmissibilityOptions o = full;
+  ConstantsOptions& c = o.constants;
+  if (dof <= 2) {
+    c.q_budget = 256;    // a 16 x 16 grid (check: 48 x 48)
+    c.angle_points = 3;  // 6 directions on the circle (check: 12)
+    c.refine_starts = 1;
+    c.refine_evals = 100;
+  } else {
+    c.max_directions = 8;  // a prefix of the seeded random directions
+    c.sobol_min = 16;
+    c.sobol_max = 128;     // a prefix of the Sobol sequence
+    c.eval_budget = 1024;  // kC2 (8 x 8 direction pairs): 16 points
+    c.refine_starts = 0;
+    c.vm_from_inertia = true;
+  }
+  o.trajectory.max_samples = 1001;
+  o.trajectory.dt = std::max(o.trajectory.dt, 0.02);
+  o.trajectory.refine_starts = 1;
   return o;
 }
 

@@ -38,6 +38,8 @@ struct AdmissibilityInput {
   Vec qdot0;            ///< rad/s, initial velocities, for the premise of (17)
   double t0 = 0;        ///< s; the trajectory bounds are taken over [t0, t0 + duration]
   double duration = 0;  ///< s
+  /// arm->gravity_bound() when already computed (the scenario's loader does); empty: computed here
+  Vec gravity_bound;
 };
 
 /// How the suprema are estimated.
@@ -55,6 +57,16 @@ struct AdmissibilityOptions {
 /// For 1 or 2 joints (a grid, tens of milliseconds) `full` unchanged.
 /// Preconditions: full's budgets at least these (the defaults are).
 AdmissibilityOptions quick_options(int dof, const AdmissibilityOptions& full = {});
+
+/// The cheaper budget of the warning of `armctl run` (docs/admissibility.md, "The warning's
+/// estimate"), a few percent of a run's CPU. 1 or 2 joints: a 16-point grid per axis, 6 directions
+/// per sphere, one NLopt refinement of 100 evaluations. 3 or more: 128 Sobol points (kC2: the first
+/// 16), 8 seeded random directions, no refinement, kC1 and kC2 from the derivatives of M
+/// (ConstantsOptions::vm_from_inertia). The trajectory bounds: 1001 samples at most (at least every
+/// 0.02 s), one refinement per quantity. Each supremum a lower estimate, as `full`'s; it may be
+/// further below the true one (the relative differences measured on the committed scenarios are in
+/// the document). app::warning_report falls back to quick_options near a verdict's edge.
+AdmissibilityOptions warning_options(int dof, const AdmissibilityOptions& full = {});
 
 /// The whole report of `armctl check` (docs/admissibility.md).
 struct AdmissibilityReport {

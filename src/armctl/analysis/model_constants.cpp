@@ -225,7 +225,7 @@ QSamples plan_q_samples(const Box& B, long combos, const ConstantsOptions& o) {
     return Q;
   }
   Q.per_axis = 0;
-  Q.total = 64;
+  Q.total = std::max(1L, o.sobol_min);
   while (2 * Q.total <= std::min(o.sobol_max, o.eval_budget / combos)) Q.total *= 2;
   boost::random::sobol engine(static_cast<std::size_t>(n));  // fixed sequence: no seed to vary
   Q.sobol.resize(static_cast<std::size_t>(Q.total * n));
@@ -527,13 +527,56 @@ Estimate inertia_lipschitz(const Setting& S) {
   return solve(S, p, "||d/dq (M(q) z)||, |z| = 1 (central differences)");
 }
 
+// Vm(q, e_k), k = 1..n: the arm's own, or (vm_from_inertia) the Christoffel symbols of the
+// central differences of M, Vm(q, e_k)_ab = (dM_ab/dq_k + dM_ak/dq_b - dM_bk/dq_a) / 2.
+std::vector<Mat> coriolis_columns(const ArmEval& arm, const Vec& q, const ConstantsOptions& o) {
+  const int n = static_cast<int>(q.size());
+  std::vector<Mat> V(n);
+  if (!o.vm_from_inertia) {
+    for (int j = 0; j < n; ++j) V[j] = arm.Vm(q, Vec::Unit(n, j));
+    return V;
+  }
+  const double h = o.fd_step;
+  std::vector<Mat> dM(n);
+  for (int k = 0; k < n; ++k)
+    dM[k] = (arm.M(shifted(q, k, 1, h)) - arm.M(shifted(q, k, -1, h))) / (2 * h);
+  for (int k = 0; k < n; ++k) {
+    V[k].resize(n, n);
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b) V[k](a, b) = 0.5 * (dM[k](a, b) + dM[b](a, k) - dM[a](b, k));
+  }
+  return V;
+}
+
+// d Vm(q, e_j) / dq_k as T[k*n+j]: central differences of the arm's Vm (step fd_step), or of the
+// Christoffel columns (vm_from_inertia; step 10 fd_step, nested differences of M).
+std::vector<Mat> coriolis_derivatives(const ArmEval& arm, const Vec& q, const ConstantsOptions& o) {
+  const int n = static_cast<int>(q.size());
+  std::vector<Mat> T(n * n);
+  if (o.vm_from_inertia) {
+    const double h = 10 * o.fd_step;
+    for (int k = 0; k < n; ++k) {
+      const std::vector<Mat> up = coriolis_columns(arm, shifted(q, k, 1, h), o);
+      const std::vector<Mat> down = coriolis_columns(arm, shifted(q, k, -1, h), o);
+      for (int j = 0; j < n; ++j) T[k * n + j] = (up[j] - down[j]) / (2 * h);
+    }
+    return T;
+  }
+  const double h = o.fd_step;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      T[k * n + j] = (arm.Vm(shifted(q, k, 1, h), Vec::Unit(n, j)) -
+                      arm.Vm(shifted(q, k, -1, h), Vec::Unit(n, j))) /
+                     (2 * h);
+  return T;
+}
+
 // kC1: Vm is linear in its second argument, Vm(q,x) = sum_j x_j Vm(q, e_j).
 Estimate coriolis_bound(const Setting& S) {
   const int n = S.arm.dof();
   Problem p{n, 1, true, nullptr};
-  p.at = [n](const ArmEval& arm, const Vec& q, std::vector<double>* data) {
-    std::vector<Mat> V(n);
-    for (int j = 0; j < n; ++j) V[j] = arm.Vm(q, Vec::Unit(n, j));
+  p.at = [n, o = S.o](const ArmEval& arm, const Vec& q, std::vector<double>* data) {
+    std::vector<Mat> V = coriolis_columns(arm, q, o);
     append_data(V, data);
     return DirFn([V = std::move(V), n](const std::vector<Vec>& u) {
       Mat S = Mat::Zero(n, n);
@@ -541,21 +584,16 @@ Estimate coriolis_bound(const Setting& S) {
       return norm2(S);
     });
   };
-  return solve(S, p, "||Vm(q,x)||, |x| = 1");
+  return solve(
+      S, p, S.o.vm_from_inertia ? "||Vm(q,x)||, |x| = 1 (Vm from dM/dq)" : "||Vm(q,x)||, |x| = 1");
 }
 
 // kC2: sup_{z,w} ||d/dq (Vm(q,z) w)|| = sup_{u,z} ||sum_k u_k sum_j z_j dVm(q,e_j)/dq_k||.
 Estimate coriolis_lipschitz(const Setting& S) {
   const int n = S.arm.dof();
-  const double h = S.o.fd_step;
   Problem p{n, 2, true, nullptr};
-  p.at = [n, h](const ArmEval& arm, const Vec& q, std::vector<double>* data) {
-    std::vector<Mat> T(n * n);  // T[k*n+j] = d Vm(q, e_j) / dq_k
-    for (int k = 0; k < n; ++k)
-      for (int j = 0; j < n; ++j)
-        T[k * n + j] = (arm.Vm(shifted(q, k, 1, h), Vec::Unit(n, j)) -
-                        arm.Vm(shifted(q, k, -1, h), Vec::Unit(n, j))) /
-                       (2 * h);
+  p.at = [n, o = S.o](const ArmEval& arm, const Vec& q, std::vector<double>* data) {
+    std::vector<Mat> T = coriolis_derivatives(arm, q, o);  // T[k*n+j] = d Vm(q, e_j) / dq_k
     append_data(T, data);
     return DirFn([T = std::move(T), n](const std::vector<Vec>& u) {
       Mat S = Mat::Zero(n, n);
@@ -564,7 +602,10 @@ Estimate coriolis_lipschitz(const Setting& S) {
       return norm2(S);
     });
   };
-  return solve(S, p, "||d/dq (Vm(q,z) w)||, |z| = |w| = 1 (central differences)");
+  return solve(S, p,
+               S.o.vm_from_inertia
+                   ? "||d/dq (Vm(q,z) w)||, |z| = |w| = 1 (central differences of Vm from dM/dq)"
+                   : "||d/dq (Vm(q,z) w)||, |z| = |w| = 1 (central differences)");
 }
 
 }  // namespace
@@ -580,10 +621,11 @@ ModelConstants model_constants(const model::Manipulator& arm, const ConstantsOpt
   return c;
 }
 
-Vec gravity_component_sup(const model::Manipulator& arm, const ConstantsOptions& o) {
+Vec gravity_component_sup(const model::Manipulator& arm, const ConstantsOptions& o,
+                          const Vec& bound) {
   const int n = arm.dof();
   const Setting S{arm, box_of(arm), o};
-  Vec sup = arm.gravity_bound();
+  Vec sup = bound.size() == n ? bound : arm.gravity_bound();
   for (int i = 0; i < n; ++i) {
     Problem p{n, 0, true, nullptr};
     p.at = [i](const ArmEval& eval, const Vec& q, std::vector<double>*) {

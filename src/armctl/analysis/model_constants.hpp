@@ -63,6 +63,14 @@ struct ConstantsOptions {
   /// n >= 3 (or a grid that does not fit): Sobol points in the box, the largest power of 2 within
   /// eval_budget / direction tuples, between 64 and sobol_max.
   long sobol_max = 8192;
+  /// the fewest Sobol points (a power of 2); the warning of `armctl run` takes fewer than 64
+  long sobol_min = 64;
+  /// kC1 and kC2 from the Christoffel symbols of central differences of M (Vm(q, e_k)_ab =
+  /// (dM_ab/dq_k + dM_ak/dq_b - dM_bk/dq_a) / 2; kC2 by central differences of those, step
+  /// 10 fd_step) instead of Vm itself: 2n (kC1) or 4n^2 (kC2) evaluations of M per q sample in
+  /// place of n or 2n^2 of Vm, the same constants up to rounding and truncation (~1e-7 relative).
+  /// For the warning of `armctl run` only (`armctl check` keeps Vm: its digits).
+  bool vm_from_inertia = false;
   /// best samples refined with NLopt LN_BOBYQA (bounded by the box); 0: none, the estimate is the
   /// best sample (never above a supremum's estimate with refinement from the same samples)
   int refine_starts = 4;
@@ -84,7 +92,10 @@ struct ConstantsOptions {
 ModelConstants model_constants(const model::Manipulator& arm, const ConstantsOptions& options = {});
 /// sup_q |G_i(q)| per joint over the box (precondition of (16)): the larger of
 /// Manipulator::gravity_bound() and the sampling + NLopt estimate above.
+/// @param bound  arm.gravity_bound() if the caller has it already (it costs ~20000 evaluations of G
+///               on a serial chain); empty: computed here
 /// @throws armctl::Interrupted when options.stop is set
-Vec gravity_component_sup(const model::Manipulator& arm, const ConstantsOptions& options = {});
+Vec gravity_component_sup(const model::Manipulator& arm, const ConstantsOptions& options = {},
+                          const Vec& bound = Vec());
 
 }  // namespace armctl::analysis

@@ -1,5 +1,7 @@
 #include "armctl/app/check.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -27,6 +29,7 @@ analysis::AdmissibilityInput input_of(const io::Scenario& sc) {
   in.qdot0 = sc.initial.qdot;
   in.t0 = sc.simulation.t0;
   in.duration = sc.simulation.duration;
+  if (sc.gravity_bound_of.lock() == sc.robot) in.gravity_bound = sc.robot_gravity_bound;
   return in;
 }
 
@@ -67,7 +70,7 @@ std::string key_material(const io::Scenario& sc, const analysis::AdmissibilityOp
             {"duration", bits(sc.simulation.duration)},
             {"constants",
              {c.q_budget, c.angle_points, c.max_directions, c.eval_budget, c.refine_starts,
-              bits(c.fd_step), c.sobol_max, c.refine_evals}},
+              bits(c.fd_step), c.sobol_max, c.refine_evals, c.sobol_min, c.vm_from_inertia}},
             {"position_limits", {vec_bits(arm_limits.lower), vec_bits(arm_limits.upper)}},
             {"trajectory_options", {bits(t.dt), t.max_samples, t.refine_starts}}};
   Json probe = Json::array();  // the model and trajectory code at fixed points
@@ -248,6 +251,61 @@ analysis::AdmissibilityReport check_scenario_cached(const io::Scenario& sc,
     // a read-only or missing home: the cache is an optimisation only
   }
   return with_plant_note(sc, analysis::check_admissibility(in, options, m));
+}
+
+namespace {
+
+// The cheap model part of `r` with its suprema raised and its infimum lowered by the slack.
+analysis::AdmissibilityModel raised(const analysis::AdmissibilityReport& r, const WarningSlack& s) {
+  analysis::AdmissibilityModel m{r.constants, r.gravity_sup, r.trajectory};
+  analysis::ModelConstants& k = m.constants;
+  for (analysis::Estimate* e : {&k.lambda_max_M, &k.kM, &k.kC1, &k.kC2, &k.kG, &k.k1, &k.k2})
+    e->value *= 1 + s.constants;
+  k.lambda_min_M.value /= 1 + s.constants;
+  m.gravity_sup *= 1 + s.gravity;
+  analysis::TrajectoryBounds& t = m.trajectory;
+  for (double* v : {&t.qd_dot_max, &t.qd_ddot_max, &t.qd_dddot_max}) *v *= 1 + s.trajectory;
+  t.Yd_row_max *= 1 + s.trajectory;
+  return m;
+}
+
+// Some verdict of `r` changes when its model part is raised by the slack.
+bool near_edge(const io::Scenario& sc, const analysis::AdmissibilityOptions& o,
+               const analysis::AdmissibilityReport& r) {
+  const analysis::AdmissibilityReport up =
+      analysis::check_admissibility(input_of(sc), o, raised(r, warning_slack(sc.robot->dof())));
+  if (up.conditions.size() != r.conditions.size()) return true;
+  for (std::size_t i = 0; i < r.conditions.size(); ++i)
+    if (up.conditions[i].pass != r.conditions[i].pass) return true;
+  return false;
+}
+
+std::string estimate_text(const analysis::AdmissibilityReport& r) {
+  const analysis::ModelConstants& k = r.constants;
+  return fmt::format("an estimate from {} q samples (kC2: {}) and {} trajectory samples",
+                     k.lambda_min_M.samples, k.kC2.samples, r.trajectory.samples);
+}
+
+}  // namespace
+
+WarningSlack warning_slack(int dof) {
+  if (dof <= 2) return {0.01, 0.01, 0.01};
+  return {1.0, 0.5, 0.05};
+}
+
+WarningReport warning_report(const io::Scenario& sc, const std::string& cache_dir,
+                             const analysis::AdmissibilityOptions& base, bool fall_back) {
+  const int n = sc.robot->dof();
+  const analysis::AdmissibilityOptions cheap = analysis::warning_options(n, base);
+  WarningReport w;
+  w.report = check_scenario_cached(sc, cache_dir, cheap);
+  w.near_edge = near_edge(sc, cheap, w.report);
+  if (w.near_edge && fall_back) {
+    w.report = check_scenario_cached(sc, cache_dir, analysis::quick_options(n, base));
+    w.fallback = true;
+  }
+  w.estimate = estimate_text(w.report);
+  return w;
 }
 
 std::string default_cache_dir() {

@@ -36,6 +36,36 @@ std::vector<std::string> plant_differences(const io::Scenario& sc);
 analysis::AdmissibilityReport check_scenario_cached(
     const io::Scenario& sc, const std::string& cache_dir,
     const analysis::AdmissibilityOptions& options = {});
+/// How far (relative) check's estimates may lie above the warning's cheap ones: its suprema
+/// (constants, sup|G_i|, trajectory bounds) raised by 1 + slack, its infimum lambda_min_M divided
+/// by it. A verdict that changes under that raise is near its edge. Set at about 2-3x the gaps
+/// measured on the committed scenarios (docs/admissibility.md, "The warning's estimate").
+struct WarningSlack {
+  double constants = 0;   ///< the model constants of Section 5
+  double gravity = 0;     ///< sup|G_i| of (16)
+  double trajectory = 0;  ///< the bounds (3)-(4) and the rows of Yd
+};
+/// 1 or 2 joints: 0.01 each (measured gaps < 1e-6); 3 or more: constants 1.0 (kC2 up to 36 %
+/// below check's on the Panda), sup|G_i| 0.5 (up to 18 %), trajectory 0.05 (< 1e-4).
+WarningSlack warning_slack(int dof);
+
+/// The report the warning of `armctl run` is judged on.
+struct WarningReport {
+  analysis::AdmissibilityReport report;  ///< the conditions the warning names
+  bool near_edge = false;  ///< a verdict of the cheap estimate changes under warning_slack
+  bool fallback = false;   ///< so `report` is quick_options' (the full one for 1 or 2 joints)
+  std::string estimate;    ///< "an estimate from N q samples (kC2: M) and T trajectory samples"
+};
+
+/// The warning's report: analysis::warning_options (cheap, a few percent of a run), and when a
+/// verdict is near its edge (warning_slack) and `fall_back` is set, analysis::quick_options
+/// instead (for 1 or 2 joints `armctl check`'s own budget). Both through check_scenario_cached.
+/// @param base  d and the stop flags; its budgets are replaced
+/// @throws armctl::Interrupted when a stop flag of `base` is set
+WarningReport warning_report(const io::Scenario& sc, const std::string& cache_dir,
+                             const analysis::AdmissibilityOptions& base = {},
+                             bool fall_back = true);
+
 /// $ARMCTL_CACHE_DIR, else $XDG_CACHE_HOME/armctl, else $HOME/.cache/armctl; "" if none is set
 /// or ARMCTL_CACHE_DIR is "off".
 std::string default_cache_dir();

@@ -168,27 +168,24 @@ std::string human_summary(const io::Scenario& sc, const RunResult& run) {
 
 RunOutcome run_file(const RunRequest& rq, std::ostream* warnings) {
   RunOutcome o{io::load_scenario(rq.scenario, rq.overrides), {}, {}, {}};
-  // Admissibility: warn, never refuse. 3+ joints: the quick estimate (analysis::quick_options),
-  // the full one of `armctl check` costs seconds there. The model part is cached per arm +
-  // trajectory + budget (check_scenario_cached); `armctl check` always computes it afresh.
+  // Admissibility: warn, never refuse. The warning's own cheap estimate (warning_report: a few
+  // percent of a run), the quick one of `armctl check --quick` when a margin is near its edge. The
+  // model part is cached per arm + trajectory + budget; `armctl check` always computes it afresh.
   // The check runs on its own thread beside the simulation (both read the scenario's const
   // objects only); its warning is printed once both are done. A run that throws waits for the
   // check (the future's destructor) and drops its result.
-  analysis::AdmissibilityOptions quick = analysis::quick_options(o.scenario.robot->dof());
-  quick.constants.stop = quick.trajectory.stop = rq.interrupt;
-  std::future<analysis::AdmissibilityReport> check = std::async(std::launch::async, [&] {
-    return check_scenario_cached(o.scenario, default_cache_dir(), quick);
-  });
+  analysis::AdmissibilityOptions base;
+  base.constants.stop = base.trajectory.stop = rq.interrupt;
+  std::future<WarningReport> check = std::async(
+      std::launch::async, [&] { return warning_report(o.scenario, default_cache_dir(), base); });
   // name: a safe path component
   o.out_dir = rq.out_dir.empty() ? "runs/" + o.scenario.name : rq.out_dir;
   o.result = run_into_dir(o.out_dir, o.scenario, rq.interrupt);
-  const analysis::AdmissibilityReport report = check.get();
-  o.admissibility_failures = analysis::failure_summary(report);
-  const bool reduced = report.constants.kC2.refined_starts == 0;  // no refinement: the quick one
+  const WarningReport w = check.get();
+  o.admissibility_failures = analysis::failure_summary(w.report);
   if (warnings && !o.admissibility_failures.empty())
-    *warnings << "armctl: warning: outside the paper's guarantees"
-              << (reduced ? " by a quick estimate" : "") << ", fails " << o.admissibility_failures
-              << (reduced ? " (the full estimate: armctl check)" : " (see armctl check)") << "\n";
+    *warnings << "armctl: warning: outside the paper's guarantees by " << w.estimate << ", fails "
+              << o.admissibility_failures << " (the full estimate: armctl check)\n";
   return o;
 }
 

@@ -63,8 +63,8 @@ struct RunOutcome {
   io::Scenario scenario;  ///< as loaded, overrides applied
   RunResult result;       ///< the log's columns and status (no rows: they went to log.csv)
   std::string out_dir;    ///< where log.csv and summary.json were written
-  /// failure_summary of the estimate of `armctl check --quick` (the full one for 1 or 2 joints);
-  /// empty if all hold
+  /// failure_summary of the warning's estimate (app::warning_report: its cheap one, or near a
+  /// verdict's edge that of `armctl check --quick`); empty if all hold
   std::string admissibility_failures;
   /// The run stopped early (summary.json's status is "diverged").
   bool diverged() const { return result.log.status != simulation::Status::ok; }

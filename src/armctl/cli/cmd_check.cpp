@@ -1,4 +1,4 @@
-// armctl check SCENARIO.yaml [--json FILE] [--set key.path=value ...] [--d D] [--quick]
+// armctl check SCENARIO.yaml [--json FILE] [--set key.path=value ...] [--d D] [--quick | --warning]
 // The paper's admissibility conditions (16)-(19) before a run (docs/admissibility.md).
 // Exit 0: all hold; 1: some fail; 2: bad input.
 #include <cmath>
@@ -19,7 +19,19 @@ struct CheckArgs {
   double d = 1.0;
   bool quiet = false;
   bool quick = false;
+  bool warning = false;
 };
+
+// The warning's cheap report of `armctl run`, with a note when it would fall back.
+analysis::AdmissibilityReport warning_estimate(const io::Scenario& sc,
+                                               const analysis::AdmissibilityOptions& opt) {
+  app::WarningReport w = app::warning_report(sc, "", opt, false);
+  if (w.near_edge)
+    w.report.notes.push_back(
+        "a verdict is near its edge (it changes with the estimates raised by their slack, "
+        "docs/admissibility.md): armctl run's warning takes the estimate of armctl check --quick");
+  return w.report;
+}
 
 Registration reg{
     "check", "Check the paper's admissibility conditions (16)-(19) for a scenario",
@@ -33,6 +45,10 @@ Registration reg{
       sub.add_flag("--quick", a->quick,
                    "the quick, less conservative estimate that armctl run warns with (3+ joints: "
                    "fewer samples, no refinement)");
+      sub.add_flag("--warning", a->warning,
+                   "the cheaper estimate of armctl run's warning (before its fallback near a "
+                   "verdict's edge, which a note names)")
+          ->excludes("--quick");
       set_examples(sub,
                    {"armctl check scenarios/paper.yaml", "armctl check my.yaml --json check.json"});
       return Action([a] {
@@ -48,7 +64,7 @@ Registration reg{
         opt.constants.stop = opt.trajectory.stop = guard.flag();
         analysis::AdmissibilityReport r;
         try {
-          r = app::check_scenario(sc, opt);
+          r = a->warning ? warning_estimate(sc, opt) : app::check_scenario(sc, opt);
         } catch (const Interrupted& e) {
           std::cerr << "armctl check: " << e.what() << "; no report"
                     << (a->json.empty() ? "" : " and no " + a->json + " written") << "\n";

@@ -62,6 +62,8 @@ void read_limits(YamlReader& limits, Scenario& sc) {
   else
     limits.skip("theta_max");
   const Vec g_sup = sc.robot->gravity_bound();
+  sc.robot_gravity_bound = g_sup;
+  sc.gravity_bound_of = sc.robot;
   for (int i = 0; i < n; ++i)
     if (!(sc.tau_max(i) > g_sup(i)))
       limits.fail("tau_max",

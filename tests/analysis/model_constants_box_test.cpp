@@ -311,7 +311,8 @@ TEST(ModelConstantsBox, QuickOptionsLeaveTwoJointsAlone) {
 // 48 x 48 and 12, and one refinement of 100 evaluations from the best sample converges, as check's
 // does, to the maximiser (to ~1e-9, model_constants_test): the cheap value then lies within 1e-6
 // of check's from below. The tolerance 1e-3 is the measured gap (docs/admissibility.md, at most
-// 2e-7 on the committed 2-link scenarios) with margin; halving a constant exceeds it by 500x.
+// 1.1e-13 on the committed 2-link scenarios) with a wide margin, and a tenth of the 1 % slack of
+// app::warning_slack that the fallback assumes; halving a constant exceeds it 500 times.
 TEST(ModelConstantsBox, WarningEstimateIsALowerEstimateNearChecks) {
   constexpr double kWarningTolerance = 1e-3;
   const model::SerialChain urdf(two_link_urdf());

@@ -49,8 +49,8 @@ struct AdmissibilityOptions {
   TrajectoryBoundsOptions trajectory;  ///< sampling of the trajectory bounds (its `stop` too)
 };
 
-/// The smaller budget of the warning of `armctl run` (docs/admissibility.md, "The quick estimate of
-/// armctl run"). For an arm of 3 or more joints: the first 512 of the Sobol points of `full` (kC2:
+/// The smaller budget of `armctl check --quick`, which the warning of `armctl run` takes near a
+/// verdict's edge (docs/admissibility.md, "The quick estimate"). For an arm of 3 or more joints: the first 512 of the Sobol points of `full` (kC2:
 /// the first 64), the first 8 of its seeded random directions, no NLopt refinement; the trajectory
 /// bounds unchanged. Every sample is then one of the samples of `full`, so each supremum comes out
 /// at most, and each infimum at least, what `full` gives: a quicker, less conservative estimate.

@@ -60,8 +60,8 @@ AdmissibilityOptions quick_options(int dof, const AdmissibilityOptions& full = {
 
 /// The cheaper budget of the warning of `armctl run` (docs/admissibility.md, "The warning's
 /// estimate"), a few percent of a run's CPU. 1 or 2 joints: a 16-point grid per axis, 6 directions
-/// per sphere, one NLopt refinement of 100 evaluations. 3 or more: 128 Sobol points (kC2: the first
-/// 16), 8 seeded random directions, no refinement, kC1 and kC2 from the derivatives of M
+/// per sphere, one NLopt refinement of 100 evaluations. 3 or more: 128 Sobol points (kM, kC1: the first
+/// 64, kC2: the first 16), 8 seeded random directions, no refinement, kC1 and kC2 from the derivatives of M
 /// (ConstantsOptions::vm_from_inertia). The trajectory bounds: 1001 samples at most (at least every
 /// 0.02 s), one refinement per quantity. Each supremum a lower estimate, as `full`'s; it may be
 /// further below the true one (the relative differences measured on the committed scenarios are in

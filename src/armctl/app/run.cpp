@@ -169,7 +169,7 @@ std::string human_summary(const io::Scenario& sc, const RunResult& run) {
 RunOutcome run_file(const RunRequest& rq, std::ostream* warnings) {
   RunOutcome o{io::load_scenario(rq.scenario, rq.overrides), {}, {}, {}};
   // Admissibility: warn, never refuse. The warning's own cheap estimate (warning_report: a few
-  // percent of a run), the quick one of `armctl check --quick` when a margin is near its edge. The
+  // percent of a run), the quick one of `armctl check --quick` when a verdict is near its edge. The
   // model part is cached per arm + trajectory + budget; `armctl check` always computes it afresh.
   // The check runs on its own thread beside the simulation (both read the scenario's const
   // objects only); its warning is printed once both are done. A run that throws waits for the

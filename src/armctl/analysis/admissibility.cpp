@@ -279,8 +279,8 @@ AdmissibilityOptions warning_options(int dof, const AdmissibilityOptions& full) 
   } else {
     c.max_directions = 8;  // a prefix of the seeded random directions
     c.sobol_min = 16;
-    c.sobol_max = 128;     // a prefix of the Sobol sequence
-    c.eval_budget = 512;   // kM, kC1 (8 directions): 64 points; kC2 (8 x 8): sobol_min
+    c.sobol_max = 128;    // a prefix of the Sobol sequence
+    c.eval_budget = 512;  // kM, kC1 (8 directions): 64 points; kC2 (8 x 8): sobol_min
     c.refine_starts = 0;
     c.vm_from_inertia = true;
   }

@@ -60,7 +60,10 @@ struct WarningReport {
 /// The warning's report: analysis::warning_options (cheap, a few percent of a run), and when a
 /// verdict is near its edge (warning_slack) and `fall_back` is set, analysis::quick_options
 /// instead (for 1 or 2 joints `armctl check`'s own budget). Both through check_scenario_cached.
-/// @param base  d and the stop flags; its budgets are replaced
+/// @param sc         a loaded scenario
+/// @param cache_dir  as check_scenario_cached ("": no cache)
+/// @param base       d and the stop flags; its budgets are replaced
+/// @param fall_back  false: the cheap report whatever its edges (near_edge still says)
 /// @throws armctl::Interrupted when a stop flag of `base` is set
 WarningReport warning_report(const io::Scenario& sc, const std::string& cache_dir,
                              const analysis::AdmissibilityOptions& base = {},

@@ -1,15 +1,15 @@
 #!/usr/bin/env python3
-"""The cheap estimate of `armctl run`'s warning against the full `armctl check`.
+"""The cheap estimate of `armctl run`'s warning (or `check --quick`'s) against the full `armctl check`.
 
-For every scenario given (default: scenarios/*.yaml) runs `armctl check --warning --json` and
-`armctl check --json` (no cache) and prints one Markdown table row per scenario: the relative
+For every scenario given (default: scenarios/*.yaml) runs `armctl check --warning --json` (with
+`--estimate quick`: `armctl check --quick --json`) and `armctl check --json` (no cache) and prints one Markdown table row per scenario: the relative
 difference (warning - check) / check of each model constant, of sup|G_i| and of the trajectory
 bounds (the largest in magnitude over joints), whether the warning's estimate is near a verdict's
 edge (then `run` takes the estimate of `check --quick` instead), and the conditions whose verdict
 differs between the cheap estimate and check.
 Exit 0 if every verdict of the cheap estimate agrees with check or is near its edge, 1 otherwise,
 2 if a scenario could not be checked.
-Usage: scripts/compare-warning-check.py [ARMCTL] [SCENARIO.yaml ...]
+Usage: scripts/compare-warning-check.py [--estimate warning|quick] [ARMCTL] [SCENARIO.yaml ...]
 """
 import glob
 import json
@@ -22,8 +22,9 @@ CONSTANTS = ["lambda_min_M", "lambda_max_M", "kM", "kC1", "kC2", "kG", "k1"]
 NEAR = "near its edge"
 
 
-def report(armctl, scenario, warning, out):
-    cmd = [armctl, "check", scenario, "--quiet", "--json", out] + (["--warning"] if warning else [])
+def report(armctl, scenario, estimate, out):
+    """check's JSON report for `scenario`: the full estimate, or `--warning` / `--quick`'s."""
+    cmd = [armctl, "check", scenario, "--quiet", "--json", out] + ([estimate] if estimate else [])
     env = dict(os.environ, ARMCTL_CACHE_DIR="off")
     p = subprocess.run(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     if p.returncode not in (0, 1) or not os.path.exists(out):
@@ -55,6 +56,10 @@ def pct(x):
 
 def main():
     args = sys.argv[1:]
+    estimate = "--warning"
+    if args[:1] == ["--estimate"] and len(args) > 1 and args[1] in ("warning", "quick"):
+        estimate = "--" + args[1]
+        args = args[2:]
     armctl = args.pop(0) if args and not args[0].endswith(".yaml") else "./build/armctl"
     scenarios = args or sorted(glob.glob("scenarios/*.yaml"))
     status = 0
@@ -64,8 +69,8 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         for s in scenarios:
             try:
-                w = report(armctl, s, True, f"{tmp}/w.json")
-                f = report(armctl, s, False, f"{tmp}/f.json")
+                w = report(armctl, s, estimate, f"{tmp}/w.json")
+                f = report(armctl, s, None, f"{tmp}/f.json")
             except RuntimeError as e:
                 print(f"{s}: not checked ({e})")
                 status = 2

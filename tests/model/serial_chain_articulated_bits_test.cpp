@@ -152,23 +152,31 @@ double ulps(const double* x, const double* y, int n) {
   return scale > 0 ? d / (std::numeric_limits<double>::epsilon() * scale) : d;
 }
 
+// One random state (q, q', tau) through the passes under test (into `now`) and the previous form
+// (into `before`).
+void both_passes(const ChainDescription& c, std::mt19937_64& rng, recursion::Kinematics<double>& k,
+                 Workspace& now, Vec& qddot_now, Workspace& before, Vec& qddot_before) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  recursion::JointArray<double> q{}, qdot{}, tau{};
+  for (int i = 0; i < c.dof(); ++i)
+    q[i] = 2.5 * u(rng), qdot[i] = 3.0 * u(rng), tau[i] = 20.0 * u(rng);
+  recursion::placements(c, q, k);
+  forward_dynamics(c, k, qdot, tau, now, qddot_now);
+  previous::velocities(c, k, qdot, before);
+  previous::articulated_inertias(c, k, tau, before);
+  previous::accelerations(c, k, before, qddot_before);
+}
+
 // The passes on a workspace not prepared (every rotation a 3x3 product) against the previous
 // form, bit for bit.
 void check_arm(const SerialChain& arm, std::mt19937_64& rng) {
   const ChainDescription& c = arm.description();
   const int n = c.dof();
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  recursion::JointArray<double> q{}, qdot{}, tau{};
   recursion::Kinematics<double> k;
   Workspace now, before;
   Vec qddot_now(n), qddot_before(n);
   for (int s = 0; s < kSamples; ++s) {
-    for (int i = 0; i < n; ++i) q[i] = 2.5 * u(rng), qdot[i] = 3.0 * u(rng), tau[i] = 20.0 * u(rng);
-    recursion::placements(c, q, k);
-    forward_dynamics(c, k, qdot, tau, now, qddot_now);
-    previous::velocities(c, k, qdot, before);
-    previous::articulated_inertias(c, k, tau, before);
-    previous::accelerations(c, k, before, qddot_before);
+    both_passes(c, rng, k, now, qddot_now, before, qddot_before);
     for (int i = 0; i < n; ++i)
       ASSERT_EQ(std::memcmp(&qddot_now(i), &qddot_before(i), sizeof(double)), 0)
           << "joint " << i + 1 << ": " << qddot_now(i) << " vs " << qddot_before(i);
@@ -191,8 +199,6 @@ struct Worst {
 Worst two_step_difference(const SerialChain& arm, std::mt19937_64& rng) {
   const ChainDescription& c = arm.description();
   const int n = c.dof();
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  recursion::JointArray<double> q{}, qdot{}, tau{};
   recursion::Kinematics<double> k;
   recursion::prepare(c, k);
   Workspace now, before;
@@ -200,12 +206,7 @@ Worst two_step_difference(const SerialChain& arm, std::mt19937_64& rng) {
   const double eps = std::numeric_limits<double>::epsilon();
   Worst w;
   for (int s = 0; s < kSamples; ++s) {
-    for (int i = 0; i < n; ++i) q[i] = 2.5 * u(rng), qdot[i] = 3.0 * u(rng), tau[i] = 20.0 * u(rng);
-    recursion::placements(c, q, k);
-    forward_dynamics(c, k, qdot, tau, now, qddot_now);
-    previous::velocities(c, k, qdot, before);
-    previous::articulated_inertias(c, k, tau, before);
-    previous::accelerations(c, k, before, qddot_before);
+    both_passes(c, rng, k, now, qddot_now, before, qddot_before);
     w.inertia = std::max({w.inertia, ulps(now.A[0].v, before.A[0].v, 6),
                           ulps(now.B[0].data(), before.B[0].data(), 9),
                           ulps(now.C[0].v, before.C[0].v, 6)});

@@ -101,6 +101,23 @@ TEST(Simulator, Dopri5AndCvodeAgree) {
   EXPECT_LT(max_abs_q_difference(b.log, a.log), 1e-5);
 }
 
+// The committed stiff scenario (Slotine-Li winding its estimate up, docs/simulation.md "A stiff
+// loop") runs cvode_bdf with its own settings; over its first 2 s they must give dopri5's solution
+// at rtol 1e-10. Measured: 4.0e-9 rad apart, each within 4e-9 of the reference; the bound 1e-7
+// fails for settings loosened to rtol 1e-8 (CVODE 4.6e-7, dopri5 2.6e-7 rad off) and for a CVODE
+// path that mis-integrates the saturated loop.
+TEST(Simulator, StiffScenarioByItsCvodeIsDopri5sSolution) {
+  const auto doc = fixture::paper_doc("compare-slotine-li.yaml");
+  const auto own = app::run_scenario(fixture::build_with(doc, {"simulation.duration=2"}));
+  const auto dopri5 = app::run_scenario(
+      fixture::build_with(doc, {"simulation.duration=2", "simulation.integrator=dopri5",
+                                "simulation.rtol=1e-10", "simulation.atol=1e-12"}));
+  ASSERT_EQ(own.log.status, simulation::Status::ok) << own.log.message;
+  ASSERT_EQ(dopri5.log.status, simulation::Status::ok) << dopri5.log.message;
+  ASSERT_EQ(own.log.rows(), dopri5.log.rows());
+  EXPECT_LT(max_abs_q_difference(own.log, dopri5.log), 1e-7);
+}
+
 // Over randomised gains and initial states, the applied torque never exceeds tau_max, and the
 // logged applied torque is the clamp of the logged commanded torque.
 TEST(Simulator, AppliedTorqueNeverAboveLimit) {

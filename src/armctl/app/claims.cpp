@@ -12,8 +12,11 @@ const PaperValues& paper_values() {
   return v;
 }
 
-const std::vector<ReproScenario>& reproduction_scenarios() {
-  static const std::vector<ReproScenario> list{
+namespace {
+
+// The 2-link rows: the paper's case study, the tuned designs, the comparisons, the mismatch study.
+std::vector<ReproScenario> two_link_scenarios() {
+  return {
       {"paper.yaml", "proposed",
        "the paper's case study as printed: printed gains, q(0) = (-90, 30) deg", true, "",
        ReproScenario::PaperFigures::case_study},
@@ -57,8 +60,13 @@ const std::vector<ReproScenario>& reproduction_scenarios() {
       {"mismatch-disturbance-fixed.yaml", "mismatch",
        "step disturbance of 10 % of tau_max from t = 8 s, adaptation off", false,
        "a mismatch scenario"},
-      // The same study on the Panda design with margin (0.4 s of CPU per 20 s run: not kept for
-      // --arms).
+  };
+}
+
+// The same mismatch study on the Panda design with margin (0.4 s of CPU per 20 s run: not kept
+// for --arms).
+std::vector<ReproScenario> panda_mismatch_scenarios() {
+  return {
       {"panda-mismatch-payload.yaml", "mismatch",
        "Panda: 2 kg at the flange from t = 8 s, adaptation on", false, "a mismatch scenario"},
       {"panda-mismatch-payload-fixed.yaml", "mismatch",
@@ -77,6 +85,16 @@ const std::vector<ReproScenario>& reproduction_scenarios() {
        "Panda: step disturbance of 10 % of tau_max from t = 8 s, adaptation off", false,
        "a mismatch scenario"},
   };
+}
+
+}  // namespace
+
+const std::vector<ReproScenario>& reproduction_scenarios() {
+  static const std::vector<ReproScenario> list = [] {
+    std::vector<ReproScenario> all = two_link_scenarios();
+    for (auto& s : panda_mismatch_scenarios()) all.push_back(std::move(s));
+    return all;
+  }();
   return list;
 }
 

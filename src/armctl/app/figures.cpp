@@ -599,6 +599,27 @@ std::vector<int> selected_params(const RunData& r, const control::Channel& ch, b
   return out;
 }
 
+// The selected parameters' panels below the norm: theta_hat_k over time with its true value.
+void append_param_panels(Script& s, const Stack& st, const RunData& r, const control::Channel& ch,
+                         const std::vector<int>& chosen, bool truth) {
+  for (std::size_t j = 0; j < chosen.size(); ++j) {
+    const int k = chosen[j] + 1;
+    const std::string name =
+        k <= static_cast<int>(r.theta_names.size()) ? r.theta_names[k - 1] : "";
+    const std::string unit = param_unit(name);
+    std::string label = fmt::format("{}{}{}", ch.name, k, name.empty() ? "" : " = " + name);
+    if (label.size() > 110) label = label.substr(0, 107) + "...";
+    s.body +=
+        panel_at(st, static_cast<int>(j) + 1) + panel_label(label) +
+        fmt::format("set ylabel {}\nplot {} using 't':'{}{}' with lines ls 2 notitle",
+                    gnuplot_quote(fmt::format("[{}]", unit.empty() ? "SI" : unit)), L, ch.name, k);
+    if (truth)
+      s.body += fmt::format(", \\\n     {} with lines ls 20 notitle", fmt_num(r.theta_true[k - 1]));
+    s.body += "\n";
+    ++s.panels;
+  }
+}
+
 // Fig. 8 for many parameters: ||theta - theta_hat|| over time (with ||theta||, its value at
 // theta_hat = 0), then the largest parameters with their true values and units.
 Script params_stack(const RunData& r, const control::Channel& ch, const FigureOptions& o) {
@@ -645,22 +666,7 @@ Script params_stack(const RunData& r, const control::Channel& ch, const FigureOp
       "'true value'\n{}",
       kKeyOff);
   s.panels = 1;
-  for (std::size_t j = 0; j < chosen.size(); ++j) {
-    const int k = chosen[j] + 1;
-    const std::string name =
-        k <= static_cast<int>(r.theta_names.size()) ? r.theta_names[k - 1] : "";
-    const std::string unit = param_unit(name);
-    std::string label = fmt::format("{}{}{}", ch.name, k, name.empty() ? "" : " = " + name);
-    if (label.size() > 110) label = label.substr(0, 107) + "...";
-    s.body +=
-        panel_at(st, static_cast<int>(j) + 1) + panel_label(label) +
-        fmt::format("set ylabel {}\nplot {} using 't':'{}{}' with lines ls 2 notitle",
-                    gnuplot_quote(fmt::format("[{}]", unit.empty() ? "SI" : unit)), L, ch.name, k);
-    if (truth)
-      s.body += fmt::format(", \\\n     {} with lines ls 20 notitle", fmt_num(r.theta_true[k - 1]));
-    s.body += "\n";
-    ++s.panels;
-  }
+  append_param_panels(s, st, r, ch, chosen, truth);
   return s;
 }
 

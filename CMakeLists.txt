@@ -48,15 +48,15 @@ endforeach()
 set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mujoco_inc_existing}")
 include(GNUInstallDirs)
 
-# Version and git revision, baked into every summary.json.
-execute_process(COMMAND git describe --always --dirty --abbrev=12
-                WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE ARMCTL_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT ARMCTL_GIT_REVISION)
-  set(ARMCTL_GIT_REVISION "unknown")
-endif()
+# Version and git revision, baked into every summary.json. The version comes from project(); the
+# revision is taken at every build (cmake/GitRevision.cmake), so it names the sources built.
 configure_file(src/armctl/version.hpp.in ${PROJECT_BINARY_DIR}/generated/armctl/version.hpp @ONLY)
+set(ARMCTL_GIT_REVISION_CPP ${PROJECT_BINARY_DIR}/generated/armctl/git_revision.cpp)
+set(_git_revision_cmd ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DOUTPUT=${ARMCTL_GIT_REVISION_CPP} -P ${PROJECT_SOURCE_DIR}/cmake/GitRevision.cmake)
+execute_process(COMMAND ${_git_revision_cmd})  # so that the file exists for the first build
+add_custom_target(armctl_git_revision COMMAND ${_git_revision_cmd}
+                  BYPRODUCTS ${ARMCTL_GIT_REVISION_CPP} VERBATIM)
 
 set(ARMCTL_WARNINGS -Wall -Wextra -Wpedantic -Wno-maybe-uninitialized)
 
@@ -80,7 +80,8 @@ option(ARMCTL_FUZZ "Build the libFuzzer targets (needs clang and libclang-rt-dev
 # are PUBLIC; the solvers, fmt and TBB are implementation details (PRIVATE).
 file(GLOB_RECURSE ARMCTL_LIB_SOURCES CONFIGURE_DEPENDS src/armctl/*.cpp)
 list(FILTER ARMCTL_LIB_SOURCES EXCLUDE REGEX "src/armctl/cli/")
-add_library(armctl_core ${ARMCTL_LIB_SOURCES})
+add_library(armctl_core ${ARMCTL_LIB_SOURCES} ${ARMCTL_GIT_REVISION_CPP})
+add_dependencies(armctl_core armctl_git_revision)
 add_library(armctl::armctl ALIAS armctl_core)
 set_target_properties(armctl_core PROPERTIES
   OUTPUT_NAME armctl EXPORT_NAME armctl

@@ -51,6 +51,29 @@ TEST(CliRun, WritesLogAndSummary) {
     EXPECT_EQ(entry.path().filename().string().rfind(".tmp", 0), std::string::npos) << entry.path();
 }
 
+// The revision in summary.json is the commit the binary was built from, taken at build time: a
+// revision taken when the build was configured goes stale with the next commit. (The "-dirty"
+// suffix is left out: editing a file after the build is not an error of the build.)
+TEST(CliRun, SummaryNamesTheCommitBuilt) {
+  const std::string cmd =
+      std::string("git -C ") + ARMCTL_SOURCE_DIR + " describe --always --abbrev=12 2>/dev/null";
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[256] = {};
+  const bool got = p && std::fgets(buf, sizeof buf, p);
+  if (p) pclose(p);
+  std::string head = got ? buf : "";
+  if (!head.empty() && head.back() == '\n') head.pop_back();
+  if (head.empty()) GTEST_SKIP() << "the sources are not a git checkout";
+  const auto dir = fresh_dir("revision");
+  const auto r = run_armctl("run " + armctl::fixture::scenario_path("paper-zero-error.yaml") +
+                            " --set simulation.duration=0.01 --out " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream js(dir / "summary.json");
+  std::string revision = nlohmann::json::parse(js)["git_revision"];
+  if (revision.size() > 6 && revision.ends_with("-dirty")) revision.resize(revision.size() - 6);
+  EXPECT_EQ(revision, head) << "armctl was built from other sources than the checkout's HEAD";
+}
+
 TEST(CliRun, BadInputExitsTwoWithOneClearMessage) {
   const auto dir = fresh_dir("bad");
   const auto r = run_armctl("run " + armctl::fixture::scenario_path("paper.yaml") +

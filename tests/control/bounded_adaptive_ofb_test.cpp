@@ -185,7 +185,7 @@ TEST(BoundedAdaptiveOFB, FusedSignalsAreSignalsBitForBit) {
 }
 
 namespace {
-// The paper's trajectory behind another type without the fixed-array hook (evaluate_arrays), so
+// The paper's trajectory behind another type without the fixed-array hook (cosine_form), so
 // the controller takes the generic path (virtual evaluate and Y_and_Y_dot, dynamic-size regressors).
 struct Opaque final : trajectory::Trajectory {
   std::shared_ptr<const trajectory::Trajectory> inner;

@@ -49,10 +49,11 @@ TEST(TwoLinkPlanar, RegressorTimesThetaIsInverseDynamics) {
   }
 }
 
-// The fixed-array hook a controller's hot path takes must be Y_and_Y_dot bit for bit, every entry
-// written (the zeros too: the arrays come in uninitialised, so they start as garbage here); with
-// friction in the regressor (7 parameters) it must decline. Catches the hook's arithmetic drifting
-// from Y_and_Y_dot, an entry left unwritten, or a 2 x 5 result for a 7-parameter arm.
+// The fixed-array evaluator a controller's hot path takes (two_link_regressor()) must be
+// Y_and_Y_dot bit for bit, every entry written (the zeros too: the arrays come in uninitialised,
+// so they start as garbage here); with friction in the regressor (7 parameters) there must be
+// none. Catches the evaluator's arithmetic drifting from Y_and_Y_dot, an entry left unwritten, or
+// a 2 x 5 evaluator for a 7-parameter arm.
 TEST(TwoLinkPlanar, FixedArrayHookIsYAndYDotBitForBit) {
   std::mt19937_64 rng(5);
   const TwoLinkPlanar arm(with_friction());
@@ -64,7 +65,9 @@ TEST(TwoLinkPlanar, FixedArrayHookIsYAndYDotBitForBit) {
     for (auto* a : {&Y, &Y_dot})
       for (auto& row : *a)
         for (double& x : row) x = std::nan("");
-    ASSERT_TRUE(arm.Y_and_Y_dot_2x5(q.data(), qdot.data(), qddot.data(), qdddot.data(), Y, Y_dot));
+    const auto* regressor = arm.two_link_regressor();
+    ASSERT_NE(regressor, nullptr);
+    regressor->Y_and_Y_dot_2x5(q.data(), qdot.data(), qddot.data(), qdddot.data(), Y, Y_dot);
     armctl::Regressor Yr, Yr_dot;
     arm.Y_and_Y_dot(q, qdot, qddot, qdddot, md, Yr, Yr_dot);
     for (int i = 0; i < 2; ++i)
@@ -75,9 +78,7 @@ TEST(TwoLinkPlanar, FixedArrayHookIsYAndYDotBitForBit) {
   }
   TwoLinkParams p = with_friction();
   p.friction_in_regressor = true;
-  const double z[2] = {0, 0};
-  double Y[2][5], Y_dot[2][5];
-  EXPECT_FALSE(TwoLinkPlanar(p).Y_and_Y_dot_2x5(z, z, z, z, Y, Y_dot));
+  EXPECT_EQ(TwoLinkPlanar(p).two_link_regressor(), nullptr);
 }
 
 // Independent of our own formulas: M from the Lagrangian of two rods, written from Table I.

@@ -48,31 +48,35 @@ TEST(Cosine, DerivativesMatchFiniteDifferences) {
   expect_consistent_derivatives(Cosine(off, amp, w), 0.0, 10.0);
 }
 
-// The fixed-array hook a controller's hot path takes must be evaluate() bit for bit (logs must
-// not depend on the path), with joints sharing one omega and joints with their own. Catches the
-// array form drifting from evaluate() (another order, a stale shared sincos); and a trajectory
-// without the hook must say so rather than leave the arrays unwritten silently.
-TEST(Cosine, EvaluateArraysIsEvaluateBitForBit) {
+// The closed form a controller's hot path takes (cosine_form()) must be evaluate() bit for bit on
+// plain arrays (logs must not depend on the path), with joints sharing one omega and joints with
+// their own, its joint count given at compile time or not. Catches the array form drifting from
+// evaluate() (another order, a stale shared sincos); and a trajectory without a closed form must
+// hand none.
+TEST(Cosine, CosineFormIsEvaluateBitForBit) {
   Vec off(3), amp(3), w(3);
   off << 0.1, -0.3, 0.2;
   amp << 0.9, -0.4, 0.5;
   w << 1.26, 1.26, 2.5;
   const Cosine tr(off, amp, w);
   for (double t : {0.0, 1e-3, 0.77, 5.0, 123.456}) {
-    double v[4][3];
-    ASSERT_TRUE(tr.evaluate_arrays(t, v[0], v[1], v[2], v[3]));
+    const auto* form = tr.cosine_form();
+    ASSERT_NE(form, nullptr);
+    double v[4][3], u[4][3];
+    form->evaluate_into(t, v[0], v[1], v[2], v[3]);
+    form->evaluate_into<3>(t, u[0], u[1], u[2], u[3]);
     const Desired d = tr.at(t);
     const Vec* ref[4] = {&d.q, &d.qdot, &d.qddot, &d.qdddot};
     for (int k = 0; k < 4; ++k)
-      for (int i = 0; i < 3; ++i)
+      for (int i = 0; i < 3; ++i) {
         EXPECT_EQ(std::memcmp(&v[k][i], &(*ref[k])(i), sizeof(double)), 0) << k << " " << i;
+        EXPECT_EQ(std::memcmp(&u[k][i], &(*ref[k])(i), sizeof(double)), 0) << k << " " << i;
+      }
   }
   Vec q0(1), q1(1);
   q0 << 0.0;
   q1 << 1.0;
-  double v[4][1] = {{7.0}, {7.0}, {7.0}, {7.0}};
-  EXPECT_FALSE(Quintic(q0, q1, 0.0, 1.0).evaluate_arrays(0.5, v[0], v[1], v[2], v[3]));
-  EXPECT_EQ(v[0][0], 7.0);  // "writing nothing"
+  EXPECT_EQ(Quintic(q0, q1, 0.0, 1.0).cosine_form(), nullptr);
 }
 
 TEST(Quintic, RestToRestAndHeld) {

@@ -4,16 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace armctl::control {
+#include "armctl/model/two_link_planar.hpp"
+#include "armctl/trajectory/cosine.hpp"
 
-namespace {
-// Whether both the arm and the trajectory offer the fixed-array hooks (probed once, at q = 0).
-bool has_fixed_2x5_path(const model::Manipulator& arm, const trajectory::Trajectory& desired) {
-  double v[4][2] = {}, Y[2][5], Y_dot[2][5];
-  return desired.evaluate_arrays(0.0, v[0], v[1], v[2], v[3]) &&
-         arm.Y_and_Y_dot_2x5(v[0], v[1], v[2], v[3], Y, Y_dot);
-}
-}  // namespace
+namespace armctl::control {
 
 BoundedAdaptiveOFB::BoundedAdaptiveOFB(std::shared_ptr<const model::Manipulator> model,
                                        std::shared_ptr<const trajectory::Trajectory> desired,
@@ -23,7 +17,11 @@ BoundedAdaptiveOFB::BoundedAdaptiveOFB(std::shared_ptr<const model::Manipulator>
       gains_(std::move(gains)) {
   require_per_joint({gains_.Kp.size(), gains_.Kv.size(), gains_.A.size(), gains_.B.size()});
   require_per_parameter({gains_.Gamma.size(), gains_.theta_hat0.size()});
-  fixed_2x5_ = n_ == 2 && r_ == 5 && has_fixed_2x5_path(*model_, *desired_);
+  if (n_ == 2 && r_ == 5) {  // the fixed-array evaluators, when the arm and trajectory have them
+    regressor_2x5_ = model_->two_link_regressor();
+    cosine_ = desired_->cosine_form();
+  }
+  fixed_2x5_ = regressor_2x5_ && cosine_ && cosine_->dof() == 2;
 }
 
 std::vector<Channel> BoundedAdaptiveOFB::channels() const {
@@ -76,9 +74,9 @@ void BoundedAdaptiveOFB::law_fixed_2x5(double t, const Vec& q, const StateVec& s
                                        StateVec& s_dot, SignalVec* out,
                                        double (&desired)[4][2]) const {
   auto& [qd, qd_dot, qd_ddot, qd_dddot] = desired;
-  desired_->evaluate_arrays(t, qd, qd_dot, qd_ddot, qd_dddot);
+  cosine_->evaluate_into<2>(t, qd, qd_dot, qd_ddot, qd_dddot);
   double Yd[2][5], Yd_dot[2][5];
-  model_->Y_and_Y_dot_2x5(qd, qd_dot, qd_ddot, qd_dddot, Yd, Yd_dot);
+  regressor_2x5_->Y_and_Y_dot_2x5(qd, qd_dot, qd_ddot, qd_dddot, Yd, Yd_dot);
   if (gains_.projection.active())
     law_core<2, 5, true>(qd, Fixed2x5{Yd}, Fixed2x5{Yd_dot}, q, s, tau_cmd, s_dot, out);
   else  // no box: clamp and rate are the identity

@@ -93,9 +93,9 @@ class BoundedAdaptiveOFB final : public TrackingController {
   template <int N, int R>
   void law_sized(double t, const Vec& q, const StateVec& s, model::ManipulatorData& md,
                  Vec& tau_cmd, StateVec& s_dot, SignalVec* out) const;
-  // Two joints, 5 parameters, and an arm and trajectory with the fixed-array hooks
-  // (Manipulator::Y_and_Y_dot_2x5, Trajectory::evaluate_arrays; the paper's arm and trajectory):
-  // no dynamic sizes, the same bits as law_sized<2, 5>.
+  // Two joints, 5 parameters, and an arm and trajectory with fixed-array evaluators
+  // (Manipulator::two_link_regressor, Trajectory::cosine_form; the paper's arm and trajectory),
+  // both inline: no virtual call, no dynamic sizes, the same bits as law_sized<2, 5>.
   // `desired` receives qd(t) and its first three derivatives, the state the law used.
   void law_fixed_2x5(double t, const Vec& q, const StateVec& s, Vec& tau_cmd, StateVec& s_dot,
                      SignalVec* out, double (&desired)[4][2]) const;
@@ -110,7 +110,9 @@ class BoundedAdaptiveOFB final : public TrackingController {
                   SignalVec& out) const;
 
   BoundedAdaptiveOFBGains gains_;
-  bool fixed_2x5_ = false;  // law_fixed_2x5 applies
+  const model::TwoLinkRegressor* regressor_2x5_ = nullptr;  // model_'s, when it has one
+  const trajectory::CosineForm* cosine_ = nullptr;          // desired_'s, when it has one
+  bool fixed_2x5_ = false;                                  // law_fixed_2x5 applies
 };
 
 }  // namespace armctl::control

@@ -93,11 +93,8 @@ const Vec& Controller::update(double t, const Vec& q_measured, ControllerData& d
   return d.tau;
 }
 
-void Controller::step_state(double t, ControllerData& d) const {
-  if (!d.started) return;
-  if (!(t > d.t)) throw std::logic_error("Controller::update: time must increase");
-  const double h = t - d.t;
-  for (Eigen::Index i = 0; i < d.s.size(); ++i) d.s(i) += h * d.s_dot(i);
+void Controller::throw_time_not_increasing() {
+  throw std::logic_error("Controller::update: time must increase");
 }
 
 void Controller::sample(double t, const Vec& q, const Vec* qdot, ControllerData& d,

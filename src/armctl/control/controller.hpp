@@ -152,10 +152,17 @@ class Controller {
   virtual void sample(double t, const Vec& q, const Vec* qdot, ControllerData& d,
                       SignalVec* signals) const;
   /// The forward (explicit Euler) step of the internal state to t, from the second sample on;
-  /// throws std::logic_error unless t is after the previous sample's time.
-  void step_state(double t, ControllerData& d) const;
+  /// throws std::logic_error unless t is after the previous sample's time. Inline: it is part of
+  /// every sample.
+  void step_state(double t, ControllerData& d) const {
+    if (!d.started) return;
+    if (!(t > d.t)) throw_time_not_increasing();
+    const double h = t - d.t;
+    for (Eigen::Index i = 0; i < d.s.size(); ++i) d.s(i) += h * d.s_dot(i);
+  }
 
  private:
+  [[noreturn]] static void throw_time_not_increasing();  // the std::logic_error of step_state()
   Vec tau_max_;
 };
 

@@ -17,6 +17,8 @@
 
 namespace armctl::model {
 
+struct TwoLinkRegressor;  // model/two_link_planar.hpp
+
 /// Scratch of one arm for one thread. Arms that need none use this empty base.
 struct ManipulatorData {
   virtual ~ManipulatorData() = default;
@@ -78,15 +80,11 @@ class Manipulator {
   /// controller's logged signals reuse it instead of asking Y again).
   virtual void Y_and_Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot, const Vec& qdddot,
                            ManipulatorData& d, Regressor& Y_out, Regressor& Y_dot_out) const;
-  /// Hook for a controller's fixed-size hot path on a 2-joint arm with 5 parameters: Y and Y'
-  /// at (q, qdot, qddot, qdddot), two values each, into 2 x 5 arrays, with the bits of
-  /// Y_and_Y_dot. Returns false, writing nothing, when the arm has no such closed form (the
-  /// default); the caller then uses Y_and_Y_dot.
-  virtual bool Y_and_Y_dot_2x5(const double* /*q*/, const double* /*qdot*/, const double* /*qddot*/,
-                               const double* /*qdddot*/, double (&/*Y_out*/)[2][5],
-                               double (&/*Y_dot_out*/)[2][5]) const {
-    return false;
-  }
+  /// Hook for a controller's fixed-size hot path, taken once at set-up: the closed-form 2-link
+  /// regressor (TwoLinkRegressor: Y and Y' on 2 x 5 arrays, inline, the bits of Y_and_Y_dot) when
+  /// the arm is the paper's 2-link arm with 5 parameters; null (the default) otherwise, and the
+  /// caller uses Y_and_Y_dot.
+  virtual const TwoLinkRegressor* two_link_regressor() const { return nullptr; }
   /// Slotine-Li regressor: Y_sl(q,qdot,qr_dot,qr_ddot) theta = M(q) qr_ddot + Vm(q,qdot) qr_dot
   /// + G(q) + Fd qr_dot. (Y above is the special case qr = q.) The default builds it from Y alone,
   /// which is exact when Vm is Christoffel-consistent (Vm(q,x) y = Vm(q,y) x): the Coriolis part

@@ -8,7 +8,7 @@
 
 namespace armctl::model {
 
-TwoLinkPlanar::TwoLinkPlanar(const TwoLinkParams& p) : p_(p) {
+TwoLinkPlanar::TwoLinkPlanar(const TwoLinkParams& p) : p_(p), regressor_{p.g} {
   theta_.resize(num_params());
   theta_(0) = p.m2 * p.lc2 * p.lc2 + p.I2;                       // theta1
   theta_(1) = p.m2 * p.lc2 * p.l1;                               // theta2
@@ -74,14 +74,14 @@ double TwoLinkPlanar::potential_energy(const Vec& q) const {
 void TwoLinkPlanar::Y(const Vec& q, const Vec& qdot, const Vec& qddot, ManipulatorData&,
                       Regressor& y) const {
   y.setZero(2, num_params());
-  fill_Y(Trig(q), qdot, qddot, y);
+  regressor_.fill_Y(Trig(q), qdot, qddot, y);
   if (p_.friction_in_regressor) y(0, 5) = qdot(0), y(1, 6) = qdot(1);
 }
 
 void TwoLinkPlanar::Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot, const Vec& qdddot,
                           ManipulatorData&, Regressor& y) const {
   y.setZero(2, num_params());
-  fill_Y_dot(Trig(q), qdot, qddot, qdddot, y);
+  regressor_.fill_Y_dot(Trig(q), qdot, qddot, qdddot, y);
   if (p_.friction_in_regressor) y(0, 5) = qddot(0), y(1, 6) = qddot(1);
 }
 
@@ -111,33 +111,12 @@ void TwoLinkPlanar::Y_and_Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot,
   const Trig tr(q);
   Y_out.setZero(2, num_params());
   Y_dot_out.setZero(2, num_params());
-  fill_Y(tr, qdot, qddot, Y_out);
-  fill_Y_dot(tr, qdot, qddot, qdddot, Y_dot_out);
+  regressor_.fill_Y(tr, qdot, qddot, Y_out);
+  regressor_.fill_Y_dot(tr, qdot, qddot, qdddot, Y_dot_out);
   if (p_.friction_in_regressor) {
     Y_out(0, 5) = qdot(0), Y_out(1, 6) = qdot(1);
     Y_dot_out(0, 5) = qddot(0), Y_dot_out(1, 6) = qddot(1);
   }
-}
-
-bool TwoLinkPlanar::Y_and_Y_dot_2x5(const double* q, const double* qdot, const double* qddot,
-                                    const double* qdddot, double (&Y_out)[2][5],
-                                    double (&Y_dot_out)[2][5]) const {
-  if (p_.friction_in_regressor) return false;  // 7 parameters
-  struct Fixed {                               // a 2 x 5 array seen as y(i, j)
-    double (&a)[2][5];
-    double& operator()(int i, int j) { return a[i][j]; }
-  };
-  struct In {  // two values seen as v(i)
-    const double* v;
-    double operator()(int i) const { return v[i]; }
-  };
-  for (int i = 0; i < 2; ++i)
-    for (int j = 0; j < 5; ++j) Y_out[i][j] = Y_dot_out[i][j] = 0.0;
-  Fixed y{Y_out}, yd{Y_dot_out};
-  const Trig tr(In{q});
-  fill_Y(tr, In{qdot}, In{qddot}, y);
-  fill_Y_dot(tr, In{qdot}, In{qddot}, In{qdddot}, yd);
-  return true;
 }
 
 void TwoLinkPlanar::forward_dynamics(const Vec& q, const Vec& qdot, const Vec& tau,

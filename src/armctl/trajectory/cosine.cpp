@@ -5,7 +5,7 @@
 namespace armctl::trajectory {
 
 Cosine::Cosine(Vec offset, Vec amplitude, Vec omega)
-    : offset_(std::move(offset)), amplitude_(std::move(amplitude)), omega_(std::move(omega)) {}
+    : form_{std::move(offset), std::move(amplitude), std::move(omega)} {}
 
 void Cosine::evaluate(double t, Desired& out) const {
   const int n = dof();
@@ -13,7 +13,7 @@ void Cosine::evaluate(double t, Desired& out) const {
   out.qdot.resize(n);
   out.qddot.resize(n);
   out.qdddot.resize(n);
-  evaluate_into(t, out.q, out.qdot, out.qddot, out.qdddot);
+  form_.evaluate_into(t, out.q, out.qdot, out.qddot, out.qdddot);
 }
 
 }  // namespace armctl::trajectory

@@ -7,6 +7,37 @@
 
 namespace armctl::trajectory {
 
+/// The closed form of Cosine: its coefficients and the one source of its arithmetic, inline, for
+/// Cosine::evaluate() and for a controller's fixed-size hot path (Trajectory::cosine_form(),
+/// taken once at set-up). Plain data; const use is thread safe.
+struct CosineForm {
+  Vec offset;     ///< rad, qd(0) per joint
+  Vec amplitude;  ///< rad, per joint
+  Vec omega;      ///< rad/s, per joint
+
+  /// Number of joints.
+  int dof() const { return static_cast<int>(offset.size()); }
+  /// qd, qd', qd'', qd''' at time t (s) into q, qdot, qddot, qdddot (a Vec or a double array,
+  /// written as v[i]). N > 0: the joint count fixed at compile time (it must be dof()); 0: dof().
+  /// Joints sharing omega with the joint before (the paper's) share its sincos.
+  template <int N = 0, class V>
+  void evaluate_into(double t, V& q, V& qdot, V& qddot, V& qdddot) const {
+    const int n = N > 0 ? N : dof();
+    double s = 0, c = 0;
+    for (int i = 0; i < n; ++i) {
+      const double w = omega[i], a = amplitude[i];
+      if (i == 0 || w != omega[i - 1]) {
+        s = std::sin(w * t);
+        c = std::cos(w * t);
+      }
+      q[i] = offset[i] + a * (1.0 - c);
+      qdot[i] = a * w * s;
+      qddot[i] = a * w * w * c;
+      qdddot[i] = -a * w * w * w * s;
+    }
+  }
+};
+
 /// qd_i(t) = offset_i + amplitude_i (1 - cos(omega_i t)), smooth (C^inf). Thread safety: const,
 /// shared freely.
 class Cosine final : public Trajectory {
@@ -18,36 +49,14 @@ class Cosine final : public Trajectory {
   /// checks its keys' sizes).
   Cosine(Vec offset, Vec amplitude, Vec omega);
   std::string type() const override { return "cosine"; }
-  int dof() const override { return static_cast<int>(offset_.size()); }
+  int dof() const override { return form_.dof(); }
   void evaluate(double t, Desired& out) const override;
-  /// The closed form into plain arrays: the arithmetic of evaluate(), so the same bits.
-  bool evaluate_arrays(double t, double* q, double* qdot, double* qddot,
-                       double* qdddot) const override {
-    evaluate_into(t, q, qdot, qddot, qdddot);
-    return true;
-  }
+  /// Its closed form (the arithmetic of evaluate(), so the same bits).
+  const CosineForm* cosine_form() const override { return &form_; }
   int continuity() const override { return kSmooth; }
 
  private:
-  // One source for evaluate() and evaluate_arrays(): V is a Vec or a double array.
-  template <class V>
-  void evaluate_into(double t, V& q, V& qdot, V& qddot, V& qdddot) const {
-    const int n = dof();
-    double s = 0, c = 0;
-    for (int i = 0; i < n; ++i) {
-      const double w = omega_(i), a = amplitude_(i);
-      if (i == 0 || w != omega_(i - 1)) {  // joints sharing omega (the paper's) share one sincos
-        s = std::sin(w * t);
-        c = std::cos(w * t);
-      }
-      q[i] = offset_(i) + a * (1.0 - c);
-      qdot[i] = a * w * s;
-      qddot[i] = a * w * w * c;
-      qdddot[i] = -a * w * w * w * s;
-    }
-  }
-
-  Vec offset_, amplitude_, omega_;
+  CosineForm form_;
 };
 
 }  // namespace armctl::trajectory

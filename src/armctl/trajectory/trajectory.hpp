@@ -8,6 +8,8 @@
 
 namespace armctl::trajectory {
 
+struct CosineForm;  // trajectory/cosine.hpp
+
 /// The desired trajectory at one instant (rad, rad/s, rad/s^2, rad/s^3).
 struct Desired {
   Vec q;       ///< qd
@@ -35,13 +37,10 @@ class Trajectory {
   /// [lower, upper] on a joint whose range is under a full turn (Manipulator::position_limits).
   /// The default checks nothing.
   virtual void check_position_limits(const Vec& /*lower*/, const Vec& /*upper*/) const {}
-  /// Hook for a controller's fixed-size hot path: qd, qd', qd'', qd''' at time t (s) into arrays
-  /// of dof() entries each, with the bits of evaluate(). Returns false, writing nothing, when the
-  /// trajectory has no such path (the default); the caller then uses evaluate().
-  virtual bool evaluate_arrays(double /*t*/, double* /*q*/, double* /*qdot*/, double* /*qddot*/,
-                               double* /*qdddot*/) const {
-    return false;
-  }
+  /// Hook for a controller's fixed-size hot path, taken once at set-up: the trajectory's closed
+  /// form (CosineForm: inline, on plain arrays, the bits of evaluate()) when it is a cosine one;
+  /// null (the default) otherwise, and the caller uses evaluate().
+  virtual const CosineForm* cosine_form() const { return nullptr; }
 
   /// evaluate() by value, for set-up and tests.
   Desired at(double t) const {

@@ -228,10 +228,64 @@ inline void velocities(const ChainDescription& c, const recursion::Kinematics<do
   }
 }
 
+/// Shifts the rotated blocks (Ar, Br, Cr, about link i's origin) to the parent's origin and adds
+/// them to the parent's (P = p x; X^T [A B; B^T C] X = [A - B P + P B^T - P C P, B + P C; ., C]):
+/// T = Br P by rows, Q = P Cr by columns, P C P on the upper triangle. The form of the 3x3-product
+/// joints (Turn::product).
+[[gnu::always_inline]] inline void shift_products(const Vector3d& p, const Sym3& Ar, const Sym3& Cr,
+                                                  const Matrix3d& Br, int parent, Workspace& ws) {
+  Matrix3d T;  // T = Br P (rows: Br_r x p)
+  for (int r = 0; r < 3; ++r) T.row(r) = cross(Br.row(r).transpose(), p).transpose();
+  const Vector3d Q0 = cross(p, Vector3d(Cr(0, 0), Cr(1, 0), Cr(2, 0)));  // Q = P Cr by columns
+  const Vector3d Q1 = cross(p, Vector3d(Cr(0, 1), Cr(1, 1), Cr(2, 1)));
+  const Vector3d Q2 = cross(p, Vector3d(Cr(0, 2), Cr(1, 2), Cr(2, 2)));
+  auto Q = [&](int r, int c) { return (c == 0 ? Q0 : c == 1 ? Q1 : Q2)[r]; };
+  // (Q P)(r, s) = component s of Q_r x p, on the upper triangle only (it is symmetric)
+  auto QP = [&](int r, int s) {
+    const int s1 = (s + 1) % 3, s2 = (s + 2) % 3;
+    return Q(r, s1) * p[s2] - Q(r, s2) * p[s1];
+  };
+  static constexpr int kRow[6] = {0, 0, 0, 1, 1, 2}, kCol[6] = {0, 1, 2, 1, 2, 2};
+  for (int e = 0; e < 6; ++e) {
+    const int r = kRow[e], s = kCol[e];
+    ws.A[parent].v[e] += Ar.v[e] - T(r, s) - T(s, r) - QP(r, s);
+    ws.C[parent].v[e] += Cr.v[e];
+  }
+  for (int r = 0; r < 3; ++r)
+    for (int s = 0; s < 3; ++s) ws.B[parent](r, s) += Br(r, s) + Q(r, s);  // B += (Br + Q)
+}
+
+/// The same shift, symmetric: with H = P Cr / 2 = (p / 2) x Cr (exact halving) and Y = Br + H,
+/// -B P + P B^T - P C P = -(Y P + (Y P)^T) (P C P is symmetric), so each pair (r, s) of the
+/// upper triangle takes (Y P)(r, s) + (Y P)(s, r) once: 36 products instead of 48, and no 3x3
+/// temporary; B + P C = Y + H.
+[[gnu::always_inline]] inline void shift_symmetric(const Vector3d& p, const Sym3& Ar,
+                                                   const Sym3& Cr, const Matrix3d& Br, int parent,
+                                                   Workspace& ws) {
+  const Vector3d ph = scale(0.5, p);
+  const Vector3d H0 = cross(ph, Vector3d(Cr(0, 0), Cr(1, 0), Cr(2, 0)));  // H by columns
+  const Vector3d H1 = cross(ph, Vector3d(Cr(0, 1), Cr(1, 1), Cr(2, 1)));
+  const Vector3d H2 = cross(ph, Vector3d(Cr(0, 2), Cr(1, 2), Cr(2, 2)));
+  const Vector3d Y0(Br(0, 0) + H0[0], Br(0, 1) + H1[0], Br(0, 2) + H2[0]);  // Y by rows
+  const Vector3d Y1(Br(1, 0) + H0[1], Br(1, 1) + H1[1], Br(1, 2) + H2[1]);
+  const Vector3d Y2(Br(2, 0) + H0[2], Br(2, 1) + H1[2], Br(2, 2) + H2[2]);
+  const Vector3d Z0 = cross(Y0, p), Z1 = cross(Y1, p), Z2 = cross(Y2, p);  // Y P by rows
+  double* A = ws.A[parent].v;
+  A[0] += Ar.v[0] - 2.0 * Z0[0], A[1] += Ar.v[1] - (Z0[1] + Z1[0]);
+  A[2] += Ar.v[2] - (Z0[2] + Z2[0]), A[3] += Ar.v[3] - 2.0 * Z1[1];
+  A[4] += Ar.v[4] - (Z1[2] + Z2[1]), A[5] += Ar.v[5] - 2.0 * Z2[2];
+  for (int e = 0; e < 6; ++e) ws.C[parent].v[e] += Cr.v[e];
+  Matrix3d& B = ws.B[parent];
+  for (int c = 0; c < 3; ++c) {
+    const Vector3d& Hc = c == 0 ? H0 : c == 1 ? H1 : H2;
+    B(0, c) += Y0[c] + Hc[0], B(1, c) += Y1[c] + Hc[1], B(2, c) += Y2[c] + Hc[2];
+  }
+}
+
 /// Adds link i's articulated inertia and bias, less what its joint absorbs, to its parent's
 /// (Table 7.1, second loop): I^a = I^A - U D^-1 U^T, p^a = p^A + I^a c + U D^-1 u, moved by
-/// X_i^T: rotated by R, then shifted to the parent's origin (with P = p x,
-/// X^T [A B; B^T C] X = [A - B P + P B^T - P C P, B + P C; ., C]).
+/// X_i^T: rotated by R, then shifted to the parent's origin (shift_products, or shift_symmetric
+/// for the two-step joints).
 inline void add_to_parent(const recursion::Kinematics<double>& k, int i, Workspace& ws) {
   const Vector3d &Uw = ws.Uw[i], &Uv = ws.Uv[i];
   const double Di = ws.D_inv[i];
@@ -252,25 +306,10 @@ inline void add_to_parent(const recursion::Kinematics<double>& k, int i, Workspa
     case Turn::x_minus_z: turn_all<Turn::x_minus_z>(k, i, A, C, B, Ar, Cr, Br); break;
     default: Ar = congruence(k.R[i], A), Cr = congruence(k.R[i], C), Br = congruence(k.R[i], B);
   }
-  Matrix3d T;  // T = Br P (rows: Br_r x p)
-  for (int r = 0; r < 3; ++r) T.row(r) = cross(Br.row(r).transpose(), p).transpose();
-  const Vector3d Q0 = cross(p, Vector3d(Cr(0, 0), Cr(1, 0), Cr(2, 0)));  // Q = P Cr by columns
-  const Vector3d Q1 = cross(p, Vector3d(Cr(0, 1), Cr(1, 1), Cr(2, 1)));
-  const Vector3d Q2 = cross(p, Vector3d(Cr(0, 2), Cr(1, 2), Cr(2, 2)));
-  auto Q = [&](int r, int c) { return (c == 0 ? Q0 : c == 1 ? Q1 : Q2)[r]; };
-  // (Q P)(r, s) = component s of Q_r x p, on the upper triangle only (it is symmetric)
-  auto QP = [&](int r, int s) {
-    const int s1 = (s + 1) % 3, s2 = (s + 2) % 3;
-    return Q(r, s1) * p[s2] - Q(r, s2) * p[s1];
-  };
-  static constexpr int kRow[6] = {0, 0, 0, 1, 1, 2}, kCol[6] = {0, 1, 2, 1, 2, 2};
-  for (int e = 0; e < 6; ++e) {
-    const int r = kRow[e], s = kCol[e];
-    ws.A[i - 1].v[e] += Ar.v[e] - T(r, s) - T(s, r) - QP(r, s);
-    ws.C[i - 1].v[e] += Cr.v[e];
-  }
-  for (int r = 0; r < 3; ++r)
-    for (int s = 0; s < 3; ++s) ws.B[i - 1](r, s) += Br(r, s) + Q(r, s);  // B += (Br + Q)
+  if (k.turn[i] == Turn::product)
+    shift_products(p, Ar, Cr, Br, i - 1, ws);
+  else
+    shift_symmetric(p, Ar, Cr, Br, i - 1, ws);
   const Vector3d fr = rotate(k, i, f);
   add_to(ws.pn[i - 1], add(rotate(k, i, n), cross(p, fr)));
   add_to(ws.pf[i - 1], fr);

@@ -317,7 +317,9 @@ void body_row(const V3<S>& u, const V3<S>& v, const V3<S>& w, const V3<S>& wd, c
 
 /// body_row on Dual with its products written out (dual_ops; the same operations in the same
 /// order as the Eigen form above), forming only the columns whose bit is set in `mask` (bit t for
-/// column t; each column is its own expression, so the others' bits do not change).
+/// column t; each column is its own expression, so the others' bits do not change). The row per
+/// joint-body pair: regressor_to forms it from each body's terms (body_row_terms) instead; this
+/// form is the reference the tests compare those with.
 [[gnu::always_inline]] inline void body_row_dual(const V3<Dual>& u, const V3<Dual>& v,
                                                  const V3<Dual>& w, const V3<Dual>& wd,
                                                  const V3<Dual>& a, unsigned mask, Dual* row) {
@@ -335,6 +337,50 @@ void body_row(const V3<S>& u, const V3<S>& v, const V3<S>& w, const V3<S>& wd, c
   if (mask & (1u << 7)) row[7] = v(0) * wd(2) + v(2) * wd(0) + x(0) * w(2) + x(2) * w(0);
   if (mask & (1u << 8)) row[8] = v(1) * wd(2) + v(2) * wd(1) + x(1) * w(2) + x(2) * w(1);
   if (mask & (1u << 9)) row[9] = v(2) * wd(2) + x(2) * w(2);
+}
+
+/// A body's regressor row as linear forms in the selector, formed once per body (body_terms) and
+/// used for every joint that sees the body (body_row_terms): row(0) = u.a; columns 1-3 are
+/// F_u = u x wd + (u x w) x w + a x v = Mf u + a x v with Mf = w w^T - |w|^2 E - [wd]x; columns
+/// 4-9 are v^T L(wd) + (v x w)^T L(w) = In[t] . v (the selector's v times each column's
+/// coefficients). 36 dual products per joint-body pair instead of body_row_dual's 51.
+struct BodyTerms {
+  V3<Dual> Mf[3];  ///< rows of Mf
+  V3<Dual> In[6];  ///< the inertia columns' coefficients of v (Ixx, Ixy, Iyy, Ixz, Iyz, Izz)
+};
+
+/// The terms of the body with motion (w, wd): the products w_r w_c once.
+[[gnu::always_inline]] inline void body_terms(const V3<Dual>& w, const V3<Dual>& wd, BodyTerms& t) {
+  const Dual w00 = w(0) * w(0), w01 = w(0) * w(1), w02 = w(0) * w(2);
+  const Dual w11 = w(1) * w(1), w12 = w(1) * w(2), w22 = w(2) * w(2);
+  auto v3 = [](const Dual& x, const Dual& y, const Dual& z) {
+    V3<Dual> r;
+    r(0) = x, r(1) = y, r(2) = z;
+    return r;
+  };
+  t.Mf[0] = v3(-(w11 + w22), w01 + wd(2), w02 - wd(1));
+  t.Mf[1] = v3(w01 - wd(2), -(w00 + w22), w12 + wd(0));
+  t.Mf[2] = v3(w02 + wd(1), w12 - wd(0), -(w00 + w11));
+  t.In[0] = v3(wd(0), w02, -w01);
+  t.In[1] = v3(wd(1) - w02, wd(0) + w12, w00 - w11);
+  t.In[2] = v3(-w12, wd(1), w01);
+  t.In[3] = v3(wd(2) + w01, w22 - w00, wd(0) - w12);
+  t.In[4] = v3(w11 - w22, wd(2) - w01, wd(1) + w02);
+  t.In[5] = v3(w12, -w02, wd(2));
+}
+
+/// body_row_dual's columns (those whose bit is set in `mask`) from the body's terms.
+[[gnu::always_inline]] inline void body_row_terms(const V3<Dual>& u, const V3<Dual>& v,
+                                                  const V3<Dual>& a, const BodyTerms& t,
+                                                  unsigned mask, Dual* row) {
+  using namespace dual_ops;
+  if (mask & 1u) row[0] = dot(u, a);
+  if (mask & 0xEu) {
+    const V3<Dual> av = cross(a, v);
+    for (int r = 0; r < 3; ++r) row[1 + r] = dot(t.Mf[r], u) + av(r);
+  }
+  for (int c = 0; c < 6; ++c)
+    if (mask & (1u << (4 + c))) row[4 + c] = dot(t.In[c], v);
 }
 
 /// Carries joint j's selector (u, v) out to body b's frame: u' = R^T (u + v x p), v' = R^T v.
@@ -359,13 +405,38 @@ template <typename S>
   }
 }
 
+/// regressor_to on Dual: each used body's terms formed once (body_terms), then joint by joint every
+/// body's row from them (body_row_terms), the selector carried out as before (its bits unchanged).
+/// Joint by joint, the selector stays in registers; carrying every joint's selector body by body
+/// from memory was slower (1.06x of the row per pair against 0.88x, Panda Y_and_Y_dot).
+template <typename Emit>
+[[gnu::flatten]] void regressor_terms_to(const ChainDescription& c, const Kinematics<Dual>& k,
+                                         const unsigned* used, const int* col_map, Emit&& emit) {
+  const int n = c.dof();
+  std::array<BodyTerms, kMaxDof> t;
+  for (int b = 0; b < n; ++b)
+    if (used[b]) body_terms(k.w[b], k.wd[b], t[b]);
+  Dual row[10];
+  for (int j = 0; j < n; ++j) {
+    V3<Dual> u = V3<Dual>::Zero(), v = V3<Dual>::Zero();
+    (c.joints[j].kind == JointKind::revolute ? v : u) = c.joints[j].axis.template cast<Dual>();
+    for (int b = j; b < n; ++b) {
+      if (b > j) carry_selector(k, b, u, v);
+      if (!used[b]) continue;
+      body_row_terms(u, v, k.a[b], t[b], used[b], row);
+      for (int e = 0; e < 10; ++e)
+        if (const int oc = col_map[10 * b + e]; oc >= 0) emit(j, oc, row[e]);
+    }
+  }
+}
+
 /// The joint-torque regressor Y (n x (10 n + extra columns)) from a forward pass (Y theta = tau),
 /// entry by entry: emit(row, out_col, value) for every full column f with out_col = col_map[f] >= 0
 /// (the base-parameter selection Y P_b as a column map; the caller zeroes its output first).
 /// Joint j's torque is its axis' component of the wrench of every body k >= j about its origin;
 /// the selector (u, v) of joint j is carried out to body k's frame:
 /// u' = R^T (u + v x p), v' = R^T v. Bodies none of whose ten columns are mapped are skipped (their
-/// selector is still carried).
+/// selector is still carried). On Dual: regressor_terms_to.
 template <typename S, typename Emit>
 void regressor_to(const ChainDescription& c, const Kinematics<S>& k, const JointArray<S>& qdot,
                   const JointArray<S>& qddot, const int* col_map, Emit&& emit) {
@@ -374,20 +445,21 @@ void regressor_to(const ChainDescription& c, const Kinematics<S>& k, const Joint
   for (int b = 0; b < n; ++b)
     for (int t = 0; t < 10; ++t)
       if (col_map[10 * b + t] >= 0) used[b] |= 1u << t;
-  Eigen::Matrix<S, 1, 10> row;
-  for (int j = 0; j < n; ++j) {
-    const V3<S> s = c.joints[j].axis.template cast<S>();
-    V3<S> u = V3<S>::Zero(), v = V3<S>::Zero();
-    (c.joints[j].kind == JointKind::revolute ? v : u) = s;
-    for (int b = j; b < n; ++b) {
-      if (b > j) carry_selector(k, b, u, v);
-      if (!used[b]) continue;
-      if constexpr (std::is_same_v<S, Dual>)
-        body_row_dual(u, v, k.w[b], k.wd[b], k.a[b], used[b], row.data());
-      else
+  if constexpr (std::is_same_v<S, Dual>) {
+    regressor_terms_to(c, k, used.data(), col_map, emit);
+  } else {
+    Eigen::Matrix<S, 1, 10> row;
+    for (int j = 0; j < n; ++j) {
+      const V3<S> s = c.joints[j].axis.template cast<S>();
+      V3<S> u = V3<S>::Zero(), v = V3<S>::Zero();
+      (c.joints[j].kind == JointKind::revolute ? v : u) = s;
+      for (int b = j; b < n; ++b) {
+        if (b > j) carry_selector(k, b, u, v);
+        if (!used[b]) continue;
         body_row(u, v, k.w[b], k.wd[b], k.a[b], row);
-      for (int t = 0; t < 10; ++t)
-        if (const int oc = col_map[10 * b + t]; oc >= 0) emit(j, oc, row(t));
+        for (int t = 0; t < 10; ++t)
+          if (const int oc = col_map[10 * b + t]; oc >= 0) emit(j, oc, row(t));
+      }
     }
   }
   extra_columns_to<S>(c.extra, n, qdot, qddot, col_map, emit);

@@ -1,5 +1,6 @@
 # The paper's controller on the Franka Emika Panda with margin: panda-paper-tuned.yaml sits on the edge
-# of the 0.001 rad band (1.02e-3 rad on joint 7 with our plant; 9.4e-4 - 1.12e-3 rad over plant steps and engines),
+# of the 0.001 rad band (9.65e-4 rad on joint 1 with our plant, 1.06e-3 on MuJoCo; 9.4e-4 - 1.12e-3 rad
+# over plant steps, engines and round-off),
 # so its gains were refined by a second search inside a tighter envelope, |e_i| <= 0.8e-3 rad after
 # 6 s, from that design (the same arm, trajectory, loop and torque limits):
 #   armctl tune scenarios/panda-tune.yaml --out runs/panda-retune --evals 200 --seed 1 --threads 2 \

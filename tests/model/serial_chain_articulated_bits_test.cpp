@@ -256,11 +256,14 @@ TEST(SerialChainArticulated, WrittenOutSumsAreEigensBitForBit) {
 // The two-step rotation (Rz by the double angle, then R0 as a signed permutation) rounds each
 // rotated entry of a link's hand-over differently from the 3x3 congruence by a few ulps of the
 // block's largest entry (c^2 - s^2 and 2 c s add a rounding each; the 6.1e-17 entries of the URDF's
-// R0 it leaves out are below half an ulp); seven hand-overs and the projections
+// R0 it leaves out are below half an ulp), and the symmetric shift to the parent's origin
+// (shift_symmetric: Y = Br + P Cr / 2 and -(Y P + (Y P)^T) for -Br P + P Br^T - P Cr P) groups its
+// sums otherwise than the products' form kept above; seven hand-overs and the projections
 // I^A - U D^-1 U^T sum them into the base's blocks. Observed in 2000 states each: inertia at most
-// 13 ulps (Panda) / 3 (PUMA), bias 12 / 6 ulps of the largest link bias, qddot 10 / 3 ulps of its
+// 13 ulps (Panda) / 3 (PUMA), bias 10 / 6 ulps of the largest link bias, qddot 9 / 3 ulps of its
 // largest entry; the bounds allow about 5x that. A dropped or mis-signed term (the antisymmetric
-// part of B, a permutation's sign) is off by a sizeable fraction of the entries: 1e13 ulps and more.
+// part of B, a permutation's sign, the shift's P Cr / 2 in B or a sign of Y P + (Y P)^T) is off by
+// a sizeable fraction of the entries: 1e12 ulps and more.
 TEST(SerialChainArticulated, TwoStepRotationsAgreeWithTheProducts) {
   std::mt19937_64 rng(13);
   for (const auto& file : test::model_files()) {

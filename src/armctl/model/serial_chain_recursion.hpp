@@ -344,29 +344,38 @@ void body_row(const V3<S>& u, const V3<S>& v, const V3<S>& w, const V3<S>& wd, c
 /// F_u = u x wd + (u x w) x w + a x v = Mf u + a x v with Mf = w w^T - |w|^2 E - [wd]x; columns
 /// 4-9 are v^T L(wd) + (v x w)^T L(w) = In[t] . v (the selector's v times each column's
 /// coefficients). 36 dual products per joint-body pair instead of body_row_dual's 51.
+/// The terms are kept as plain doubles (value, derivative), so that an array of them is not
+/// zero-filled on every call as an array of Dual would be.
 struct BodyTerms {
-  V3<Dual> Mf[3];  ///< rows of Mf
-  V3<Dual> In[6];  ///< the inertia columns' coefficients of v (Ixx, Ixy, Iyy, Ixz, Iyz, Izz)
+  double Mf[3][3][2];  ///< rows of Mf
+  double In[6][3][2];  ///< the inertia columns' coefficients of v (Ixx, Ixy, Iyy, Ixz, Iyz, Izz)
 };
+
+/// Stores a dual 3-vector as (value, derivative) pairs.
+[[gnu::always_inline]] inline void store(double (&to)[3][2], const Dual& x, const Dual& y,
+                                         const Dual& z) {
+  to[0][0] = x.v, to[0][1] = x.d, to[1][0] = y.v, to[1][1] = y.d, to[2][0] = z.v, to[2][1] = z.d;
+}
+/// The dual 3-vector stored by store().
+[[gnu::always_inline]] inline V3<Dual> load(const double (&from)[3][2]) {
+  V3<Dual> r;
+  for (int c = 0; c < 3; ++c) r(c) = Dual(from[c][0], from[c][1]);
+  return r;
+}
 
 /// The terms of the body with motion (w, wd): the products w_r w_c once.
 [[gnu::always_inline]] inline void body_terms(const V3<Dual>& w, const V3<Dual>& wd, BodyTerms& t) {
   const Dual w00 = w(0) * w(0), w01 = w(0) * w(1), w02 = w(0) * w(2);
   const Dual w11 = w(1) * w(1), w12 = w(1) * w(2), w22 = w(2) * w(2);
-  auto v3 = [](const Dual& x, const Dual& y, const Dual& z) {
-    V3<Dual> r;
-    r(0) = x, r(1) = y, r(2) = z;
-    return r;
-  };
-  t.Mf[0] = v3(-(w11 + w22), w01 + wd(2), w02 - wd(1));
-  t.Mf[1] = v3(w01 - wd(2), -(w00 + w22), w12 + wd(0));
-  t.Mf[2] = v3(w02 + wd(1), w12 - wd(0), -(w00 + w11));
-  t.In[0] = v3(wd(0), w02, -w01);
-  t.In[1] = v3(wd(1) - w02, wd(0) + w12, w00 - w11);
-  t.In[2] = v3(-w12, wd(1), w01);
-  t.In[3] = v3(wd(2) + w01, w22 - w00, wd(0) - w12);
-  t.In[4] = v3(w11 - w22, wd(2) - w01, wd(1) + w02);
-  t.In[5] = v3(w12, -w02, wd(2));
+  store(t.Mf[0], -(w11 + w22), w01 + wd(2), w02 - wd(1));
+  store(t.Mf[1], w01 - wd(2), -(w00 + w22), w12 + wd(0));
+  store(t.Mf[2], w02 + wd(1), w12 - wd(0), -(w00 + w11));
+  store(t.In[0], wd(0), w02, -w01);
+  store(t.In[1], wd(1) - w02, wd(0) + w12, w00 - w11);
+  store(t.In[2], -w12, wd(1), w01);
+  store(t.In[3], wd(2) + w01, w22 - w00, wd(0) - w12);
+  store(t.In[4], w11 - w22, wd(2) - w01, wd(1) + w02);
+  store(t.In[5], w12, -w02, wd(2));
 }
 
 /// body_row_dual's columns (those whose bit is set in `mask`) from the body's terms.
@@ -377,10 +386,10 @@ struct BodyTerms {
   if (mask & 1u) row[0] = dot(u, a);
   if (mask & 0xEu) {
     const V3<Dual> av = cross(a, v);
-    for (int r = 0; r < 3; ++r) row[1 + r] = dot(t.Mf[r], u) + av(r);
+    for (int r = 0; r < 3; ++r) row[1 + r] = dot(load(t.Mf[r]), u) + av(r);
   }
   for (int c = 0; c < 6; ++c)
-    if (mask & (1u << (4 + c))) row[4 + c] = dot(t.In[c], v);
+    if (mask & (1u << (4 + c))) row[4 + c] = dot(load(t.In[c]), v);
 }
 
 /// Carries joint j's selector (u, v) out to body b's frame: u' = R^T (u + v x p), v' = R^T v.

@@ -294,8 +294,22 @@ inline void add_to_parent(const recursion::Kinematics<double>& k, int i, Workspa
   for (int r = 0; r < 3; ++r)
     for (int s = 0; s < 3; ++s) B(r, s) = ws.B[i](r, s) - Di * Uw[r] * Uv[s];
   const double Du = Di * ws.u[i];
-  const Vector3d n = add(add(add(ws.pn[i], mul(A, ws.cw[i])), mul(B, ws.cv[i])), scale(Du, Uw));
-  const Vector3d f = add(add(add(ws.pf[i], mul_t(B, ws.cw[i])), mul(C, ws.cv[i])), scale(Du, Uv));
+  Vector3d n, f;                                // p^A + I^a c + U D^-1 u
+  if (k.turn[i] != recursion::Turn::product) {  // z revolute: c = (cw0, cw1, 0; cv0, cv1, 0)
+    const Vector3d &cw = ws.cw[i], &cv = ws.cv[i];
+    auto A2 = [&](int r) { return A(r, 0) * cw[0] + A(r, 1) * cw[1]; };
+    auto C2 = [&](int r) { return C(r, 0) * cv[0] + C(r, 1) * cv[1]; };
+    const Vector3d Ac(A2(0), A2(1), A2(2)), Cc(C2(0), C2(1), C2(2));
+    const Vector3d Bc(B(0, 0) * cv[0] + B(0, 1) * cv[1], B(1, 0) * cv[0] + B(1, 1) * cv[1],
+                      B(2, 0) * cv[0] + B(2, 1) * cv[1]);
+    const Vector3d Btc(B(0, 0) * cw[0] + B(1, 0) * cw[1], B(0, 1) * cw[0] + B(1, 1) * cw[1],
+                       B(0, 2) * cw[0] + B(1, 2) * cw[1]);
+    n = add(add(add(ws.pn[i], Ac), Bc), scale(Du, Uw));
+    f = add(add(add(ws.pf[i], Btc), Cc), scale(Du, Uv));
+  } else {
+    n = add(add(add(ws.pn[i], mul(A, ws.cw[i])), mul(B, ws.cv[i])), scale(Du, Uw));
+    f = add(add(add(ws.pf[i], mul_t(B, ws.cw[i])), mul(C, ws.cv[i])), scale(Du, Uv));
+  }
   const Vector3d& p = k.p[i];
   Sym3 Ar, Cr;
   Matrix3d Br;

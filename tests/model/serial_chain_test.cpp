@@ -126,7 +126,11 @@ TEST_P(EveryModel, YDotIsTheCentralDifferenceOfY) {
     Regressor Y, Yd;
     arm->Y_and_Y_dot(s.q, s.qdot, s.qddot, s.qdddot, Y, Yd);
     ASSERT_LE(scaled_error(Yd, fd), 1e-6) << "state " << k;
-    ASSERT_LE(scaled_error(Y, arm->Y(s.q, s.qdot, s.qddot)), 1e-15);
+    // The dual pass forms Y from each body's terms (Mf u + a x v, ...), the double pass by the row
+    // per pair: their sums are grouped otherwise, by a few eps of 1 + max |Y| (1.09e-15, 5 eps,
+    // where the former 1e-15 stopped; all 20 states pass 4e-15); a wrong or missing term is off by
+    // O(1).
+    ASSERT_LE(scaled_error(Y, arm->Y(s.q, s.qdot, s.qddot)), 4e-15);
     ASSERT_LE(scaled_error(arm->Y_dot(s.q, s.qdot, s.qddot, s.qdddot), Yd), 1e-15);
   }
 }

@@ -102,24 +102,21 @@ struct FloorLoop {
 
 static void BM_PlainLoopFloor_Update(benchmark::State& state) {
   const double deg = M_PI / 180;
-  FloorLoop f{{-90 * deg, -90 * deg},
-              {52.5 * deg, 52.5 * deg},
-              1.26,
-              {240, 240},
-              {10, 10},
-              {10, 10},
-              {10, 10},
-              {1.2, 3.36, 7.44, 19.33, 2.42},
-              6620,
-              0.04,
-              {0, 0, 0, 0, 0},
-              {150, 35},
-              0,
-              0,
-              0,
-              0,
-              0,
-              9.81};
+  // Designated, so that every value lands in the member it is meant for (the paper's gains and
+  // trajectory; theta_hat0 = 0).
+  FloorLoop f{.off = {-90 * deg, -90 * deg},
+              .amp = {52.5 * deg, 52.5 * deg},
+              .w = 1.26,
+              .Kp = {240, 240},
+              .Kv = {10, 10},
+              .A = {10, 10},
+              .B = {10, 10},
+              .Gamma = {1.2, 3.36, 7.44, 19.33, 2.42},
+              .sigma = 6620,
+              .xi = 0.04,
+              .th0 = {0, 0, 0, 0, 0},
+              .tau_max = {150, 35},
+              .g = 9.81};
   double q[2] = {-90 * deg, 30 * deg};
   long k = 0;
   for (auto _ : state) {

@@ -36,6 +36,15 @@ rc::M3<Dual> random_m3() {
 
 // Bitwise equality (a test of ==, not a tolerance: the same operations in the same order).
 bool same_bits(const Dual& a, const Dual& b) { return std::memcmp(&a, &b, sizeof(Dual)) == 0; }
+
+// Every committed model's chain and the prismatic test arm.
+std::vector<armctl::model::ChainDescription> every_chain() {
+  std::vector<armctl::model::ChainDescription> chains;
+  for (const auto& file : armctl::test::model_files())
+    chains.push_back(armctl::test::load_model(file)->description());
+  chains.push_back(armctl::test::load_prismatic_arm()->description());
+  return chains;
+}
 ::testing::AssertionResult same_bits(const rc::V3<Dual>& a, const rc::V3<Dual>& b) {
   for (int i = 0; i < 3; ++i)
     if (!same_bits(a(i), b(i)))
@@ -82,11 +91,7 @@ TEST(SerialChainDualProducts, BodyRowMatchesTheEigenFormBitForBit) {
 // The forward pass's motion (velocities and accelerations of every link on dual numbers) written
 // out against the Eigen form, on every model and the prismatic test arm, at random states.
 TEST(SerialChainDualProducts, MotionMatchesTheEigenFormBitForBit) {
-  std::vector<armctl::model::ChainDescription> chains;
-  for (const auto& file : armctl::test::model_files())
-    chains.push_back(armctl::test::load_model(file)->description());
-  chains.push_back(armctl::test::load_prismatic_arm()->description());
-  for (const auto& c : chains) {
+  for (const auto& c : every_chain()) {
     for (int k = 0; k < 200; ++k) {
       rc::JointArray<Dual> q, qdot, qddot;
       for (int i = 0; i < c.dof(); ++i)
@@ -176,11 +181,7 @@ double term_ulps(const rc::RegressorOf<Dual>& X, const rc::RegressorOf<Dual>& Y,
 // 1.2 (Panda), 1.0 (PUMA), 0.8 or less on the others; the bound 8 allows several times that, while a term dropped or mis-signed (wd(2) in
 // Mf, a w_r w_c swapped) is off by a sizeable fraction of the terms: 1e14 ulps and more.
 TEST(SerialChainDualProducts, BodyTermsRegressorAgreesWithTheRowPerPair) {
-  std::vector<armctl::model::ChainDescription> chains;
-  for (const auto& file : armctl::test::model_files())
-    chains.push_back(armctl::test::load_model(file)->description());
-  chains.push_back(armctl::test::load_prismatic_arm()->description());
-  for (const auto& c : chains) {
+  for (const auto& c : every_chain()) {
     rc::Kinematics<Dual> k;
     rc::prepare(c, k);
     rc::RegressorOf<Dual> Y_terms, Y_pairs;

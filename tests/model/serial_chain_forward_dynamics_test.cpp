@@ -4,6 +4,10 @@
 // rigid bodies, plus armature) and the Newton-Euler bias (the full regressor at qddot = 0, friction
 // columns included) solved by Eigen's LDL^T, and the closed-form TwoLinkPlanar for the 2-link URDF.
 // (KDL's ChainFdSolver_RNE: serial_chain_kdl_test.cpp.)
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
@@ -164,3 +168,31 @@ TEST(SerialChainForwardDynamics, VerticalSliderFallsAtG) {
 }
 
 }  // namespace
+
+// The plant's stages call forward_dynamics_arrays on plain arrays: the base class's copy into
+// Vecs (every URDF arm) and TwoLinkPlanar's closed form must give the Vec form's bits. Catches a
+// default that passes the wrong array (qdot for q, tau for qdot: the states are random and
+// distinct, so any swap changes qddot) or leaves an entry of qddot unwritten (NaN-filled first).
+TEST(SerialChainForwardDynamics, ArraysFormIsTheVecFormBitForBit) {
+  std::vector<std::shared_ptr<const model::Manipulator>> arms_{
+      std::make_shared<model::TwoLinkPlanar>()};
+  for (const auto& file : arms()) arms_.push_back(arm_named(file));
+  std::mt19937_64 rng(47);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t a = 0; a < arms_.size(); ++a) {
+    const auto& arm = arms_[a];
+    const int n = arm->dof();
+    const auto d = arm->make_data();
+    for (int k = 0; k < 50; ++k) {
+      Vec q(n), qdot(n), tau(n), expected(n);
+      for (int i = 0; i < n; ++i) q(i) = 3 * u(rng), qdot(i) = 2 * u(rng), tau(i) = 20 * u(rng);
+      arm->forward_dynamics(q, qdot, tau, *d, expected);
+      double got[7];
+      std::fill(got, got + 7, std::nan(""));
+      arm->forward_dynamics_arrays(q.data(), qdot.data(), tau.data(), *d, got);
+      for (int i = 0; i < n; ++i)
+        ASSERT_EQ(std::memcmp(&got[i], &expected(i), sizeof(double)), 0)
+            << "arm " << a << " joint " << i << ": " << got[i] << " vs " << expected(i);
+    }
+  }
+}

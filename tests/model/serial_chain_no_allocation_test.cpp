@@ -1,5 +1,5 @@
 // The workspace forms of SerialChain touch no heap once make_data() has run (controllers call Y,
-// Y_dot and the plant calls forward_dynamics every step). Catches a dynamic-size temporary (a
+// Y_dot and the plant calls forward_dynamics, or its arrays form, every step). Catches a dynamic-size temporary (a
 // MatrixXd, a std::vector) slipped into the recursion, the base-parameter selection, Vm or the
 // articulated-body passes (their workspace lives in the data object).
 #include <gtest/gtest.h>
@@ -33,6 +33,7 @@ TEST(SerialChainNoAllocation, WorkspaceFormsAllocateNothing) {
       Regressor Y, Yd, Ysl;
       Mat M, V;
       Vec g, qddot;
+      double out[7];  // the plant's arrays form
       // Outputs sized once (their storage is inline anyway).
       arm->Y(s.q, s.qdot, s.qddot, *d, Y);
       const long before = allocations.load();
@@ -45,6 +46,7 @@ TEST(SerialChainNoAllocation, WorkspaceFormsAllocateNothing) {
         arm->Vm(s.q, s.qdot, *d, V);
         arm->G(s.q, *d, g);
         arm->forward_dynamics(s.q, s.qdot, s.qddot, *d, qddot);
+        arm->forward_dynamics_arrays(s.q.data(), s.qdot.data(), s.qddot.data(), *d, out);
       }
       EXPECT_EQ(allocations.load() - before, 0) << file;
     }

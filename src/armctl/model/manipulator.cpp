@@ -23,6 +23,17 @@ void Manipulator::forward_dynamics(const Vec& q, const Vec& qdot, const Vec& tau
   qddot_out = Eigen::LLT<Mat>(Mq).solve(rhs);
 }
 
+void Manipulator::forward_dynamics_arrays(const double* q, const double* qdot, const double* tau,
+                                          ManipulatorData& d, double* qddot_out) const {
+  const int n = dof();
+  const Vec qv = Eigen::Map<const Eigen::VectorXd>(q, n);
+  const Vec qdotv = Eigen::Map<const Eigen::VectorXd>(qdot, n);
+  const Vec tauv = Eigen::Map<const Eigen::VectorXd>(tau, n);
+  Vec qddot(n);
+  forward_dynamics(qv, qdotv, tauv, d, qddot);
+  for (int i = 0; i < n; ++i) qddot_out[i] = qddot(i);
+}
+
 void Manipulator::Y_and_Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot, const Vec& qdddot,
                               ManipulatorData& d, Regressor& Y_out, Regressor& Y_dot_out) const {
   Y(q, qdot, qddot, d, Y_out);

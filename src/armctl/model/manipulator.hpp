@@ -95,6 +95,11 @@ class Manipulator {
   /// qddot = M^-1 (tau - Vm qdot - G - Fd qdot); arms may override with a closed form.
   virtual void forward_dynamics(const Vec& q, const Vec& qdot, const Vec& tau, ManipulatorData& d,
                                 Vec& qddot_out) const;
+  /// forward_dynamics on plain arrays of dof() values each (the plant's RK4 stages): q, qdot,
+  /// tau in, qddot out (which may not alias the inputs). The default copies them into Vecs and
+  /// calls the form above; a closed form overrides it to skip the copies, with the same bits.
+  virtual void forward_dynamics_arrays(const double* q, const double* qdot, const double* tau,
+                                       ManipulatorData& d, double* qddot_out) const;
   ///@}
 
   /// @name Convenience forms

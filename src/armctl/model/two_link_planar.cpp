@@ -119,20 +119,33 @@ void TwoLinkPlanar::Y_and_Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot,
   }
 }
 
+namespace {
+struct ArrayView {  // a plain array read as v(i), for Trig
+  const double* p;
+  double operator()(int i) const { return p[i]; }
+};
+}  // namespace
+
 void TwoLinkPlanar::forward_dynamics(const Vec& q, const Vec& qdot, const Vec& tau,
-                                     ManipulatorData&, Vec& qddot) const {
-  const Trig tr(q);
+                                     ManipulatorData& d, Vec& qddot) const {
+  qddot.resize(2);
+  forward_dynamics_arrays(q.data(), qdot.data(), tau.data(), d, qddot.data());
+}
+
+void TwoLinkPlanar::forward_dynamics_arrays(const double* q, const double* qdot, const double* tau,
+                                            ManipulatorData&, double* qddot) const {
+  const Trig tr(ArrayView{q});
   const double m11 = theta_(0) + theta_(2) + 2.0 * theta_(1) * tr.c2;
   const double m12 = theta_(0) + theta_(1) * tr.c2;
   const double m22 = theta_(0);
   const double h = -theta_(1) * tr.s2;
   // tau - Vm qdot - G - Fd qdot
-  const double r1 = tau(0) - h * (qdot(1) * qdot(0) + (qdot(0) + qdot(1)) * qdot(1)) -
-                    p_.g * (theta_(3) * tr.c1 + theta_(4) * tr.c12) - Fd_(0) * qdot(0);
-  const double r2 = tau(1) + h * qdot(0) * qdot(0) - p_.g * theta_(4) * tr.c12 - Fd_(1) * qdot(1);
+  const double r1 = tau[0] - h * (qdot[1] * qdot[0] + (qdot[0] + qdot[1]) * qdot[1]) -
+                    p_.g * (theta_(3) * tr.c1 + theta_(4) * tr.c12) - Fd_(0) * qdot[0];
+  const double r2 = tau[1] + h * qdot[0] * qdot[0] - p_.g * theta_(4) * tr.c12 - Fd_(1) * qdot[1];
   const double det = m11 * m22 - m12 * m12;
-  qddot.resize(2);
-  qddot << (m22 * r1 - m12 * r2) / det, (m11 * r2 - m12 * r1) / det;
+  qddot[0] = (m22 * r1 - m12 * r2) / det;
+  qddot[1] = (m11 * r2 - m12 * r1) / det;
 }
 
 }  // namespace armctl::model

@@ -119,6 +119,9 @@ class TwoLinkPlanar final : public Manipulator {
   /// Closed-form 2x2 solve sharing one evaluation of the trigonometry.
   void forward_dynamics(const Vec& q, const Vec& qdot, const Vec& tau, ManipulatorData& d,
                         Vec& qddot_out) const override;
+  /// The same closed form on plain arrays (the plant's stages skip the Vec copies).
+  void forward_dynamics_arrays(const double* q, const double* qdot, const double* tau,
+                               ManipulatorData& d, double* qddot_out) const override;
   double potential_energy(const Vec& q) const override;
   /// Exact: |G_1| <= g (theta4 + theta5) and |G_2| <= g theta5, both reached at q = 0.
   Vec gravity_bound() const override;

@@ -154,19 +154,18 @@ std::string ArmctlPlant::step(double t, double h, const Vec& tau, PlantData& bas
     if (effects) effects_.disturbance.evaluate(ts, d.tau_ext);
     auto rhs = [&](const double* xs, double* dxdt) {
       ++d.rhs_evals;
+      for (int i = 0; i < n; ++i) dxdt[i] = xs[n + i];
+      if (!effects) {  // the nominal arm: straight from the stage's state (no copies)
+        arm.forward_dynamics_arrays(xs, xs + n, d.tau.data(), ad, dxdt + n);
+        return;
+      }
+      // tau + disturbance (held) + friction (at this stage's velocity)
       d.qs = Eigen::Map<const Eigen::VectorXd>(xs, n);
       d.qdots = Eigen::Map<const Eigen::VectorXd>(xs + n, n);
-      if (effects) {  // tau + disturbance (held) + friction (at this stage's velocity)
-        d.tau_total = d.tau + d.tau_ext;
-        effects_.friction.evaluate(ts, d.qdots, d.tau_total);
-        arm.forward_dynamics(d.qs, d.qdots, d.tau_total, ad, d.qddot);
-      } else {
-        arm.forward_dynamics(d.qs, d.qdots, d.tau, ad, d.qddot);
-      }
-      for (int i = 0; i < n; ++i) {
-        dxdt[i] = d.qdots(i);
-        dxdt[n + i] = d.qddot(i);
-      }
+      d.tau_total = d.tau + d.tau_ext;
+      effects_.friction.evaluate(ts, d.qdots, d.tau_total);
+      arm.forward_dynamics(d.qs, d.qdots, d.tau_total, ad, d.qddot);
+      for (int i = 0; i < n; ++i) dxdt[n + i] = d.qddot(i);
     };
     rk4_step(rhs, d.x.data(), 2 * n, dt, d.k, d.x_tmp);
   }

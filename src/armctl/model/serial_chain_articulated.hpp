@@ -85,7 +85,7 @@ inline double dot(const Vector3d& a, const Vector3d& b) {
 }
 /// S - d x x^T.
 inline Sym3 minus_outer(const Sym3& S, double d, const Vector3d& x) {
-  const Vector3d dx = d * x;
+  const Vector3d dx = scale(d, x);  // not Eigen's d * x: its paired load waited on x's stores
   const double* e = S.v;
   return {{e[0] - dx[0] * x[0], e[1] - dx[0] * x[1], e[2] - dx[0] * x[2], e[3] - dx[1] * x[1],
            e[4] - dx[1] * x[2], e[5] - dx[2] * x[2]}};
@@ -286,7 +286,8 @@ inline void velocities(const ChainDescription& c, const recursion::Kinematics<do
 /// (Table 7.1, second loop): I^a = I^A - U D^-1 U^T, p^a = p^A + I^a c + U D^-1 u, moved by
 /// X_i^T: rotated by R, then shifted to the parent's origin (shift_products, or shift_symmetric
 /// for the two-step joints).
-inline void add_to_parent(const recursion::Kinematics<double>& k, int i, Workspace& ws) {
+[[gnu::always_inline]] inline void add_to_parent(const recursion::Kinematics<double>& k, int i,
+                                                 Workspace& ws) {
   const Vector3d &Uw = ws.Uw[i], &Uv = ws.Uv[i];
   const double Di = ws.D_inv[i];
   const Sym3 A = minus_outer(ws.A[i], Di, Uw), C = minus_outer(ws.C[i], Di, Uv);

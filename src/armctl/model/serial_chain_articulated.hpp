@@ -119,6 +119,12 @@ inline bool z_revolute(const ChainJoint& j) {
   return j.kind == JointKind::revolute && j.axis == Vector3d::UnitZ();
 }
 
+/// z_revolute(c.joints[i]) for link i, by its Turn first: every two-step joint is one (turn_of).
+[[gnu::always_inline]] inline bool z_revolute(const ChainDescription& c,
+                                              const recursion::Kinematics<double>& k, int i) {
+  return k.turn[i] != recursion::Turn::product || z_revolute(c.joints[i]);
+}
+
 /// Link i's rotation to its parent, transposed, on x: R_i^T x.
 [[gnu::always_inline]] inline Vector3d rotate_t(const recursion::Kinematics<double>& k, int i,
                                                 const Vector3d& x) {
@@ -202,7 +208,7 @@ inline void velocities(const ChainDescription& c, const recursion::Kinematics<do
   for (int i = 0; i < c.dof(); ++i) {
     const ChainJoint& j = c.joints[i];
     Vector3d w = rotate_t(k, i, w_par), v = rotate_t(k, i, add(v_par, cross(w_par, k.p[i])));
-    if (z_revolute(j)) {  // the same with the zero products left out: S qdot = (0, 0, qdot)
+    if (z_revolute(c, k, i)) {  // the same with the zero products left out: S qdot = (0, 0, qdot)
       w[2] += qdot[i];
       ws.cw[i] = {w[1] * qdot[i], -(w[0] * qdot[i]), 0.0};
       ws.cv[i] = {v[1] * qdot[i], -(v[0] * qdot[i]), 0.0};
@@ -338,7 +344,7 @@ inline void articulated_inertias(const ChainDescription& c, const recursion::Kin
     const ChainJoint& j = c.joints[i];
     const Vector3d& s = j.axis;
     double D;
-    if (z_revolute(j)) {  // s = e_z: U is a column of I^A, D its last entry
+    if (z_revolute(c, k, i)) {  // s = e_z: U is a column of I^A, D its last entry
       const Sym3& A = ws.A[i];
       ws.Uw[i] = {A.v[2], A.v[4], A.v[5]}, ws.Uv[i] = ws.B[i].row(2).transpose();
       D = A.v[5], ws.u[i] = tau[i] - ws.pn[i][2];
@@ -367,7 +373,7 @@ void accelerations(const ChainDescription& c, const recursion::Kinematics<double
     const double qdd = ws.D_inv[i] * (ws.u[i] - dot(ws.Uw[i], aw_i) - dot(ws.Uv[i], av_i));
     qddot(i) = qdd;
     aw = aw_i, av = av_i;
-    if (z_revolute(j))
+    if (z_revolute(c, k, i))
       aw[2] += qdd;
     else
       add_to(j.kind == JointKind::revolute ? aw : av, scale(qdd, j.axis));

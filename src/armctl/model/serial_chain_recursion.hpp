@@ -351,13 +351,13 @@ struct BodyTerms {
   double In[6][3][2];  ///< the inertia columns' coefficients of v (Ixx, Ixy, Iyy, Ixz, Iyz, Izz)
 };
 
-/// Stores a dual 3-vector as (value, derivative) pairs.
-[[gnu::always_inline]] inline void store(double (&to)[3][2], const Dual& x, const Dual& y,
-                                         const Dual& z) {
+/// Stores the dual 3-vector (x, y, z) of a body's terms as (value, derivative) pairs.
+[[gnu::always_inline]] inline void store_dual3_as_pairs(double (&to)[3][2], const Dual& x,
+                                                        const Dual& y, const Dual& z) {
   to[0][0] = x.v, to[0][1] = x.d, to[1][0] = y.v, to[1][1] = y.d, to[2][0] = z.v, to[2][1] = z.d;
 }
-/// The dual 3-vector stored by store().
-[[gnu::always_inline]] inline V3<Dual> load(const double (&from)[3][2]) {
+/// The dual 3-vector stored as pairs by store_dual3_as_pairs().
+[[gnu::always_inline]] inline V3<Dual> load_dual3_from_pairs(const double (&from)[3][2]) {
   V3<Dual> r;
   for (int c = 0; c < 3; ++c) r(c) = Dual(from[c][0], from[c][1]);
   return r;
@@ -367,15 +367,15 @@ struct BodyTerms {
 [[gnu::always_inline]] inline void body_terms(const V3<Dual>& w, const V3<Dual>& wd, BodyTerms& t) {
   const Dual w00 = w(0) * w(0), w01 = w(0) * w(1), w02 = w(0) * w(2);
   const Dual w11 = w(1) * w(1), w12 = w(1) * w(2), w22 = w(2) * w(2);
-  store(t.Mf[0], -(w11 + w22), w01 + wd(2), w02 - wd(1));
-  store(t.Mf[1], w01 - wd(2), -(w00 + w22), w12 + wd(0));
-  store(t.Mf[2], w02 + wd(1), w12 - wd(0), -(w00 + w11));
-  store(t.In[0], wd(0), w02, -w01);
-  store(t.In[1], wd(1) - w02, wd(0) + w12, w00 - w11);
-  store(t.In[2], -w12, wd(1), w01);
-  store(t.In[3], wd(2) + w01, w22 - w00, wd(0) - w12);
-  store(t.In[4], w11 - w22, wd(2) - w01, wd(1) + w02);
-  store(t.In[5], w12, -w02, wd(2));
+  store_dual3_as_pairs(t.Mf[0], -(w11 + w22), w01 + wd(2), w02 - wd(1));
+  store_dual3_as_pairs(t.Mf[1], w01 - wd(2), -(w00 + w22), w12 + wd(0));
+  store_dual3_as_pairs(t.Mf[2], w02 + wd(1), w12 - wd(0), -(w00 + w11));
+  store_dual3_as_pairs(t.In[0], wd(0), w02, -w01);
+  store_dual3_as_pairs(t.In[1], wd(1) - w02, wd(0) + w12, w00 - w11);
+  store_dual3_as_pairs(t.In[2], -w12, wd(1), w01);
+  store_dual3_as_pairs(t.In[3], wd(2) + w01, w22 - w00, wd(0) - w12);
+  store_dual3_as_pairs(t.In[4], w11 - w22, wd(2) - w01, wd(1) + w02);
+  store_dual3_as_pairs(t.In[5], w12, -w02, wd(2));
 }
 
 /// body_row_dual's columns (those whose bit is set in `mask`) from the body's terms.
@@ -386,10 +386,10 @@ struct BodyTerms {
   if (mask & 1u) row[0] = dot(u, a);
   if (mask & 0xEu) {
     const V3<Dual> av = cross(a, v);
-    for (int r = 0; r < 3; ++r) row[1 + r] = dot(load(t.Mf[r]), u) + av(r);
+    for (int r = 0; r < 3; ++r) row[1 + r] = dot(load_dual3_from_pairs(t.Mf[r]), u) + av(r);
   }
   for (int c = 0; c < 6; ++c)
-    if (mask & (1u << (4 + c))) row[4 + c] = dot(load(t.In[c]), v);
+    if (mask & (1u << (4 + c))) row[4 + c] = dot(load_dual3_from_pairs(t.In[c]), v);
 }
 
 /// Carries joint j's selector (u, v) out to body b's frame: u' = R^T (u + v x p), v' = R^T v.

@@ -372,11 +372,13 @@ void accelerations(const ChainDescription& c, const recursion::Kinematics<double
     const Vector3d av_i = add(rotate_t(k, i, add(av, cross(aw, k.p[i]))), ws.cv[i]);
     const double qdd = ws.D_inv[i] * (ws.u[i] - dot(ws.Uw[i], aw_i) - dot(ws.Uv[i], av_i));
     qddot(i) = qdd;
-    aw = aw_i, av = av_i;
+    for (int r = 0; r < 3; ++r) aw[r] = aw_i[r], av[r] = av_i[r];  // not Eigen's paired copy
     if (z_revolute(c, k, i))
       aw[2] += qdd;
+    else if (j.kind == JointKind::revolute)  // not a reference chosen at run time: aw, av in
+      add_to(aw, scale(qdd, j.axis));        // registers
     else
-      add_to(j.kind == JointKind::revolute ? aw : av, scale(qdd, j.axis));
+      add_to(av, scale(qdd, j.axis));
   }
 }
 

@@ -283,15 +283,16 @@ void SerialChain::forward_dynamics(const Vec& q, const Vec& qdot, const Vec& tau
   auto& d = data_of(dd);
   if (planar_) return planar_->forward_dynamics(q, qdot, tau, d.planar, qddot_out);
   const int n = dof();
-  load(q, n, d.q), load(qdot, n, d.qdot);
   for (int i = 0; i < n; ++i) {
     const ChainJoint& j = c_.joints[i];
     d.tau[i] = tau(i) - j.damping * qdot(i);
     if (c_.extra.coulomb) d.tau[i] -= j.friction * std::tanh(qdot(i) / c_.extra.coulomb_eps);
   }
-  rc::placements(c_, d.q, d.k);
+  // q and qdot read in place, entry by entry: a copy first read them in 16-byte pairs, which
+  // waited on the caller's just-made stores of them whenever those were not the same pairs.
+  rc::placements(c_, q, d.k);
   qddot_out.resize(n);
-  articulated::forward_dynamics(c_, d.k, d.qdot, d.tau, d.aba, qddot_out);
+  articulated::forward_dynamics(c_, d.k, qdot, d.tau, d.aba, qddot_out);
 }
 
 double SerialChain::potential_energy(const Vec& q) const {

@@ -201,9 +201,11 @@ template <recursion::Turn T>
 }
 
 /// Pass 1 (Table 7.1, first loop): velocities v_i = X_i v_parent + S_i qdot_i, c_i, and each link's
-/// rigid-body inertia and bias force v_i x* I_i v_i as the start of its articulated ones.
-inline void velocities(const ChainDescription& c, const recursion::Kinematics<double>& k,
-                       const recursion::JointArray<double>& qdot, Workspace& ws) {
+/// rigid-body inertia and bias force v_i x* I_i v_i as the start of its articulated ones. qdot: a
+/// JointArray<double> or any vector read by qdot[i].
+template <typename Qdot>
+void velocities(const ChainDescription& c, const recursion::Kinematics<double>& k, const Qdot& qdot,
+                Workspace& ws) {
   Vector3d w_par = Vector3d::Zero(), v_par = Vector3d::Zero();
   for (int i = 0; i < c.dof(); ++i) {
     const ChainJoint& j = c.joints[i];
@@ -382,12 +384,12 @@ void accelerations(const ChainDescription& c, const recursion::Kinematics<double
   }
 }
 
-/// qddot of the chain at the placements in `k`, velocities qdot and joint forces tau (friction
-/// already subtracted): the three passes.
-template <typename Out>
+/// qddot of the chain at the placements in `k`, velocities qdot (as velocities() takes them) and
+/// joint forces tau (friction already subtracted): the three passes.
+template <typename Qdot, typename Out>
 void forward_dynamics(const ChainDescription& c, const recursion::Kinematics<double>& k,
-                      const recursion::JointArray<double>& qdot,
-                      const recursion::JointArray<double>& tau, Workspace& ws, Out& qddot) {
+                      const Qdot& qdot, const recursion::JointArray<double>& tau, Workspace& ws,
+                      Out& qddot) {
   velocities(c, k, qdot, ws);
   articulated_inertias(c, k, tau, ws);
   accelerations(c, k, ws, qddot);

@@ -385,9 +385,10 @@ struct BodyTerms {
                                                   unsigned mask, Dual* row) {
   using namespace dual_ops;
   if (mask & 1u) row[0] = dot(u, a);
-  if (mask & 0xEu) {
-    const V3<Dual> av = cross(a, v);
-    for (int r = 0; r < 3; ++r) row[1 + r] = dot(load_dual3_from_pairs(t.Mf[r]), u) + av(r);
+  for (int r = 0; r < 3; ++r) {  // F_u(r) + (a x v)(r), only for a mapped column (as cross())
+    if (!(mask & (2u << r))) continue;
+    const int r1 = (r + 1) % 3, r2 = (r + 2) % 3;
+    row[1 + r] = dot(load_dual3_from_pairs(t.Mf[r]), u) + (a(r1) * v(r2) - a(r2) * v(r1));
   }
   for (int c = 0; c < 6; ++c)
     if (mask & (1u << (4 + c))) row[4 + c] = dot(load_dual3_from_pairs(t.In[c]), v);

@@ -202,7 +202,7 @@ template <recursion::Turn T>
 
 /// Pass 1 (Table 7.1, first loop): velocities v_i = X_i v_parent + S_i qdot_i, c_i, and each link's
 /// rigid-body inertia and bias force v_i x* I_i v_i as the start of its articulated ones. qdot: a
-/// JointArray<double> or any vector read by qdot[i].
+/// `JointArray<double>` or any vector read by qdot[i].
 template <typename Qdot>
 void velocities(const ChainDescription& c, const recursion::Kinematics<double>& k, const Qdot& qdot,
                 Workspace& ws) {

@@ -185,7 +185,7 @@ M3<S> axis_rotation(const Eigen::Vector3d& k, const S& q) {
 }
 
 /// Placements of every link in its parent's frame at q (the trigonometry of a forward pass); q is
-/// a JointArray<S>, or any vector of S read by q[i] (a Vec in place: no copy to load first).
+/// a `JointArray<S>`, or any vector of S read by q[i] (a Vec in place: no copy to load first).
 template <typename S, typename Q = JointArray<S>>
 void placements(const ChainDescription& c, const Q& q, Kinematics<S>& k) {
   for (int i = 0; i < c.dof(); ++i) {

@@ -85,7 +85,7 @@ inline double dot(const Vector3d& a, const Vector3d& b) {
 }
 /// S - d x x^T.
 inline Sym3 minus_outer(const Sym3& S, double d, const Vector3d& x) {
-  const Vector3d dx = d * x;
+  const Vector3d dx = scale(d, x);  // not Eigen's d * x: its paired load waited on x's stores
   const double* e = S.v;
   return {{e[0] - dx[0] * x[0], e[1] - dx[0] * x[1], e[2] - dx[0] * x[2], e[3] - dx[1] * x[1],
            e[4] - dx[1] * x[2], e[5] - dx[2] * x[2]}};
@@ -117,6 +117,12 @@ inline Matrix3d congruence(const Matrix3d& R, const Matrix3d& B) {
 /// products with the axis' zero components, which changes no bit of a finite non-zero result.
 inline bool z_revolute(const ChainJoint& j) {
   return j.kind == JointKind::revolute && j.axis == Vector3d::UnitZ();
+}
+
+/// z_revolute(c.joints[i]) for link i, by its Turn first: every two-step joint is one (turn_of).
+[[gnu::always_inline]] inline bool z_revolute(const ChainDescription& c,
+                                              const recursion::Kinematics<double>& k, int i) {
+  return k.turn[i] != recursion::Turn::product || z_revolute(c.joints[i]);
 }
 
 /// Link i's rotation to its parent, transposed, on x: R_i^T x.
@@ -195,14 +201,16 @@ template <recursion::Turn T>
 }
 
 /// Pass 1 (Table 7.1, first loop): velocities v_i = X_i v_parent + S_i qdot_i, c_i, and each link's
-/// rigid-body inertia and bias force v_i x* I_i v_i as the start of its articulated ones.
-inline void velocities(const ChainDescription& c, const recursion::Kinematics<double>& k,
-                       const recursion::JointArray<double>& qdot, Workspace& ws) {
+/// rigid-body inertia and bias force v_i x* I_i v_i as the start of its articulated ones. qdot: a
+/// `JointArray<double>` or any vector read by qdot[i].
+template <typename Qdot>
+void velocities(const ChainDescription& c, const recursion::Kinematics<double>& k, const Qdot& qdot,
+                Workspace& ws) {
   Vector3d w_par = Vector3d::Zero(), v_par = Vector3d::Zero();
   for (int i = 0; i < c.dof(); ++i) {
     const ChainJoint& j = c.joints[i];
     Vector3d w = rotate_t(k, i, w_par), v = rotate_t(k, i, add(v_par, cross(w_par, k.p[i])));
-    if (z_revolute(j)) {  // the same with the zero products left out: S qdot = (0, 0, qdot)
+    if (z_revolute(c, k, i)) {  // the same with the zero products left out: S qdot = (0, 0, qdot)
       w[2] += qdot[i];
       ws.cw[i] = {w[1] * qdot[i], -(w[0] * qdot[i]), 0.0};
       ws.cv[i] = {v[1] * qdot[i], -(v[0] * qdot[i]), 0.0};
@@ -286,7 +294,8 @@ inline void velocities(const ChainDescription& c, const recursion::Kinematics<do
 /// (Table 7.1, second loop): I^a = I^A - U D^-1 U^T, p^a = p^A + I^a c + U D^-1 u, moved by
 /// X_i^T: rotated by R, then shifted to the parent's origin (shift_products, or shift_symmetric
 /// for the two-step joints).
-inline void add_to_parent(const recursion::Kinematics<double>& k, int i, Workspace& ws) {
+[[gnu::always_inline]] inline void add_to_parent(const recursion::Kinematics<double>& k, int i,
+                                                 Workspace& ws) {
   const Vector3d &Uw = ws.Uw[i], &Uv = ws.Uv[i];
   const double Di = ws.D_inv[i];
   const Sym3 A = minus_outer(ws.A[i], Di, Uw), C = minus_outer(ws.C[i], Di, Uv);
@@ -337,7 +346,7 @@ inline void articulated_inertias(const ChainDescription& c, const recursion::Kin
     const ChainJoint& j = c.joints[i];
     const Vector3d& s = j.axis;
     double D;
-    if (z_revolute(j)) {  // s = e_z: U is a column of I^A, D its last entry
+    if (z_revolute(c, k, i)) {  // s = e_z: U is a column of I^A, D its last entry
       const Sym3& A = ws.A[i];
       ws.Uw[i] = {A.v[2], A.v[4], A.v[5]}, ws.Uv[i] = ws.B[i].row(2).transpose();
       D = A.v[5], ws.u[i] = tau[i] - ws.pn[i][2];
@@ -365,20 +374,22 @@ void accelerations(const ChainDescription& c, const recursion::Kinematics<double
     const Vector3d av_i = add(rotate_t(k, i, add(av, cross(aw, k.p[i]))), ws.cv[i]);
     const double qdd = ws.D_inv[i] * (ws.u[i] - dot(ws.Uw[i], aw_i) - dot(ws.Uv[i], av_i));
     qddot(i) = qdd;
-    aw = aw_i, av = av_i;
-    if (z_revolute(j))
+    for (int r = 0; r < 3; ++r) aw[r] = aw_i[r], av[r] = av_i[r];  // not Eigen's paired copy
+    if (z_revolute(c, k, i))
       aw[2] += qdd;
+    else if (j.kind == JointKind::revolute)  // not a reference chosen at run time: aw, av in
+      add_to(aw, scale(qdd, j.axis));        // registers
     else
-      add_to(j.kind == JointKind::revolute ? aw : av, scale(qdd, j.axis));
+      add_to(av, scale(qdd, j.axis));
   }
 }
 
-/// qddot of the chain at the placements in `k`, velocities qdot and joint forces tau (friction
-/// already subtracted): the three passes.
-template <typename Out>
+/// qddot of the chain at the placements in `k`, velocities qdot (as velocities() takes them) and
+/// joint forces tau (friction already subtracted): the three passes.
+template <typename Qdot, typename Out>
 void forward_dynamics(const ChainDescription& c, const recursion::Kinematics<double>& k,
-                      const recursion::JointArray<double>& qdot,
-                      const recursion::JointArray<double>& tau, Workspace& ws, Out& qddot) {
+                      const Qdot& qdot, const recursion::JointArray<double>& tau, Workspace& ws,
+                      Out& qddot) {
   velocities(c, k, qdot, ws);
   articulated_inertias(c, k, tau, ws);
   accelerations(c, k, ws, qddot);

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "armctl/model/two_link_planar.hpp"
-#include "armctl/trajectory/cosine.hpp"
+#include "armctl/model/two_link_regressor.hpp"
+#include "armctl/trajectory/cosine_form.hpp"
 
 namespace armctl::control {
 

@@ -13,11 +13,10 @@
 #include <vector>
 
 #include "armctl/model/payload.hpp"
+#include "armctl/model/two_link_regressor.hpp"
 #include "armctl/types.hpp"
 
 namespace armctl::model {
-
-struct TwoLinkRegressor;  // model/two_link_planar.hpp
 
 /// Scratch of one arm for one thread. Arms that need none use this empty base.
 struct ManipulatorData {

@@ -4,11 +4,10 @@
 /// needs Yd' and hence the third derivative of qd.
 #include <string>
 
+#include "armctl/trajectory/cosine_form.hpp"
 #include "armctl/types.hpp"
 
 namespace armctl::trajectory {
-
-struct CosineForm;  // trajectory/cosine.hpp
 
 /// The desired trajectory at one instant (rad, rad/s, rad/s^2, rad/s^3).
 struct Desired {

@@ -16,7 +16,7 @@ using namespace armctl;
 
 namespace {
 
-const model::Manipulator& panda() {
+const model::SerialChain& panda() {
   static const model::SerialChain arm(
       model::load_urdf(std::string(ARMCTL_SOURCE_DIR) + "/models/panda.urdf"));
   return arm;
@@ -39,7 +39,14 @@ static void BM_ModelConstantsPanda(benchmark::State& state) {
 }
 BENCHMARK(BM_ModelConstantsPanda)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// Each iteration on a fresh copy of the arm, which computes its own gravity_bound() (an arm keeps
+// it once computed): the whole cost of sup |G_i|, as a newly loaded scenario pays it.
 static void BM_GravitySupPanda(benchmark::State& state) {
-  for (auto _ : state) benchmark::DoNotOptimize(analysis::gravity_component_sup(panda()));
+  for (auto _ : state) {
+    state.PauseTiming();
+    const model::SerialChain arm = panda();
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(analysis::gravity_component_sup(arm));
+  }
 }
 BENCHMARK(BM_GravitySupPanda)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <boost/numeric/odeint.hpp>
@@ -153,6 +154,25 @@ TEST(TwoLinkPlanar, GravityBoundIsTheSupremum) {
   const Vec grid = arm.armctl::model::Manipulator::gravity_bound();
   EXPECT_NEAR(grid(0), b(0), 1e-9);  // the grid contains q = 0 exactly
   EXPECT_NEAR(grid(1), b(1), 1e-9);
+}
+
+// The arm keeps its own gravity bound: the kept value is a fresh computation's and the same object
+// on every call, and an arm made by the perturbation hook (robust tuning's) keeps its own, not the
+// original's (a cache shared between arms fails here).
+TEST(TwoLinkPlanar, CachedGravityBoundIsTheArmsOwn) {
+  const TwoLinkPlanar arm;
+  const Vec& kept = arm.cached_gravity_bound();
+  EXPECT_EQ(kept, arm.gravity_bound());
+  EXPECT_EQ(&kept, &arm.cached_gravity_bound());
+  std::vector<double> v;
+  for (const auto& p : arm.physical_parameters()) v.push_back(p.value);
+  v[1] *= 2.0;  // m2
+  const auto heavier = arm.with_physical_parameters(v);
+  EXPECT_EQ(heavier->cached_gravity_bound(), heavier->gravity_bound());
+  EXPECT_GT(heavier->cached_gravity_bound()(1), kept(1));
+  const TwoLinkPlanar copy(arm);  // a copy computes its own, the same value
+  EXPECT_EQ(copy.cached_gravity_bound(), kept);
+  EXPECT_NE(&copy.cached_gravity_bound(), &kept);
 }
 
 // With tau = 0 and no friction the total energy is conserved; with friction it decreases.

@@ -97,7 +97,7 @@ AdmissibilityModel admissibility_model(const AdmissibilityInput& in,
   const model::Manipulator& arm = *in.arm;
   AdmissibilityModel m;
   m.constants = model_constants(arm, o.constants);
-  m.gravity_sup = gravity_component_sup(arm, o.constants, in.gravity_bound);
+  m.gravity_sup = gravity_component_sup(arm, o.constants);
   m.trajectory = trajectory_bounds(*in.desired, arm, in.t0, in.t0 + in.duration, o.trajectory);
   return m;
 }

@@ -38,8 +38,6 @@ struct AdmissibilityInput {
   Vec qdot0;            ///< rad/s, initial velocities, for the premise of (17)
   double t0 = 0;        ///< s; the trajectory bounds are taken over [t0, t0 + duration]
   double duration = 0;  ///< s
-  /// arm->gravity_bound() when already computed (the scenario's loader does); empty: computed here
-  Vec gravity_bound;
 };
 
 /// How the suprema are estimated.

@@ -29,7 +29,6 @@ analysis::AdmissibilityInput input_of(const io::Scenario& sc) {
   in.qdot0 = sc.initial.qdot;
   in.t0 = sc.simulation.t0;
   in.duration = sc.simulation.duration;
-  if (sc.gravity_bound_of.lock() == sc.robot) in.gravity_bound = sc.robot_gravity_bound;
   return in;
 }
 

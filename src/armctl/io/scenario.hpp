@@ -45,13 +45,9 @@ struct Scenario {
   Vec tau_max;  ///< torque limits per joint (N m), `limits.tau_max`
   std::optional<ParamVec>
       theta_max;  ///< `limits.theta_max`: the user's bound on |theta_i| (for check)
-  /// robot->gravity_bound(), computed at load for the precondition of (16) and handed on to the
-  /// check (analysis::AdmissibilityInput::gravity_bound) while `robot` is still gravity_bound_of
-  Vec robot_gravity_bound;
-  std::weak_ptr<const model::Manipulator> gravity_bound_of;  ///< the arm robot_gravity_bound is of
-  simulation::InitialState initial;                          ///< q(0), q'(0) (rad, rad/s)
-  simulation::SimulationOptions simulation;                  ///< mode, duration, solver settings
-  simulation::SensorOptions sensor;  ///< quantisation, noise, delay (sampled mode)
+  simulation::InitialState initial;          ///< q(0), q'(0) (rad, rad/s)
+  simulation::SimulationOptions simulation;  ///< mode, duration, solver settings
+  simulation::SensorOptions sensor;          ///< quantisation, noise, delay (sampled mode)
   /// `plant:` the simulated robot when it differs from `robot` (simulation/plant.hpp); null when
   /// the section is absent (the plant is then the nominal robot).
   std::shared_ptr<const simulation::Plant> plant;

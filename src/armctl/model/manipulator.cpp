@@ -129,6 +129,24 @@ Vec Manipulator::gravity_bound() const {
   return bound;
 }
 
+const Vec& Manipulator::cached_gravity_bound() const {
+  GravityBoundCache& c = gravity_bound_cache_;
+  const std::lock_guard<std::mutex> lock(c.mutex);
+  if (!c.done) {
+    c.value = gravity_bound();
+    c.done = true;
+  }
+  return c.value;
+}
+
+Manipulator::GravityBoundCache& Manipulator::GravityBoundCache::operator=(
+    const GravityBoundCache&) {
+  const std::lock_guard<std::mutex> lock(mutex);
+  done = false;
+  value = Vec();
+  return *this;
+}
+
 std::vector<Manipulator::PhysicalParameter> Manipulator::physical_parameters() const { return {}; }
 
 std::shared_ptr<const Manipulator> Manipulator::with_physical_parameters(

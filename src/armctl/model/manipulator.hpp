@@ -9,6 +9,7 @@
 /// touch no heap. The convenience forms without a workspace make a temporary one: for tests,
 /// set-up and reports, never inside a loop.
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -124,8 +125,14 @@ class Manipulator {
 
   /// sup over q of |G_i(q)| per joint, the precondition of (16). The default samples a grid on
   /// the box of position_limits() (a lower estimate of the supremum); arms with a closed form
-  /// override it.
+  /// override it. Computes on every call: callers take cached_gravity_bound().
   virtual Vec gravity_bound() const;
+  /// gravity_bound(), computed on the first call and kept: a constant of the arm (of what it is),
+  /// so the scenario's loader, the check and the tuner share one computation per arm. Thread
+  /// safe: concurrent first callers wait for the one computation. A copy of an arm, and every arm
+  /// the hooks below make (with_physical_parameters, with_payload, with_link_bodies), starts
+  /// without the value and computes its own.
+  const Vec& cached_gravity_bound() const;
 
   /// A named physical parameter: the perturbation hook for robust tuning and payloads.
   struct PhysicalParameter {
@@ -151,6 +158,21 @@ class Manipulator {
   /// body does not fit the arm type (e.g. off a planar link's axis) or is not physical.
   virtual std::shared_ptr<const Manipulator> with_link_bodies(
       const std::vector<Payload>& bodies) const;
+
+ private:
+  /// The kept value of cached_gravity_bound(). A copy (and a copy-assigned one) starts empty:
+  /// the value is of the arm it was computed for.
+  struct GravityBoundCache {
+    GravityBoundCache() = default;
+    /// Empty, whatever `other` holds.
+    GravityBoundCache(const GravityBoundCache& /*other*/) {}
+    /// Empty again, whatever `other` holds.
+    GravityBoundCache& operator=(const GravityBoundCache& /*other*/);
+    std::mutex mutex;   ///< guards done and value
+    bool done = false;  ///< value computed
+    Vec value;          ///< gravity_bound() once done
+  };
+  mutable GravityBoundCache gravity_bound_cache_;
 };
 
 }  // namespace armctl::model

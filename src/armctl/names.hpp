@@ -19,6 +19,19 @@ std::optional<std::string> nearest(const std::string& word, const std::vector<st
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& known);
 /// "a, b, c"
 std::string join(const std::vector<std::string>& words, const std::string& sep = ", ");
+/// f(0), f(1), ..., f(n - 1) joined by `sep`, e.g. one number per joint: "1.2 / 3.4".
+/// @param n    how many
+/// @param f    i -> std::string
+/// @param sep  between two of them
+template <typename F>
+std::string per_joint(int n, F f, const char* sep = " / ") {
+  std::string s;
+  for (int i = 0; i < n; ++i) {
+    if (i) s += sep;
+    s += f(i);
+  }
+  return s;
+}
 
 /// One table per enum: {value, name} pairs, e.g.
 ///   inline constexpr EnumTable<Mode, 2> kModeNames{{{Mode::continuous, "continuous"}, ...}};

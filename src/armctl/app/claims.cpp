@@ -4,6 +4,7 @@
 
 #include "armctl/analysis/metrics.hpp"
 #include "armctl/app/check.hpp"
+#include "armctl/names.hpp"
 
 namespace armctl::app {
 
@@ -174,13 +175,6 @@ const std::vector<ComparisonClaim>& comparison_claims() {
 
 namespace {
 
-template <typename F>
-std::string per_joint(int n, F f, const char* sep = " / ") {
-  std::string s;
-  for (int i = 0; i < n; ++i) s += (i ? sep : "") + f(i);
-  return s;
-}
-
 bool diverged(const ReproRun& r) { return r.result.log.status != simulation::Status::ok; }
 
 // The arm's settling time (analysis::slowest_settling); none if the run diverged.
@@ -238,19 +232,25 @@ Claim claim_tracking_on(const Reproduction& rep, const ReproRun& r, Claim c) {
   return c;
 }
 
-void claim_tracking(const Reproduction& rep, std::vector<Claim>& out) {
+// The claim `id` + suffix on each proposed run: judged by on(rep, run, claim), or skipped when the
+// run is missing.
+template <typename On>
+void claim_each_proposed(const Reproduction& rep, const char* id, const char* claim,
+                         const char* paper_value, On on, std::vector<Claim>& out) {
   for (const auto& p : proposed_runs()) {
-    Claim c{std::string("C1") + p.suffix,
-            "tracking error within 0.001 rad (0.03 deg) in steady state",
-            p.file,
-            "max |e_i| <= 0.001 rad",
-            "",
-            Verdict::not_evaluated,
-            "",
-            ""};
+    Claim c;  // measured, why, command: filled by `on`; verdict: not_evaluated until then
+    c.id = std::string(id) + p.suffix;
+    c.claim = claim;
+    c.scenario = p.file;
+    c.paper_value = paper_value;
     const ReproRun* r = rep.find(p.file);
-    out.push_back(r ? claim_tracking_on(rep, *r, c) : skipped_claim(c, p.file, rep));
+    out.push_back(r ? on(rep, *r, c) : skipped_claim(c, p.file, rep));
   }
+}
+
+void claim_tracking(const Reproduction& rep, std::vector<Claim>& out) {
+  claim_each_proposed(rep, "C1", "tracking error within 0.001 rad (0.03 deg) in steady state",
+                      "max |e_i| <= 0.001 rad", claim_tracking_on, out);
 }
 
 // C2: settling time under 6 s.
@@ -274,18 +274,8 @@ Claim claim_settling_on(const Reproduction& rep, const ReproRun& r, Claim c) {
 }
 
 void claim_settling(const Reproduction& rep, std::vector<Claim>& out) {
-  for (const auto& p : proposed_runs()) {
-    Claim c{std::string("C2") + p.suffix,
-            "settling time less than 6 s",
-            p.file,
-            "t_s < 6 s",
-            "",
-            Verdict::not_evaluated,
-            "",
-            ""};
-    const ReproRun* r = rep.find(p.file);
-    out.push_back(r ? claim_settling_on(rep, *r, c) : skipped_claim(c, p.file, rep));
-  }
+  claim_each_proposed(rep, "C2", "settling time less than 6 s", "t_s < 6 s", claim_settling_on,
+                      out);
 }
 
 // C3: torque within the bounds: applied (holds by (16)) and, stricter (C3b), commanded.

@@ -23,6 +23,7 @@
 #include "armctl/io/enum_names.hpp"
 #include "armctl/io/files.hpp"
 #include "armctl/io/gnuplot.hpp"
+#include "armctl/names.hpp"
 #include "armctl/version.hpp"
 
 namespace armctl::app {
@@ -430,13 +431,6 @@ Reproduction reproduce(const ReproduceOptions& o) {
 }
 
 namespace {
-
-template <typename F>
-std::string per_joint(int n, F f, const char* sep = " / ") {
-  std::string s;
-  for (int i = 0; i < n; ++i) s += (i ? sep : "") + f(i);
-  return s;
-}
 
 std::string md(std::string s) {  // a markdown table cell
   std::string out;

@@ -51,6 +51,13 @@ std::string layout(const std::string& gp) {
 
 std::string fmt_duration(double d) { return fmt::format("simulation.duration={}", d); }
 
+// The default figure options but the .gp scripts only (no images).
+app::FigureOptions scripts_only() {
+  app::FigureOptions o;
+  o.render = false;
+  return o;
+}
+
 // A short run of the paper's arm (0.3 s, 31 rows) in a fresh directory.
 fs::path short_run(const std::string& name) {
   const fs::path dir = armctl::test::scratch_dir("figures-test-" + name);
@@ -233,7 +240,7 @@ TEST(Figures, RunFiguresHaveTheExpectedPanelsAndArePngFiles) {
 
 TEST(Figures, KeptScriptRerunsStandalone) {
   const fs::path run = short_run("rerun");
-  app::plot_run(io::load_run_dir(run.string()), (run / "figures").string(), {.render = false});
+  app::plot_run(io::load_run_dir(run.string()), (run / "figures").string(), scripts_only());
   EXPECT_FALSE(fs::exists(run / "figures/errors.png"));
   io::run_gnuplot("errors.gp", (run / "figures").string());  // what a user does after restyling
   EXPECT_GT(fs::file_size(run / "figures/errors.png"), 1000u);
@@ -379,7 +386,7 @@ TEST(Figures, CompareRejectsDifferentArms) {
   fs::create_directories(b);
   std::ofstream(b / "log.csv") << "t,q1,qd1,e1,tau1,tau_cmd1\n0,0,0,0,0,0\n0.1,0,0,0,0,0\n";
   EXPECT_THROW(app::plot_compare({io::load_run_dir(a.string()), io::load_run_dir(b.string())},
-                                 (b / "out").string(), {.render = false}),
+                                 (b / "out").string(), scripts_only()),
                InputError);
 }
 

@@ -41,8 +41,8 @@ TEST(ComparisonControllers, LawDoesNotAllocate) {
   const auto qd = armctl::testing::paper_trajectory();
   const Vec tau_max = armctl::testing::paper_tau_max();
   const ParamVec gamma = ParamVec::Constant(5, 1.0), th0 = ParamVec::Zero(5);
-  const control::DcalOFB dcal(arm, qd, {Vec::Constant(2, 20), gamma, th0}, tau_max);
-  const control::SlotineLi sl(arm, qd, {Vec::Constant(2, 5), Vec::Constant(2, 40), gamma, th0},
+  const control::DcalOFB dcal(arm, qd, {Vec::Constant(2, 20), gamma, th0, {}}, tau_max);
+  const control::SlotineLi sl(arm, qd, {Vec::Constant(2, 5), Vec::Constant(2, 40), gamma, th0, {}},
                               tau_max);
   const control::PdGravity pd(
       arm, qd, {Vec::Constant(2, 100), Vec::Constant(2, 20), Vec::Constant(2, 100)}, tau_max);

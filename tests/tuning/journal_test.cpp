@@ -109,7 +109,9 @@ TEST(TuneJournal, ResumedSearchEqualsTheUninterruptedOne) {
     // Every trial on a journaled point is replayed (at least the first global batch, 8), and
     // only those; the replayed ones are not journaled again.
     EXPECT_EQ(resumed.replayed, on_journaled_points(journal, resumed.json)) << n;
-    if (n == 48) EXPECT_GE(resumed.replayed, n / 2);
+    if (n == 48) {
+      EXPECT_GE(resumed.replayed, n / 2);
+    }
     EXPECT_GE(resumed.replayed, 8) << n;
     EXPECT_EQ(trial_lines(cut / tuning::kJournalFile),
               journaled + resumed.evaluations - resumed.replayed);
@@ -142,7 +144,9 @@ TEST(TuneJournal, ReplayedTrialsAreAnsweredFromTheJournal) {
   for (const auto& t : r.json["trials"])
     if (t["id"] == 3)
       for (const auto& l : lines)
-        if (Json::parse(l).value("id", -1L) == 3) EXPECT_EQ(t["f"], Json::parse(l)["f"]);
+        if (Json::parse(l).value("id", -1L) == 3) {
+          EXPECT_EQ(t["f"], Json::parse(l)["f"]);
+        }
   EXPECT_EQ(Json::parse(lines_of(dir / tuning::kJournalFile)[0]), before);  // the header is kept
 }
 

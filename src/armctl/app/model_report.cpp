@@ -206,7 +206,7 @@ std::string format_model_report(const Json& j) {
                      jt["name"].get<std::string>(), jt["type"].get<std::string>(),
                      fmt::format("[{:.3g}, {:.3g}, {:.3g}]", jt["axis"][0].get<double>(),
                                  jt["axis"][1].get<double>(), jt["axis"][2].get<double>()),
-                     "[" + num(jt["lower"]) + ", " + num(jt["upper"]) + "]", num(jt["effort"]),
+                     fmt::format("[{}, {}]", num(jt["lower"]), num(jt["upper"])), num(jt["effort"]),
                      jt["gravity_bound"].get<double>(), jt["link_mass"].get<double>());
   }
   s += "  sup|G_i| is a lower estimate (sampled, refined locally); (16) needs effort > sup|G_i|\n";

@@ -160,9 +160,9 @@ void BoundedAdaptiveOFB::law(double t, const Vec& q, const Vec& /*qdot: never us
     law_sized<0, 0>(t, q, s, md, tau_cmd, s_dot, nullptr);
 }
 
-void BoundedAdaptiveOFB::law_and_signals(double t, const Vec& q, const Vec& qdot, const StateVec& s,
-                                         model::ManipulatorData& md, Vec& tau_cmd, StateVec& s_dot,
-                                         SignalVec& out) const {
+void BoundedAdaptiveOFB::law_and_signals(double t, const Vec& q, const Vec& /*qdot*/,
+                                         const StateVec& s, model::ManipulatorData& md,
+                                         Vec& tau_cmd, StateVec& s_dot, SignalVec& out) const {
   // For two joints Yd^T e is one rounded sum in the law's loop and in signals()'s Eigen product
   // alike, so the fused signals are the same bits; for more joints Eigen's product may sum in
   // another order, so those arms form the signals as signals() does (law_sized).

@@ -46,7 +46,7 @@ std::string KeySpec::default_text() const {
       if (default_value.empty()) return size == Size::any ? "none" : "zeros";
       std::vector<std::string> v;
       for (double x : default_value) v.push_back(fmt::format("{:.6g}", x));
-      return "[" + join(v) + "]";
+      return fmt::format("[{}]", join(v));
     }
   }
   return "";

@@ -67,8 +67,8 @@ std::string key_name(const std::string& pointer) {
   for (std::size_t i = 1; i <= pointer.size();) {
     const std::size_t j = std::min(pointer.find('/', i), pointer.size());
     std::string p = pointer.substr(i, j - i);
-    for (std::size_t k; (k = p.find("~1")) != std::string::npos;) p.replace(k, 2, "/");
-    for (std::size_t k; (k = p.find("~0")) != std::string::npos;) p.replace(k, 2, "~");
+    for (std::size_t k; (k = p.find("~1")) != std::string::npos;) p.replace(k, 2, 1, '/');
+    for (std::size_t k; (k = p.find("~0")) != std::string::npos;) p.replace(k, 2, 1, '~');
     parts.push_back(p);
     i = j + 1;
   }

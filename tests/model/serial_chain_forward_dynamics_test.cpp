@@ -169,8 +169,9 @@ TEST(SerialChainForwardDynamics, VerticalSliderFallsAtG) {
 
 }  // namespace
 
-// The plant's stages call forward_dynamics_arrays on plain arrays: the base class's copy into
-// Vecs (every URDF arm) and TwoLinkPlanar's closed form must give the Vec form's bits. Catches a
+// The plant's stages call forward_dynamics_arrays on plain arrays: SerialChain's in-place reads,
+// the base class's copy into Vecs (the planar URDF arms) and TwoLinkPlanar's closed form must
+// give the Vec form's bits. Catches a
 // default that passes the wrong array (qdot for q, tau for qdot: the states are random and
 // distinct, so any swap changes qddot) or leaves an entry of qddot unwritten (NaN-filled first).
 TEST(SerialChainForwardDynamics, ArraysFormIsTheVecFormBitForBit) {

@@ -18,6 +18,7 @@
 namespace armctl::model {
 
 struct TwoLinkRegressor;  // model/two_link_planar.hpp
+struct TwoLinkDynamics;   // model/two_link_dynamics.hpp
 
 /// Scratch of one arm for one thread. Arms that need none use this empty base.
 struct ManipulatorData {
@@ -85,6 +86,10 @@ class Manipulator {
   /// the arm is the paper's 2-link arm with 5 parameters; null (the default) otherwise, and the
   /// caller uses Y_and_Y_dot.
   virtual const TwoLinkRegressor* two_link_regressor() const { return nullptr; }
+  /// The closed-form forward dynamics on plain arrays (TwoLinkDynamics: inline, the bits of
+  /// forward_dynamics) when the arm is the paper's 2-link arm; null (the default) otherwise, and
+  /// the caller uses forward_dynamics_arrays.
+  virtual const TwoLinkDynamics* two_link_dynamics() const { return nullptr; }
   /// Slotine-Li regressor: Y_sl(q,qdot,qr_dot,qr_ddot) theta = M(q) qr_ddot + Vm(q,qdot) qr_dot
   /// + G(q) + Fd qr_dot. (Y above is the special case qr = q.) The default builds it from Y alone,
   /// which is exact when Vm is Christoffel-consistent (Vm(q,x) y = Vm(q,y) x): the Coriolis part

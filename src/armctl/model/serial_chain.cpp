@@ -278,21 +278,42 @@ void SerialChain::Vm(const Vec& q, const Vec& qdot, ManipulatorData& dd, Mat& V)
 // qddot = M^-1 (tau - rnea(q, qdot, 0) - friction) by the articulated-body algorithm
 // (model/serial_chain_articulated.hpp) on the joint forces less friction: O(n), no M and no
 // factorisation; the armature enters each joint's D_i.
+namespace {
+struct ArrayOut {  // a plain array written as v(i)
+  double* p;
+  double& operator()(int i) const { return p[i]; }
+};
+
+// Friction subtracted from tau, then the placements and the three articulated-body passes: q,
+// qdot and tau read in place by [i] (a Vec or a plain array), qddot written by out(i). Reading in
+// place matters: a copy first read them in 16-byte pairs, which waited on the caller's just-made
+// stores of them whenever those were not the same pairs.
+template <class V, class Out>
+void chain_forward_dynamics(const ChainDescription& c, const V& q, const V& qdot, const V& tau,
+                            SerialChainData& d, Out& out) {
+  for (int i = 0; i < c.dof(); ++i) {
+    const ChainJoint& j = c.joints[i];
+    d.tau[i] = tau[i] - j.damping * qdot[i];
+    if (c.extra.coulomb) d.tau[i] -= j.friction * std::tanh(qdot[i] / c.extra.coulomb_eps);
+  }
+  rc::placements(c, q, d.k);
+  articulated::forward_dynamics(c, d.k, qdot, d.tau, d.aba, out);
+}
+}  // namespace
+
 void SerialChain::forward_dynamics(const Vec& q, const Vec& qdot, const Vec& tau,
                                    ManipulatorData& dd, Vec& qddot_out) const {
   auto& d = data_of(dd);
   if (planar_) return planar_->forward_dynamics(q, qdot, tau, d.planar, qddot_out);
-  const int n = dof();
-  for (int i = 0; i < n; ++i) {
-    const ChainJoint& j = c_.joints[i];
-    d.tau[i] = tau(i) - j.damping * qdot(i);
-    if (c_.extra.coulomb) d.tau[i] -= j.friction * std::tanh(qdot(i) / c_.extra.coulomb_eps);
-  }
-  // q and qdot read in place, entry by entry: a copy first read them in 16-byte pairs, which
-  // waited on the caller's just-made stores of them whenever those were not the same pairs.
-  rc::placements(c_, q, d.k);
-  qddot_out.resize(n);
-  articulated::forward_dynamics(c_, d.k, qdot, d.tau, d.aba, qddot_out);
+  qddot_out.resize(dof());
+  chain_forward_dynamics(c_, q, qdot, tau, d, qddot_out);
+}
+
+void SerialChain::forward_dynamics_arrays(const double* q, const double* qdot, const double* tau,
+                                          ManipulatorData& dd, double* qddot_out) const {
+  if (planar_) return Manipulator::forward_dynamics_arrays(q, qdot, tau, dd, qddot_out);
+  ArrayOut out{qddot_out};
+  chain_forward_dynamics(c_, q, qdot, tau, data_of(dd), out);
 }
 
 double SerialChain::potential_energy(const Vec& q) const {

@@ -77,6 +77,9 @@ class SerialChain final : public Manipulator {
   // qddot = M^-1 (tau - rnea(q, qdot, 0) - friction); Coulomb friction included when modelled.
   void forward_dynamics(const Vec& q, const Vec& qdot, const Vec& tau, ManipulatorData& d,
                         Vec& qddot_out) const override;
+  /// The same on the plant's arrays, read in place (the planar path copies them into Vecs).
+  void forward_dynamics_arrays(const double* q, const double* qdot, const double* tau,
+                               ManipulatorData& d, double* qddot_out) const override;
   double potential_energy(const Vec& q) const override;
   // Sampled over the joint limits (a full turn for unlimited joints): a lower estimate.
   Vec gravity_bound() const override;

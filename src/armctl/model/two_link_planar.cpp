@@ -21,6 +21,7 @@ TwoLinkPlanar::TwoLinkPlanar(const TwoLinkParams& p) : p_(p), regressor_{p.g} {
   }
   Fd_.resize(2);
   Fd_ << p.fd1, p.fd2;
+  dynamics_ = {{theta_(0), theta_(1), theta_(2), theta_(3), theta_(4)}, p.g, {p.fd1, p.fd2}};
 }
 
 std::vector<std::string> TwoLinkPlanar::param_names() const {
@@ -119,13 +120,6 @@ void TwoLinkPlanar::Y_and_Y_dot(const Vec& q, const Vec& qdot, const Vec& qddot,
   }
 }
 
-namespace {
-struct ArrayView {  // a plain array read as v(i), for Trig
-  const double* p;
-  double operator()(int i) const { return p[i]; }
-};
-}  // namespace
-
 void TwoLinkPlanar::forward_dynamics(const Vec& q, const Vec& qdot, const Vec& tau,
                                      ManipulatorData& d, Vec& qddot) const {
   qddot.resize(2);
@@ -134,18 +128,7 @@ void TwoLinkPlanar::forward_dynamics(const Vec& q, const Vec& qdot, const Vec& t
 
 void TwoLinkPlanar::forward_dynamics_arrays(const double* q, const double* qdot, const double* tau,
                                             ManipulatorData&, double* qddot) const {
-  const Trig tr(ArrayView{q});
-  const double m11 = theta_(0) + theta_(2) + 2.0 * theta_(1) * tr.c2;
-  const double m12 = theta_(0) + theta_(1) * tr.c2;
-  const double m22 = theta_(0);
-  const double h = -theta_(1) * tr.s2;
-  // tau - Vm qdot - G - Fd qdot
-  const double r1 = tau[0] - h * (qdot[1] * qdot[0] + (qdot[0] + qdot[1]) * qdot[1]) -
-                    p_.g * (theta_(3) * tr.c1 + theta_(4) * tr.c12) - Fd_(0) * qdot[0];
-  const double r2 = tau[1] + h * qdot[0] * qdot[0] - p_.g * theta_(4) * tr.c12 - Fd_(1) * qdot[1];
-  const double det = m11 * m22 - m12 * m12;
-  qddot[0] = (m22 * r1 - m12 * r2) / det;
-  qddot[1] = (m11 * r2 - m12 * r1) / det;
+  dynamics_.qddot(q, qdot, tau, qddot);
 }
 
 }  // namespace armctl::model

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "armctl/model/manipulator.hpp"
+#include "armctl/model/two_link_dynamics.hpp"
 
 namespace armctl::model {
 
@@ -149,6 +150,8 @@ class TwoLinkPlanar final : public Manipulator {
   const TwoLinkRegressor* two_link_regressor() const override {
     return p_.friction_in_regressor ? nullptr : &regressor_;
   }
+  /// Its closed-form forward dynamics (always: friction enters as Fd, wherever it is listed).
+  const TwoLinkDynamics* two_link_dynamics() const override { return &dynamics_; }
 
  private:
   using Trig = TwoLinkRegressor::Trig;
@@ -157,6 +160,7 @@ class TwoLinkPlanar final : public Manipulator {
   ParamVec theta_;
   Vec Fd_;
   TwoLinkRegressor regressor_;  // p_.g
+  TwoLinkDynamics dynamics_;    // theta1..5, p_.g, Fd
 };
 
 template <class V, class Out>

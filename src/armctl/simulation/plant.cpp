@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
+
+#include "armctl/model/two_link_dynamics.hpp"
 
 namespace armctl::simulation {
 namespace {
@@ -59,9 +62,10 @@ struct ArmctlData final : PlantData {
 // One step of the classical Runge-Kutta method on x (m values) in place, with the arithmetic of
 // Boost.Odeint's runge_kutta4 (its tableau through explicit_generic_rk: the same coefficients,
 // the same sums in the same order, zero terms included), so the same bits as that stepper, which
-// this replaces for its std::vector algebra's cost. f(x, dxdt) is the right-hand side.
-template <class F>
-void rk4_step(F&& f, double* x, int m, double dt, double (&k)[4][2 * kMaxDof], double* xt) {
+// this replaces for its std::vector algebra's cost. f(x, dxdt) is the right-hand side; m is an
+// int, or a std::integral_constant for a state size known at compile time.
+template <class F, class M>
+void rk4_step(F&& f, double* x, M m, double dt, double (&k)[4][2 * kMaxDof], double* xt) {
   const double a = 1.0 / 2.0 * dt, z = 0.0 * dt, one = 1.0 * dt;
   const double b0 = 1.0 / 6.0 * dt, b1 = 1.0 / 3.0 * dt, b2 = 1.0 / 3.0 * dt, b3 = 1.0 / 6.0 * dt;
   f(x, k[0]);
@@ -90,6 +94,7 @@ ArmctlPlant::ArmctlPlant(std::shared_ptr<const model::Manipulator> arm, int subs
   if (loaded_ && loaded_->dof() != arm_->dof())
     throw std::invalid_argument("ArmctlPlant: the loaded arm's dof differs");
   if (payload_ && !loaded_) throw std::invalid_argument("ArmctlPlant: a payload but no loaded arm");
+  if (nominal()) two_link_ = arm_->two_link_dynamics();
 }
 
 std::shared_ptr<const Plant> ArmctlPlant::with_arm(
@@ -141,7 +146,28 @@ void ArmctlPlant::reset(double t0, const Vec& q, const Vec& qdot, PlantData& bas
   }
 }
 
+// The paper's arm without effects: its closed form inline, on a state of four values.
+void ArmctlPlant::step_two_link(double h, const Vec& tau, PlantData& base) const {
+  auto& d = static_cast<ArmctlData&>(base);
+  const double dt = h / substeps_;
+  d.tau = tau;
+  auto rhs = [&](const double* xs, double* dxdt) {
+    ++d.rhs_evals;
+    dxdt[0] = xs[2];
+    dxdt[1] = xs[3];
+    two_link_->qddot(xs, xs + 2, d.tau.data(), dxdt + 2);
+  };
+  for (int j = 0; j < substeps_; ++j)
+    rk4_step(rhs, d.x.data(), std::integral_constant<int, 4>{}, dt, d.k, d.x_tmp);
+  d.q = Eigen::Map<const Eigen::VectorXd>(d.x.data(), 2);
+  d.qdot = Eigen::Map<const Eigen::VectorXd>(d.x.data() + 2, 2);
+}
+
 std::string ArmctlPlant::step(double t, double h, const Vec& tau, PlantData& base) const {
+  if (two_link_) {
+    step_two_link(h, tau, base);
+    return {};
+  }
   auto& d = static_cast<ArmctlData&>(base);
   const int n = dof();
   const double dt = h / substeps_;

@@ -145,7 +145,10 @@ class ArmctlPlant final : public Plant {
 
  private:
   const model::Manipulator& at(double t) const;
+  void step_two_link(double h, const Vec& tau, PlantData& d) const;  ///< step() via two_link_
   std::shared_ptr<const model::Manipulator> arm_, loaded_;
+  /// The arm's closed form when the plant is nominal and the arm has one (else null).
+  const model::TwoLinkDynamics* two_link_ = nullptr;
   double t_attach_;
   int substeps_;
   std::optional<model::Payload> payload_;

@@ -3,6 +3,7 @@
 /// The paper's case-study arm (Section 6, eq. 26, Table I): two revolute links in a vertical plane,
 /// angles from the horizontal, q2 relative to link 1. Derivation and misprints: docs/model.md.
 #include "armctl/model/manipulator.hpp"
+#include "armctl/model/two_link_dynamics.hpp"
 #include "armctl/model/two_link_regressor.hpp"
 
 namespace armctl::model {
@@ -92,6 +93,8 @@ class TwoLinkPlanar final : public Manipulator {
   const TwoLinkRegressor* two_link_regressor() const override {
     return p_.friction_in_regressor ? nullptr : &regressor_;
   }
+  /// Its closed-form forward dynamics (always: friction enters as Fd, wherever it is listed).
+  const TwoLinkDynamics* two_link_dynamics() const override { return &dynamics_; }
 
  private:
   using Trig = TwoLinkRegressor::Trig;
@@ -100,6 +103,7 @@ class TwoLinkPlanar final : public Manipulator {
   ParamVec theta_;
   Vec Fd_;
   TwoLinkRegressor regressor_;  // p_.g
+  TwoLinkDynamics dynamics_;    // theta1..5, p_.g, Fd
 };
 
 }  // namespace armctl::model

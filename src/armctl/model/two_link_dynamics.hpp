@@ -3,7 +3,7 @@
 /// The fixed-array form of the paper's arm (1): its closed-form forward dynamics on plain arrays,
 /// what a plant's RK4 stages need of the arm, inline and without the arm
 /// (model/two_link_planar.hpp) itself.
-#include <cmath>
+#include "armctl/model/two_link_regressor.hpp"
 
 namespace armctl::model {
 
@@ -18,9 +18,8 @@ struct TwoLinkDynamics {
 
   /// qddot (2 values) at q, qdot under tau (2 values each); qddot may not alias the inputs.
   void qddot(const double* q, const double* qdot, const double* tau, double* out) const {
-    const double s1 = std::sin(q[0]), c1 = std::cos(q[0]);
-    const double s2 = std::sin(q[1]), c2 = std::cos(q[1]);
-    const double c12 = c1 * c2 - s1 * s2;  // cos(q1 + q2) by angle addition
+    const TwoLinkRegressor::Trig tr(TwoLinkRegressor::In{q});
+    const double c1 = tr.c1, s2 = tr.s2, c2 = tr.c2, c12 = tr.c12;
     const double m11 = theta[0] + theta[2] + 2.0 * theta[1] * c2;
     const double m12 = theta[0] + theta[1] * c2;
     const double m22 = theta[0];

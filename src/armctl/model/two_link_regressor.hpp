@@ -14,6 +14,12 @@ namespace armctl::model {
 struct TwoLinkRegressor {
   double g;  ///< m/s^2, the arm's gravity constant
 
+  /// A plain array's values seen as v(i), for Trig and the fill_ forms.
+  struct In {
+    const double* v;                                 ///< the values
+    double operator()(int i) const { return v[i]; }  ///< v[i]
+  };
+
   /// sin/cos of q1, q2, q1 + q2 (the last two by angle addition).
   struct Trig {
     double s1;   ///< sin q1
@@ -49,10 +55,6 @@ struct TwoLinkRegressor {
     struct Fixed {  // a 2 x 5 array seen as y(i, j)
       double (&a)[2][5];
       double& operator()(int i, int j) { return a[i][j]; }
-    };
-    struct In {  // two values seen as v(i)
-      const double* v;
-      double operator()(int i) const { return v[i]; }
     };
     Y_out[1][2] = Y_out[1][3] = Y_dot_out[1][2] = Y_dot_out[1][3] = 0.0;  // the structural zeros
     Fixed y{Y_out}, yd{Y_dot_out};

@@ -94,7 +94,10 @@ ArmctlPlant::ArmctlPlant(std::shared_ptr<const model::Manipulator> arm, int subs
   if (loaded_ && loaded_->dof() != arm_->dof())
     throw std::invalid_argument("ArmctlPlant: the loaded arm's dof differs");
   if (payload_ && !loaded_) throw std::invalid_argument("ArmctlPlant: a payload but no loaded arm");
-  if (nominal()) two_link_ = arm_->two_link_dynamics();
+  nominal_ = !loaded_ && effects_.friction.empty() &&
+             effects_.disturbance.type == Disturbance::Type::none &&
+             effects_.torque_rate_max.size() == 0;
+  if (nominal_) two_link_ = arm_->two_link_dynamics();
 }
 
 std::shared_ptr<const Plant> ArmctlPlant::with_arm(
@@ -104,12 +107,6 @@ std::shared_ptr<const Plant> ArmctlPlant::with_arm(
   auto loaded = payload_ ? arm->with_payload(*payload_) : nullptr;
   return std::make_shared<ArmctlPlant>(std::move(arm), substeps_, effects_, std::move(loaded),
                                        t_attach_, payload_);
-}
-
-bool ArmctlPlant::nominal() const {
-  return !loaded_ && effects_.friction.empty() &&
-         effects_.disturbance.type == Disturbance::Type::none &&
-         effects_.torque_rate_max.size() == 0;
 }
 
 std::optional<ParamVec> ArmctlPlant::final_theta() const {
@@ -172,7 +169,7 @@ std::string ArmctlPlant::step(double t, double h, const Vec& tau, PlantData& bas
   const int n = dof();
   const double dt = h / substeps_;
   d.tau = tau;
-  const bool effects = !nominal();
+  const bool effects = !nominal_;
   for (int j = 0; j < substeps_; ++j) {
     const double ts = t + j * dt;
     const model::Manipulator& arm = at(ts);

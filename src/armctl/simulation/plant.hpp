@@ -141,12 +141,14 @@ class ArmctlPlant final : public Plant {
   std::string step(double t, double h, const Vec& tau, PlantData& d) const override;
   int substeps() const override { return substeps_; }
   std::optional<ParamVec> final_theta() const override;
-  bool nominal() const override;
+  bool nominal() const override { return nominal_; }
 
  private:
   const model::Manipulator& at(double t) const;
   void step_two_link(double h, const Vec& tau, PlantData& d) const;  ///< step() via two_link_
   std::shared_ptr<const model::Manipulator> arm_, loaded_;
+  /// No payload, friction, disturbance or rate limit: decided once, at construction.
+  bool nominal_ = false;
   /// The arm's closed form when the plant is nominal and the arm has one (else null).
   const model::TwoLinkDynamics* two_link_ = nullptr;
   double t_attach_;

@@ -30,6 +30,17 @@ TwoLinkParams with_friction() {
   return p;
 }
 
+// sup |G_i| re-derived from the physical parameters (m1, m2, l1, l2, lc1, lc2, I1, I2, g, ...):
+// G_1 = g (m1 lc1 + m2 l1) c1 + g m2 lc2 c12 and G_2 = g m2 lc2 c12 peak together at q = 0.
+Vec exact_gravity_bound(const armctl::model::Manipulator& arm) {
+  std::vector<double> v;
+  for (const auto& p : arm.physical_parameters()) v.push_back(p.value);
+  const double m1 = v[0], m2 = v[1], l1 = v[2], lc1 = v[4], lc2 = v[5], g = v[8];
+  Vec b(2);
+  b << g * (m1 * lc1 + m2 * l1 + m2 * lc2), g * m2 * lc2;
+  return b;
+}
+
 }  // namespace
 
 // Catches any term of the regressor that disagrees with M, Vm, G (the paper's misprints).
@@ -151,7 +162,7 @@ TEST(TwoLinkPlanar, GravityBoundIsTheSupremum) {
     EXPECT_LE(g(1), b(1) + 1e-12);
   }
   // The generic grid estimate of the base class agrees to grid resolution.
-  const Vec grid = arm.armctl::model::Manipulator::gravity_bound();
+  const Vec grid = arm.sampled_gravity_bound();
   EXPECT_NEAR(grid(0), b(0), 1e-9);  // the grid contains q = 0 exactly
   EXPECT_NEAR(grid(1), b(1), 1e-9);
 }
@@ -161,18 +172,18 @@ TEST(TwoLinkPlanar, GravityBoundIsTheSupremum) {
 // original's (a cache shared between arms fails here).
 TEST(TwoLinkPlanar, CachedGravityBoundIsTheArmsOwn) {
   const TwoLinkPlanar arm;
-  const Vec& kept = arm.cached_gravity_bound();
-  EXPECT_EQ(kept, arm.gravity_bound());
-  EXPECT_EQ(&kept, &arm.cached_gravity_bound());
+  const Vec& kept = arm.gravity_bound();
+  EXPECT_EQ(kept, exact_gravity_bound(arm));  // the same sums in the same order
+  EXPECT_EQ(&kept, &arm.gravity_bound());
   std::vector<double> v;
   for (const auto& p : arm.physical_parameters()) v.push_back(p.value);
   v[1] *= 2.0;  // m2
   const auto heavier = arm.with_physical_parameters(v);
-  EXPECT_EQ(heavier->cached_gravity_bound(), heavier->gravity_bound());
-  EXPECT_GT(heavier->cached_gravity_bound()(1), kept(1));
+  EXPECT_EQ(heavier->gravity_bound(), exact_gravity_bound(*heavier));
+  EXPECT_GT(heavier->gravity_bound()(1), kept(1));
   const TwoLinkPlanar copy(arm);  // a copy computes its own, the same value
-  EXPECT_EQ(copy.cached_gravity_bound(), kept);
-  EXPECT_NE(&copy.cached_gravity_bound(), &kept);
+  EXPECT_EQ(copy.gravity_bound(), kept);
+  EXPECT_NE(&copy.gravity_bound(), &kept);
 }
 
 // With tau = 0 and no friction the total energy is conserved; with friction it decreases.

@@ -624,7 +624,7 @@ ModelConstants model_constants(const model::Manipulator& arm, const ConstantsOpt
 Vec gravity_component_sup(const model::Manipulator& arm, const ConstantsOptions& o) {
   const int n = arm.dof();
   const Setting S{arm, box_of(arm), o};
-  Vec sup = arm.cached_gravity_bound();
+  Vec sup = arm.gravity_bound();
   for (int i = 0; i < n; ++i) {
     Problem p{n, 0, true, nullptr};
     p.at = [i](const ArmEval& eval, const Vec& q, std::vector<double>*) {

@@ -91,7 +91,7 @@ struct ConstantsOptions {
 /// @throws armctl::Interrupted when options.stop is set
 ModelConstants model_constants(const model::Manipulator& arm, const ConstantsOptions& options = {});
 /// sup_q |G_i(q)| per joint over the box (precondition of (16)): the larger of
-/// Manipulator::gravity_bound() (the arm's kept value, Manipulator::cached_gravity_bound(): ~20000
+/// Manipulator::gravity_bound() (the arm's kept value: ~20000
 /// evaluations of G on a serial chain, done once per arm) and the sampling + NLopt estimate above.
 /// @param arm      the arm
 /// @param options  sampling budgets and the stop flag

@@ -61,7 +61,7 @@ void read_limits(YamlReader& limits, Scenario& sc) {
     sc.theta_max = limits.list("theta_max", r, Sign::positive);
   else
     limits.skip("theta_max");
-  const Vec& g_sup = sc.robot->cached_gravity_bound();  // kept by the arm for the check
+  const Vec& g_sup = sc.robot->gravity_bound();  // kept by the arm for the check
   for (int i = 0; i < n; ++i)
     if (!(sc.tau_max(i) > g_sup(i)))
       limits.fail("tau_max",

@@ -118,7 +118,9 @@ Manipulator::PositionLimits Manipulator::position_limits() const {
   return {Vec::Constant(dof(), -M_PI), Vec::Constant(dof(), M_PI)};
 }
 
-Vec Manipulator::gravity_bound() const {
+Vec Manipulator::compute_gravity_bound() const { return sampled_gravity_bound(); }
+
+Vec Manipulator::sampled_gravity_bound() const {
   const int n = dof();
   const int per_axis = n <= 2 ? 256 : n <= 3 ? 48 : 8;
   long total = 1;
@@ -140,11 +142,11 @@ Vec Manipulator::gravity_bound() const {
   return bound;
 }
 
-const Vec& Manipulator::cached_gravity_bound() const {
+const Vec& Manipulator::gravity_bound() const {
   GravityBoundCache& c = gravity_bound_cache_;
   const std::lock_guard<std::mutex> lock(c.mutex);
   if (!c.done) {
-    c.value = gravity_bound();
+    c.value = compute_gravity_bound();
     c.done = true;
   }
   return c.value;

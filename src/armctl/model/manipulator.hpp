@@ -133,16 +133,16 @@ class Manipulator {
   /// Potential energy (up to a constant), for energy checks.
   virtual double potential_energy(const Vec& q) const = 0;
 
-  /// sup over q of |G_i(q)| per joint, the precondition of (16). The default samples a grid on
-  /// the box of position_limits() (a lower estimate of the supremum); arms with a closed form
-  /// override it. Computes on every call: callers take cached_gravity_bound().
-  virtual Vec gravity_bound() const;
-  /// gravity_bound(), computed on the first call and kept: a constant of the arm (of what it is),
-  /// so the scenario's loader, the check and the tuner share one computation per arm. Thread
+  /// sup over q of |G_i(q)| per joint, the precondition of (16), as the arm type computes it
+  /// (compute_gravity_bound()), on the first call, then kept: a constant of the arm (of what it
+  /// is), so the scenario's loader, the check and the tuner share one computation per arm. Thread
   /// safe: concurrent first callers wait for the one computation. A copy of an arm, and every arm
   /// the hooks below make (with_physical_parameters, with_payload, with_link_bodies), starts
   /// without the value and computes its own.
-  const Vec& cached_gravity_bound() const;
+  const Vec& gravity_bound() const;
+  /// max |G_i(q)| per joint over a grid on the box of position_limits(): a lower estimate of the
+  /// supremum (256 points an axis up to 2 joints, 48 for 3, 8 beyond). Computes on every call.
+  Vec sampled_gravity_bound() const;
 
   /// A named physical parameter: the perturbation hook for robust tuning and payloads.
   struct PhysicalParameter {
@@ -169,8 +169,13 @@ class Manipulator {
   virtual std::shared_ptr<const Manipulator> with_link_bodies(
       const std::vector<Payload>& bodies) const;
 
+ protected:
+  /// What gravity_bound() keeps, computed afresh. The default is sampled_gravity_bound(); arms
+  /// with a closed form or a better estimate override it.
+  virtual Vec compute_gravity_bound() const;
+
  private:
-  /// The kept value of cached_gravity_bound(). A copy (and a copy-assigned one) starts empty:
+  /// The kept value of gravity_bound(). A copy (and a copy-assigned one) starts empty:
   /// the value is of the arm it was computed for.
   struct GravityBoundCache {
     GravityBoundCache() = default;
@@ -180,7 +185,7 @@ class Manipulator {
     GravityBoundCache& operator=(const GravityBoundCache& /*other*/);
     std::mutex mutex;   ///< guards done and value
     bool done = false;  ///< value computed
-    Vec value;          ///< gravity_bound() once done
+    Vec value;          ///< compute_gravity_bound() once done
   };
   mutable GravityBoundCache gravity_bound_cache_;
 };

@@ -346,7 +346,7 @@ Manipulator::PositionLimits SerialChain::position_limits() const {
   return L;
 }
 
-Vec SerialChain::gravity_bound() const {
+Vec SerialChain::compute_gravity_bound() const {
   const int n = dof();
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0.0, 1.0);

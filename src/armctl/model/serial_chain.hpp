@@ -81,8 +81,6 @@ class SerialChain final : public Manipulator {
   void forward_dynamics_arrays(const double* q, const double* qdot, const double* tau,
                                ManipulatorData& d, double* qddot_out) const override;
   double potential_energy(const Vec& q) const override;
-  // Sampled over the joint limits (a full turn for unlimited joints): a lower estimate.
-  Vec gravity_bound() const override;
   std::shared_ptr<const Manipulator> with_payload(const Payload& payload) const override;
   /// pi_k = inertial_parameters(bodies[k]) in the link frame of the description; InputError when
   /// a body is not rigid (physical_validity).
@@ -110,6 +108,11 @@ class SerialChain final : public Manipulator {
   std::vector<std::string> full_param_names() const;
   /// True when the dynamics take the planar path (every joint revolute about one fixed axis).
   bool planar() const { return planar_.has_value(); }
+
+ protected:
+  /// Sampled at random over the joint limits (a full turn for unlimited joints): a lower
+  /// estimate (65536 points up to 2 joints, 20000 beyond).
+  Vec compute_gravity_bound() const override;
 
  private:
   ChainDescription c_;

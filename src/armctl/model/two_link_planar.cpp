@@ -61,7 +61,7 @@ void TwoLinkPlanar::G(const Vec& q, ManipulatorData&, Vec& g) const {
   g(1) = theta_(4) * p_.g * c12;                          // G_u
 }
 
-Vec TwoLinkPlanar::gravity_bound() const {
+Vec TwoLinkPlanar::compute_gravity_bound() const {
   Vec b(2);
   b << p_.g * (theta_(3) + theta_(4)), p_.g * theta_(4);
   return b;

@@ -67,8 +67,6 @@ class TwoLinkPlanar final : public Manipulator {
   void forward_dynamics_arrays(const double* q, const double* qdot, const double* tau,
                                ManipulatorData& d, double* qddot_out) const override;
   double potential_energy(const Vec& q) const override;
-  /// Exact: |G_1| <= g (theta4 + theta5) and |G_2| <= g theta5, both reached at q = 0.
-  Vec gravity_bound() const override;
 
   /// m1, m2, l1, l2, lc1, lc2, I1, I2, g, fd1, fd2 (the fields of TwoLinkParams).
   std::vector<PhysicalParameter> physical_parameters() const override;
@@ -95,6 +93,10 @@ class TwoLinkPlanar final : public Manipulator {
   }
   /// Its closed-form forward dynamics (always: friction enters as Fd, wherever it is listed).
   const TwoLinkDynamics* two_link_dynamics() const override { return &dynamics_; }
+
+ protected:
+  /// Exact: |G_1| <= g (theta4 + theta5) and |G_2| <= g theta5, both reached at q = 0.
+  Vec compute_gravity_bound() const override;
 
  private:
   using Trig = TwoLinkRegressor::Trig;

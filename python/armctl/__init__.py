@@ -7,7 +7,8 @@ Python bindings of the armctl C++ library. The workflow is the command line's:
     res = armctl.run(sc)              # NumPy arrays and metrics
     res.metrics["joints"][0]["max_abs_e_after"]
     report = armctl.check(sc)         # admissibility (16)-(19), as `armctl check`
-    out = armctl.tune(sc, budget_s=60, seed=1)   # as `armctl tune`
+    spec = armctl.load_scenario("scenarios/paper-tune.yaml")   # a scenario with a tuning section
+    out = armctl.tune(spec, budget_s=60, seed=1)   # as `armctl tune`
 
     c = armctl.Controller(sc)         # the real-time controller, for your own loop
     c.reset(0.0, q0)

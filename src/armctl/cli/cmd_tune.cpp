@@ -39,7 +39,8 @@ Registration reg{
                      "worker threads (default: all cores); results do not depend on it")
           ->check(CLI::NonNegativeNumber);
       sub.add_option("--robust", a->robust,
-                     "score each trial on the worst of N perturbed arms (tuning.robust)")
+                     "score each trial on the worst of the nominal arm and N perturbed arms "
+                     "(tuning.robust)")
           ->check(CLI::NonNegativeNumber);
       add_set_option(sub, a->set, "tuning.envelope.points=[[5,0.002]]");
       sub.add_flag("--quiet", a->quiet, "no progress line");

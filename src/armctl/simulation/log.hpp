@@ -43,6 +43,8 @@ class Log : public LogLayout, public LogSink {
   void row(const double* values) override {
     values_.insert(values_.end(), values, values + width());
   }
+  /// As a sink: the row-major values row() appends to (LogSink::row_store).
+  std::vector<double>* row_store() override { return &values_; }
   void end(const LogEnd& how) override;  ///< As a sink: keeps how the run ended.
   /// What end() was told (a log read back from CSV: ok, torque not measured).
   LogEnd end_state() const { return {status, message, t_failure, loop_torque}; }

@@ -101,6 +101,10 @@ class LogSink {
   virtual void begin(const LogLayout& layout, std::size_t expected_rows) = 0;
   /// One row of layout.width() values.
   virtual void row(const double* values) = 0;
+  /// Where this sink keeps its rows, when all row() does is append the values there (an in-memory
+  /// log): the simulator asks once, after begin(), and then appends each row there itself
+  /// instead of calling row(). Null (the default): every row goes through row().
+  virtual std::vector<double>* row_store() { return nullptr; }
   /// After the last row (not called when the run ends by an exception).
   virtual void end(const LogEnd& how) = 0;
 };

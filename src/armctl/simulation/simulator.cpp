@@ -43,18 +43,30 @@ void poll_stop(const StopFlag* stop, double t) {
     throw Interrupted(fmt::format("interrupted at t = {:.6g} s", t));
 }
 
-// The loop's side of a LogSink: lays out each row on the stack and hands it over; counts the rows
-// and keeps the last time (a divergence inside a solver is reported at it).
+// The loop's side of a LogSink: lays out each row on the stack and hands it over (to the sink's
+// row store when it has one, LogSink::row_store); counts the rows and keeps the last time (a
+// divergence inside a solver is reported at it).
 class RowLogger {
  public:
   RowLogger(LogSink& sink, LogLayout layout) : sink_(sink), layout_(std::move(layout)) {}
-  void begin(std::size_t expected_rows) { sink_.begin(layout_, expected_rows); }
+  void begin(std::size_t expected_rows) {
+    sink_.begin(layout_, expected_rows);
+    store_ = sink_.row_store();
+  }
+  // One row; N > 0: the joint count, known at compile time (the row's loops unroll).
+  template <int N = 0>
   void append(double t, const Vec& q, const Vec& qd, const Vec& tau, const Vec& tau_cmd,
               const SignalVec& signals, const Vec& qdot, const Vec& qd_dot,
               const Vec& extra = Vec()) {
     double row[LogLayout::kMaxWidth];
-    layout_.gather(row, t, q, qd, tau, tau_cmd, signals, qdot, qd_dot, extra);
-    sink_.row(row);
+    if (plain_row(signals, qdot, qd_dot, extra))
+      gather<N>(row, t, q, qd, tau, tau_cmd, signals, qdot, qd_dot, extra);
+    else  // what LogLayout::gather makes of it (a width it rejects)
+      layout_.gather(row, t, q, qd, tau, tau_cmd, signals, qdot, qd_dot, extra);
+    if (store_)
+      store_->insert(store_->end(), row, row + layout_.width());
+    else
+      sink_.row(row);
     ++rows_;
     t_last_ = t;
   }
@@ -63,8 +75,38 @@ class RowLogger {
   void end(const LogEnd& how) { sink_.end(how); }
 
  private:
+  // The widths LogLayout::gather accepts, with the velocity blocks (the simulator's layouts).
+  bool plain_row(const SignalVec& signals, const Vec& qdot, const Vec& qd_dot,
+                 const Vec& extra) const {
+    const int n = layout_.dof();
+    return layout_.has_velocity() && qdot.size() == n && qd_dot.size() == n &&
+           1 + 7 * n + signals.size() + extra.size() == layout_.width();
+  }
+  // LogLayout::gather's row, straight from the vectors.
+  template <int N>
+  void gather(double* p, double t, const Vec& q, const Vec& qd, const Vec& tau, const Vec& tau_cmd,
+              const SignalVec& signals, const Vec& qdot, const Vec& qd_dot,
+              const Vec& extra) const {
+    const int n = N > 0 ? N : layout_.dof();
+    *p++ = t;
+    for (int i = 0; i < n; ++i) {
+      p[i] = q(i);
+      p[n + i] = qd(i);
+      p[2 * n + i] = qd(i) - q(i);
+      p[3 * n + i] = tau(i);
+      p[4 * n + i] = tau_cmd(i);
+    }
+    p += 5 * n;
+    for (Eigen::Index i = 0; i < signals.size(); ++i) *p++ = signals(i);
+    for (Eigen::Index i = 0; i < extra.size(); ++i) *p++ = extra(i);
+    for (int i = 0; i < n; ++i) {
+      p[i] = qdot(i);
+      p[n + i] = qd_dot(i);
+    }
+  }
   LogSink& sink_;
   LogLayout layout_;
+  std::vector<double>* store_ = nullptr;
   std::size_t rows_ = 0;
   double t_last_ = 0.0;
 };
@@ -73,15 +115,17 @@ class RowLogger {
 class TorqueTracker {
  public:
   TorqueTracker(LoopTorque& out, const Vec& tau_max, int n)
-      : out_(out), tau_max_(tau_max), limits_(tau_max.size() == n), prev_sat_(n, false) {
+      : out_(out), tau_max_(tau_max), n_(n), limits_(tau_max.size() == n), prev_sat_(n, false) {
     out_.measured = true;
     out_.peak_tau = out_.peak_tau_cmd = out_.saturated_time = Vec::Zero(n);
     out_.time = 0.0;
   }
   // A point of the trajectory: peaks only.
   void point(const Vec& tau, const Vec& tau_cmd) {
-    out_.peak_tau = out_.peak_tau.cwiseMax(tau.cwiseAbs());
-    out_.peak_tau_cmd = out_.peak_tau_cmd.cwiseMax(tau_cmd.cwiseAbs());
+    for (int i = 0; i < n_; ++i) {
+      out_.peak_tau(i) = std::max(out_.peak_tau(i), std::abs(tau(i)));
+      out_.peak_tau_cmd(i) = std::max(out_.peak_tau_cmd(i), std::abs(tau_cmd(i)));
+    }
   }
   // The end of an accepted step (or the initial state): peaks, and the saturated time of the step
   // by the trapezoidal rule on the indicator |tau_cmd_i| > tau_max_i.
@@ -101,8 +145,9 @@ class TorqueTracker {
   // Sampled mode: a torque held over the next h seconds (zero-order hold).
   void held(double h, const Vec& tau, const Vec& tau_cmd) {
     point(tau, tau_cmd);
-    for (int i = 0; i < tau_cmd.size(); ++i)
-      if (saturated(tau_cmd, i)) out_.saturated_time(i) += h;
+    if (limits_)
+      for (int i = 0; i < n_; ++i)
+        if (saturated(tau_cmd, i)) out_.saturated_time(i) += h;
     out_.time += h;
   }
 
@@ -112,6 +157,7 @@ class TorqueTracker {
   }
   LoopTorque& out_;
   Vec tau_max_;
+  int n_;
   bool limits_;
   std::vector<bool> prev_sat_;
   double t_prev_ = 0.0;
@@ -433,28 +479,36 @@ void run_continuous(const model::Manipulator& plant, const control::Controller& 
 // Encoder, noise and delay between the true position and what the controller receives.
 class Sensor {
  public:
-  Sensor(const SensorOptions& o, int n) : o_(o), rng_(o.seed), noise_(0.0, 1.0), n_(n) {}
-  Vec measure(const Vec& q_true) {
-    Vec y = q_true;
+  Sensor(const SensorOptions& o, int n)
+      : o_(o),
+        ideal_(!(o.counts_per_rev > 0) && !(o.noise_std > 0) && o.delay_samples <= 0),
+        rng_(o.seed),
+        noise_(0.0, 1.0),
+        n_(n) {}
+  // The measurement of q_true, valid until the next call (an ideal sensor: q_true itself).
+  const Vec& measure(const Vec& q_true) {
+    if (ideal_) return q_true;
+    y_ = q_true;
     if (o_.counts_per_rev > 0) {
       const double step = 2.0 * M_PI / o_.counts_per_rev;
-      for (int i = 0; i < n_; ++i) y(i) = step * std::floor(y(i) / step + 0.5);
+      for (int i = 0; i < n_; ++i) y_(i) = step * std::floor(y_(i) / step + 0.5);
     }
     if (o_.noise_std > 0)
-      for (int i = 0; i < n_; ++i) y(i) += o_.noise_std * noise_(rng_);
-    if (o_.delay_samples <= 0) return y;
-    buffer_.push_back(y);
-    if (static_cast<int>(buffer_.size()) <= o_.delay_samples) return buffer_.front();
-    Vec out = buffer_.front();
-    buffer_.pop_front();
-    return out;
+      for (int i = 0; i < n_; ++i) y_(i) += o_.noise_std * noise_(rng_);
+    if (o_.delay_samples <= 0) return y_;
+    buffer_.push_back(y_);
+    out_ = buffer_.front();
+    if (static_cast<int>(buffer_.size()) > o_.delay_samples) buffer_.pop_front();
+    return out_;
   }
 
  private:
   SensorOptions o_;
+  bool ideal_;  // no quantisation, noise or delay: the measurement is the true position
   std::mt19937_64 rng_;
   std::normal_distribution<double> noise_;
   int n_;
+  Vec y_, out_;
   std::deque<Vec> buffer_;
 };
 
@@ -472,57 +526,138 @@ void rate_limit(const Vec& rate, double h, long k, const Vec& tau, Vec& applied)
   }
 }
 
+// rate_limit() as the loop applies it: the controller's torque itself when there is no limit.
+class AppliedTorque {
+ public:
+  AppliedTorque(const Vec& rate, double h) : rate_(rate), h_(h) {}
+  const Vec& operator()(long k, const Vec& tau) {
+    if (rate_.size() == 0) return tau;
+    rate_limit(rate_, h_, k, tau, applied_);
+    return applied_;
+  }
+
+ private:
+  const Vec& rate_;
+  double h_;
+  Vec applied_;
+};
+
+// x * 0 is 0 for a finite x and NaN otherwise: added up over the first n values of v, a
+// finiteness test of all of them that costs one compare at the end.
+template <class V>
+double zero_if_finite(const V& v, Eigen::Index n) {
+  double zero = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) zero += v(i) * 0.0;
+  return zero;
+}
+
+// The sampled loop (see simulator.hpp) with the joint count fixed at compile time when N > 0 (the
+// 2-link arm: the per-sample loops unroll), else the plant's: the same operations in the same
+// order either way. The checks pass on one compare; when it fails, the general check (check_state
+// or the controller's) reports what is wrong.
+template <int N>
+class SampledLoop {
+ public:
+  SampledLoop(const Plant& plant, const control::Controller& c,
+              const trajectory::Trajectory& desired, const SimulationOptions& o,
+              const SensorOptions& so, RowLogger& log, LoopTorque& torque)
+      : plant_(plant),
+        c_(c),
+        desired_(desired),
+        o_(o),
+        log_(log),
+        n_(N > 0 ? N : plant.dof()),
+        pd_(plant.make_data()),
+        sensor_(so, plant.dof()),
+        applied_(plant.effects().torque_rate_max, 1.0 / o.rate_hz),
+        data_(c.make_data()),
+        tracker_(torque, c.tau_max(), plant.dof()),
+        extra_(!plant.nominal()),
+        same_desired_(c.desired_trajectory() == &desired) {}
+
+  void run(const InitialState& x0, RunStats& st, const StopFlag* stop) {
+    const long ticks = std::lround(o_.duration * o_.rate_hz), every = std::max(1, o_.log_every);
+    const double h = 1.0 / o_.rate_hz;
+    plant_.reset(o_.t0, x0.q, x0.qdot, *pd_);
+    for (long k = 0, next_logged = 0; k <= ticks; ++k) {
+      const double t = o_.t0 + static_cast<double>(k) / o_.rate_hz;
+      poll_stop(stop, t);
+      st.rhs_evals = pd_->rhs_evals;
+      check_state_at(t);
+      const bool logged = k == next_logged || k == ticks;
+      if (k == next_logged) next_logged += every;
+      const Vec& applied = applied_(k, control(t, k, logged));
+      if (logged) log_row(t, applied);
+      if (k == ticks) {
+        tracker_.point(applied, data_.tau_cmd);
+        break;
+      }
+      tracker_.held(h, applied, data_.tau_cmd);
+      const std::string failed = plant_.step(t, h, applied, *pd_);
+      if (!failed.empty()) throw Diverged{t + h, failed};
+      ++st.steps;
+    }
+    st.rhs_evals = pd_->rhs_evals;
+  }
+
+ private:
+  // check_state() of the plant's state and the controller's. The controller's state needs no
+  // second look here: it is checked after each update (control()) and holds make_data()'s zeros
+  // before the first.
+  void check_state_at(double t) const {
+    const Vec &q = pd_->q, &qdot = pd_->qdot;
+    const int n = N > 0 ? N : n_;
+    double v = 0.0;
+    for (int i = 0; i < n; ++i) v = std::max(v, std::abs(qdot(i)));
+    const double zero = zero_if_finite(q, n) + zero_if_finite(qdot, n);
+    if (!(zero == 0.0 && v <= o_.max_qdot)) check_state(t, q, qdot, data_.s, o_.max_qdot);
+  }
+  // The controller's torque at sample k; a logged sample takes its signals from the update (no
+  // second trajectory and regressor pass).
+  const Vec& control(double t, long k, bool logged) {
+    const Vec& q_meas = sensor_.measure(pd_->q);
+    if (k == 0) c_.reset(t, q_meas, data_);
+    const Vec* qdot_meas = c_.needs_velocity() ? &pd_->qdot : nullptr;
+    const Vec& tau = logged      ? c_.update_and_signals(t, q_meas, qdot_meas, data_, sig_)
+                     : qdot_meas ? c_.update(t, q_meas, *qdot_meas, data_)
+                                 : c_.update(t, q_meas, data_);
+    const double zero =
+        zero_if_finite(tau, N > 0 ? N : tau.size()) + zero_if_finite(data_.s, data_.s.size());
+    if (!(zero == 0.0)) throw Diverged{t, "controller produced a non-finite torque or state"};
+    return tau;
+  }
+  void log_row(double t, const Vec& applied) {
+    // qd(t), qd'(t) as the update evaluated them (the same bits), else evaluated here.
+    const bool shared = same_desired_ && data_.desired_valid;
+    if (!shared) desired_.evaluate(t, d_);
+    log_.append<N>(t, pd_->q, shared ? data_.qd : d_.q, applied, data_.tau_cmd, sig_, pd_->qdot,
+                   shared ? data_.qd_dot : d_.qdot, extra_ ? pd_->tau_ext : Vec());
+  }
+
+  const Plant& plant_;
+  const control::Controller& c_;
+  const trajectory::Trajectory& desired_;
+  const SimulationOptions& o_;
+  RowLogger& log_;
+  int n_;
+  std::unique_ptr<PlantData> pd_;
+  Sensor sensor_;
+  AppliedTorque applied_;
+  control::ControllerData data_;
+  trajectory::Desired d_;
+  SignalVec sig_;
+  TorqueTracker tracker_;
+  bool extra_, same_desired_;
+};
+
 void run_sampled(const Plant& plant, const control::Controller& c,
                  const trajectory::Trajectory& desired, const InitialState& x0,
                  const SimulationOptions& o, const SensorOptions& so, RowLogger& log,
-                 LoopTorque& torque, RunStats& st, const StopFlag* stop) {
-  const long ticks = std::lround(o.duration * o.rate_hz);
-  const double h = 1.0 / o.rate_hz;
-  auto tick_time = [&](long k) { return o.t0 + static_cast<double>(k) / o.rate_hz; };
-  const auto pd = plant.make_data();
-  plant.reset(o.t0, x0.q, x0.qdot, *pd);
-  const bool extra = !plant.nominal();
-  Vec tau = Vec::Zero(plant.dof()), applied = tau;
-  Sensor sensor(so, plant.dof());
-  control::ControllerData data = c.make_data();
-  trajectory::Desired d;
-  SignalVec sig;
-  TorqueTracker tracker(torque, c.tau_max(), plant.dof());
-  const bool same_desired = c.desired_trajectory() == &desired;
-
-  for (long k = 0; k <= ticks; ++k) {
-    const double t = tick_time(k);
-    poll_stop(stop, t);
-    st.rhs_evals = pd->rhs_evals;
-    check_state(t, pd->q, pd->qdot, data.s, o.max_qdot);
-    const Vec q_meas = sensor.measure(pd->q);
-    if (k == 0) c.reset(t, q_meas, data);
-    const Vec* qdot_meas = c.needs_velocity() ? &pd->qdot : nullptr;
-    const bool logged = k % o.log_every == 0 || k == ticks;
-    // A logged sample takes its signals from the update (no second trajectory and regressor pass).
-    tau = logged      ? c.update_and_signals(t, q_meas, qdot_meas, data, sig)
-          : qdot_meas ? c.update(t, q_meas, *qdot_meas, data)
-                      : c.update(t, q_meas, data);
-    if (!tau.allFinite() || !data.s.allFinite())
-      throw Diverged{t, "controller produced a non-finite torque or state"};
-    rate_limit(plant.effects().torque_rate_max, h, k, tau, applied);
-    if (logged) {
-      // qd(t), qd'(t) as the update evaluated them (the same bits), else evaluated here.
-      const bool shared = same_desired && data.desired_valid;
-      if (!shared) desired.evaluate(t, d);
-      log.append(t, pd->q, shared ? data.qd : d.q, applied, data.tau_cmd, sig, pd->qdot,
-                 shared ? data.qd_dot : d.qdot, extra ? pd->tau_ext : Vec());
-    }
-    if (k == ticks) {
-      tracker.point(applied, data.tau_cmd);
-      break;
-    }
-    tracker.held(h, applied, data.tau_cmd);
-    const std::string failed = plant.step(t, h, applied, *pd);
-    if (!failed.empty()) throw Diverged{t + h, failed};
-    ++st.steps;
-  }
-  st.rhs_evals = pd->rhs_evals;
+                 LoopTorque& torque, RunStats& st, const StopFlag* stop, bool general) {
+  if (plant.dof() == 2 && !general)
+    SampledLoop<2>(plant, c, desired, o, so, log, torque).run(x0, st, stop);
+  else
+    SampledLoop<0>(plant, c, desired, o, so, log, torque).run(x0, st, stop);
 }
 
 // Runs `run` into the logger, timing it into st.wall_s, and tells the sink how it ended: a
@@ -557,13 +692,13 @@ std::vector<control::Channel> log_channels(const Plant& plant, const control::Co
 void run_logged(const Plant& plant, const control::Controller& c,
                 const trajectory::Trajectory& desired, const InitialState& x0,
                 const SimulationOptions& o, const SensorOptions& so, LogSink& sink, RunStats* stats,
-                const StopFlag* stop) {
+                const StopFlag* stop, bool general = false) {
   RunStats local;
   RunStats& st = stats ? *stats : local;
   st = {};
   RowLogger log(sink, LogLayout(plant.dof(), log_channels(plant, c)));
   timed_run(log, expected_log_rows(o), st, [&](LoopTorque& torque) {
-    run_sampled(plant, c, desired, x0, o, so, log, torque, st, stop);
+    run_sampled(plant, c, desired, x0, o, so, log, torque, st, stop, general);
   });
 }
 
@@ -611,6 +746,16 @@ void simulate_into(const Plant& plant, const control::Controller& controller,
   if (options.mode != Mode::sampled)
     throw std::invalid_argument("simulate: a plant runs in sampled mode only");
   run_logged(plant, controller, desired, x0, options, sensor, sink, stats, stop);
+}
+
+void detail::simulate_into_general(const Plant& plant, const control::Controller& controller,
+                                   const trajectory::Trajectory& desired, const InitialState& x0,
+                                   const SimulationOptions& options, const SensorOptions& sensor,
+                                   LogSink& sink, RunStats* stats) {
+  check_dofs(plant.dof(), controller, desired);
+  if (options.mode != Mode::sampled)
+    throw std::invalid_argument("simulate: a plant runs in sampled mode only");
+  run_logged(plant, controller, desired, x0, options, sensor, sink, stats, nullptr, true);
 }
 
 Log simulate(const model::Manipulator& plant, const control::Controller& controller,

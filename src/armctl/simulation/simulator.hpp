@@ -108,6 +108,17 @@ void simulate_into(const Plant& plant, const control::Controller& controller,
                    const SimulationOptions& options, const SensorOptions& sensor, LogSink& sink,
                    RunStats* stats = nullptr, const StopFlag* stop = nullptr);
 
+namespace detail {
+/// simulate_into() of a plant with the sampled loop's joint count left to run time also for a
+/// 2-link plant, whose runs otherwise take the loop's compile-time 2-link form: the general form,
+/// for tests that compare the two bit for bit.
+/// @throws std::invalid_argument when the dofs differ or options.mode is continuous
+void simulate_into_general(const Plant& plant, const control::Controller& controller,
+                           const trajectory::Trajectory& desired, const InitialState& x0,
+                           const SimulationOptions& options, const SensorOptions& sensor,
+                           LogSink& sink, RunStats* stats = nullptr);
+}  // namespace detail
+
 /// The same into an in-memory Log, returned (its rows grow with the run: a long run at a fine
 /// log_dt is better streamed with simulate_into).
 /// @throws std::invalid_argument when the dofs differ

@@ -29,28 +29,28 @@ std::shared_ptr<const simulation::Plant> plant_of(const io::Scenario& sc) {
   return std::make_shared<simulation::ArmctlPlant>(sc.robot, sc.simulation.substeps);
 }
 
-struct Run {
+struct LoopRun {
   Log log;
   simulation::RunStats stats;
 };
 
-Run fixed_form(const io::Scenario& sc) {
-  Run r;
+LoopRun fixed_form(const io::Scenario& sc) {
+  LoopRun r;
   simulation::simulate_into(*plant_of(sc), *sc.controller, *sc.trajectory, sc.initial,
                             sc.simulation, sc.sensor, r.log, &r.stats);
   return r;
 }
 
-Run general_form(const io::Scenario& sc) {
-  Run r;
+LoopRun general_form(const io::Scenario& sc) {
+  LoopRun r;
   simulation::detail::simulate_into_general(*plant_of(sc), *sc.controller, *sc.trajectory,
                                             sc.initial, sc.simulation, sc.sensor, r.log, &r.stats);
   return r;
 }
 
 // Rows handed to the log through row() (a tee has no row store of its own).
-Run through_rows(const io::Scenario& sc) {
-  Run r;
+LoopRun through_rows(const io::Scenario& sc) {
+  LoopRun r;
   simulation::TeeSink tee({&r.log});
   simulation::simulate_into(*plant_of(sc), *sc.controller, *sc.trajectory, sc.initial,
                             sc.simulation, sc.sensor, tee, &r.stats);
@@ -63,7 +63,7 @@ bool same_bits(const Vec& a, const Vec& b) {
 }
 
 // Every value, the columns, how the run ended and what it cost, bit for bit.
-void expect_same_run(const Run& a, const Run& b) {
+void expect_same_run(const LoopRun& a, const LoopRun& b) {
   ASSERT_EQ(a.log.columns(), b.log.columns());
   ASSERT_EQ(a.log.rows(), b.log.rows());
   const std::size_t values = a.log.rows() * static_cast<std::size_t>(a.log.width());
@@ -82,18 +82,19 @@ void expect_same_run(const Run& a, const Run& b) {
 }
 
 // The cases: nominal, every plant effect, the sensor's effects, a sparse log, substeps, and two
-// runs that diverge (|q'| over max_qdot; a torque limit that lets the arm fall away).
+// runs that diverge (|q'| over max_qdot, the second pushed by a disturbance).
 const std::vector<std::vector<std::string>>& cases() {
   static const std::vector<std::vector<std::string>> c{
       {},
       {"simulation.substeps=3", "simulation.log_dt=0.007"},
       {"plant.friction={viscous: [10.62, 2.12], coulomb: [12.26, 2.45], t_start: 0.5}"},
-      {"plant.payload={mass: 2, com: [0.5, 0, 0], link: 2, t_attach: 0.7}",
+      {"plant.payload={mass: 2, com: [0.5, 0, 0], link: 1, t_attach: 0.7}",
        "plant.torque_rate_max=[3000, 800]"},
       {"plant.disturbance={type: noise, amplitude: [5, 2], hold: 0.01, seed: 3}"},
       {"sensor.counts_per_rev=4096", "sensor.noise_std=1e-4", "sensor.delay_samples=2"},
       {"simulation.max_qdot=1.5"},
-      {"limits.tau_max=[1, 1]"},
+      {"plant.disturbance={type: step, amplitude: [40, -10], t_start: 0.3}",
+       "simulation.max_qdot=2"},
   };
   return c;
 }
@@ -107,7 +108,7 @@ TEST(SampledLoop, TwoLinkFormIsTheGeneralFormBitForBit) {
   for (const auto& sets : cases()) {
     SCOPED_TRACE(::testing::PrintToString(sets));
     const auto sc = sampled(sets);
-    const Run fixed = fixed_form(sc), general = general_form(sc);
+    const LoopRun fixed = fixed_form(sc), general = general_form(sc);
     expect_same_run(fixed, general);
     diverged += fixed.log.status == simulation::Status::diverged;
   }

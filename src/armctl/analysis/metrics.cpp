@@ -37,22 +37,16 @@ void MetricsAccumulator::begin(const simulation::LogLayout& layout, std::size_t)
 
 void MetricsAccumulator::row(const double* v) {
   const double t = v[0];
-  const int n = layout_.dof();
-  const bool after = t >= o_.settle_after;
-  // The row's e, tau and tau_cmd blocks, located once per row.
-  const double* e_block = v + layout_.col_e(0);
-  const double* tau_block = v + layout_.col_tau(0);
-  const double* tau_cmd_block = v + layout_.col_tau_cmd(0);
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < layout_.dof(); ++i) {
     Joint& j = joints_[i];
-    const double e = std::abs(e_block[i]);
-    const double tau_cmd = std::abs(tau_cmd_block[i]);
-    if (after) {
+    const double e = std::abs(v[layout_.col_e(i)]);
+    const double tau_cmd = std::abs(v[layout_.col_tau_cmd(i)]);
+    if (t >= o_.settle_after) {
       j.max_abs_e_after = std::max(j.max_abs_e_after, e);
       j.sum_sq += e * e;
       ++j.count_after;
     }
-    j.peak_tau = std::max(j.peak_tau, std::abs(tau_block[i]));
+    j.peak_tau = std::max(j.peak_tau, std::abs(v[layout_.col_tau(i)]));
     j.peak_tau_cmd = std::max(j.peak_tau_cmd, tau_cmd);
     if (limits_ && tau_cmd > o_.tau_max(i)) ++j.saturated;
     j.settling.add(t, e, o_.settle_band);

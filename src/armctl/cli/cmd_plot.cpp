@@ -84,9 +84,9 @@ Registration reg{
       set_examples(
           sub,
           {"armctl plot runs/paper                       # runs/paper/figures/*.png and *.gp",
-           "armctl plot runs/paper --format svg --out figs",
+           "armctl plot runs/paper --format svg --out runs/paper-svg",
            "armctl plot runs/paper-tune                  # the tuning view: envelope, convergence",
-           "armctl plot runs/rob --x robot.m[1]          # a merged sweep: CDFs, max |e| vs a key",
+           "armctl plot runs/rob --x 'robot.m[1]'        # a merged sweep: CDFs, max |e| vs a key",
            "armctl plot --compare runs/cmp/paper runs/cmp/compare-dcal --out runs/cmp/figures"});
       return Action([a] {
         if (a->run_dir.empty() == a->compare.empty())

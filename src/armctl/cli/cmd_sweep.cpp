@@ -164,7 +164,7 @@ Registration reg{
                    {"armctl sweep plan sweeps/paper-robustness.yaml --out runs/rob",
                     "armctl sweep run runs/rob --threads 2          # resumable",
                     "armctl sweep merge runs/rob                    # results.csv, summary.json",
-                    "armctl plot runs/rob --x robot.m[1]            # the sweep view"});
+                    "armctl plot runs/rob --x 'robot.m[1]'          # the sweep view"});
       set_examples(*plan, {"armctl sweep plan sweeps/paper-robustness.yaml --out runs/rob"});
       set_examples(*run, {"armctl sweep run runs/rob                  # every unfinished task",
                           "armctl sweep run runs/rob --shard 0/4      # one of four shards",

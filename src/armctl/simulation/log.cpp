@@ -16,28 +16,6 @@ LogLayout::LogLayout(int dof, std::vector<control::Channel> channels, bool with_
       for (int i = 0; i < n_; ++i) columns_.push_back(block + std::to_string(i + 1));
 }
 
-void LogLayout::gather(double* p, double t, const Vec& q, const Vec& qd, const Vec& tau,
-                       const Vec& tau_cmd, const SignalVec& signals, const Vec& qdot,
-                       const Vec& qd_dot, const Vec& extra) const {
-  if (with_velocity_ && (qdot.size() != n_ || qd_dot.size() != n_))
-    throw std::logic_error("Log::append: this log records qdot and qd_dot");
-  const int w =
-      1 + 5 * n_ + static_cast<int>(signals.size() + extra.size()) + (with_velocity_ ? 2 * n_ : 0);
-  if (w != width()) throw std::logic_error("Log::append: row width mismatch");
-  *p++ = t;
-  for (int i = 0; i < n_; ++i) *p++ = q(i);
-  for (int i = 0; i < n_; ++i) *p++ = qd(i);
-  for (int i = 0; i < n_; ++i) *p++ = qd(i) - q(i);
-  for (int i = 0; i < n_; ++i) *p++ = tau(i);
-  for (int i = 0; i < n_; ++i) *p++ = tau_cmd(i);
-  for (int i = 0; i < signals.size(); ++i) *p++ = signals(i);
-  for (int i = 0; i < extra.size(); ++i) *p++ = extra(i);
-  if (with_velocity_) {
-    for (int i = 0; i < n_; ++i) *p++ = qdot(i);
-    for (int i = 0; i < n_; ++i) *p++ = qd_dot(i);
-  }
-}
-
 int LogLayout::col_channel(const std::string& name) const {
   int c = 1 + 5 * n_;
   for (const auto& ch : channels_) {

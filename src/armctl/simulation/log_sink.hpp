@@ -12,6 +12,7 @@
 /// before them keep their positions; logs written before they existed read back without them.
 /// Thread safety: the simulator calls a sink from the thread that runs it, in order.
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -80,12 +81,42 @@ class LogLayout {
 
   /// Lays out one row at `out` (room for width() values; e = qd - q); the signals vector must have
   /// the channels' total size, `extra` (a plant's tau_ext, declared as the last channel) follows
-  /// it. Throws std::logic_error on a width mismatch.
+  /// it. Throws std::logic_error on a width mismatch. N > 0: the joint count, known at compile
+  /// time (the row's loops unroll; it must equal dof()).
+  template <int N = 0>
   void gather(double* out, double t, const Vec& q, const Vec& qd, const Vec& tau,
               const Vec& tau_cmd, const SignalVec& signals, const Vec& qdot, const Vec& qd_dot,
-              const Vec& extra = Vec()) const;
+              const Vec& extra = Vec()) const {
+    check_row(signals.size() + extra.size(), qdot.size(), qd_dot.size());
+    const int n = N > 0 ? N : n_;
+    *out++ = t;
+    for (int i = 0; i < n; ++i) {
+      out[i] = q(i);
+      out[n + i] = qd(i);
+      out[2 * n + i] = qd(i) - q(i);
+      out[3 * n + i] = tau(i);
+      out[4 * n + i] = tau_cmd(i);
+    }
+    out += 5 * n;
+    for (Eigen::Index i = 0; i < signals.size(); ++i) *out++ = signals(i);
+    for (Eigen::Index i = 0; i < extra.size(); ++i) *out++ = extra(i);
+    if (with_velocity_)
+      for (int i = 0; i < n; ++i) {
+        out[i] = qdot(i);
+        out[n + i] = qd_dot(i);
+      }
+  }
 
  private:
+  /// gather()'s checks: std::logic_error unless a row of `channel_values` channel values (and,
+  /// with the velocity blocks, qdot and qd_dot of n values) fills width().
+  void check_row(Eigen::Index channel_values, Eigen::Index qdot_size,
+                 Eigen::Index qd_dot_size) const {
+    if (with_velocity_ && (qdot_size != n_ || qd_dot_size != n_))
+      throw std::logic_error("Log::append: this log records qdot and qd_dot");
+    if (1 + 5 * n_ + channel_values + (with_velocity_ ? 2 * n_ : 0) != width())
+      throw std::logic_error("Log::append: row width mismatch");
+  }
   int n_ = 0;
   bool with_velocity_ = false;
   std::vector<control::Channel> channels_;

@@ -59,10 +59,7 @@ class RowLogger {
               const SignalVec& signals, const Vec& qdot, const Vec& qd_dot,
               const Vec& extra = Vec()) {
     double row[LogLayout::kMaxWidth];
-    if (plain_row(signals, qdot, qd_dot, extra))
-      gather<N>(row, t, q, qd, tau, tau_cmd, signals, qdot, qd_dot, extra);
-    else  // what LogLayout::gather makes of it (a width it rejects)
-      layout_.gather(row, t, q, qd, tau, tau_cmd, signals, qdot, qd_dot, extra);
+    layout_.gather<N>(row, t, q, qd, tau, tau_cmd, signals, qdot, qd_dot, extra);
     if (store_)
       store_->insert(store_->end(), row, row + layout_.width());
     else
@@ -75,35 +72,6 @@ class RowLogger {
   void end(const LogEnd& how) { sink_.end(how); }
 
  private:
-  // The widths LogLayout::gather accepts, with the velocity blocks (the simulator's layouts).
-  bool plain_row(const SignalVec& signals, const Vec& qdot, const Vec& qd_dot,
-                 const Vec& extra) const {
-    const int n = layout_.dof();
-    return layout_.has_velocity() && qdot.size() == n && qd_dot.size() == n &&
-           1 + 7 * n + signals.size() + extra.size() == layout_.width();
-  }
-  // LogLayout::gather's row, straight from the vectors.
-  template <int N>
-  void gather(double* p, double t, const Vec& q, const Vec& qd, const Vec& tau, const Vec& tau_cmd,
-              const SignalVec& signals, const Vec& qdot, const Vec& qd_dot,
-              const Vec& extra) const {
-    const int n = N > 0 ? N : layout_.dof();
-    *p++ = t;
-    for (int i = 0; i < n; ++i) {
-      p[i] = q(i);
-      p[n + i] = qd(i);
-      p[2 * n + i] = qd(i) - q(i);
-      p[3 * n + i] = tau(i);
-      p[4 * n + i] = tau_cmd(i);
-    }
-    p += 5 * n;
-    for (Eigen::Index i = 0; i < signals.size(); ++i) *p++ = signals(i);
-    for (Eigen::Index i = 0; i < extra.size(); ++i) *p++ = extra(i);
-    for (int i = 0; i < n; ++i) {
-      p[i] = qdot(i);
-      p[n + i] = qd_dot(i);
-    }
-  }
   LogSink& sink_;
   LogLayout layout_;
   std::vector<double>* store_ = nullptr;
